@@ -1,0 +1,229 @@
+//! Bezier curves: Bernstein form evaluated by de Casteljau's algorithm.
+//!
+//! `P(u) = sum_i B_{n,i}(u) p_i` with `B_{n,i}(u) = C(n,i) u^i (1-u)^(n-i)` on
+//! `[0, 1]` (the notes, section 1). De Casteljau's algorithm divides every segment of
+//! the control polygon in the ratio `u : 1 - u` until one point is left; it uses only
+//! convex combinations, so it stays accurate and finite at any degree (no `n!`),
+//! at `O(n^2)` per point (Farin, *Curves and Surfaces for CAGD*, 5th ed., 4.1).
+
+use crate::bspline::BSpline;
+use crate::error::{Error, Result};
+use crate::knots::KnotVector;
+use crate::points::{check_points, lerp_into};
+
+/// A Bezier curve of any degree and dimension on `[0, 1]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bezier {
+    control: Vec<f64>,
+    dim: usize,
+}
+
+impl Bezier {
+    /// A Bezier curve from `n + 1` control points of dimension `dim`, flat row-major.
+    ///
+    /// ```
+    /// use knotwork::Bezier;
+    /// let b = Bezier::new(vec![0.0, 0.0, 1.0, 2.0, 2.0, 0.0], 2).unwrap();
+    /// assert_eq!(b.degree(), 2);
+    /// assert_eq!(b.point(0.5).unwrap(), vec![1.0, 1.0]);
+    /// ```
+    pub fn new(control: Vec<f64>, dim: usize) -> Result<Self> {
+        check_points("control_points", &control, dim)?;
+        Ok(Bezier { control, dim })
+    }
+
+    /// The degree `n` (one less than the number of control points).
+    pub fn degree(&self) -> usize {
+        self.n_control() - 1
+    }
+
+    /// The number of control points.
+    pub fn n_control(&self) -> usize {
+        self.control.len() / self.dim
+    }
+
+    /// The dimension of the points.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// The control points, flat row-major.
+    pub fn control_points(&self) -> &[f64] {
+        &self.control
+    }
+
+    /// The point at `u`.
+    pub fn point(&self, u: f64) -> Result<Vec<f64>> {
+        let mut out = vec![0.0; self.dim];
+        self.evaluate_into(&[u], &mut out, false)?;
+        Ok(out)
+    }
+
+    /// Evaluates at every `u` into `out` (`us.len() * dim`, row-major). `u` must lie in
+    /// `[0, 1]` unless `extrapolate` (the polynomial continues outside).
+    pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], extrapolate: bool) -> Result<()> {
+        check_parameters(us, extrapolate)?;
+        crate::basis::check_len("out", out.len(), us.len() * self.dim)?;
+        let mut work = self.control.clone();
+        for (&u, o) in us.iter().zip(out.chunks_exact_mut(self.dim)) {
+            self.de_casteljau_in_place(u, &mut work);
+            o.copy_from_slice(&work[..self.dim]);
+        }
+        Ok(())
+    }
+
+    /// Runs de Casteljau's triangle in `work` (a copy of the control points is written
+    /// first), leaving the point in `work[..dim]`.
+    #[inline]
+    fn de_casteljau_in_place(&self, u: f64, work: &mut [f64]) {
+        work.copy_from_slice(&self.control);
+        let d = self.dim;
+        for level in 1..self.n_control() {
+            for i in 0..self.n_control() - level {
+                for c in 0..d {
+                    let (a, b) = (work[i * d + c], work[(i + 1) * d + c]);
+                    work[i * d + c] = a + u * (b - a);
+                }
+            }
+        }
+    }
+
+    /// Every level of de Casteljau's construction at `u`: level 0 is the control
+    /// polygon, level `n` the single point `P(u)` (the notes draw these at
+    /// `u = 0.25, 0.5, 0.75`).
+    pub fn de_casteljau(&self, u: f64) -> Result<Vec<Vec<f64>>> {
+        check_parameters(&[u], true)?;
+        let d = self.dim;
+        let mut levels = vec![self.control.clone()];
+        for level in 1..self.n_control() {
+            let prev = &levels[level - 1];
+            let mut next = vec![0.0; prev.len() - d];
+            for (i, o) in next.chunks_exact_mut(d).enumerate() {
+                lerp_into(&prev[i * d..][..d], &prev[(i + 1) * d..][..d], u, o);
+            }
+            levels.push(next);
+        }
+        Ok(levels)
+    }
+
+    /// Splits at `u` into the curves on `[0, u]` and `[u, 1]`, each reparametrised to
+    /// `[0, 1]`: their control points are the first and the last points of the levels
+    /// of de Casteljau's construction.
+    pub fn split(&self, u: f64) -> Result<(Bezier, Bezier)> {
+        check_parameters(&[u], false)?;
+        let levels = self.de_casteljau(u)?;
+        let d = self.dim;
+        let mut left = Vec::with_capacity(self.control.len());
+        let mut right = Vec::with_capacity(self.control.len());
+        for level in &levels {
+            left.extend_from_slice(&level[..d]);
+        }
+        for level in levels.iter().rev() {
+            right.extend_from_slice(&level[level.len() - d..]);
+        }
+        Ok((
+            Bezier { control: left, dim: d },
+            Bezier { control: right, dim: d },
+        ))
+    }
+
+    /// The hodograph: the derivative `P'(u) = n sum_i B_{n-1,i}(u) (p_{i+1} - p_i)`,
+    /// a Bezier curve of degree `n - 1` (a degree-0 curve's derivative is the zero
+    /// curve of degree 0). `order` applies it repeatedly.
+    pub fn derivative(&self, order: usize) -> Bezier {
+        let mut curve = self.clone();
+        for _ in 0..order {
+            curve = curve.hodograph();
+        }
+        curve
+    }
+
+    fn hodograph(&self) -> Bezier {
+        let d = self.dim;
+        let n = self.degree();
+        if n == 0 {
+            return Bezier {
+                control: vec![0.0; d],
+                dim: d,
+            };
+        }
+        let control = (0..n * d)
+            .map(|k| n as f64 * (self.control[k + d] - self.control[k]))
+            .collect();
+        Bezier { control, dim: d }
+    }
+
+    /// The same curve traversed backwards: the control points in reverse order
+    /// (the notes: reversing the points gives the same curve).
+    pub fn reversed(&self) -> Bezier {
+        let control = self
+            .control
+            .chunks_exact(self.dim)
+            .rev()
+            .flatten()
+            .copied()
+            .collect();
+        Bezier {
+            control,
+            dim: self.dim,
+        }
+    }
+
+    /// The same curve as a clamped B-spline on knots `0 (n+1 times), 1 (n+1 times)`:
+    /// the notes' "Bezier curves are a special case of B-splines".
+    pub fn to_bspline(&self) -> BSpline {
+        let n = self.n_control();
+        let mut knots = vec![0.0; n];
+        knots.extend(std::iter::repeat_n(1.0, n));
+        let kv = KnotVector::new(knots).expect("0..0, 1..1 is a valid knot vector");
+        BSpline::new(kv, self.control.clone(), self.dim, self.degree())
+            .expect("a Bezier curve's knots fit its control points")
+    }
+}
+
+/// Checks that every parameter is finite, and in `[0, 1]` unless extrapolating.
+fn check_parameters(us: &[f64], extrapolate: bool) -> Result<()> {
+    if extrapolate {
+        return match us.iter().position(|u| !u.is_finite()) {
+            Some(index) => Err(Error::NonFinite {
+                argument: "u",
+                index,
+                value: us[index],
+            }),
+            None => Ok(()),
+        };
+    }
+    crate::basis::check_params(us, 0.0, 1.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quadratic_closed_form() {
+        // P(u) = (1-u)^2 p0 + 2u(1-u) p1 + u^2 p2 (the notes' explicit quadratic).
+        let b = Bezier::new(vec![0.0, 0.0, 1.0, 2.0, 3.0, 0.0], 2).unwrap();
+        let u = 0.25;
+        let expect_x = 2.0 * u * (1.0 - u) * 1.0 + u * u * 3.0;
+        let expect_y = 2.0 * u * (1.0 - u) * 2.0;
+        let p = b.point(u).unwrap();
+        assert!((p[0] - expect_x).abs() < 1e-15 && (p[1] - expect_y).abs() < 1e-15);
+    }
+
+    #[test]
+    fn split_halves_meet() {
+        let b = Bezier::new(vec![0.0, 1.0, 3.0, 2.0], 1).unwrap();
+        let (l, r) = b.split(0.25).unwrap();
+        assert_eq!(l.point(1.0).unwrap(), r.point(0.0).unwrap());
+        assert_eq!(l.point(1.0).unwrap(), b.point(0.25).unwrap());
+    }
+
+    #[test]
+    fn hodograph_of_cubic() {
+        // End tangent n (P1 - P0) (the notes print P1 - P0: erratum of length).
+        let b = Bezier::new(vec![0.0, 0.0, 1.0, 1.0, 2.0, 1.0, 3.0, 0.0], 2).unwrap();
+        assert_eq!(b.derivative(1).point(0.0).unwrap(), vec![3.0, 3.0]);
+        assert_eq!(b.derivative(4).control_points(), &[0.0, 0.0]);
+    }
+}

@@ -1,0 +1,124 @@
+//! Curves derived from a B-spline: its derivative and its reversal.
+
+use super::BSpline;
+use crate::error::Result;
+use crate::knots::KnotVector;
+
+impl BSpline {
+    /// The `order`-th derivative as a B-spline of degree `degree - order` (The NURBS
+    /// Book, eq. (3.8) p. 97): `Q_i = p (P_{i+1} - P_i) / (t_{i+p+1} - t_{i+1})` on the
+    /// knots `t_1 .. t_{m-1}`. The derivative of a degree-0 curve is the zero curve.
+    ///
+    /// Where a knot of multiplicity `p + 1` makes `t_{i+p+1} = t_{i+1}`, the basis
+    /// function of `Q_i` has empty support: it is dropped together with one copy of the
+    /// knot, which leaves every other basis function unchanged and keeps the knots valid
+    /// (multiplicity at most the new degree + 1).
+    pub fn derivative(&self, order: usize) -> Result<BSpline> {
+        let mut curve = self.clone();
+        for _ in 0..order {
+            curve = curve.first_derivative()?;
+        }
+        Ok(curve)
+    }
+
+    fn first_derivative(&self) -> Result<BSpline> {
+        let (p, d) = (self.degree, self.dim);
+        let t = self.knots.values();
+        if p == 0 {
+            let mut zero = self.clone();
+            zero.control.fill(0.0);
+            return Ok(zero);
+        }
+        let mut knots = Vec::with_capacity(t.len() - 2);
+        let mut control = Vec::with_capacity(self.control.len() - d);
+        knots.push(t[1]);
+        for i in 0..self.n_control() - 1 {
+            let span = t[i + p + 1] - t[i + 1];
+            if span > 0.0 {
+                let scale = p as f64 / span;
+                control.extend(
+                    (0..d).map(|c| scale * (self.control[(i + 1) * d + c] - self.control[i * d + c])),
+                );
+                knots.push(t[i + 2]);
+            }
+            // else: empty support, drop Q_i and the knot t_{i+2} (= t_{i+1}).
+        }
+        knots.push(t[t.len() - 2]);
+        let kv = KnotVector::new(knots)?;
+        let mut curve = BSpline::new(kv, control, d, p - 1)?;
+        curve.periodic = self.periodic;
+        Ok(curve)
+    }
+
+    /// The same curve traversed backwards on the same domain `[a, b]`:
+    /// `Q(u) = P(a + b - u)`, with knots `a + b - t_{m-i}` and the control points reversed.
+    pub fn reversed(&self) -> BSpline {
+        let (a, b) = self.domain();
+        let t = self.knots.values();
+        let mut knots: Vec<f64> = t.iter().rev().map(|&x| (a + b) - x).collect();
+        let control = self
+            .control
+            .chunks_exact(self.dim)
+            .rev()
+            .flatten()
+            .copied()
+            .collect();
+        // a + b - b = a and a + b - a = b are exact in real arithmetic; pin them so the
+        // domain is exactly the same.
+        for (i, v) in knots.iter_mut().enumerate() {
+            let orig = t[t.len() - 1 - i];
+            if orig == a {
+                *v = b;
+            } else if orig == b {
+                *v = a;
+            }
+        }
+        BSpline {
+            knots: KnotVector::new(knots).expect("reversal keeps the knots valid"),
+            control,
+            dim: self.dim,
+            degree: self.degree,
+            periodic: self.periodic,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{BSpline, KnotVector};
+
+    #[test]
+    fn derivative_of_clamped_quadratic() {
+        // P(u) = (1-u)^2 p0 + 2u(1-u) p1 + u^2 p2, P'(u) = 2(1-u)(p1-p0) + 2u(p2-p1).
+        let c = BSpline::clamped(vec![0., 1., 4.], 1, 2, None).unwrap();
+        let d = c.derivative(1).unwrap();
+        assert_eq!(d.degree(), 1);
+        assert_eq!(d.control_points(), &[2.0, 6.0]);
+        assert_eq!(d.point(0.5).unwrap(), vec![4.0]);
+    }
+
+    #[test]
+    fn derivative_drops_empty_functions() {
+        // Multiplicity 3 at 1 for degree 2: a discontinuous curve; the derivative is
+        // valid (multiplicity 2 for degree 1) and piecewise correct.
+        let kv = KnotVector::new(vec![0., 0., 0., 1., 1., 1., 2., 2., 2.]).unwrap();
+        let c = BSpline::new(kv, vec![0., 1., 2., 5., 6., 9.], 1, 2).unwrap();
+        let d = c.derivative(1).unwrap();
+        assert_eq!(d.knots().values(), &[0., 0., 1., 1., 2., 2.]);
+        assert_eq!(d.control_points(), &[2., 2., 2., 6.]);
+    }
+
+    #[test]
+    fn reversal_twice_is_identity() {
+        let kv = KnotVector::new(vec![0., 0., 0.3, 0.7, 1., 1.]).unwrap();
+        let c = BSpline::new(kv, vec![0., 1., 3., 2.], 1, 1).unwrap();
+        // a + b - (a + b - t) rounds: the knots come back to within an ulp of the domain.
+        let twice = c.reversed().reversed();
+        assert_eq!(twice.control_points(), c.control_points());
+        for (x, y) in twice.knots().values().iter().zip(c.knots().values()) {
+            assert!((x - y).abs() <= f64::EPSILON, "{x} vs {y}");
+        }
+        let (r, o) = (c.reversed().point(0.2).unwrap(), c.point(0.8).unwrap());
+        assert!((r[0] - o[0]).abs() < 1e-14, "{r:?} vs {o:?}");
+    }
+}
