@@ -1,1 +1,408 @@
-//! binding
+//! The PyO3 binding of the knotwork core: numpy arrays in and out, core errors mapped
+//! onto `knotwork.errors`, the interpreter released around every loop over points.
+//!
+//! Nothing here computes: each method converts its arguments, calls the core and
+//! converts the result. The Python package (`python/knotwork`) shapes and checks the
+//! arrays first (C-contiguous float64, ranks), so the binding only sees flat buffers.
+
+mod convert;
+
+use convert::{array1, array2, array3, core_err, points, Floats};
+use knotwork::{basis, BSpline, Bezier, KnotVector};
+use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+
+/// A validated knot vector (see `knotwork.KnotVector`).
+#[pyclass(frozen, module = "knotwork._core", name = "KnotVectorCore")]
+#[derive(Clone)]
+struct PyKnotVector {
+    inner: KnotVector,
+}
+
+#[pymethods]
+impl PyKnotVector {
+    #[new]
+    fn new(py: Python<'_>, values: PyReadonlyArray1<'_, f64>) -> PyResult<Self> {
+        let v = values.floats("knots")?.to_vec();
+        Ok(PyKnotVector {
+            inner: KnotVector::new(v).map_err(|e| core_err(py, e))?,
+        })
+    }
+
+    #[staticmethod]
+    fn clamped(py: Python<'_>, n_control: usize, degree: usize) -> PyResult<Self> {
+        wrap_knots(py, KnotVector::clamped(n_control, degree))
+    }
+
+    #[staticmethod]
+    fn unclamped(py: Python<'_>, n_control: usize, degree: usize) -> PyResult<Self> {
+        wrap_knots(py, KnotVector::unclamped(n_control, degree))
+    }
+
+    #[staticmethod]
+    fn closed(py: Python<'_>, n_points: usize, degree: usize) -> PyResult<Self> {
+        wrap_knots(py, KnotVector::closed(n_points, degree))
+    }
+
+    fn mapped_to(&self, py: Python<'_>, degree: usize, start: f64, end: f64) -> PyResult<Self> {
+        wrap_knots(py, self.inner.mapped_to(degree, start, end))
+    }
+
+    #[getter]
+    fn values<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        array1(py, self.inner.values().to_vec())
+    }
+
+    fn multiplicity(&self, u: f64) -> usize {
+        self.inner.multiplicity(u)
+    }
+
+    fn span(&self, py: Python<'_>, u: f64, degree: usize) -> PyResult<usize> {
+        self.inner.span(u, degree).map_err(|e| core_err(py, e))
+    }
+
+    fn full_span(&self, py: Python<'_>, u: f64) -> PyResult<usize> {
+        self.inner.full_span(u).map_err(|e| core_err(py, e))
+    }
+
+    fn distinct(&self) -> Vec<(f64, usize)> {
+        self.inner.distinct()
+    }
+
+    fn domain(&self, py: Python<'_>, degree: usize) -> PyResult<(f64, f64)> {
+        self.inner.domain(degree).map_err(|e| core_err(py, e))
+    }
+
+    fn check_for(&self, py: Python<'_>, degree: usize, n_control: usize) -> PyResult<()> {
+        self.inner
+            .check_for(degree, n_control)
+            .map_err(|e| core_err(py, e))
+    }
+
+    /// Dense basis functions and derivatives `(order + 1, len(u), n_basis)` anywhere
+    /// in the knot range.
+    fn basis<'py>(
+        &self,
+        py: Python<'py>,
+        degree: usize,
+        u: PyReadonlyArray1<'_, f64>,
+        order: usize,
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let us = u.floats("u")?;
+        let n = self.inner.n_basis(degree).map_err(|e| core_err(py, e))?;
+        let mut out = vec![0.0; (order + 1) * us.len() * n];
+        let kv = &self.inner;
+        py.detach(|| basis::dense_derivatives_into(kv, degree, us, order, &mut out))
+            .map_err(|e| core_err(py, e))?;
+        array3(py, out, [order + 1, us.len(), n])
+    }
+
+    /// Sparse basis: first index `(len(u),)` and values `(order + 1, len(u), degree + 1)`.
+    #[allow(clippy::type_complexity)]
+    fn basis_sparse<'py>(
+        &self,
+        py: Python<'py>,
+        degree: usize,
+        u: PyReadonlyArray1<'_, f64>,
+        order: usize,
+    ) -> PyResult<(Bound<'py, PyArray1<usize>>, Bound<'py, PyArray3<f64>>)> {
+        let us = u.floats("u")?;
+        let mut first = vec![0usize; us.len()];
+        let mut values = vec![0.0; (order + 1) * us.len() * (degree + 1)];
+        let kv = &self.inner;
+        py.detach(|| basis::sparse_into(kv, degree, us, order, &mut first, &mut values))
+            .map_err(|e| core_err(py, e))?;
+        Ok((
+            PyArray1::from_vec(py, first),
+            array3(py, values, [order + 1, us.len(), degree + 1])?,
+        ))
+    }
+
+    /// `N_{index,degree}(u)` for every `u` (A2.4).
+    fn basis_function<'py>(
+        &self,
+        py: Python<'py>,
+        degree: usize,
+        index: usize,
+        u: PyReadonlyArray1<'_, f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let us = u.floats("u")?;
+        let out: Result<Vec<f64>, _> = us
+            .iter()
+            .map(|&x| basis::one(&self.inner, degree, index, x))
+            .collect();
+        Ok(array1(py, out.map_err(|e| core_err(py, e))?))
+    }
+
+    /// The triangular scheme at `u`: `(span, [(degree, first, values), ...])`.
+    fn triangle(
+        &self,
+        py: Python<'_>,
+        degree: usize,
+        u: f64,
+    ) -> PyResult<(usize, Vec<(usize, usize, Vec<f64>)>)> {
+        let (span, rows) = basis::triangle(&self.inner, degree, u).map_err(|e| core_err(py, e))?;
+        Ok((
+            span,
+            rows.into_iter()
+                .map(|r| (r.degree, r.first, r.values))
+                .collect(),
+        ))
+    }
+}
+
+fn wrap_knots(py: Python<'_>, r: knotwork::Result<KnotVector>) -> PyResult<PyKnotVector> {
+    r.map(|inner| PyKnotVector { inner })
+        .map_err(|e| core_err(py, e))
+}
+
+/// A B-spline curve (see `knotwork.BSpline`).
+#[pyclass(frozen, module = "knotwork._core", name = "BSplineCore")]
+struct PyBSpline {
+    inner: BSpline,
+}
+
+#[pymethods]
+impl PyBSpline {
+    #[new]
+    fn new(
+        py: Python<'_>,
+        knots: &PyKnotVector,
+        control_points: PyReadonlyArray2<'_, f64>,
+        degree: usize,
+        periodic: bool,
+    ) -> PyResult<Self> {
+        let (control, dim) = points(&control_points)?;
+        let kv = knots.inner.clone();
+        let r = if periodic {
+            BSpline::new_periodic(kv, control, dim, degree)
+        } else {
+            BSpline::new(kv, control, dim, degree)
+        };
+        wrap_bspline(py, r)
+    }
+
+    #[staticmethod]
+    #[pyo3(signature = (control_points, degree, domain=None))]
+    fn clamped(
+        py: Python<'_>,
+        control_points: PyReadonlyArray2<'_, f64>,
+        degree: usize,
+        domain: Option<(f64, f64)>,
+    ) -> PyResult<Self> {
+        let (control, dim) = points(&control_points)?;
+        wrap_bspline(py, BSpline::clamped(control, dim, degree, domain))
+    }
+
+    #[staticmethod]
+    #[pyo3(signature = (control_points, degree, domain=None))]
+    fn unclamped(
+        py: Python<'_>,
+        control_points: PyReadonlyArray2<'_, f64>,
+        degree: usize,
+        domain: Option<(f64, f64)>,
+    ) -> PyResult<Self> {
+        let (control, dim) = points(&control_points)?;
+        wrap_bspline(py, BSpline::unclamped(control, dim, degree, domain))
+    }
+
+    #[staticmethod]
+    fn closed(
+        py: Python<'_>,
+        control_points: PyReadonlyArray2<'_, f64>,
+        degree: usize,
+    ) -> PyResult<Self> {
+        let (control, dim) = points(&control_points)?;
+        wrap_bspline(py, BSpline::closed(control, dim, degree))
+    }
+
+    #[getter]
+    fn knots(&self) -> PyKnotVector {
+        PyKnotVector {
+            inner: self.inner.knots().clone(),
+        }
+    }
+
+    #[getter]
+    fn control_points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let c = &self.inner;
+        array2(py, c.control_points().to_vec(), c.n_control(), c.dim())
+    }
+
+    #[getter]
+    fn degree(&self) -> usize {
+        self.inner.degree()
+    }
+
+    #[getter]
+    fn dim(&self) -> usize {
+        self.inner.dim()
+    }
+
+    #[getter]
+    fn periodic(&self) -> bool {
+        self.inner.is_periodic()
+    }
+
+    #[getter]
+    fn domain(&self) -> (f64, f64) {
+        self.inner.domain()
+    }
+
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        u: PyReadonlyArray1<'_, f64>,
+        extrapolate: bool,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let us = u.floats("u")?;
+        let c = &self.inner;
+        let mut out = vec![0.0; us.len() * c.dim()];
+        py.detach(|| c.evaluate_into(us, &mut out, extrapolate))
+            .map_err(|e| core_err(py, e))?;
+        array2(py, out, us.len(), c.dim())
+    }
+
+    fn derivatives<'py>(
+        &self,
+        py: Python<'py>,
+        u: PyReadonlyArray1<'_, f64>,
+        order: usize,
+        extrapolate: bool,
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let us = u.floats("u")?;
+        let c = &self.inner;
+        let mut out = vec![0.0; (order + 1) * us.len() * c.dim()];
+        py.detach(|| c.derivatives_into(us, order, &mut out, extrapolate))
+            .map_err(|e| core_err(py, e))?;
+        array3(py, out, [order + 1, us.len(), c.dim()])
+    }
+
+    fn derivative(&self, py: Python<'_>, order: usize) -> PyResult<Self> {
+        wrap_bspline(py, self.inner.derivative(order))
+    }
+
+    fn reversed(&self) -> Self {
+        PyBSpline {
+            inner: self.inner.reversed(),
+        }
+    }
+
+    /// `(span, u, levels)`: every level of de Boor's algorithm at `u`.
+    #[allow(clippy::type_complexity)]
+    fn de_boor<'py>(
+        &self,
+        py: Python<'py>,
+        u: f64,
+    ) -> PyResult<(usize, f64, Vec<Bound<'py, PyArray2<f64>>>)> {
+        let net = self.inner.de_boor(u).map_err(|e| core_err(py, e))?;
+        let d = self.inner.dim();
+        let levels = net
+            .levels
+            .into_iter()
+            .map(|l| {
+                let rows = l.len() / d;
+                array2(py, l, rows, d)
+            })
+            .collect::<PyResult<_>>()?;
+        Ok((net.span, net.u, levels))
+    }
+}
+
+fn wrap_bspline(py: Python<'_>, r: knotwork::Result<BSpline>) -> PyResult<PyBSpline> {
+    r.map(|inner| PyBSpline { inner })
+        .map_err(|e| core_err(py, e))
+}
+
+/// A Bezier curve (see `knotwork.Bezier`).
+#[pyclass(frozen, module = "knotwork._core", name = "BezierCore")]
+struct PyBezier {
+    inner: Bezier,
+}
+
+#[pymethods]
+impl PyBezier {
+    #[new]
+    fn new(py: Python<'_>, control_points: PyReadonlyArray2<'_, f64>) -> PyResult<Self> {
+        let (control, dim) = points(&control_points)?;
+        Bezier::new(control, dim)
+            .map(|inner| PyBezier { inner })
+            .map_err(|e| core_err(py, e))
+    }
+
+    #[getter]
+    fn control_points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let c = &self.inner;
+        array2(py, c.control_points().to_vec(), c.n_control(), c.dim())
+    }
+
+    #[getter]
+    fn degree(&self) -> usize {
+        self.inner.degree()
+    }
+
+    #[getter]
+    fn dim(&self) -> usize {
+        self.inner.dim()
+    }
+
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        u: PyReadonlyArray1<'_, f64>,
+        extrapolate: bool,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let us = u.floats("u")?;
+        let c = &self.inner;
+        let mut out = vec![0.0; us.len() * c.dim()];
+        py.detach(|| c.evaluate_into(us, &mut out, extrapolate))
+            .map_err(|e| core_err(py, e))?;
+        array2(py, out, us.len(), c.dim())
+    }
+
+    fn de_casteljau<'py>(&self, py: Python<'py>, u: f64) -> PyResult<Vec<Bound<'py, PyArray2<f64>>>> {
+        let d = self.inner.dim();
+        self.inner
+            .de_casteljau(u)
+            .map_err(|e| core_err(py, e))?
+            .into_iter()
+            .map(|l| {
+                let rows = l.len() / d;
+                array2(py, l, rows, d)
+            })
+            .collect()
+    }
+
+    fn split(&self, py: Python<'_>, u: f64) -> PyResult<(Self, Self)> {
+        let (a, b) = self.inner.split(u).map_err(|e| core_err(py, e))?;
+        Ok((PyBezier { inner: a }, PyBezier { inner: b }))
+    }
+
+    fn derivative(&self, order: usize) -> Self {
+        PyBezier {
+            inner: self.inner.derivative(order),
+        }
+    }
+
+    fn reversed(&self) -> Self {
+        PyBezier {
+            inner: self.inner.reversed(),
+        }
+    }
+
+    fn to_bspline(&self) -> PyBSpline {
+        PyBSpline {
+            inner: self.inner.to_bspline(),
+        }
+    }
+}
+
+/// The compiled core of knotwork.
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyKnotVector>()?;
+    m.add_class::<PyBSpline>()?;
+    m.add_class::<PyBezier>()?;
+    m.add("PARALLEL_MIN", knotwork::bspline::PARALLEL_MIN)?;
+    Ok(())
+}

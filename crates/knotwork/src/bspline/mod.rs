@@ -10,7 +10,7 @@ use crate::error::{Error, Result};
 use crate::knots::KnotVector;
 use crate::points::check_points;
 
-pub use eval::DeBoorNet;
+pub use eval::{DeBoorNet, PARALLEL_MIN};
 
 /// A B-spline curve of degree `degree` in dimension `dim`: validated knots, control
 /// points (flat, row-major) and, for closed curves, a periodic flag.

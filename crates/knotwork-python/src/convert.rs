@@ -1,0 +1,73 @@
+//! Conversions between numpy arrays and the core's flat buffers, and error mapping.
+
+use numpy::{
+    PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
+    PyUntypedArrayMethods,
+};
+use pyo3::prelude::*;
+use pyo3::types::PyAnyMethods;
+
+/// Maps a core error onto the `knotwork.errors` class named by its kind.
+pub(crate) fn core_err(py: Python<'_>, e: knotwork::Error) -> PyErr {
+    let message = e.to_string();
+    let class = py
+        .import("knotwork.errors")
+        .and_then(|m| m.getattr(e.kind().class_name()));
+    match class.and_then(|c| c.call1((message.clone(),))) {
+        Ok(instance) => PyErr::from_value(instance),
+        Err(_) => pyo3::exceptions::PyValueError::new_err(message),
+    }
+}
+
+fn shape_err(py: Python<'_>, argument: &str) -> PyErr {
+    let message = format!("{argument} must be a C-contiguous float64 array");
+    match py
+        .import("knotwork.errors")
+        .and_then(|m| m.getattr("ShapeError"))
+        .and_then(|c| c.call1((message.clone(),)))
+    {
+        Ok(instance) => PyErr::from_value(instance),
+        Err(_) => pyo3::exceptions::PyValueError::new_err(message),
+    }
+}
+
+/// Borrowing a one-dimensional float array as a slice.
+pub(crate) trait Floats {
+    fn floats(&self, argument: &str) -> PyResult<&[f64]>;
+}
+
+impl Floats for PyReadonlyArray1<'_, f64> {
+    fn floats(&self, argument: &str) -> PyResult<&[f64]> {
+        self.as_slice().map_err(|_| shape_err(self.py(), argument))
+    }
+}
+
+/// A `(n, dim)` array as a flat row-major vector and its dimension.
+pub(crate) fn points(a: &PyReadonlyArray2<'_, f64>) -> PyResult<(Vec<f64>, usize)> {
+    let dim = a.shape()[1];
+    let flat = a
+        .as_slice()
+        .map_err(|_| shape_err(a.py(), "control_points"))?;
+    Ok((flat.to_vec(), dim))
+}
+
+pub(crate) fn array1(py: Python<'_>, v: Vec<f64>) -> Bound<'_, PyArray1<f64>> {
+    PyArray1::from_vec(py, v)
+}
+
+pub(crate) fn array2(
+    py: Python<'_>,
+    v: Vec<f64>,
+    rows: usize,
+    cols: usize,
+) -> PyResult<Bound<'_, PyArray2<f64>>> {
+    PyArray1::from_vec(py, v).reshape([rows, cols])
+}
+
+pub(crate) fn array3(
+    py: Python<'_>,
+    v: Vec<f64>,
+    shape: [usize; 3],
+) -> PyResult<Bound<'_, PyArray3<f64>>> {
+    PyArray1::from_vec(py, v).reshape(shape)
+}
