@@ -12,15 +12,15 @@ the binding maps each kind onto the class of the same name here.
 from __future__ import annotations
 
 __all__ = [
-    "CurveError",
-    "KnotError",
-    "DegreeError",
     "ControlPointError",
-    "WeightError",
-    "ParameterError",
+    "CurveError",
+    "DegreeError",
     "DomainError",
-    "ShapeError",
     "FormatError",
+    "KnotError",
+    "ParameterError",
+    "ShapeError",
+    "WeightError",
 ]
 
 

@@ -135,12 +135,7 @@ impl PyKnotVector {
     }
 
     /// The triangular scheme at `u`: `(span, [(degree, first, values), ...])`.
-    fn triangle(
-        &self,
-        py: Python<'_>,
-        degree: usize,
-        u: f64,
-    ) -> PyResult<(usize, Vec<(usize, usize, Vec<f64>)>)> {
+    fn triangle(&self, py: Python<'_>, degree: usize, u: f64) -> PyResult<(usize, TriangleRows)> {
         let (span, rows) = basis::triangle(&self.inner, degree, u).map_err(|e| core_err(py, e))?;
         Ok((
             span,
@@ -150,6 +145,9 @@ impl PyKnotVector {
         ))
     }
 }
+
+/// Rows of the triangular scheme: `(degree, first index, values)`.
+type TriangleRows = Vec<(usize, usize, Vec<f64>)>;
 
 fn wrap_knots(py: Python<'_>, r: knotwork::Result<KnotVector>) -> PyResult<PyKnotVector> {
     r.map(|inner| PyKnotVector { inner })
@@ -360,7 +358,11 @@ impl PyBezier {
         array2(py, out, us.len(), c.dim())
     }
 
-    fn de_casteljau<'py>(&self, py: Python<'py>, u: f64) -> PyResult<Vec<Bound<'py, PyArray2<f64>>>> {
+    fn de_casteljau<'py>(
+        &self,
+        py: Python<'py>,
+        u: f64,
+    ) -> PyResult<Vec<Bound<'py, PyArray2<f64>>>> {
         let d = self.inner.dim();
         self.inner
             .de_casteljau(u)

@@ -1,7 +1,8 @@
 //! B-spline basis functions by the Cox-de Boor recursion.
 //!
-//! The notes' (1.1): `N_{i,k}(u) = (u - u_i)/(u_{i+k-1} - u_i) N_{i,k-1}(u)
-//! + (u_{i+k} - u)/(u_{i+k} - u_{i+1}) N_{i+1,k-1}(u)` with `0/0 = 0`, started from
+//! The notes' (1.1):
+//! `N_{i,k}(u) = (u - u_i)/(u_{i+k-1} - u_i) N_{i,k-1}(u) + (u_{i+k} - u)/(u_{i+k} - u_{i+1}) N_{i+1,k-1}(u)`
+//! with `0/0 = 0`, started from
 //! (1.2) `N_{i,1}(u) = 1` on the half-open span `[u_i, u_{i+1})`. Here in degree
 //! notation (`p = k - 1`). The kernels are those of Piegl & Tiller, *The NURBS Book*,
 //! 2nd ed., ch. 2: A2.2 (non-zero values), A2.3 (derivatives), A2.4 (one function),
@@ -40,6 +41,7 @@ impl BasisScratch {
 /// then every denominator `knots[span+r+1] - knots[span+1-j+r]` covers the span and is
 /// positive, so no `0/0` arises.
 #[inline]
+#[allow(clippy::needless_range_loop)] // A2.2 indexes out, left and right by r and j - r together
 pub fn nonzero_into(
     knots: &[f64],
     span: usize,
@@ -110,7 +112,11 @@ pub fn derivatives_into(
                 d = s.a[s2 * q] * ndu[rku * q + pk];
             }
             let j1 = if rk >= -1 { 1 } else { (-rk) as usize };
-            let j2 = if r as isize - 1 <= pk as isize { k - 1 } else { p - r };
+            let j2 = if r as isize - 1 <= pk as isize {
+                k - 1
+            } else {
+                p - r
+            };
             for j in j1..=j2 {
                 let idx = (rk + j as isize) as usize;
                 s.a[s2 * q + j] = (s.a[s1 * q + j] - s.a[s1 * q + j - 1]) / ndu[(pk + 1) * q + idx];
@@ -202,7 +208,11 @@ pub fn one(knots: &KnotVector, degree: usize, i: usize, u: f64) -> Result<f64> {
     for k in 1..=degree {
         for j in 0..=degree - k {
             let (a, b, c, d) = (t[i + j], t[i + j + k], t[i + j + 1], t[i + j + k + 1]);
-            let left = if row[j] == 0.0 { 0.0 } else { (u - a) / (b - a) * row[j] };
+            let left = if row[j] == 0.0 {
+                0.0
+            } else {
+                (u - a) / (b - a) * row[j]
+            };
             let right = if row[j + 1] == 0.0 {
                 0.0
             } else {
@@ -405,10 +415,20 @@ mod tests {
         // Ex. 2.4 of The NURBS Book: on [2,3), N_{2,2} = (3-u)^2/2, N_{3,2} = ..., N_{4,2} = (u-2)^2/2.
         let kv = ex23();
         let mut out = [0.0; 9];
-        derivatives_into(kv.values(), 4, 2.5, 2, 2, &mut out, &mut BasisScratch::new(2));
+        derivatives_into(
+            kv.values(),
+            4,
+            2.5,
+            2,
+            2,
+            &mut out,
+            &mut BasisScratch::new(2),
+        );
         assert_eq!(&out[0..3], &[0.125, 0.75, 0.125]);
         // d/du: -(3-u) = -0.5, 3 - 2u... = 0, (u-2) = 0.5.
-        assert!((out[3] + 0.5).abs() < 1e-15 && out[4].abs() < 1e-15 && (out[5] - 0.5).abs() < 1e-15);
+        assert!(
+            (out[3] + 0.5).abs() < 1e-15 && out[4].abs() < 1e-15 && (out[5] - 0.5).abs() < 1e-15
+        );
         assert_eq!(&out[6..9], &[1.0, -2.0, 1.0]);
     }
 

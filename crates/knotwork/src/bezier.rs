@@ -122,8 +122,14 @@ impl Bezier {
             right.extend_from_slice(&level[level.len() - d..]);
         }
         Ok((
-            Bezier { control: left, dim: d },
-            Bezier { control: right, dim: d },
+            Bezier {
+                control: left,
+                dim: d,
+            },
+            Bezier {
+                control: right,
+                dim: d,
+            },
         ))
     }
 

@@ -208,7 +208,12 @@ impl KnotVector {
     pub fn span(&self, u: f64, degree: usize) -> Result<usize> {
         let (a, b) = self.domain(degree)?;
         check_in("u", u, a, b)?;
-        Ok(find_span(&self.values, degree, self.values.len() - degree - 2, u))
+        Ok(find_span(
+            &self.values,
+            degree,
+            self.values.len() - degree - 2,
+            u,
+        ))
     }
 
     /// The span over the whole knot range: `i` in `0 .. len - 1` with
@@ -344,10 +349,7 @@ mod tests {
         assert_eq!(kv.span(1.0, 2).unwrap(), 3);
         assert_eq!(kv.span(4.0, 2).unwrap(), 7);
         assert_eq!(kv.span(5.0, 2).unwrap(), 7);
-        assert!(matches!(
-            kv.span(5.5, 2),
-            Err(Error::OutOfDomain { .. })
-        ));
+        assert!(matches!(kv.span(5.5, 2), Err(Error::OutOfDomain { .. })));
         assert_eq!(kv.full_span(5.0).unwrap(), 7);
     }
 
@@ -356,13 +358,20 @@ mod tests {
         let kv = KnotVector::new(vec![0., 0., 0., 1., 2., 2., 3., 4., 5., 5., 5.]).unwrap();
         let mut c = SpanCursor::new(2, 7);
         for u in [0.0, 0.5, 1.0, 1.5, 2.0, 4.9, 5.0, 0.1, 3.0, 2.0, 5.0, 0.0] {
-            assert_eq!(c.find(kv.values(), u), find_span(kv.values(), 2, 7, u), "u = {u}");
+            assert_eq!(
+                c.find(kv.values(), u),
+                find_span(kv.values(), 2, 7, u),
+                "u = {u}"
+            );
         }
     }
 
     #[test]
     fn mapping_pins_the_domain() {
-        let kv = KnotVector::clamped(7, 3).unwrap().mapped_to(3, 0.0, 1.0).unwrap();
+        let kv = KnotVector::clamped(7, 3)
+            .unwrap()
+            .mapped_to(3, 0.0, 1.0)
+            .unwrap();
         assert_eq!(kv.domain(3).unwrap(), (0.0, 1.0));
         assert_eq!(kv.values()[4], 0.25);
     }
@@ -373,7 +382,11 @@ mod tests {
         assert_eq!(kv.distinct(), vec![(0., 2), (1., 3), (2., 1)]);
         assert!(matches!(
             kv.check_multiplicity(1),
-            Err(Error::Multiplicity { multiplicity: 3, index: 2, .. })
+            Err(Error::Multiplicity {
+                multiplicity: 3,
+                index: 2,
+                ..
+            })
         ));
     }
 }

@@ -36,9 +36,10 @@ impl BSpline {
             let span = t[i + p + 1] - t[i + 1];
             if span > 0.0 {
                 let scale = p as f64 / span;
-                control.extend(
-                    (0..d).map(|c| scale * (self.control[(i + 1) * d + c] - self.control[i * d + c])),
-                );
+                control
+                    .extend((0..d).map(|c| {
+                        scale * (self.control[(i + 1) * d + c] - self.control[i * d + c])
+                    }));
                 knots.push(t[i + 2]);
             }
             // else: empty support, drop Q_i and the knot t_{i+2} (= t_{i+1}).

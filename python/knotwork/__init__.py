@@ -1,0 +1,72 @@
+"""knotwork: Bezier, B-spline and NURBS curves, exact where it must be, fast, explained.
+
+Examples
+--------
+>>> import knotwork as kw
+>>> curve = kw.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], degree=3)
+>>> curve(0.5).tolist()
+[2.0, 1.5]
+>>> kw.basis(curve.knots, 3, 0.5).tolist()
+[0.125, 0.375, 0.375, 0.125]
+"""
+
+from __future__ import annotations
+
+from . import _core
+from .curves import Bezier, BSpline, DeBoorNet
+from .errors import (
+    ControlPointError,
+    CurveError,
+    DegreeError,
+    DomainError,
+    FormatError,
+    KnotError,
+    ParameterError,
+    ShapeError,
+    WeightError,
+)
+from .io import dumps, from_dict, load, loads, save, to_dict
+from .knots import (
+    KnotVector,
+    SparseBasis,
+    Triangle,
+    basis,
+    basis_derivatives,
+    basis_function,
+    basis_sparse,
+    basis_triangle,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "BSpline",
+    "Bezier",
+    "ControlPointError",
+    "CurveError",
+    "DeBoorNet",
+    "DegreeError",
+    "DomainError",
+    "FormatError",
+    "KnotError",
+    "KnotVector",
+    "ParameterError",
+    "ShapeError",
+    "SparseBasis",
+    "Triangle",
+    "WeightError",
+    "__version__",
+    "basis",
+    "basis_derivatives",
+    "basis_function",
+    "basis_sparse",
+    "basis_triangle",
+    "dumps",
+    "from_dict",
+    "load",
+    "loads",
+    "save",
+    "to_dict",
+]
+
+del _core

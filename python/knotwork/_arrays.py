@@ -1,0 +1,111 @@
+"""Input checks shared by the public classes: arrays in, clear errors out.
+
+Everything the user passes is checked here before it reaches the core, so that a
+wrong rank, a ragged list or a negative degree gets a message that names the
+argument, the rule and the values (the core checks the mathematics).
+"""
+
+from __future__ import annotations
+
+import operator
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .errors import ControlPointError, DegreeError, KnotError, ParameterError, ShapeError
+
+Floats = NDArray[np.float64]
+
+
+def as_float_array(value: ArrayLike, argument: str, error: type[Exception]) -> Floats:
+    """``value`` as a C-contiguous float64 array, or ``error`` naming ``argument``."""
+    try:
+        array = np.asarray(value)
+    except ValueError as exc:  # numpy refuses ragged nested sequences
+        raise error(
+            f"{argument} must be a rectangular array of numbers: rows have different lengths"
+        ) from exc
+    if array.dtype == object:
+        raise error(f"{argument} must be a rectangular array of numbers, got {value!r}")
+    if array.dtype.kind not in "iuf":
+        raise error(f"{argument} must hold real numbers, got dtype {array.dtype}")
+    # asarray with order="C" keeps 0-d arrays 0-d (ascontiguousarray would make them 1-d).
+    return np.asarray(array, dtype=np.float64, order="C")
+
+
+def as_points(value: ArrayLike, argument: str = "control_points") -> tuple[Floats, bool]:
+    """Control points as a ``(n, dim)`` array, and whether they were scalars ``(n,)``."""
+    array = as_float_array(value, argument, ControlPointError)
+    if array.ndim == 1:
+        return np.ascontiguousarray(array.reshape(-1, 1)), True
+    if array.ndim != 2:
+        raise ShapeError(
+            f"{argument} must be (n_points, dim) or (n_points,), got an array of shape "
+            f"{array.shape}"
+        )
+    return array, False
+
+
+def as_knots(value: ArrayLike) -> Floats:
+    """Knot values as a 1-d float64 array."""
+    array = as_float_array(value, "knots", KnotError)
+    if array.ndim != 1:
+        raise ShapeError(f"knots must be one-dimensional, got an array of shape {array.shape}")
+    return array
+
+
+def as_params(value: ArrayLike, argument: str = "u") -> tuple[Floats, tuple[int, ...]]:
+    """Parameters flattened to 1-d, with the shape to give back to the result."""
+    array = as_float_array(value, argument, ParameterError)
+    return np.ascontiguousarray(array.reshape(-1)), array.shape
+
+
+def as_degree(value: Any, argument: str = "degree") -> int:
+    """A non-negative integer degree (or order), else :class:`DegreeError`."""
+    if isinstance(value, bool):
+        raise DegreeError(f"{argument} must be a non-negative integer, got {value!r}")
+    try:
+        degree = operator.index(value)
+    except TypeError as exc:
+        raise DegreeError(f"{argument} must be a non-negative integer, got {value!r}") from exc
+    if degree < 0:
+        raise DegreeError(f"{argument} must be a non-negative integer, got {degree}")
+    return degree
+
+
+def as_count(value: Any, argument: str) -> int:
+    """A non-negative integer count (``order``, ``times``, ``n_control``...)."""
+    if isinstance(value, bool):
+        raise ParameterError(f"{argument} must be a non-negative integer, got {value!r}")
+    try:
+        count = operator.index(value)
+    except TypeError as exc:
+        raise ParameterError(f"{argument} must be a non-negative integer, got {value!r}") from exc
+    if count < 0:
+        raise ParameterError(f"{argument} must be a non-negative integer, got {count}")
+    return count
+
+
+def as_scalar(value: Any, argument: str) -> float:
+    """A real scalar, else :class:`ParameterError`."""
+    array = as_float_array(value, argument, ParameterError)
+    if array.ndim != 0:
+        raise ShapeError(f"{argument} must be a scalar, got an array of shape {array.shape}")
+    return float(array)
+
+
+def as_domain(value: Any) -> tuple[float, float] | None:
+    """``None`` or a pair ``(start, end)`` of floats."""
+    if value is None:
+        return None
+    array = as_float_array(value, "domain", ParameterError)
+    if array.shape != (2,):
+        raise ShapeError(f"domain must be a pair (start, end), got {value!r}")
+    return float(array[0]), float(array[1])
+
+
+def frozen(array: Floats) -> Floats:
+    """``array`` marked read-only: curves are immutable values."""
+    array.flags.writeable = False
+    return array

@@ -1,0 +1,152 @@
+"""The knotwork save format: one JSON object per curve.
+
+Its minimal form is the B-spline as it stands::
+
+    {"degree": 1, "knots": [0, 0, 1, 2, 3, 3],
+     "control_points": [[0, 0], [1, 1], [2, 0], [3, 1]]}
+
+Optional fields: ``"format": "knotwork"``, ``"version": 1``, ``"kind"`` (``"bspline"``,
+the default, or ``"bezier"``, which takes only ``control_points``), ``"periodic"``
+(a closed B-spline) and ``"name"``. The JSON Schema ships with the package
+(:func:`schema`). Unknown fields are an error, so that a typo is not silently ignored.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from importlib import resources
+from typing import Any, Union
+
+from .curves import Bezier, BSpline
+from .errors import CurveError, FormatError
+
+__all__ = ["Curve", "dumps", "from_dict", "load", "loads", "save", "schema", "to_dict"]
+
+Curve = Union[BSpline, Bezier]
+
+_FIELDS = {"format", "version", "kind", "degree", "knots", "control_points", "periodic", "name"}
+
+
+def schema() -> dict[str, Any]:
+    """The JSON Schema of the save format."""
+    text = resources.files("knotwork").joinpath("schema/curve.schema.json").read_text("utf-8")
+    result: dict[str, Any] = json.loads(text)
+    return result
+
+
+def to_dict(curve: Curve) -> dict[str, Any]:
+    """The save-format object of ``curve``.
+
+    Examples
+    --------
+    >>> from knotwork import BSpline, to_dict
+    >>> to_dict(BSpline([0, 0, 1, 1], [[0, 0], [1, 1]], 1))["knots"]
+    [0.0, 0.0, 1.0, 1.0]
+    """
+    head: dict[str, Any] = {"format": "knotwork", "version": 1}
+    if isinstance(curve, Bezier):
+        return {**head, "kind": "bezier", "control_points": curve.control_points.tolist()}
+    if isinstance(curve, BSpline):
+        out = {
+            **head,
+            "kind": "bspline",
+            "degree": curve.degree,
+            "knots": curve.knots.tolist(),
+            "control_points": curve.control_points.tolist(),
+        }
+        if curve.periodic:
+            out["periodic"] = True
+        return out
+    raise TypeError(f"curve must be a Bezier or a BSpline, got {type(curve).__name__}")
+
+
+def _require(condition: bool, message: str) -> None:
+    if not condition:
+        raise FormatError(message)
+
+
+def _check_numbers(name: str, value: Any) -> None:
+    """Lists of real numbers only (JSON has no NaN, but Python's json accepts it)."""
+    items = value if isinstance(value, list) else [value]
+    for item in items:
+        if isinstance(item, list):
+            _check_numbers(name, item)
+        elif isinstance(item, bool) or not isinstance(item, (int, float)):
+            raise FormatError(f"{name} must hold numbers, got {item!r}")
+        elif not math.isfinite(item):
+            raise FormatError(f"{name} must be finite, got {item!r}")
+
+
+def from_dict(data: Any) -> Curve:
+    """The curve of a save-format object.
+
+    Raises
+    ------
+    FormatError
+        For a field that is missing, unknown or of the wrong type.
+    CurveError
+        (a subclass) for a curve that breaks a rule, e.g. the wrong number of knots.
+    """
+    _require(isinstance(data, dict), f"a curve must be a JSON object, got {type(data).__name__}")
+    unknown = sorted(set(data) - _FIELDS)
+    _require(not unknown, f"unknown field(s) {unknown}; allowed: {sorted(_FIELDS)}")
+    _require(
+        data.get("format", "knotwork") == "knotwork",
+        f"format must be 'knotwork', got {data.get('format')!r}",
+    )
+    _require(data.get("version", 1) == 1, f"version must be 1, got {data.get('version')!r}")
+    kind = data.get("kind", "bspline")
+    _require(kind in ("bspline", "bezier"), f"kind must be 'bspline' or 'bezier', got {kind!r}")
+    _require("control_points" in data, "control_points is required")
+    _check_numbers("control_points", data["control_points"])
+    if kind == "bezier":
+        extra = sorted({"degree", "knots", "periodic"} & set(data))
+        _require(not extra, f"a Bezier curve takes no {extra}: its knots are implied")
+        return Bezier(data["control_points"])
+    for field in ("degree", "knots"):
+        _require(field in data, f"{field} is required for a B-spline")
+    degree = data["degree"]
+    _require(
+        isinstance(degree, int) and not isinstance(degree, bool),
+        f"degree must be an integer, got {degree!r}",
+    )
+    _require(isinstance(data["knots"], list), "knots must be a list of numbers")
+    _check_numbers("knots", data["knots"])
+    periodic = data.get("periodic", False)
+    _require(isinstance(periodic, bool), f"periodic must be true or false, got {periodic!r}")
+    return BSpline(data["knots"], data["control_points"], degree, periodic=periodic)
+
+
+def loads(text: str) -> Curve:
+    """The curve saved in the JSON ``text``."""
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise FormatError(f"not valid JSON: {exc}") from exc
+    return from_dict(data)
+
+
+def dumps(curve: Curve, *, indent: int | None = 2) -> str:
+    """The JSON text of ``curve``."""
+    return json.dumps(to_dict(curve), indent=indent)
+
+
+def load(path: str | os.PathLike[str]) -> Curve:
+    """The curve saved in the file at ``path``."""
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+    try:
+        return loads(text)
+    except CurveError as exc:
+        raise type(exc)(f"{os.fspath(path)}: {exc}") from exc
+
+
+def save(curve: Curve, path: str | os.PathLike[str]) -> None:
+    """Writes ``curve`` to ``path``; the file is replaced only once the text is complete."""
+    text = dumps(curve) + "\n"
+    tmp = f"{os.fspath(path)}.tmp"
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(tmp, path)
