@@ -4,6 +4,9 @@
 //! Nothing here computes: each method converts its arguments, calls the core and
 //! converts the result. The Python package (`python/knotwork`) shapes and checks the
 //! arrays first (C-contiguous float64, ranks), so the binding only sees flat buffers.
+//!
+//! Each capability adds its methods in a module of its own (`#[pymethods]` blocks are
+//! merged by pyo3's `multiple-pymethods`).
 
 mod convert;
 
@@ -15,8 +18,8 @@ use pyo3::prelude::*;
 /// A validated knot vector (see `knotwork.KnotVector`).
 #[pyclass(frozen, module = "knotwork._core", name = "KnotVectorCore")]
 #[derive(Clone)]
-struct PyKnotVector {
-    inner: KnotVector,
+pub(crate) struct PyKnotVector {
+    pub(crate) inner: KnotVector,
 }
 
 #[pymethods]
@@ -156,8 +159,8 @@ fn wrap_knots(py: Python<'_>, r: knotwork::Result<KnotVector>) -> PyResult<PyKno
 
 /// A B-spline curve (see `knotwork.BSpline`).
 #[pyclass(frozen, module = "knotwork._core", name = "BSplineCore")]
-struct PyBSpline {
-    inner: BSpline,
+pub(crate) struct PyBSpline {
+    pub(crate) inner: BSpline,
 }
 
 #[pymethods]
@@ -307,15 +310,15 @@ impl PyBSpline {
     }
 }
 
-fn wrap_bspline(py: Python<'_>, r: knotwork::Result<BSpline>) -> PyResult<PyBSpline> {
+pub(crate) fn wrap_bspline(py: Python<'_>, r: knotwork::Result<BSpline>) -> PyResult<PyBSpline> {
     r.map(|inner| PyBSpline { inner })
         .map_err(|e| core_err(py, e))
 }
 
 /// A Bezier curve (see `knotwork.Bezier`).
 #[pyclass(frozen, module = "knotwork._core", name = "BezierCore")]
-struct PyBezier {
-    inner: Bezier,
+pub(crate) struct PyBezier {
+    pub(crate) inner: Bezier,
 }
 
 #[pymethods]

@@ -6,6 +6,8 @@
 //! convex combinations, so it stays accurate and finite at any degree (no `n!`),
 //! at `O(n^2)` per point (Farin, *Curves and Surfaces for CAGD*, 5th ed., 4.1).
 
+mod degree;
+
 use crate::bspline::BSpline;
 use crate::error::{Error, Result};
 use crate::knots::KnotVector;
@@ -173,6 +175,17 @@ impl Bezier {
             control,
             dim: self.dim,
         }
+    }
+
+    /// The curve under the affine map `x -> A x + offset` (`A` is `out_dim x dim`,
+    /// row-major), applied to the control points (affine invariance).
+    pub fn transformed(&self, matrix: &[f64], out_dim: usize, offset: &[f64]) -> Result<Bezier> {
+        let control =
+            crate::bspline::affine_points(&self.control, self.dim, matrix, out_dim, offset)?;
+        Ok(Bezier {
+            control,
+            dim: out_dim,
+        })
     }
 
     /// The same curve as a clamped B-spline on knots `0 (n+1 times), 1 (n+1 times)`:

@@ -1,16 +1,30 @@
 //! B-spline curves `P(u) = sum_i N_{i,p}(u) p_i` (the notes' section 2).
 //!
-//! - [`eval`]: points and derivatives at many parameters (de Boor by basis functions).
-//! - [`derivative`]: the derivative curve and other curves built from this one.
+//! - `eval`: points and derivatives at many parameters (de Boor by basis functions);
+//! - `derivative`: the derivative curve and the reversed curve;
+//! - `insert`, `remove`: knot insertion, refinement and removal;
+//! - `decompose`: Bezier segments and back; `degree`: elevation and reduction;
+//! - `edit`: split, subcurve, join, reparametrisation, affine maps;
+//! - `periodic`: how closed curves take part in all of these.
 
+mod decompose;
+mod degree;
 mod derivative;
+mod edit;
 mod eval;
+mod insert;
+mod periodic;
+mod remove;
 
 use crate::error::{Error, Result};
 use crate::knots::KnotVector;
 use crate::points::check_points;
 
+pub(crate) use decompose::distance;
+pub use decompose::BezierSegment;
+pub(crate) use edit::affine_points;
 pub use eval::{DeBoorNet, PARALLEL_MIN};
+pub use remove::Removal;
 
 /// A B-spline curve of degree `degree` in dimension `dim`: validated knots, control
 /// points (flat, row-major) and, for closed curves, a periodic flag.

@@ -1,0 +1,113 @@
+//! Degree elevation and reduction of B-spline curves.
+//!
+//! Both go through the Bezier segments, as A5.9 and A5.11 of The NURBS Book do span by
+//! span: decompose (A5.6), change the degree of each segment, join them with interior
+//! knots of full multiplicity, then remove the knots again down to the continuity the
+//! curve had (a knot of multiplicity `r` keeps multiplicity `r + t` after elevating by
+//! `t`, so the curve keeps its continuity `C^(p-r)`).
+
+use super::{BSpline, Removal};
+use crate::bezier::Bezier;
+use crate::error::{Error, ErrorKind, Result};
+
+impl BSpline {
+    /// The same curve with its degree raised by `times`. A clamped curve stays clamped;
+    /// an unclamped one comes back clamped on the same domain (the same curve, with end
+    /// knots of full multiplicity); a closed one stays closed.
+    pub fn elevate(&self, times: usize) -> Result<BSpline> {
+        if times == 0 {
+            return Ok(self.clone());
+        }
+        if self.periodic {
+            return self.periodic_apply(times, |ext| ext.elevate_open(times));
+        }
+        self.elevate_open(times)
+    }
+
+    fn elevate_open(&self, times: usize) -> Result<BSpline> {
+        let segments = self.to_beziers()?;
+        let elevated: Vec<Bezier> = segments.iter().map(|s| s.curve.elevate(times)).collect();
+        self.rejoin(&segments, &elevated, times as isize, 0.0)
+            .map(|r| r.curve)
+    }
+
+    /// The curve with its degree lowered by one where every segment can be reduced
+    /// within `tol` (else an error with the bound reached); interior knots are then
+    /// removed, within what is left of `tol`, back to the continuity of the original.
+    /// Returns the curve and a bound on how far it moved.
+    pub fn reduce(&self, tol: f64) -> Result<Removal> {
+        if self.degree == 0 {
+            return Err(Error::invalid(
+                "curve",
+                ErrorKind::Degree,
+                "must have degree at least 1 to be reduced, got degree 0",
+            ));
+        }
+        if self.periodic {
+            return Err(Error::invalid(
+                "curve",
+                ErrorKind::Degree,
+                "must not be closed: degree reduction of closed curves is not supported",
+            ));
+        }
+        let segments = self.to_beziers()?;
+        let mut reduced = Vec::with_capacity(segments.len());
+        let mut worst: f64 = 0.0;
+        for s in &segments {
+            let (q, bound) = s.curve.reduce(tol)?;
+            worst = worst.max(bound);
+            reduced.push(q);
+        }
+        self.rejoin(&segments, &reduced, -1, tol - worst)
+            .map(|r| Removal {
+                bound: r.bound + worst,
+                ..r
+            })
+    }
+
+    /// Joins new segments (degree changed by `delta`) on the old breaks and removes each
+    /// interior knot down to multiplicity `r + delta` (its old multiplicity `r` shifted),
+    /// each removal within `budget` in all.
+    fn rejoin(
+        &self,
+        old: &[super::BezierSegment],
+        new: &[Bezier],
+        delta: isize,
+        budget: f64,
+    ) -> Result<Removal> {
+        let breaks: Vec<f64> = old
+            .iter()
+            .map(|s| s.start)
+            .chain(old.last().map(|s| s.end))
+            .collect();
+        let mut curve = BSpline::from_beziers(new, Some(&breaks), f64::INFINITY)?;
+        let q = curve.degree as isize;
+        let mut bound = 0.0;
+        let mut removed = 0;
+        for &u in &breaks[1..breaks.len() - 1] {
+            let r = self.knots.multiplicity(u) as isize;
+            let target = (r + delta).clamp(0, q);
+            let excess = (q - target).max(0) as usize;
+            if excess == 0 {
+                continue;
+            }
+            let step =
+                curve.remove_knot(u, excess, (budget - bound).max(0.0) + exact_slack(&curve))?;
+            bound += step.bound;
+            removed += step.removed;
+            curve = step.curve;
+        }
+        Ok(Removal {
+            curve,
+            removed,
+            bound,
+        })
+    }
+}
+
+/// Rounding allowance for removals that are exact in real arithmetic (the knots left
+/// after elevation are removable by construction): a few ulps of the control points.
+fn exact_slack(curve: &BSpline) -> f64 {
+    let scale = curve.control.iter().fold(0.0f64, |m, &x| m.max(x.abs()));
+    1e-10 * (1.0 + scale)
+}

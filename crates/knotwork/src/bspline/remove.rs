@@ -1,0 +1,224 @@
+//! Knot removal (The NURBS Book, A5.8, p. 185).
+
+use super::decompose::distance;
+use super::BSpline;
+use crate::error::{Error, ErrorKind, Result};
+use crate::knots::KnotVector;
+
+/// The result of a knot removal: the curve and how far it may have moved.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Removal {
+    /// The new curve.
+    pub curve: BSpline,
+    /// How many copies were removed.
+    pub removed: usize,
+    /// A bound on `max_u |C(u) - C_new(u)|`: the sum of the distances met in the removal
+    /// tests. Each removal's difference of the two curves is a B-spline whose coefficients are at
+    /// most this large, and the basis is a partition of unity, so the curves differ by
+    /// at most this much (The NURBS Book, sec. 5.4).
+    pub bound: f64,
+}
+
+impl BSpline {
+    /// Removes the interior knot `u` up to `times` times, each removal only if the curve
+    /// moves by at most `tol` (Piegl & Tiller's A5.8 test). Returns how many copies went.
+    pub fn remove_knot(&self, u: f64, times: usize, tol: f64) -> Result<Removal> {
+        if !(tol >= 0.0 && tol.is_finite()) {
+            return Err(Error::invalid(
+                "tol",
+                ErrorKind::Parameter,
+                format!("must be finite and >= 0, got {tol}"),
+            ));
+        }
+        if self.periodic {
+            let u = self.wrap_checked(u)?;
+            self.check_removable(u)?;
+            let period = self.period();
+            let mut removed = times;
+            let mut bound: f64 = 0.0;
+            let curve = self.periodic_apply(0, |ext| {
+                let mut c = ext.clone();
+                for shift in [-period, 0.0, period] {
+                    let r = c.remove_open(u + shift, times, tol)?;
+                    removed = removed.min(r.removed);
+                    bound = bound.max(r.bound);
+                    c = r.curve;
+                }
+                Ok(c)
+            })?;
+            return Ok(Removal {
+                curve,
+                removed,
+                bound,
+            });
+        }
+        self.check_removable(u)?;
+        self.remove_open(u, times, tol)
+    }
+
+    fn check_removable(&self, u: f64) -> Result<()> {
+        if !u.is_finite() {
+            return Err(Error::NonFinite {
+                argument: "u",
+                index: 0,
+                value: u,
+            });
+        }
+        let (a, b) = self.domain();
+        if self.knots.multiplicity(u) == 0 {
+            return Err(Error::invalid(
+                "u",
+                ErrorKind::Knot,
+                format!("must be a knot to be removed: {u} is not among the knots"),
+            ));
+        }
+        if !self.periodic && (u <= a || u >= b) {
+            return Err(Error::invalid(
+                "u",
+                ErrorKind::Knot,
+                format!(
+                    "must be an interior knot of the domain ({a}, {b}) to be removed, got {u}: \
+                     removing a domain end would change the domain"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// A5.8 on a non-periodic curve.
+    fn remove_open(&self, u: f64, num: usize, tol: f64) -> Result<Removal> {
+        let (p, d) = (self.degree, self.dim);
+        let t = self.knots.values();
+        let s = self.knots.multiplicity(u);
+        let r = t.iter().rposition(|&x| x == u).expect("u is a knot");
+        let n = self.n_control() - 1;
+        let m = n + p + 1;
+        let ord = p + 1;
+        let mut pw = self.control.clone();
+        let mut temp = vec![0.0; (2 * p + 2) * d];
+        let (mut first, mut last) = (r as isize - p as isize, r as isize - s as isize);
+        let mut removed = 0;
+        let mut bound: f64 = 0.0;
+        let pt = |v: &[f64], i: usize| -> Vec<f64> { v[i * d..(i + 1) * d].to_vec() };
+        while removed < num.min(s) {
+            let tt = removed as isize;
+            let off = first - 1;
+            temp[..d].copy_from_slice(&pw[(off as usize) * d..][..d]);
+            let top = (last + 1 - off) as usize;
+            temp[top * d..(top + 1) * d].copy_from_slice(&pw[(last as usize + 1) * d..][..d]);
+            let (mut i, mut j) = (first, last);
+            let (mut ii, mut jj) = (1isize, last - off);
+            while j - i > tt {
+                let (iu, ju) = (i as usize, j as usize);
+                let alfi = (u - t[iu]) / (t[iu + ord + tt as usize] - t[iu]);
+                let alfj = (u - t[ju - tt as usize]) / (t[ju + ord] - t[ju - tt as usize]);
+                for c in 0..d {
+                    temp[ii as usize * d + c] =
+                        (pw[iu * d + c] - (1.0 - alfi) * temp[(ii as usize - 1) * d + c]) / alfi;
+                    temp[jj as usize * d + c] =
+                        (pw[ju * d + c] - alfj * temp[(jj as usize + 1) * d + c]) / (1.0 - alfj);
+                }
+                i += 1;
+                ii += 1;
+                j -= 1;
+                jj -= 1;
+            }
+            let dist = if j - i < tt {
+                distance(&pt(&temp, ii as usize - 1), &pt(&temp, jj as usize + 1))
+            } else {
+                let iu = i as usize;
+                let alfi = (u - t[iu]) / (t[iu + ord + tt as usize] - t[iu]);
+                let blend: Vec<f64> = (0..d)
+                    .map(|c| {
+                        alfi * temp[(ii as usize + tt as usize + 1) * d + c]
+                            + (1.0 - alfi) * temp[(ii as usize - 1) * d + c]
+                    })
+                    .collect();
+                distance(&pt(&pw, iu), &blend)
+            };
+            // The deviations of successive removals add up; stop before they pass tol.
+            if dist.is_nan() || bound + dist > tol {
+                break;
+            }
+            bound += dist;
+            let (mut i, mut j) = (first, last);
+            while j - i > tt {
+                let (iu, ju) = (i as usize, j as usize);
+                let (si, sj) = ((i - off) as usize, (j - off) as usize);
+                pw[iu * d..(iu + 1) * d].copy_from_slice(&temp[si * d..(si + 1) * d]);
+                pw[ju * d..(ju + 1) * d].copy_from_slice(&temp[sj * d..(sj + 1) * d]);
+                i += 1;
+                j -= 1;
+            }
+            first -= 1;
+            last += 1;
+            removed += 1;
+        }
+        if removed == 0 {
+            return Ok(Removal {
+                curve: self.clone(),
+                removed,
+                bound,
+            });
+        }
+        let tr = removed;
+        let mut knots = t.to_vec();
+        knots[r + 1 - tr..=m - tr].copy_from_slice(&t[r + 1..=m]);
+        knots.truncate(m + 1 - tr);
+        let fout = (2 * r - s - p) / 2;
+        let (mut i, mut j) = (fout, fout);
+        for k in 1..tr {
+            if k % 2 == 1 {
+                i += 1;
+            } else {
+                j -= 1;
+            }
+        }
+        for k in i + 1..=n {
+            pw.copy_within(k * d..(k + 1) * d, j * d);
+            j += 1;
+        }
+        pw.truncate((n + 1 - tr) * d);
+        let curve = BSpline::new(KnotVector::new(knots)?, pw, d, p)?;
+        Ok(Removal {
+            curve,
+            removed,
+            bound,
+        })
+    }
+
+    /// Removes every knot that can go while the curve moves by at most `tol` in all,
+    /// interior knots in turn, each as often as it can (the bounds add up).
+    pub fn simplify(&self, tol: f64) -> Result<Removal> {
+        let mut curve = self.clone();
+        let mut removed = 0;
+        let mut bound = 0.0;
+        loop {
+            let (a, b) = curve.domain();
+            let mut progress = false;
+            for (u, _) in curve.knots.distinct() {
+                if !curve.periodic && (u <= a || u >= b) {
+                    continue;
+                }
+                if curve.periodic && !(a..b).contains(&u) {
+                    continue;
+                }
+                let r = curve.remove_knot(u, usize::MAX, tol - bound)?;
+                if r.removed > 0 {
+                    removed += r.removed;
+                    bound += r.bound;
+                    curve = r.curve;
+                    progress = true;
+                    break;
+                }
+            }
+            if !progress {
+                return Ok(Removal {
+                    curve,
+                    removed,
+                    bound,
+                });
+            }
+        }
+    }
+}

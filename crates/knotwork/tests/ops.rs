@@ -1,0 +1,213 @@
+//! The toolbox operations leave the curve unchanged where they should (issue 3):
+//! insertion, refinement, decomposition, elevation, split, removal after insertion.
+
+use knotwork::{BSpline, Bezier, KnotVector};
+
+fn sample(c: &BSpline, n: usize) -> Vec<f64> {
+    let (a, b) = c.domain();
+    let us: Vec<f64> = (0..=n).map(|i| a + (b - a) * i as f64 / n as f64).collect();
+    let mut out = vec![0.0; us.len() * c.dim()];
+    c.evaluate_into(&us, &mut out, false).unwrap();
+    out
+}
+
+fn assert_same(a: &BSpline, b: &BSpline, tol: f64) {
+    let (x, y) = (sample(a, 400), sample(b, 400));
+    let worst = x
+        .iter()
+        .zip(&y)
+        .map(|(p, q)| (p - q).abs())
+        .fold(0.0, f64::max);
+    assert!(worst <= tol, "curves differ by {worst:e}");
+}
+
+fn cubic() -> BSpline {
+    // A non-uniform clamped cubic with a double knot.
+    let kv = KnotVector::new(vec![0., 0., 0., 0., 0.5, 1.0, 1.0, 2.0, 3.0, 3.0, 3.0, 3.0]).unwrap();
+    let pts = vec![
+        0., 0., 1., 2., 2., 3., 3., 1., 4., 0., 5., 2., 6., 3., 7., 1.,
+    ];
+    BSpline::new(kv, pts, 2, 3).unwrap()
+}
+
+fn unclamped() -> BSpline {
+    BSpline::unclamped(
+        vec![0., 0., 1., 2., 2., 3., 3., 1., 4., 0., 5., 2.],
+        2,
+        3,
+        None,
+    )
+    .unwrap()
+}
+
+fn closed() -> BSpline {
+    BSpline::closed(vec![0., 0., 1., 0., 2., 1., 1., 2., 0., 1.], 2, 3).unwrap()
+}
+
+#[test]
+fn insertion_keeps_the_curve() {
+    for c in [cubic(), unclamped(), closed()] {
+        let (a, b) = c.domain();
+        for u in [a + 0.3 * (b - a), a + 0.5 * (b - a), a] {
+            let Some(times) = c.degree().checked_sub(c.knots().multiplicity(u)) else {
+                continue; // a clamped end is already past full multiplicity
+            };
+            let d = c.insert_knot(u, times).unwrap();
+            assert_eq!(d.knots().multiplicity(u), c.degree());
+            assert_eq!(d.is_periodic(), c.is_periodic());
+            assert_same(&c, &d, 1e-13);
+        }
+    }
+}
+
+#[test]
+fn insertion_past_the_maximum_is_an_error() {
+    let c = cubic();
+    let e = c.insert_knot(1.0, 2).unwrap_err().to_string();
+    assert!(
+        e.contains("multiplicity of u = 1 at most degree = 3: it is 2"),
+        "{e}"
+    );
+    assert!(c.insert_knot(3.5, 1).is_err());
+}
+
+#[test]
+fn refinement_equals_repeated_insertion() {
+    for c in [cubic(), unclamped(), closed()] {
+        let (a, b) = c.domain();
+        let x: Vec<f64> = (1..10).map(|i| a + (b - a) * i as f64 / 10.3).collect();
+        let r = c.refine(&x).unwrap();
+        let mut s = c.clone();
+        for &u in &x {
+            s = s.insert_knot(u, 1).unwrap();
+        }
+        assert_eq!(r.n_control(), s.n_control());
+        for (p, q) in r.control_points().iter().zip(s.control_points()) {
+            assert!((p - q).abs() < 1e-12);
+        }
+        assert_same(&c, &r, 1e-13);
+    }
+}
+
+#[test]
+fn notes_cubic_on_eight_points_is_five_beziers() {
+    // The notes: a degree 3 B-spline on 8 points is five cubic Bezier segments.
+    let pts: Vec<f64> = (0..8).flat_map(|i| [i as f64, (i % 3) as f64]).collect();
+    let c = BSpline::clamped(pts, 2, 3, None).unwrap();
+    let segs = c.to_beziers().unwrap();
+    assert_eq!(segs.len(), 5);
+    for s in &segs {
+        for k in 0..=20 {
+            let t = k as f64 / 20.0;
+            let u = s.start + (s.end - s.start) * t;
+            let (p, q) = (c.point(u).unwrap(), s.curve.point(t).unwrap());
+            assert!((p[0] - q[0]).abs() < 1e-13 && (p[1] - q[1]).abs() < 1e-13);
+        }
+    }
+    let back = BSpline::from_beziers(
+        &segs.iter().map(|s| s.curve.clone()).collect::<Vec<_>>(),
+        Some(&[0., 1., 2., 3., 4., 5.]),
+        1e-12,
+    )
+    .unwrap();
+    assert_same(&c, &back, 1e-13);
+}
+
+#[test]
+fn elevation_keeps_the_curve_and_continuity() {
+    for c in [cubic(), unclamped(), closed()] {
+        let e = c.elevate(2).unwrap();
+        assert_eq!(e.degree(), 5);
+        assert_same(&c, &e, 1e-12);
+        // The double knot at 1 stays a knot of multiplicity 2 + 2.
+        if c == cubic() {
+            assert_eq!(e.knots().multiplicity(1.0), 4);
+            assert_eq!(e.knots().multiplicity(0.5), 3);
+        }
+        assert_eq!(e.is_periodic(), c.is_periodic());
+    }
+}
+
+#[test]
+fn removal_after_insertion_restores() {
+    for c in [cubic(), unclamped(), closed()] {
+        let (a, b) = c.domain();
+        let u = a + 0.37 * (b - a);
+        let d = c.insert_knot(u, 2).unwrap();
+        let r = d.remove_knot(u, 2, 1e-12).unwrap();
+        assert_eq!(r.removed, 2);
+        assert_eq!(r.curve.n_control(), c.n_control());
+        for (p, q) in r.curve.control_points().iter().zip(c.control_points()) {
+            assert!((p - q).abs() < 1e-12, "{p} vs {q}");
+        }
+        for (p, q) in r.curve.knots().values().iter().zip(c.knots().values()) {
+            assert!((p - q).abs() < 1e-12, "{p} vs {q}");
+        }
+    }
+}
+
+#[test]
+fn removal_refuses_beyond_tol() {
+    let c = cubic();
+    let r = c.remove_knot(2.0, 1, 1e-9).unwrap();
+    assert_eq!(r.removed, 0);
+    assert_eq!(r.curve, c);
+    assert!(c.remove_knot(1.7, 1, 1.0).is_err(), "1.7 is not a knot");
+    assert!(c.remove_knot(0.0, 1, 1.0).is_err(), "0 is a domain end");
+}
+
+#[test]
+fn split_and_subcurve() {
+    for c in [cubic(), unclamped()] {
+        let (a, b) = c.domain();
+        let u = a + 0.4 * (b - a);
+        let (l, r) = c.split(u).unwrap();
+        assert_eq!(l.domain(), (a, u));
+        assert_eq!(r.domain(), (u, b));
+        for k in 0..=50 {
+            let v = a + (u - a) * k as f64 / 50.0;
+            let (p, q) = (c.point(v).unwrap(), l.point(v).unwrap());
+            assert!((p[0] - q[0]).abs() < 1e-13 && (p[1] - q[1]).abs() < 1e-13);
+            let w = u + (b - u) * k as f64 / 50.0;
+            let (p, q) = (c.point(w).unwrap(), r.point(w).unwrap());
+            assert!((p[0] - q[0]).abs() < 1e-13 && (p[1] - q[1]).abs() < 1e-13);
+        }
+        let j = l.join(&r, 1e-12).unwrap();
+        assert_same(&c, &j, 1e-13);
+        let s = c.subcurve(a + 0.2 * (b - a), a + 0.7 * (b - a)).unwrap();
+        let m = a + 0.5 * (b - a);
+        let (p, q) = (c.point(m).unwrap(), s.point(m).unwrap());
+        assert!((p[0] - q[0]).abs() < 1e-13);
+    }
+}
+
+#[test]
+fn bezier_elevation_and_reduction() {
+    let b = Bezier::new(vec![0., 0., 1., 2., 3., 2., 4., 0.], 2).unwrap();
+    let e = b.elevate(3);
+    assert_eq!(e.degree(), 6);
+    for k in 0..=20 {
+        let t = k as f64 / 20.0;
+        let (p, q) = (b.point(t).unwrap(), e.point(t).unwrap());
+        assert!((p[0] - q[0]).abs() < 1e-14 && (p[1] - q[1]).abs() < 1e-14);
+    }
+    // An elevated curve reduces back exactly (bound ~ rounding).
+    let (r, bound) = e.reduce(1e-12).unwrap();
+    assert!(bound < 1e-13);
+    assert_eq!(r.degree(), 5);
+    // A true cubic cannot be reduced to a quadratic within 1e-3.
+    let err = b.reduce(1e-3).unwrap_err().to_string();
+    assert!(err.contains("moves the curve by up to"), "{err}");
+    let (_, bound) = b.reduce(10.0).unwrap();
+    assert!(bound > 1e-3);
+}
+
+#[test]
+fn bspline_reduction_of_elevated_curve() {
+    let c = cubic();
+    let e = c.elevate(1).unwrap();
+    let r = e.reduce(1e-9).unwrap();
+    assert_eq!(r.curve.degree(), 3);
+    assert_same(&c, &r.curve, 1e-9);
+    assert!(r.bound < 1e-9);
+}
