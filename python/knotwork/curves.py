@@ -15,6 +15,7 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._arrays import Floats, as_count, as_degree, as_domain, as_params, as_points, as_scalar, frozen
+from ._geometry import GeometryMixin
 from .knots import KnotsLike, KnotVector
 
 __all__ = ["BSpline", "Bezier", "DeBoorNet"]
@@ -31,7 +32,7 @@ def _fmt(x: float) -> str:
     return f"{x:g}"
 
 
-class Bezier:
+class Bezier(GeometryMixin):
     """A Bezier curve ``P(u) = sum_i B_{n,i}(u) p_i`` on ``[0, 1]``, any degree and dimension.
 
     Evaluated by de Casteljau's algorithm, which uses only convex combinations and so
@@ -172,7 +173,7 @@ class DeBoorNet(NamedTuple):
     levels: list[Floats]
 
 
-class BSpline:
+class BSpline(GeometryMixin):
     """A B-spline curve ``P(u) = sum_i N_{i,p}(u) p_i``.
 
     Parameters

@@ -9,6 +9,9 @@
 //! merged by pyo3's `multiple-pymethods`).
 
 mod convert;
+mod geometry;
+mod nurbs;
+mod ops;
 
 use convert::{array1, array2, array3, core_err, points, Floats};
 use knotwork::{basis, BSpline, Bezier, KnotVector};
@@ -408,6 +411,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyKnotVector>()?;
     m.add_class::<PyBSpline>()?;
     m.add_class::<PyBezier>()?;
+    nurbs::register(m)?;
     m.add("PARALLEL_MIN", knotwork::bspline::PARALLEL_MIN)?;
     Ok(())
 }

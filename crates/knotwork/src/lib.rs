@@ -26,7 +26,9 @@ pub mod basis;
 pub mod bezier;
 pub mod bspline;
 pub mod error;
+pub mod geometry;
 pub mod knots;
+pub mod nurbs;
 mod points;
 
 pub use bezier::Bezier;

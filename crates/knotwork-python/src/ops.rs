@@ -1,0 +1,1 @@
+//! Binding of the toolbox operations: knots, degree, split, join, transforms.

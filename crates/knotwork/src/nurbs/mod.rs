@@ -1,0 +1,1 @@
+//! Rational (NURBS) curves in homogeneous coordinates (issue 3).
