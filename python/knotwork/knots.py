@@ -244,8 +244,8 @@ def basis(knots: KnotsLike, degree: int, u: ArrayLike) -> Floats:
     >>> basis([0, 0, 0, 1, 2, 3, 4, 4, 5, 5, 5], 2, 2.5).tolist()  # The NURBS Book, Ex. 2.3
     [0.0, 0.0, 0.125, 0.75, 0.125, 0.0, 0.0, 0.0]
     """
-    derivatives: Floats = basis_derivatives(knots, degree, u, 0)
-    return derivatives[0]
+    values: Floats = basis_derivatives(knots, degree, u, 0)[0]
+    return values
 
 
 def basis_derivatives(knots: KnotsLike, degree: int, u: ArrayLike, order: int) -> Floats:

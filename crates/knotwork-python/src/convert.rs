@@ -42,6 +42,17 @@ impl Floats for PyReadonlyArray1<'_, f64> {
     }
 }
 
+/// The length of axis `axis` of an array.
+pub(crate) trait ShapeOf {
+    fn shape_of(&self, axis: usize) -> usize;
+}
+
+impl ShapeOf for PyReadonlyArray2<'_, f64> {
+    fn shape_of(&self, axis: usize) -> usize {
+        self.shape()[axis]
+    }
+}
+
 /// A `(n, dim)` array as a flat row-major vector and its dimension.
 pub(crate) fn points(a: &PyReadonlyArray2<'_, f64>) -> PyResult<(Vec<f64>, usize)> {
     let dim = a.shape()[1];
