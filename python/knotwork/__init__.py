@@ -39,6 +39,30 @@ from .knots import (
 
 __version__ = "0.1.0"
 
+
+def set_num_threads(n: int) -> None:
+    """Limits knotwork's parallel kernels to ``n`` threads (``0``: one per core).
+
+    The environment variable ``KNOTWORK_NUM_THREADS``, read at the first parallel call,
+    does the same. Large evaluations (from ``knotwork._core.PARALLEL_MIN`` points) run
+    on these threads; results do not depend on their number.
+
+    Examples
+    --------
+    >>> import knotwork
+    >>> knotwork.set_num_threads(1); knotwork.get_num_threads()
+    1
+    >>> knotwork.set_num_threads(0)
+    """
+    from ._arrays import as_count
+
+    _core.set_num_threads(as_count(n, "n"))
+
+
+def get_num_threads() -> int:
+    """The number of threads knotwork's parallel kernels use."""
+    return int(_core.get_num_threads())
+
 __all__ = [
     "BSpline",
     "Bezier",
@@ -62,11 +86,12 @@ __all__ = [
     "basis_sparse",
     "basis_triangle",
     "dumps",
+    "get_num_threads",
     "from_dict",
     "load",
     "loads",
     "save",
+    "set_num_threads",
     "to_dict",
 ]
 
-del _core

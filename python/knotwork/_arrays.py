@@ -95,6 +95,14 @@ def as_scalar(value: Any, argument: str) -> float:
     return float(array)
 
 
+def as_finite_scalar(value: Any, argument: str) -> float:
+    """A finite real scalar, else :class:`ParameterError`."""
+    x = as_scalar(value, argument)
+    if not np.isfinite(x):
+        raise ParameterError(f"{argument} must be finite, got {argument} = {x}")
+    return x
+
+
 def as_domain(value: Any) -> tuple[float, float] | None:
     """``None`` or a pair ``(start, end)`` of floats."""
     if value is None:
@@ -106,6 +114,11 @@ def as_domain(value: Any) -> tuple[float, float] | None:
 
 
 def frozen(array: Floats) -> Floats:
-    """``array`` marked read-only: curves are immutable values."""
+    """A read-only view of ``array``: curves are immutable values.
+
+    The view's base is read-only too, so numpy refuses to make the view writeable again.
+    """
     array.flags.writeable = False
-    return array
+    view = array.view()
+    view.flags.writeable = False
+    return view

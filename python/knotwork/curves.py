@@ -105,11 +105,13 @@ class Bezier(GeometryMixin):
         flat, shape = as_params(u)
         return _shape_result(self._core.evaluate(flat, bool(extrapolate)), shape, self._scalar)
 
-    def de_casteljau(self, u: float) -> list[Floats]:
+    def de_casteljau(self, u: float, *, extrapolate: bool = False) -> list[Floats]:
         """Every level of de Casteljau's construction at ``u``.
 
         Level 0 is the control polygon; each next level divides every segment of the one
         before in the ratio ``u : 1 - u``; the last level is the single point ``P(u)``.
+        ``u`` must lie in ``[0, 1]`` unless ``extrapolate=True`` (the same construction,
+        with ratios outside ``[0, 1]``).
 
         Examples
         --------
@@ -117,7 +119,8 @@ class Bezier(GeometryMixin):
         >>> [level.tolist() for level in levels]
         [[[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]], [[0.25, 0.5], [1.5, 1.5]], [[0.5625, 0.75]]]
         """
-        return [np.asarray(level) for level in self._core.de_casteljau(as_scalar(u, "u"))]
+        levels = self._core.de_casteljau(as_scalar(u, "u"), bool(extrapolate))
+        return [np.asarray(level) for level in levels]
 
     def split(self, u: float) -> tuple[Bezier, Bezier]:
         """The pieces on ``[0, u]`` and ``[u, 1]``, each as a Bezier curve on ``[0, 1]``.
@@ -389,14 +392,30 @@ class BSpline(GeometryMixin):
         """Whether the curve is closed (evaluation wraps ``u``)."""
         return bool(self._core.periodic)
 
-    def __call__(self, u: ArrayLike, *, extrapolate: bool = False) -> Floats:
+    def __call__(
+        self, u: ArrayLike, *, extrapolate: bool = False, out: Floats | None = None
+    ) -> Floats:
         """The points at ``u``.
 
         Outside the domain raises :class:`~knotwork.DomainError` unless
         ``extrapolate=True``, which continues the first and last spans' polynomials.
+        A closed curve wraps any ``u``. ``out``, a C-contiguous writeable float64 array of
+        the result's shape, receives the points instead of a new array (and is returned).
+
+        Examples
+        --------
+        >>> c = BSpline.clamped([[0, 0], [1, 2], [3, 0]], 2)
+        >>> buffer = np.empty((3, 2))
+        >>> c([0, 0.5, 1], out=buffer) is buffer
+        True
         """
         flat, shape = as_params(u)
-        return _shape_result(self._core.evaluate(flat, bool(extrapolate)), shape, self._scalar)
+        if out is None:
+            return _shape_result(self._core.evaluate(flat, bool(extrapolate)), shape, self._scalar)
+        expected = shape if self._scalar else (*shape, self.dim)
+        _check_out(out, expected)
+        self._core.evaluate_into(flat, out.reshape(len(flat), self.dim), bool(extrapolate))
+        return out
 
     def derivatives(self, u: ArrayLike, order: int, *, extrapolate: bool = False) -> Floats:
         """The point and its derivatives up to ``order`` in one pass (The NURBS Book, A3.2).
@@ -638,6 +657,16 @@ class BSpline(GeometryMixin):
         from ._svg import curve_svg
 
         return curve_svg(self)
+
+
+def _check_out(out: Any, shape: tuple[int, ...]) -> None:
+    """``out`` must be a writeable C-contiguous float64 array of ``shape``."""
+    if not isinstance(out, np.ndarray) or out.dtype != np.float64:
+        raise ShapeError(f"out must be a float64 numpy array, got {type(out).__name__}")
+    if out.shape != shape:
+        raise ShapeError(f"out must have shape {shape}, got {out.shape}")
+    if not (out.flags.c_contiguous and out.flags.writeable):
+        raise ShapeError("out must be C-contiguous and writeable")
 
 
 def _affine(matrix: ArrayLike, offset: ArrayLike | None, dim: int) -> tuple[Floats, Floats]:

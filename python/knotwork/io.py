@@ -97,6 +97,8 @@ def from_dict(data: Any) -> Curve:
         f"format must be 'knotwork', got {data.get('format')!r}",
     )
     _require(data.get("version", 1) == 1, f"version must be 1, got {data.get('version')!r}")
+    name = data.get("name", "")
+    _require(isinstance(name, str), f"name must be a string, got {name!r}")
     kind = data.get("kind", "bspline")
     _require(kind in ("bspline", "bezier"), f"kind must be 'bspline' or 'bezier', got {kind!r}")
     _require("control_points" in data, "control_points is required")

@@ -22,7 +22,17 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._arrays import Floats, as_count, as_degree, as_domain, as_knots, as_params, as_scalar, frozen
+from ._arrays import (
+    Floats,
+    as_count,
+    as_degree,
+    as_domain,
+    as_finite_scalar,
+    as_knots,
+    as_params,
+    as_scalar,
+    frozen,
+)
 
 __all__ = [
     "KnotVector",
@@ -155,7 +165,7 @@ class KnotVector:
         >>> KnotVector([0, 0, 1, 2, 3, 3]).multiplicity(3)
         2
         """
-        return int(self._core.multiplicity(as_scalar(u, "u")))
+        return int(self._core.multiplicity(as_finite_scalar(u, "u")))
 
     def span(self, u: float, degree: int) -> int:
         """The index ``i`` of the span ``[u_i, u_{i+1})`` of a degree-``degree`` curve with ``u``.

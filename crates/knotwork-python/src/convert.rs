@@ -19,7 +19,7 @@ pub(crate) fn core_err(py: Python<'_>, e: knotwork::Error) -> PyErr {
     }
 }
 
-fn shape_err(py: Python<'_>, argument: &str) -> PyErr {
+pub(crate) fn shape_err(py: Python<'_>, argument: &str) -> PyErr {
     let message = format!("{argument} must be a C-contiguous float64 array");
     match py
         .import("knotwork.errors")

@@ -15,7 +15,7 @@ mod ops;
 
 use convert::{array1, array2, array3, core_err, points, Floats};
 use knotwork::{basis, BSpline, Bezier, KnotVector};
-use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadwriteArray2};
 use pyo3::prelude::*;
 
 /// A validated knot vector (see `knotwork.KnotVector`).
@@ -267,6 +267,23 @@ impl PyBSpline {
         array2(py, out, us.len(), c.dim())
     }
 
+    /// Evaluates into the caller's `(len(u), dim)` buffer.
+    fn evaluate_into(
+        &self,
+        py: Python<'_>,
+        u: PyReadonlyArray1<'_, f64>,
+        mut out: PyReadwriteArray2<'_, f64>,
+        extrapolate: bool,
+    ) -> PyResult<()> {
+        let us = u.floats("u")?;
+        let c = &self.inner;
+        let buffer = out
+            .as_slice_mut()
+            .map_err(|_| convert::shape_err(py, "out"))?;
+        py.detach(|| c.evaluate_into(us, buffer, extrapolate))
+            .map_err(|e| core_err(py, e))
+    }
+
     fn derivatives<'py>(
         &self,
         py: Python<'py>,
@@ -368,10 +385,11 @@ impl PyBezier {
         &self,
         py: Python<'py>,
         u: f64,
+        extrapolate: bool,
     ) -> PyResult<Vec<Bound<'py, PyArray2<f64>>>> {
         let d = self.inner.dim();
         self.inner
-            .de_casteljau(u)
+            .de_casteljau(u, extrapolate)
             .map_err(|e| core_err(py, e))?
             .into_iter()
             .map(|l| {
@@ -405,6 +423,18 @@ impl PyBezier {
     }
 }
 
+/// Limits the parallel kernels to `n` threads (0: one per core).
+#[pyfunction]
+fn set_num_threads(n: usize) {
+    knotwork::threads::set_num_threads(n);
+}
+
+/// The number of threads the parallel kernels use.
+#[pyfunction]
+fn get_num_threads() -> usize {
+    knotwork::threads::num_threads()
+}
+
 /// The compiled core of knotwork.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -413,5 +443,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyBezier>()?;
     nurbs::register(m)?;
     m.add("PARALLEL_MIN", knotwork::bspline::PARALLEL_MIN)?;
+    m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
     Ok(())
 }

@@ -157,6 +157,8 @@ pub(crate) struct Padded {
 
 impl Padded {
     pub(crate) fn new(knots: &KnotVector, degree: usize) -> Result<Self> {
+        // Any multiplicity is allowed: Cox-de Boor with 0/0 = 0 defines every N_{i,p}
+        // (the notes' triangle needs the low degrees on clamped knots).
         let n_real = knots.n_basis(degree)?;
         let v = knots.values();
         let mut padded = Vec::with_capacity(v.len() + 2 * degree);
@@ -170,13 +172,12 @@ impl Padded {
         })
     }
 
-    /// The padded span of `u` (finite, inside `[t_0, t_m]`) and the real index of its first function
+    /// The padded span of real span `span` and the real index of its first function
     /// (may be negative: a phantom).
     #[inline]
-    pub(crate) fn span(&self, u: f64) -> (usize, isize) {
-        let m = self.knots.len() - 1;
-        let span = find_span(&self.knots, self.degree, m - self.degree - 1, u);
-        (span, span as isize - 2 * self.degree as isize)
+    pub(crate) fn span(&self, span: usize) -> (usize, isize) {
+        let padded = span + self.degree;
+        (padded, padded as isize - 2 * self.degree as isize)
     }
 
     /// Number of real basis functions.
@@ -186,7 +187,7 @@ impl Padded {
 }
 
 /// The value of one basis function `N_{i,p}(u)` anywhere in the knot range
-/// (The NURBS Book, A2.4, p. 74), with the last non-empty span closed on the right.
+/// (The NURBS Book, A2.4, p. 74), on the span [`KnotVector::basis_span`] picks.
 pub fn one(knots: &KnotVector, degree: usize, i: usize, u: f64) -> Result<f64> {
     let n = knots.n_basis(degree)?;
     if i >= n {
@@ -197,7 +198,7 @@ pub fn one(knots: &KnotVector, degree: usize, i: usize, u: f64) -> Result<f64> {
         });
     }
     let t = knots.values();
-    let last = knots.full_span(u)?;
+    let last = knots.basis_span(u, degree)?;
     // Local property: N_{i,p} vanishes outside [t_i, t_{i+p+1}); with the closed last
     // span, u = t_m counts as inside the last span.
     if last < i || last > i + degree {
@@ -243,7 +244,7 @@ pub fn triangle(knots: &KnotVector, degree: usize, u: f64) -> Result<(usize, Vec
     knots.n_basis(degree)?;
     let t = knots.values();
     let m = t.len() - 1;
-    let span = knots.full_span(u)?;
+    let span = knots.basis_span(u, degree)?;
     let mut rows = vec![TriangleRow {
         degree: 0,
         first: span,
@@ -311,7 +312,7 @@ pub fn dense_derivatives_into(
     let mut s = BasisScratch::new(degree);
     let mut ders = vec![0.0; (order + 1) * q];
     for (row, &u) in us.iter().enumerate() {
-        let (span, first) = padded.span(u);
+        let (span, first) = padded.span(knots.basis_span(u, degree)?);
         derivatives_into(&padded.knots, span, u, degree, order, &mut ders, &mut s);
         for k in 0..=order {
             for j in 0..q {

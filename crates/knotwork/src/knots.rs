@@ -223,6 +223,21 @@ impl KnotVector {
         check_in("u", u, self.values[0], self.values[m])?;
         Ok(find_span(&self.values, 0, m - 1, u))
     }
+
+    /// The span that the basis functions of degree `degree` use at `u` anywhere in the
+    /// knot range: inside the domain `[t_p, t_n]` the curve's span (so the domain's end
+    /// belongs to the last span of the domain, as for evaluation), outside it the
+    /// half-open span of the whole range, closed at `t_m`.
+    pub fn basis_span(&self, u: f64, degree: usize) -> Result<usize> {
+        let m = self.values.len() - 1;
+        check_in("u", u, self.values[0], self.values[m])?;
+        if let Ok((a, b)) = self.domain(degree) {
+            if a <= u && u <= b {
+                return Ok(find_span(&self.values, degree, m - degree - 1, u));
+            }
+        }
+        Ok(find_span(&self.values, 0, m - 1, u))
+    }
 }
 
 /// Checks `degree + 1 <= n_control` (the notes' `k <= n + 1`).
@@ -256,7 +271,7 @@ pub(crate) fn check_in(argument: &'static str, u: f64, a: f64, b: f64) -> Result
 /// Binary search for the span of `u` among candidate spans `lo ..= hi`
 /// (The NURBS Book, A2.1, generalised): the largest `i` in `lo ..= hi` with
 /// `knots[i] <= u`. At or past `knots[hi + 1]` it returns the last non-empty span,
-/// before `knots[lo]` it returns `lo` (both used for extrapolation).
+/// before `knots[lo]` the first non-empty one (both used for extrapolation).
 ///
 /// Requires `knots[lo] < knots[hi + 1]`.
 pub(crate) fn find_span(knots: &[f64], lo: usize, hi: usize, u: f64) -> usize {
@@ -269,7 +284,12 @@ pub(crate) fn find_span(knots: &[f64], lo: usize, hi: usize, u: f64) -> usize {
         return i;
     }
     if u < knots[lo] {
-        return lo;
+        // Before the domain (extrapolation): the first non-empty span.
+        let mut i = lo;
+        while i < hi && knots[i + 1] == knots[lo] {
+            i += 1;
+        }
+        return i;
     }
     // knots[lo] <= u < knots[hi + 1]: count of knots <= u in lo..=hi+1 is in 1..=hi-lo+1.
     lo + knots[lo..=hi + 1].partition_point(|&t| t <= u) - 1

@@ -17,7 +17,7 @@
 //!
 //! // Bezier curves, and every level of de Casteljau's construction.
 //! let bez = Bezier::new(vec![0., 0., 1., 2., 3., 0.], 2)?;
-//! let levels = bez.de_casteljau(0.25)?;
+//! let levels = bez.de_casteljau(0.25, false)?;
 //! assert_eq!(levels.len(), 3);
 //! # Ok::<(), knotwork::Error>(())
 //! ```
@@ -30,6 +30,7 @@ pub mod geometry;
 pub mod knots;
 pub mod nurbs;
 mod points;
+pub mod threads;
 
 pub use bezier::Bezier;
 pub use bspline::{BSpline, DeBoorNet};

@@ -92,9 +92,9 @@ impl Bezier {
 
     /// Every level of de Casteljau's construction at `u`: level 0 is the control
     /// polygon, level `n` the single point `P(u)` (the notes draw these at
-    /// `u = 0.25, 0.5, 0.75`).
-    pub fn de_casteljau(&self, u: f64) -> Result<Vec<Vec<f64>>> {
-        check_parameters(&[u], true)?;
+    /// `u = 0.25, 0.5, 0.75`). `u` must lie in `[0, 1]` unless `extrapolate`.
+    pub fn de_casteljau(&self, u: f64, extrapolate: bool) -> Result<Vec<Vec<f64>>> {
+        check_parameters(&[u], extrapolate)?;
         let d = self.dim;
         let mut levels = vec![self.control.clone()];
         for level in 1..self.n_control() {
@@ -113,7 +113,7 @@ impl Bezier {
     /// of de Casteljau's construction.
     pub fn split(&self, u: f64) -> Result<(Bezier, Bezier)> {
         check_parameters(&[u], false)?;
-        let levels = self.de_casteljau(u)?;
+        let levels = self.de_casteljau(u, false)?;
         let d = self.dim;
         let mut left = Vec::with_capacity(self.control.len());
         let mut right = Vec::with_capacity(self.control.len());

@@ -29,9 +29,9 @@ impl BSpline {
             zero.control.fill(0.0);
             return Ok(zero);
         }
-        let mut knots = Vec::with_capacity(t.len() - 2);
+        // Knots t_1 .. t_{m-1}; Q_i's function has support [t_{i+1}, t_{i+p+1}].
+        let mut dropped = vec![false; t.len()];
         let mut control = Vec::with_capacity(self.control.len() - d);
-        knots.push(t[1]);
         for i in 0..self.n_control() - 1 {
             let span = t[i + p + 1] - t[i + 1];
             if span > 0.0 {
@@ -40,11 +40,15 @@ impl BSpline {
                     .extend((0..d).map(|c| {
                         scale * (self.control[(i + 1) * d + c] - self.control[i * d + c])
                     }));
-                knots.push(t[i + 2]);
+            } else {
+                // Empty support: drop Q_i and one copy t_{i+1} of the knot.
+                dropped[i + 1] = true;
             }
-            // else: empty support, drop Q_i and the knot t_{i+2} (= t_{i+1}).
         }
-        knots.push(t[t.len() - 2]);
+        let knots: Vec<f64> = (1..t.len() - 1)
+            .filter(|&j| !dropped[j])
+            .map(|j| t[j])
+            .collect();
         let kv = KnotVector::new(knots)?;
         let mut curve = BSpline::new(kv, control, d, p - 1)?;
         curve.periodic = self.periodic;
@@ -96,6 +100,23 @@ mod tests {
         assert_eq!(d.degree(), 1);
         assert_eq!(d.control_points(), &[2.0, 6.0]);
         assert_eq!(d.point(0.5).unwrap(), vec![4.0]);
+    }
+
+    #[test]
+    fn derivative_knot_count() {
+        // A degree-1 curve on (0,0,1,1): P' = P1 - P0 on knots (0,1).
+        let kv = KnotVector::new(vec![0., 0., 1., 1.]).unwrap();
+        let d = BSpline::new(kv, vec![0., 1.], 1, 1)
+            .unwrap()
+            .derivative(1)
+            .unwrap();
+        assert_eq!(d.knots().values(), &[0., 1.]);
+        assert_eq!(d.control_points(), &[1.0]);
+        // A clamped cubic on 6 points: 9 knots for 5 quadratic coefficients.
+        let c = BSpline::clamped(vec![0., 1., 3., 2., 5., 4.], 1, 3, None).unwrap();
+        let d2 = c.derivative(2).unwrap();
+        assert_eq!(d2.degree(), 1);
+        assert_eq!(d2.n_control(), 4);
     }
 
     #[test]

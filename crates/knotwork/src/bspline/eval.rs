@@ -9,6 +9,7 @@
 
 use rayon::prelude::*;
 
+use super::fast::{PolyForm, MAX_POLY_DEGREE};
 use super::BSpline;
 use crate::basis::{check_len, derivatives_into, nonzero_into, BasisScratch};
 use crate::error::{Error, Result};
@@ -43,7 +44,18 @@ impl BSpline {
     /// Maps each parameter to the one evaluated: wrapped for a closed curve, else
     /// checked against the domain (unless `extrapolate`).
     fn check_parameters(&self, us: &[f64], extrapolate: bool) -> Result<()> {
+        let check_domain = !(extrapolate || self.periodic);
         let (a, b) = self.domain();
+        // One branch-free pass (it vectorises; NaN fails every comparison); the scan
+        // below only runs to name the first offending parameter.
+        let ok = if check_domain {
+            us.iter().fold(true, |acc, &u| acc & (u >= a) & (u <= b))
+        } else {
+            us.iter().fold(true, |acc, &u| acc & u.is_finite())
+        };
+        if ok {
+            return Ok(());
+        }
         for (index, &u) in us.iter().enumerate() {
             if !u.is_finite() {
                 return Err(Error::NonFinite {
@@ -52,7 +64,7 @@ impl BSpline {
                     value: u,
                 });
             }
-            if !(extrapolate || self.periodic) && (u < a || u > b) {
+            if check_domain && (u < a || u > b) {
                 return Err(Error::OutOfDomain {
                     argument: "u",
                     u,
@@ -87,17 +99,47 @@ impl BSpline {
     pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], extrapolate: bool) -> Result<()> {
         self.check_parameters(us, extrapolate)?;
         check_len("out", out.len(), us.len() * self.dim)?;
-        if us.len() >= PARALLEL_MIN {
-            us.par_chunks(CHUNK)
-                .zip(out.par_chunks_mut(CHUNK * self.dim))
-                .for_each(|(u, o)| self.evaluate_chunk(u, o));
+        let d = self.dim;
+        if self.use_poly_form(us.len()) {
+            let form = PolyForm::new(self);
+            let t = self.knots.values();
+            let run = |u: &[f64], o: &mut [f64]| form.evaluate(t, u, o, |x| self.wrap(x));
+            self.for_chunks(us, out, d, run);
         } else {
-            self.evaluate_chunk(us, out);
+            self.for_chunks(us, out, d, |u, o| self.evaluate_chunk(u, o));
         }
         Ok(())
     }
 
-    fn evaluate_chunk(&self, us: &[f64], out: &mut [f64]) {
+    /// Whether evaluating `m` points goes through the per-span power form: low degree
+    /// (well conditioned) and enough points per span to pay for the set-up.
+    fn use_poly_form(&self, m: usize) -> bool {
+        self.degree >= 1
+            && self.degree <= MAX_POLY_DEGREE
+            && m >= 4 * (self.n_control() - self.degree)
+    }
+
+    /// Runs `work` over matching chunks of parameters and outputs (`width` values per
+    /// parameter), on rayon's threads from [`PARALLEL_MIN`] parameters on.
+    fn for_chunks(
+        &self,
+        us: &[f64],
+        out: &mut [f64],
+        width: usize,
+        work: impl Fn(&[f64], &mut [f64]) + Sync,
+    ) {
+        if us.len() >= PARALLEL_MIN {
+            crate::threads::install(|| {
+                us.par_chunks(CHUNK)
+                    .zip(out.par_chunks_mut(CHUNK * width))
+                    .for_each(|(u, o)| work(u, o))
+            });
+        } else {
+            work(us, out);
+        }
+    }
+
+    pub(super) fn evaluate_chunk(&self, us: &[f64], out: &mut [f64]) {
         let (p, d) = (self.degree, self.dim);
         let t = self.knots.values();
         let mut scratch = BasisScratch::new(p);
@@ -130,6 +172,12 @@ impl BSpline {
     ) -> Result<()> {
         self.check_parameters(us, extrapolate)?;
         check_len("out", out.len(), (order + 1) * us.len() * self.dim)?;
+        if self.use_poly_form(us.len()) {
+            out.fill(0.0);
+            let form = PolyForm::new(self);
+            form.derivatives(self.knots.values(), us, order, out, |x| self.wrap(x));
+            return Ok(());
+        }
         let (p, d, m) = (self.degree, self.dim, us.len());
         let q = p + 1;
         let t = self.knots.values();

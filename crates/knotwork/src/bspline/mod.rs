@@ -12,6 +12,7 @@ mod degree;
 mod derivative;
 mod edit;
 mod eval;
+mod fast;
 mod insert;
 mod periodic;
 mod remove;
