@@ -36,6 +36,16 @@ step "mypy (strict) and stubtest"
 # Run from outside the checkout so that the installed package is the one checked.
 (cd "$VENV" && bin/python -m mypy.stubtest knotwork._core)
 
+step "chromium for the studio's browser tests"
+if ! command -v chromium >/dev/null 2>&1; then
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+        apt-get update -qq && apt-get install -y -qq chromium >/dev/null
+    else
+        echo "chromium is not installed and cannot be installed here (not root):" \
+            "the browser tests will be skipped"
+    fi
+fi
+
 step "pytest (tests, and the docstring examples of the installed package)"
 "$VENV/bin/python" -m pytest tests -q -p no:cacheprovider
 (cd "$VENV" && bin/python -m pytest -q -p no:cacheprovider --doctest-modules \

@@ -11,6 +11,7 @@ import math
 from fractions import Fraction as F
 
 import pytest
+
 from knotwork import explain, symbolic
 from knotwork.errors import (
     ControlPointError,

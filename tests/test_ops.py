@@ -7,10 +7,11 @@ must not move it), and the notes (a cubic on 8 points is five Bezier segments).
 
 from __future__ import annotations
 
-import knotwork as kw
 import numpy as np
 import pytest
 from scipy import interpolate
+
+import knotwork as kw
 
 RNG = np.random.default_rng(20261213)
 

@@ -17,6 +17,7 @@ from fractions import Fraction as F
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
 from knotwork import symbolic
 from knotwork.errors import CurveError, DegreeError, DomainError, KnotError
 from knotwork.symbolic import (

@@ -13,6 +13,7 @@ Examples
 from __future__ import annotations
 
 from . import _core
+from .check import check
 from .curves import Bezier, BSpline, DeBoorNet
 from .errors import (
     ControlPointError,
@@ -36,6 +37,7 @@ from .knots import (
     basis_sparse,
     basis_triangle,
 )
+from .nurbs import NURBS
 
 __version__ = "0.1.0"
 
@@ -63,7 +65,9 @@ def get_num_threads() -> int:
     """The number of threads knotwork's parallel kernels use."""
     return int(_core.get_num_threads())
 
+
 __all__ = [
+    "NURBS",
     "BSpline",
     "Bezier",
     "ControlPointError",
@@ -85,13 +89,13 @@ __all__ = [
     "basis_function",
     "basis_sparse",
     "basis_triangle",
+    "check",
     "dumps",
-    "get_num_threads",
     "from_dict",
+    "get_num_threads",
     "load",
     "loads",
     "save",
     "set_num_threads",
     "to_dict",
 ]
-

@@ -114,11 +114,14 @@ def as_domain(value: Any) -> tuple[float, float] | None:
 
 
 def frozen(array: Floats) -> Floats:
-    """A read-only view of ``array``: curves are immutable values.
+    """A read-only view of a read-only copy of ``array``: curves are immutable values.
 
-    The view's base is read-only too, so numpy refuses to make the view writeable again.
+    numpy refuses to make a view writeable again when the array it views is read-only,
+    and the copy owns its memory, so nothing can write into the curve's arrays by
+    flipping flags (the arrays the core returns are views of a writeable buffer).
     """
-    array.flags.writeable = False
-    view = array.view()
+    owner = np.array(array, dtype=np.float64, order="C", copy=True)
+    owner.flags.writeable = False
+    view = owner.view()
     view.flags.writeable = False
     return view

@@ -1,19 +1,43 @@
 """The ``knotwork`` command.
 
-``knotwork eval FILE.json --u 0 0.5 1`` prints one point per line.
+``knotwork eval FILE.json --u 0 0.5 1`` prints one point per line;
+``knotwork info FILE.json`` describes a saved curve;
+``knotwork tour [--out DIR]`` writes the lecture notes, made executable, as one
+self-contained HTML page (``./knotwork-tour/index.html`` by default);
+``knotwork explain basis|knots|de-casteljau ...`` prints a derivation step by step::
+
+    knotwork explain basis --degree 1 --points 4 --notation order
+    knotwork explain basis --degree 2 --knots 0 0 0 1 1 1 --format latex
+    knotwork explain knots --kind clamped --points 5 --degree 3
+    knotwork explain de-casteljau --points "0,0 1,2 3,0" --u 0.25 0.5
+
+Invalid input (bad knots, the notes' misprinted knot vectors...) prints
+``knotwork: error: ...`` and exits with status 2.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
 from . import __version__
 from .errors import CurveError
 from .io import load
+from .nurbs import NURBS
+
+if TYPE_CHECKING:
+    from .symbolic import Kind
+
+_FORMATS = ("text", "markdown", "latex")
+
+
+class _InputError(Exception):
+    """Invalid command-line input that argparse cannot see (reported like a CurveError)."""
 
 
 def _format_point(point: np.ndarray) -> str:
@@ -23,10 +47,14 @@ def _format_point(point: np.ndarray) -> str:
 def _eval(args: argparse.Namespace) -> int:
     curve = load(args.file)
     u = np.asarray(args.u, dtype=float)
-    if args.derivative:
-        values = curve.derivative(args.derivative)(u, extrapolate=args.extrapolate)
-    else:
+    k = args.derivative
+    if not k:
         values = curve(u, extrapolate=args.extrapolate)
+    elif isinstance(curve, NURBS):
+        # A rational curve's derivative is no NURBS of lower degree: evaluate it directly.
+        values = curve.derivatives(u, k, extrapolate=args.extrapolate)[k]
+    else:
+        values = curve.derivative(k)(u, extrapolate=args.extrapolate)
     for point in values:
         print(_format_point(point))
     return 0
@@ -40,6 +68,179 @@ def _info(args: argparse.Namespace) -> int:
     if knots is not None:
         print("knots:", knots.tolist())
     return 0
+
+
+def _tour(args: argparse.Namespace) -> int:
+    from .tour import write_tour
+
+    try:
+        path, tour = write_tour(args.out)
+    except ModuleNotFoundError as exc:
+        raise _InputError(str(exc)) from None
+    print(path)
+    if not tour.passed:
+        failed = "; ".join(f"{c.section}: {c.name}" for c in tour.failures)
+        print(
+            f"knotwork: warning: {len(tour.failures)} of {len(tour.checks)} checks failed: "
+            f"{failed}",
+            file=sys.stderr,
+        )
+        return 1
+    return 0
+
+
+def _render(derivation: Any, fmt: str, notation: str | None = None) -> str:
+    if fmt == "markdown":
+        return str(derivation.to_markdown(notation))
+    if fmt == "latex":
+        return str(derivation.to_latex(notation))
+    return str(derivation.to_text(notation))
+
+
+def _refuse_erratum(knots: Sequence[str], degree: int) -> None:
+    """The notes' misprinted knot vectors, given without ``--points``: say what is right."""
+    from . import symbolic
+
+    try:
+        exact = symbolic.check_knots(knots, degree)
+    except CurveError:
+        return  # the ordinary validation reports it
+    hit = symbolic._ERRATUM_INPUTS.get(exact)
+    if hit is None or hit[2] != degree:
+        return
+    kind, n_points, _ = hit
+    try:
+        symbolic.check_knots(exact, degree, n_control=n_points, kind=kind)  # type: ignore[arg-type]
+    except CurveError as exc:
+        raise CurveError(
+            f"{exc} (to use these knots anyway, as a general knot vector, pass --points "
+            f"{len(exact) - degree - 1})"
+        ) from None
+
+
+def _explain_basis(args: argparse.Namespace) -> int:
+    from . import explain, symbolic
+
+    kind: Kind | None
+    if args.knots is None:
+        if args.points is None:
+            raise _InputError("explain basis needs --points N (with --kind) or --knots ...")
+        kind = cast("Kind", args.kind or "clamped")
+        knots: Sequence[Any] = symbolic.knot_vector(kind, args.points, args.degree)
+        n_control = None
+    else:
+        knots = args.knots
+        kind = cast("Kind | None", args.kind)
+        n_control = args.points
+        if n_control is None and kind is None:
+            _refuse_erratum(args.knots, args.degree)
+    d = explain.basis(knots, args.degree, args.notation, n_control=n_control, kind=kind)
+    print(_render(d, args.format))
+    return 0
+
+
+def _explain_knots(args: argparse.Namespace) -> int:
+    from . import explain
+
+    d = explain.knots(args.kind, args.points, args.degree, args.notation)
+    print(_render(d, args.format))
+    return 0
+
+
+def _parse_points(tokens: Sequence[str]) -> list[Any]:
+    """``"0,0 1,2 3,0"`` (one argument or several) as points of exact strings."""
+    words = [w for token in tokens for w in token.split()]
+    if not words:
+        raise _InputError('--points needs at least one point, e.g. --points "0,0 1,2 3,0"')
+    points: list[Any] = []
+    for word in words:
+        coords = [c.strip() for c in word.split(",")]
+        if any(not c for c in coords):
+            raise _InputError(f"--points: {word!r} is not a point such as 1,2 or 1/2,3")
+        points.append(coords[0] if len(coords) == 1 else coords)
+    return points
+
+
+def _explain_de_casteljau(args: argparse.Namespace) -> int:
+    from . import explain
+
+    points = _parse_points(args.points)
+    blocks = [_render(explain.de_casteljau(points, u), args.format) for u in args.u]
+    print("\n\n".join(blocks))
+    return 0
+
+
+def _add_output_options(p: argparse.ArgumentParser, notation: bool = True) -> None:
+    if notation:
+        p.add_argument(
+            "--notation",
+            choices=("degree", "order"),
+            default="degree",
+            help="degree p (N_{i,p}, the default) or the notes' order k = p + 1 (N_{i,k})",
+        )
+    p.add_argument("--format", choices=_FORMATS, default="text", help="output format")
+
+
+def _add_explain(sub: Any) -> None:
+    ex = sub.add_parser(
+        "explain",
+        help="print a derivation step by step (basis, knots, de-casteljau)",
+        description="Print a derivation of the lecture notes step by step, exactly.",
+    )
+    what = ex.add_subparsers(dest="topic", required=True)
+
+    b = what.add_parser(
+        "basis",
+        help="the Cox-de Boor triangle and the curve's pieces",
+        description="The Cox-de Boor recursion in the notes' triangular scheme: every "
+        "basis function piece by piece, every 0/0 shown, then P(u) on each span. Give "
+        "--points (the knots of --kind, clamped by default) or the --knots themselves.",
+    )
+    b.add_argument("--degree", type=int, required=True, help="the degree p (order k = p + 1)")
+    b.add_argument("--points", type=int, help="the number of control points n + 1")
+    b.add_argument(
+        "--kind",
+        metavar="{clamped,unclamped,closed}",
+        help="the notes' uniform knot vector type: clamped (open, the default with "
+        "--points), unclamped (periodic), closed",
+    )
+    b.add_argument(
+        "--knots", nargs="+", metavar="U", help="the knots, exact: 0 0 1 2 3 3, 0.25, 1/3"
+    )
+    _add_output_options(b)
+    b.set_defaults(run=_explain_basis)
+
+    k = what.add_parser(
+        "knots",
+        help="how equation (1.3) or the periodic rule makes each knot",
+        description="How the notes' rule produces each knot of a uniform knot vector.",
+    )
+    k.add_argument(
+        "--kind",
+        required=True,
+        metavar="{clamped,unclamped,closed}",
+        help="clamped (the notes' open, non-periodic), unclamped (periodic), closed",
+    )
+    k.add_argument("--points", type=int, required=True, help="the number of control points")
+    k.add_argument("--degree", type=int, required=True)
+    _add_output_options(k)
+    k.set_defaults(run=_explain_knots)
+
+    c = what.add_parser(
+        "de-casteljau",
+        help="every level of de Casteljau's construction",
+        description="De Casteljau's construction at each u, every level, exact for exact input.",
+    )
+    c.add_argument(
+        "--points",
+        nargs="+",
+        required=True,
+        metavar="X,Y",
+        help='the control points, e.g. "0,0 1,2 3,0" (or 0 1 3 for a 1-D curve)',
+    )
+    c.add_argument("--u", nargs="+", required=True, metavar="U", help="parameters in [0, 1]")
+    _add_output_options(c, notation=False)
+    c.set_defaults(run=_explain_de_casteljau)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -60,6 +261,27 @@ def build_parser() -> argparse.ArgumentParser:
     info = sub.add_parser("info", help="describe a saved curve")
     info.add_argument("file")
     info.set_defaults(run=_info)
+
+    tour = sub.add_parser(
+        "tour",
+        help="write the lecture notes, made executable, as one HTML page",
+        description="Write one self-contained HTML page (DIR/index.html) that walks the "
+        "lecture notes in order: every exercise solved and checked, every figure drawn, "
+        "every property measured, the errata with the right values. Prints its path.",
+    )
+    tour.add_argument(
+        "--out",
+        default="knotwork-tour",
+        metavar="DIR",
+        help="the folder to write index.html into (default: ./knotwork-tour)",
+    )
+    tour.set_defaults(run=_tour)
+
+    _add_explain(sub)
+
+    from .studio.cli import add_parser as add_studio_parser
+
+    add_studio_parser(sub)
     return parser
 
 
@@ -68,7 +290,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         status: int = args.run(args)
-    except (CurveError, OSError) as exc:
+    except BrokenPipeError:  # ``knotwork explain ... | head``: the reader left
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 0
+    except (CurveError, OSError, _InputError) as exc:
         print(f"knotwork: error: {exc}", file=sys.stderr)
         return 2
     return status

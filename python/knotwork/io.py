@@ -6,8 +6,9 @@ Its minimal form is the B-spline as it stands::
      "control_points": [[0, 0], [1, 1], [2, 0], [3, 1]]}
 
 Optional fields: ``"format": "knotwork"``, ``"version": 1``, ``"kind"`` (``"bspline"``,
-the default, or ``"bezier"``, which takes only ``control_points``), ``"periodic"``
-(a closed B-spline) and ``"name"``. The JSON Schema ships with the package
+the default; ``"bezier"``, which takes only ``control_points``; ``"nurbs"``, which also
+takes ``"weights"``, one positive number per control point), ``"periodic"`` (a closed
+curve) and ``"name"``. The JSON Schema ships with the package
 (:func:`schema`). Unknown fields are an error, so that a typo is not silently ignored.
 """
 
@@ -21,12 +22,23 @@ from typing import Any, Union
 
 from .curves import Bezier, BSpline
 from .errors import CurveError, FormatError
+from .nurbs import NURBS
 
 __all__ = ["Curve", "dumps", "from_dict", "load", "loads", "save", "schema", "to_dict"]
 
-Curve = Union[BSpline, Bezier]
+Curve = Union[BSpline, Bezier, NURBS]
 
-_FIELDS = {"format", "version", "kind", "degree", "knots", "control_points", "periodic", "name"}
+_FIELDS = {
+    "format",
+    "version",
+    "kind",
+    "degree",
+    "knots",
+    "control_points",
+    "weights",
+    "periodic",
+    "name",
+}
 
 
 def schema() -> dict[str, Any]:
@@ -48,6 +60,18 @@ def to_dict(curve: Curve) -> dict[str, Any]:
     head: dict[str, Any] = {"format": "knotwork", "version": 1}
     if isinstance(curve, Bezier):
         return {**head, "kind": "bezier", "control_points": curve.control_points.tolist()}
+    if isinstance(curve, NURBS):
+        out = {
+            **head,
+            "kind": "nurbs",
+            "degree": curve.degree,
+            "knots": curve.knots.tolist(),
+            "control_points": curve.control_points.tolist(),
+            "weights": curve.weights.tolist(),
+        }
+        if curve.periodic:
+            out["periodic"] = True
+        return out
     if isinstance(curve, BSpline):
         out = {
             **head,
@@ -59,7 +83,7 @@ def to_dict(curve: Curve) -> dict[str, Any]:
         if curve.periodic:
             out["periodic"] = True
         return out
-    raise TypeError(f"curve must be a Bezier or a BSpline, got {type(curve).__name__}")
+    raise TypeError(f"curve must be a Bezier, BSpline or NURBS, got {type(curve).__name__}")
 
 
 def _require(condition: bool, message: str) -> None:
@@ -100,11 +124,14 @@ def from_dict(data: Any) -> Curve:
     name = data.get("name", "")
     _require(isinstance(name, str), f"name must be a string, got {name!r}")
     kind = data.get("kind", "bspline")
-    _require(kind in ("bspline", "bezier"), f"kind must be 'bspline' or 'bezier', got {kind!r}")
+    _require(
+        kind in ("bspline", "bezier", "nurbs"),
+        f"kind must be 'bspline', 'bezier' or 'nurbs', got {kind!r}",
+    )
     _require("control_points" in data, "control_points is required")
     _check_numbers("control_points", data["control_points"])
     if kind == "bezier":
-        extra = sorted({"degree", "knots", "periodic"} & set(data))
+        extra = sorted({"degree", "knots", "periodic", "weights"} & set(data))
         _require(not extra, f"a Bezier curve takes no {extra}: its knots are implied")
         return Bezier(data["control_points"])
     for field in ("degree", "knots"):
@@ -118,6 +145,14 @@ def from_dict(data: Any) -> Curve:
     _check_numbers("knots", data["knots"])
     periodic = data.get("periodic", False)
     _require(isinstance(periodic, bool), f"periodic must be true or false, got {periodic!r}")
+    if kind == "nurbs":
+        _require("weights" in data, "weights is required for a NURBS curve")
+        _require(isinstance(data["weights"], list), "weights must be a list of numbers")
+        _check_numbers("weights", data["weights"])
+        return NURBS(
+            data["knots"], data["control_points"], data["weights"], degree, periodic=periodic
+        )
+    _require("weights" not in data, "weights belong to kind 'nurbs', not to a B-spline")
     return BSpline(data["knots"], data["control_points"], degree, periodic=periodic)
 
 

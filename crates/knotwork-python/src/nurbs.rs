@@ -1,8 +1,419 @@
 //! Binding of rational curves (`knotwork::nurbs`).
 
+use crate::convert::{array1, array2, array3, core_err, points, Floats};
+use crate::{wrap_bspline, PyBSpline, PyKnotVector};
+use knotwork::nurbs::{Nurbs, RationalBezier};
+use knotwork::{Error, ErrorKind};
+use numpy::{
+    PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
+};
 use pyo3::prelude::*;
 
+/// A NURBS curve (see `knotwork.NURBS`).
+#[pyclass(frozen, module = "knotwork._core", name = "NURBSCore")]
+pub(crate) struct PyNurbs {
+    pub(crate) inner: Nurbs,
+}
+
+fn wrap(py: Python<'_>, r: knotwork::Result<Nurbs>) -> PyResult<PyNurbs> {
+    r.map(|inner| PyNurbs { inner })
+        .map_err(|e| core_err(py, e))
+}
+
+/// `(curve, removed, bound)` of a removal or reduction.
+type Removal = (PyNurbs, usize, f64);
+
+fn wrap_removal(
+    py: Python<'_>,
+    r: knotwork::Result<knotwork::nurbs::NurbsRemoval>,
+) -> PyResult<Removal> {
+    let r = r.map_err(|e| core_err(py, e))?;
+    Ok((PyNurbs { inner: r.curve }, r.removed, r.bound))
+}
+
+/// The first two coordinate axes of dimension `d`, scaled to unit length.
+fn default_plane(py: Python<'_>, d: usize) -> PyResult<(Vec<f64>, Vec<f64>)> {
+    if d < 2 {
+        return Err(core_err(
+            py,
+            Error::invalid(
+                "center",
+                ErrorKind::Shape,
+                format!("must have dimension at least 2 for a conic, got {d}"),
+            ),
+        ));
+    }
+    let (mut x, mut y) = (vec![0.0; d], vec![0.0; d]);
+    x[0] = 1.0;
+    y[1] = 1.0;
+    Ok((x, y))
+}
+
+type Plane<'py> = Option<(PyReadonlyArray1<'py, f64>, PyReadonlyArray1<'py, f64>)>;
+
+fn plane_axes(py: Python<'_>, d: usize, plane: &Plane<'_>) -> PyResult<(Vec<f64>, Vec<f64>)> {
+    match plane {
+        Some((x, y)) => Ok((x.floats("x_axis")?.to_vec(), y.floats("y_axis")?.to_vec())),
+        None => default_plane(py, d),
+    }
+}
+
+#[pymethods]
+impl PyNurbs {
+    #[new]
+    fn new(
+        py: Python<'_>,
+        knots: &PyKnotVector,
+        control_points: PyReadonlyArray2<'_, f64>,
+        weights: PyReadonlyArray1<'_, f64>,
+        degree: usize,
+        periodic: bool,
+    ) -> PyResult<Self> {
+        let (control, dim) = points(&control_points)?;
+        let w = weights.floats("weights")?.to_vec();
+        let kv = knots.inner.clone();
+        let r = if periodic {
+            Nurbs::new_periodic(kv, control, dim, w, degree)
+        } else {
+            Nurbs::new(kv, control, dim, w, degree)
+        };
+        wrap(py, r)
+    }
+
+    #[staticmethod]
+    fn closed(
+        py: Python<'_>,
+        control_points: PyReadonlyArray2<'_, f64>,
+        weights: PyReadonlyArray1<'_, f64>,
+        degree: usize,
+    ) -> PyResult<Self> {
+        let (control, dim) = points(&control_points)?;
+        let w = weights.floats("weights")?.to_vec();
+        wrap(py, Nurbs::closed(control, dim, w, degree))
+    }
+
+    #[staticmethod]
+    #[pyo3(signature = (bspline, weights=None))]
+    fn from_bspline(
+        py: Python<'_>,
+        bspline: &PyBSpline,
+        weights: Option<PyReadonlyArray1<'_, f64>>,
+    ) -> PyResult<Self> {
+        let w = match weights {
+            Some(w) => Some(w.floats("weights")?.to_vec()),
+            None => None,
+        };
+        wrap(py, Nurbs::from_bspline(&bspline.inner, w))
+    }
+
+    /// A circle in the plane of `plane = (x_axis, y_axis)` (perpendicular directions),
+    /// or of the first two coordinate axes.
+    #[staticmethod]
+    #[pyo3(signature = (center, radius, plane=None))]
+    fn circle(
+        py: Python<'_>,
+        center: PyReadonlyArray1<'_, f64>,
+        radius: f64,
+        plane: Plane<'_>,
+    ) -> PyResult<Self> {
+        let c = center.floats("center")?;
+        let (x, y) = plane_axes(py, c.len(), &plane)?;
+        wrap(py, Nurbs::circle_in_plane(c, radius, &x, &y))
+    }
+
+    #[staticmethod]
+    #[pyo3(signature = (center, radius, start, end, plane=None))]
+    fn arc(
+        py: Python<'_>,
+        center: PyReadonlyArray1<'_, f64>,
+        radius: f64,
+        start: f64,
+        end: f64,
+        plane: Plane<'_>,
+    ) -> PyResult<Self> {
+        let c = center.floats("center")?;
+        let (x, y) = plane_axes(py, c.len(), &plane)?;
+        wrap(py, Nurbs::arc_in_plane(c, radius, &x, &y, start, end))
+    }
+
+    /// The 2-D ellipse with semi-major axis vector `major_axis` and minor radius.
+    #[staticmethod]
+    fn ellipse(
+        py: Python<'_>,
+        center: PyReadonlyArray1<'_, f64>,
+        major_axis: PyReadonlyArray1<'_, f64>,
+        minor_radius: f64,
+    ) -> PyResult<Self> {
+        let pair = |a: &[f64], argument: &'static str| -> PyResult<[f64; 2]> {
+            <[f64; 2]>::try_from(a).map_err(|_| {
+                core_err(
+                    py,
+                    Error::invalid(
+                        argument,
+                        ErrorKind::Shape,
+                        format!(
+                            "must be 2-D for an ellipse with a scalar minor radius, got \
+                             dimension {} (pass the minor axis as a vector)",
+                            a.len()
+                        ),
+                    ),
+                )
+            })
+        };
+        let c = pair(center.floats("center")?, "center")?;
+        let a = pair(major_axis.floats("major_axis")?, "major_axis")?;
+        wrap(py, Nurbs::ellipse(c, a, minor_radius))
+    }
+
+    #[staticmethod]
+    fn ellipse_in_plane(
+        py: Python<'_>,
+        center: PyReadonlyArray1<'_, f64>,
+        major_axis: PyReadonlyArray1<'_, f64>,
+        minor_axis: PyReadonlyArray1<'_, f64>,
+    ) -> PyResult<Self> {
+        wrap(
+            py,
+            Nurbs::ellipse_in_plane(
+                center.floats("center")?,
+                major_axis.floats("major_axis")?,
+                minor_axis.floats("minor_axis")?,
+            ),
+        )
+    }
+
+    #[staticmethod]
+    fn elliptic_arc(
+        py: Python<'_>,
+        center: PyReadonlyArray1<'_, f64>,
+        x_axis: PyReadonlyArray1<'_, f64>,
+        y_axis: PyReadonlyArray1<'_, f64>,
+        start: f64,
+        end: f64,
+    ) -> PyResult<Self> {
+        wrap(
+            py,
+            Nurbs::elliptic_arc(
+                center.floats("center")?,
+                x_axis.floats("x_axis")?,
+                y_axis.floats("y_axis")?,
+                start,
+                end,
+            ),
+        )
+    }
+
+    #[getter]
+    fn knots(&self) -> PyKnotVector {
+        PyKnotVector {
+            inner: self.inner.knots().clone(),
+        }
+    }
+
+    #[getter]
+    fn control_points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let c = &self.inner;
+        array2(py, c.control_points().to_vec(), c.n_control(), c.dim())
+    }
+
+    #[getter]
+    fn weights<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        array1(py, self.inner.weights().to_vec())
+    }
+
+    #[getter]
+    fn degree(&self) -> usize {
+        self.inner.degree()
+    }
+
+    #[getter]
+    fn dim(&self) -> usize {
+        self.inner.dim()
+    }
+
+    #[getter]
+    fn periodic(&self) -> bool {
+        self.inner.is_periodic()
+    }
+
+    #[getter]
+    fn domain(&self) -> (f64, f64) {
+        self.inner.domain()
+    }
+
+    /// The homogeneous B-spline on `(w_i P_i, w_i)`.
+    fn homogeneous(&self) -> PyBSpline {
+        PyBSpline {
+            inner: self.inner.homogeneous().clone(),
+        }
+    }
+
+    fn is_polynomial(&self) -> bool {
+        self.inner.is_polynomial()
+    }
+
+    fn to_bspline(&self, py: Python<'_>) -> PyResult<PyBSpline> {
+        wrap_bspline(py, self.inner.to_bspline())
+    }
+
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        u: PyReadonlyArray1<'_, f64>,
+        extrapolate: bool,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let us = u.floats("u")?;
+        let c = &self.inner;
+        let mut out = vec![0.0; us.len() * c.dim()];
+        py.detach(|| c.evaluate_into(us, &mut out, extrapolate))
+            .map_err(|e| core_err(py, e))?;
+        array2(py, out, us.len(), c.dim())
+    }
+
+    fn derivatives<'py>(
+        &self,
+        py: Python<'py>,
+        u: PyReadonlyArray1<'_, f64>,
+        order: usize,
+        extrapolate: bool,
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let us = u.floats("u")?;
+        let c = &self.inner;
+        let mut out = vec![0.0; (order + 1) * us.len() * c.dim()];
+        py.detach(|| c.derivatives_into(us, order, &mut out, extrapolate))
+            .map_err(|e| core_err(py, e))?;
+        array3(py, out, [order + 1, us.len(), c.dim()])
+    }
+
+    fn insert_knot(&self, py: Python<'_>, u: f64, times: usize) -> PyResult<Self> {
+        wrap(py, self.inner.insert_knot(u, times))
+    }
+
+    fn refine(&self, py: Python<'_>, knots: PyReadonlyArray1<'_, f64>) -> PyResult<Self> {
+        let x = knots.floats("knots")?;
+        wrap(py, self.inner.refine(x))
+    }
+
+    fn remove_knot(&self, py: Python<'_>, u: f64, times: usize, tol: f64) -> PyResult<Removal> {
+        wrap_removal(py, self.inner.remove_knot(u, times, tol))
+    }
+
+    fn simplify(&self, py: Python<'_>, tol: f64) -> PyResult<Removal> {
+        wrap_removal(py, self.inner.simplify(tol))
+    }
+
+    fn reduce(&self, py: Python<'_>, tol: f64) -> PyResult<Removal> {
+        wrap_removal(py, self.inner.reduce(tol))
+    }
+
+    /// `[(start, end, segment)]`, each segment a NURBS curve on Bezier knots `[0, 1]`.
+    fn to_beziers(&self, py: Python<'_>) -> PyResult<Vec<(f64, f64, Self)>> {
+        let segments = self.inner.to_beziers().map_err(|e| core_err(py, e))?;
+        Ok(segments
+            .into_iter()
+            .map(|s| {
+                (
+                    s.start,
+                    s.end,
+                    PyNurbs {
+                        inner: s.curve.to_nurbs(),
+                    },
+                )
+            })
+            .collect())
+    }
+
+    /// Joins single-segment curves (rational Bezier curves) into one NURBS curve.
+    #[staticmethod]
+    #[pyo3(signature = (curves, breaks, tol))]
+    fn from_beziers(
+        py: Python<'_>,
+        curves: Vec<PyRef<'_, PyNurbs>>,
+        breaks: Option<PyReadonlyArray1<'_, f64>>,
+        tol: f64,
+    ) -> PyResult<Self> {
+        let mut beziers: Vec<RationalBezier> = Vec::with_capacity(curves.len());
+        for (i, c) in curves.iter().enumerate() {
+            let mut segments = c.inner.to_beziers().map_err(|e| core_err(py, e))?;
+            if segments.len() != 1 {
+                return Err(core_err(
+                    py,
+                    Error::invalid(
+                        "curves",
+                        ErrorKind::Knot,
+                        format!(
+                            "must each be a single rational Bezier segment: curves[{i}] has \
+                             {} segments",
+                            segments.len()
+                        ),
+                    ),
+                ));
+            }
+            beziers.push(segments.remove(0).curve);
+        }
+        let b = match &breaks {
+            Some(b) => Some(b.floats("breaks")?),
+            None => None,
+        };
+        wrap(py, Nurbs::from_beziers(&beziers, b, tol))
+    }
+
+    fn elevate(&self, py: Python<'_>, times: usize) -> PyResult<Self> {
+        wrap(py, self.inner.elevate(times))
+    }
+
+    fn clamped_form(&self, py: Python<'_>) -> PyResult<Self> {
+        wrap(py, self.inner.clamped_form())
+    }
+
+    fn split(&self, py: Python<'_>, u: f64) -> PyResult<(Self, Self)> {
+        let (a, b) = self.inner.split(u).map_err(|e| core_err(py, e))?;
+        Ok((PyNurbs { inner: a }, PyNurbs { inner: b }))
+    }
+
+    fn subcurve(&self, py: Python<'_>, u0: f64, u1: f64) -> PyResult<Self> {
+        wrap(py, self.inner.subcurve(u0, u1))
+    }
+
+    fn reversed(&self) -> Self {
+        PyNurbs {
+            inner: self.inner.reversed(),
+        }
+    }
+
+    fn reparametrized(&self, py: Python<'_>, start: f64, end: f64) -> PyResult<Self> {
+        wrap(py, self.inner.reparametrized(start, end))
+    }
+
+    /// `x -> matrix x + offset` with `matrix` of shape `(out_dim, dim)`.
+    fn transformed(
+        &self,
+        py: Python<'_>,
+        matrix: PyReadonlyArray2<'_, f64>,
+        offset: PyReadonlyArray1<'_, f64>,
+    ) -> PyResult<Self> {
+        let out_dim = matrix.shape()[0];
+        let m = matrix.as_slice().map_err(|_| {
+            core_err(
+                py,
+                Error::invalid(
+                    "matrix",
+                    ErrorKind::Shape,
+                    "must be a C-contiguous float64 array",
+                ),
+            )
+        })?;
+        let off = offset.floats("offset")?;
+        wrap(py, self.inner.transformed(m, out_dim, off))
+    }
+
+    fn join(&self, py: Python<'_>, other: &PyNurbs, tol: f64) -> PyResult<Self> {
+        wrap(py, self.inner.join(&other.inner, tol))
+    }
+}
+
 /// Adds the NURBS classes to the module.
-pub(crate) fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyNurbs>()?;
     Ok(())
 }

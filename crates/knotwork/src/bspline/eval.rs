@@ -82,11 +82,18 @@ impl BSpline {
         if !self.periodic {
             return u;
         }
+        // [a, b): the end of the period is its start again (this matters for degree 0,
+        // whose closed curve jumps there).
         let (a, b) = self.domain();
-        if (a..=b).contains(&u) {
+        if a <= u && u < b {
             return u;
         }
-        a + (u - a).rem_euclid(b - a)
+        let w = a + (u - a).rem_euclid(b - a);
+        if w < b {
+            w
+        } else {
+            a
+        }
     }
 
     fn cursor(&self) -> SpanCursor {

@@ -2,18 +2,23 @@
 //!
 //! The notes write the uniform cubic as `P(u) = [u^3 u^2 u 1] M [p_i ..]^T` on one span;
 //! generalised to any degree and knots, each non-empty span `[t_k, t_{k+1})` carries the
-//! coefficients of its polynomial in the local parameter `s = (u - t_k) / (t_{k+1} - t_k)`,
-//! `P(u) = sum_j c_{k,j} s^j` with `c_{k,j} = P^{(j)}(t_k+) h^j / j!` (Taylor at the span
-//! start, the derivatives from A2.3), and a point costs one span lookup and `degree`
-//! multiply-adds per coordinate (Horner). Used for low degrees, where the power form on
-//! `s in [0, 1]` is well conditioned (the tests hold it to the basis path at 1e-13).
+//! coefficients of its polynomial in the local parameter `s = (u - m_k) / h_k` about the
+//! span's midpoint `m_k`, `P(u) = sum_j c_{k,j} s^j` with `c_{k,j} = P^{(j)}(m_k) h^j / j!`
+//! (Taylor, the derivatives from A2.3), and a point costs one span lookup and `degree`
+//! multiply-adds per coordinate (Horner). Expanding about the midpoint keeps `|s| <= 1/2`
+//! on the span, which bounds the rounding of Horner's sum by `sum_j |c_j| 2^-j` instead of
+//! `sum_j |c_j|` (an expansion about the span start loses up to `2^p` more near the
+//! span's end). Used for low degrees, where this form is well conditioned (the tests hold
+//! it to the basis path).
 
 use super::BSpline;
 use crate::basis::{derivatives_into, BasisScratch};
 use crate::knots::SpanCursor;
 
-/// Highest degree evaluated through the power form.
-pub(crate) const MAX_POLY_DEGREE: usize = 5;
+/// Highest degree evaluated through the power form. Above it the power form's rounding,
+/// `sum_j |c_j| 2^-j`, can exceed de Boor's `sum_i |N_i P_i|` by more than the 1e-13
+/// the paths must agree to (seen for degree-4 derivative curves with short spans).
+pub(crate) const MAX_POLY_DEGREE: usize = 3;
 /// Highest dimension with a specialised kernel.
 const MAX_FIXED_DIM: usize = 4;
 /// Coefficients of one span in the specialised kernels.
@@ -24,6 +29,7 @@ const BLOCK: usize = (MAX_POLY_DEGREE + 1) * MAX_FIXED_DIM;
 struct SpanPoly {
     start: f64,
     end: f64,
+    mid: f64,
     inv_h: f64,
     c: [f64; BLOCK],
 }
@@ -120,7 +126,8 @@ impl PolyForm {
                 continue;
             }
             inv_h[idx] = 1.0 / h;
-            derivatives_into(t, k, t[k], p, p, &mut ders, &mut scratch);
+            let mid = 0.5 * (t[k] + t[k + 1]);
+            derivatives_into(t, k, mid, p, p, &mut ders, &mut scratch);
             // c_j = h^j / j! * sum_r N^{(j)}_{k-p+r}(t_k) P_{k-p+r}
             let mut scale = 1.0;
             for j in 0..q {
@@ -146,6 +153,7 @@ impl PolyForm {
                     SpanPoly {
                         start: starts[idx],
                         end: ends[idx],
+                        mid: 0.5 * (starts[idx] + ends[idx]),
                         inv_h: inv_h[idx],
                         c,
                     }
@@ -206,6 +214,12 @@ impl PolyForm {
         )
     }
 
+    /// The midpoint of span `idx`, the origin of its local parameter.
+    #[inline(always)]
+    fn mid(&self, idx: usize) -> f64 {
+        0.5 * (self.starts[idx] + self.ends[idx])
+    }
+
     /// The span of `u`: the previous one if it still holds `u` (sorted parameters),
     /// else the bucket lookup.
     #[inline(always)]
@@ -231,12 +245,12 @@ impl PolyForm {
         for (&u, o) in us.iter().zip(out.chunks_exact_mut(D)) {
             let u = wrap(u);
             let sp = &self.spans[self.locate(u, &mut last)];
-            let s = (u - sp.start) * sp.inv_h;
+            let s = (u - sp.mid) * sp.inv_h;
             let mut acc = [0.0; D];
             acc.copy_from_slice(&sp.c[P * D..(P + 1) * D]);
             for j in (0..P).rev() {
-                for k in 0..D {
-                    acc[k] = acc[k] * s + sp.c[j * D + k];
+                for (a, &c) in acc.iter_mut().zip(&sp.c[j * D..(j + 1) * D]) {
+                    *a = *a * s + c;
                 }
             }
             o.copy_from_slice(&acc);
@@ -250,7 +264,7 @@ impl PolyForm {
         for (&u, o) in us.iter().zip(out.chunks_exact_mut(d)) {
             let u = wrap(u);
             let idx = cursor.find(knots, u) - p;
-            let s = (u - self.starts[idx]) * self.inv_h[idx];
+            let s = (u - self.mid(idx)) * self.inv_h[idx];
             let c = &self.coeffs[idx * (p + 1) * d..][..(p + 1) * d];
             o.copy_from_slice(&c[p * d..]);
             for j in (0..p).rev() {
@@ -279,7 +293,7 @@ impl PolyForm {
         for (row, &u) in us.iter().enumerate() {
             let u = wrap(u);
             let idx = cursor.find(knots, u) - p;
-            let s = (u - self.starts[idx]) * self.inv_h[idx];
+            let s = (u - self.mid(idx)) * self.inv_h[idx];
             let c = &self.coeffs[idx * (p + 1) * d..][..(p + 1) * d];
             let mut hk = 1.0;
             for k in 0..=top {

@@ -1,0 +1,109 @@
+//! Flattening: a polyline within a chordal tolerance.
+//!
+//! Two proven bounds decide how a Bezier part is cut, and the part is halved (de
+//! Casteljau) only while neither allows a few chords:
+//!
+//! - the convex hull bound: if every control point lies within `tol` of the chord, so
+//!   does every point of the part (it lies in the hull of its control points, and the
+//!   distance to a segment is convex, so its maximum over the hull is at a vertex;
+//!   Lane & Riesenfeld, IEEE PAMI 2 (1980)); this is the test for rational parts;
+//! - the second-difference bound of a polynomial part of degree `n`: on `N` equal
+//!   parameter steps each point lies within `n (n - 1) max_i |p_i - 2 p_{i+1} +
+//!   p_{i+2}| / (8 N^2)` of the chord's point at the same parameter (Filip, Magedson &
+//!   Markot, "Surface algorithms using bounds on derivatives", CAGD 3 (1986), from
+//!   `|C - L| <= h^2 max |C''| / 8`), so the smallest `N` with that bound `<= tol`
+//!   meets `tol`; it is used when `N <= 16`, else the part is halved, which keeps the
+//!   steps adaptive to where the curve bends.
+//!
+//! Every vertex is a point of the curve, with its parameter; the maximum distance of
+//! the curve from its polyline is at most `tol` by either bound.
+
+use super::piece::{Piece, Work};
+use super::{check_tol, ParamCurve};
+use crate::error::Result;
+
+/// Halvings of one piece at most: the bound is met long before for any `tol` above
+/// the rounding level of the coordinates.
+const MAX_DEPTH: usize = 50;
+/// Equal steps used at most instead of halving.
+const MAX_UNIFORM: usize = 16;
+
+/// The number of equal steps after which the second-difference bound is `<= tol`
+/// (`usize::MAX` for rational parts, which it does not cover).
+fn uniform_steps(p: &Piece, tol: f64) -> usize {
+    let (n, d) = (p.degree(), p.dim());
+    if p.is_rational() {
+        return usize::MAX;
+    }
+    if n < 2 {
+        return 1;
+    }
+    let mut m: f64 = 0.0;
+    for i in 0..=n - 2 {
+        let mut s = 0.0;
+        for c in 0..d {
+            let x = p.ctrl(i, c) - 2.0 * p.ctrl(i + 1, c) + p.ctrl(i + 2, c);
+            s += x * x;
+        }
+        m = m.max(s.sqrt());
+    }
+    let steps = ((n * (n - 1)) as f64 * m / (8.0 * tol)).sqrt().ceil();
+    if steps.is_finite() && steps <= MAX_UNIFORM as f64 {
+        (steps as usize).max(1)
+    } else {
+        usize::MAX
+    }
+}
+
+/// A polyline through points of a curve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Polyline {
+    /// The vertices, flat, `dim` per point.
+    pub points: Vec<f64>,
+    /// The curve parameter of each vertex, increasing.
+    pub u: Vec<f64>,
+}
+
+pub(crate) fn flatten<C: ParamCurve + ?Sized>(curve: &C, tol: f64) -> Result<Polyline> {
+    check_tol("tol", tol)?;
+    let d = curve.dim();
+    let pieces = curve.pieces()?;
+    let mut out = Polyline {
+        points: Vec::new(),
+        u: Vec::new(),
+    };
+    let mut pt = vec![0.0; d];
+    let mut work = Work::default();
+    pieces[0].ctrl_into(0, &mut pt);
+    out.points.extend_from_slice(&pt);
+    out.u.push(pieces[0].start);
+    for piece in pieces {
+        let mut stack = vec![(piece, 0usize)];
+        while let Some((p, depth)) = stack.pop() {
+            if depth >= MAX_DEPTH || p.flatness() <= tol {
+                p.ctrl_into(p.degree(), &mut pt);
+                out.points.extend_from_slice(&pt);
+                out.u.push(p.end);
+                continue;
+            }
+            let steps = uniform_steps(&p, tol);
+            if steps <= MAX_UNIFORM {
+                for k in 1..=steps {
+                    let t = k as f64 / steps as f64;
+                    if k == steps {
+                        p.ctrl_into(p.degree(), &mut pt);
+                    } else {
+                        p.point(t, &mut work, &mut pt);
+                    }
+                    out.points.extend_from_slice(&pt);
+                    out.u.push(p.global(t));
+                }
+            } else {
+                let (l, r) = p.split(0.5);
+                stack.push((r, depth + 1));
+                stack.push((l, depth + 1));
+            }
+        }
+    }
+    Ok(out)
+}

@@ -1,0 +1,790 @@
+//! Intersections: curve with curve, a 2-D curve with itself, a curve with a line or
+//! a plane.
+//!
+//! **Curve with curve.** Bezier subdivision (Lane & Riesenfeld 1980; Sederberg &
+//! Nishita, "Curve intersection using Bezier clipping", CAD 22 (1990), 1, for the
+//! subdivision variant): every pair of pieces whose control-point boxes, grown by
+//! `tol`, overlap is halved (each piece that is not yet flat) until both pieces lie
+//! within `tol` of their chords; a pair whose chords come within `tol` plus the two
+//! flatness bounds of each other is a candidate, started from the chords' closest
+//! points. Pieces whose boxes are apart by more than `tol` cannot meet (convex hull
+//! property), so no intersection farther than `tol` from both curves is lost, and
+//! a tangential touch, where the curves stay within `tol` of each other over a
+//! stretch, gives a run of candidates instead of none. Each candidate is refined by
+//! Gauss-Newton on `C_1(s) - C_2(t) = 0` (Newton's method in 2-D), clamped to the
+//! domains; in 2-D, where the tangents are nearly parallel, also by Newton on the
+//! tangency system `(C_2 - C_1) . C_1' = 0`, `C_1' x C_2' = 0`, which is regular at a
+//! touch (where the first system is singular) when the curvatures differ. Refined
+//! points with `|C_1(s) - C_2(t)| <= tol` are kept, and two of them are one
+//! intersection when the curves stay within `tol` of each other along the straight
+//! path between their parameters (checked at three points): the duplicates of one
+//! crossing and the run of one touch merge, into the one with the smallest gap.
+//! If the subdivision of one pair of pieces passes a budget of pairs, the curves
+//! coincide along a stretch there (infinitely many intersections) and the call fails.
+//!
+//! **Self-intersections (2-D).** The pairs of distinct pieces as above, and inside a
+//! piece: a piece whose hodograph directions `p_j - p_i` (`j > i`; for rational pieces
+//! these hold the derivative's direction too: Floater, "Derivatives of rational Bezier
+//! curves", CAGD 9 (1992)) lie in an open half-plane is monotone along a direction,
+//! so it has no self-intersection; otherwise it is halved and its halves are
+//! intersected with each other. Solutions on the diagonal `u = v` (the joints of
+//! adjacent parts, cusps) are dropped.
+//!
+//! **Line and plane.** The signed distance `f(u) = n . (C(u) - q)` is itself a
+//! B-spline (rational with the curve), whose Bezier coefficients are `n . (p_i - q)`
+//! (times `w_i`): its sign changes are its roots (see `roots`), and its local extrema
+//! with `|f| <= tol` are the tangential touches (roots of `f'`); they are merged as
+//! above.
+
+use super::piece::{bernstein_mul, Piece, PieceEval};
+use super::roots::{derivative, eval, sign_change_roots};
+use super::{check_dim, check_tol, dot, norm, ParamCurve};
+use crate::error::{Error, ErrorKind, Result};
+
+/// One intersection of two curves (or of a curve with itself).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CurveIntersection {
+    /// The parameter on the first curve.
+    pub u: f64,
+    /// The parameter on the second curve (for a self-intersection `v > u`).
+    pub v: f64,
+    /// The point, `C_1(u)`; `|C_1(u) - C_2(v)| <= tol`.
+    pub point: Vec<f64>,
+}
+
+/// One intersection of a curve with a line `q + t d`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineIntersection {
+    /// The curve parameter.
+    pub u: f64,
+    /// The line parameter of the point's projection: `t = d . (C(u) - q) / |d|^2`.
+    pub t: f64,
+    /// The point `C(u)`, within `tol` of the line.
+    pub point: Vec<f64>,
+}
+
+/// One intersection of a curve with a plane.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlaneIntersection {
+    /// The curve parameter.
+    pub u: f64,
+    /// The point `C(u)`, within `tol` of the plane.
+    pub point: Vec<f64>,
+}
+
+/// Pairs examined at most, per pair of pieces, before the curves are declared
+/// coincident there.
+const MAX_PAIRS: usize = 100_000;
+/// Halvings of a pair at most (parameter widths `2^-52` of a piece).
+const MAX_DEPTH: usize = 52;
+/// Halvings of a piece in the search for its own loops.
+const MAX_SELF_DEPTH: usize = 24;
+
+// ---------------------------------------------------------------------------------
+// Line and plane
+// ---------------------------------------------------------------------------------
+
+pub(crate) fn intersect_line<C: ParamCurve + ?Sized>(
+    curve: &C,
+    point: &[f64],
+    direction: &[f64],
+    tol: f64,
+) -> Result<Vec<LineIntersection>> {
+    check_dim("intersect_line", curve.dim(), &[2])?;
+    check_tol("tol", tol)?;
+    check_vector("point", point, 2)?;
+    check_vector("direction", direction, 2)?;
+    let len = norm(direction);
+    if len == 0.0 {
+        return Err(Error::invalid(
+            "direction",
+            ErrorKind::Parameter,
+            "must be a non-zero vector, got [0, 0]",
+        ));
+    }
+    let n = [-direction[1] / len, direction[0] / len];
+    let hits = hyperplane(curve, point, &n, tol, "line")?;
+    Ok(hits
+        .into_iter()
+        .map(|(u, p)| {
+            let t =
+                (direction[0] * (p[0] - point[0]) + direction[1] * (p[1] - point[1])) / (len * len);
+            LineIntersection { u, t, point: p }
+        })
+        .collect())
+}
+
+pub(crate) fn intersect_plane<C: ParamCurve + ?Sized>(
+    curve: &C,
+    point: &[f64],
+    normal: &[f64],
+    tol: f64,
+) -> Result<Vec<PlaneIntersection>> {
+    check_dim("intersect_plane", curve.dim(), &[3])?;
+    check_tol("tol", tol)?;
+    check_vector("point", point, 3)?;
+    check_vector("normal", normal, 3)?;
+    let len = norm(normal);
+    if len == 0.0 {
+        return Err(Error::invalid(
+            "normal",
+            ErrorKind::Parameter,
+            "must be a non-zero vector, got [0, 0, 0]",
+        ));
+    }
+    let n: Vec<f64> = normal.iter().map(|x| x / len).collect();
+    Ok(hyperplane(curve, point, &n, tol, "plane")?
+        .into_iter()
+        .map(|(u, point)| PlaneIntersection { u, point })
+        .collect())
+}
+
+fn check_vector(argument: &'static str, v: &[f64], dim: usize) -> Result<()> {
+    if v.len() != dim {
+        return Err(Error::LengthMismatch {
+            argument,
+            expected: dim,
+            got: v.len(),
+        });
+    }
+    crate::error::check_finite(argument, v)
+}
+
+/// The parameters and points where `f(u) = n . (C(u) - q)` (unit `n`) vanishes or
+/// touches zero within `tol`.
+fn hyperplane<C: ParamCurve + ?Sized>(
+    curve: &C,
+    q: &[f64],
+    n: &[f64],
+    tol: f64,
+    what: &str,
+) -> Result<Vec<(f64, Vec<f64>)>> {
+    let d = curve.dim();
+    let pieces = curve.pieces()?;
+    let offset = -dot(n, q);
+    let mut eval_c = PieceEval::new(&pieces);
+    let mut pt = vec![0.0; d];
+    let mut f_at = |u: f64, pt: &mut [f64]| {
+        eval_c.derivs(u, 0, pt);
+        dot(n, pt) + offset
+    };
+    // (u, is an extremum of f)
+    let mut cands: Vec<(f64, bool)> = Vec::new();
+    let mut coeffs = Vec::new();
+    let mut ts = Vec::new();
+    let mut scratch = Vec::new();
+    for piece in &pieces {
+        piece.affine_numerator(n, offset, &mut coeffs);
+        ts.clear();
+        let lies_along = || {
+            Error::invalid(
+                "curve",
+                ErrorKind::Parameter,
+                format!(
+                    "must not lie along the {what} (infinitely many intersections): it does on \
+                     [{}, {}] within tol = {tol}",
+                    piece.start, piece.end
+                ),
+            )
+        };
+        sign_change_roots(&coeffs, &mut ts).map_err(|_| lies_along())?;
+        cands.extend(ts.iter().map(|&t| (piece.global(t), false)));
+        // Touches: extrema of f (roots of the numerator of f') within tol of zero.
+        let dnum = if piece.is_rational() {
+            let w: Vec<f64> = (0..=piece.degree())
+                .map(|i| piece.homogeneous()[i * (d + 1) + d])
+                .collect();
+            let a = bernstein_mul(&derivative(&coeffs), &w);
+            let b = bernstein_mul(&coeffs, &derivative(&w));
+            a.iter().zip(&b).map(|(x, y)| x - y).collect()
+        } else {
+            derivative(&coeffs)
+        };
+        ts.clear();
+        ts.push(0.0);
+        ts.push(1.0);
+        if sign_change_roots(&dnum, &mut ts).is_err() {
+            // f constant on the piece.
+            if eval(&coeffs, 0.0, &mut scratch).abs() <= tol {
+                return Err(lies_along());
+            }
+            continue;
+        }
+        for &t in &ts {
+            let u = piece.global(t);
+            if f_at(u, &mut pt).abs() <= tol {
+                cands.push((u, t > 0.0 && t < 1.0));
+            }
+        }
+    }
+    cands.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // Merge the candidates of one contact: |f| <= tol along the way between them. The
+    // contact is the extremum of f if there is one (a double root is located far more
+    // accurately as a simple root of f' than as a root of f), else the smallest |f|.
+    let mut groups: Vec<(f64, bool, f64)> = Vec::new(); // (u, extremum, |f|)
+    for &(u, ext) in &cands {
+        let fu = f_at(u, &mut pt).abs();
+        if let Some(last) = groups.last_mut() {
+            let u0 = last.0;
+            let same = u == u0
+                || (1..=3).all(|k| f_at(u0 + (u - u0) * k as f64 / 4.0, &mut pt).abs() <= tol);
+            if same {
+                if (ext, -fu) > (last.1, -last.2) {
+                    *last = (u, ext, fu);
+                }
+                continue;
+            }
+        }
+        groups.push((u, ext, fu));
+    }
+    Ok(groups
+        .into_iter()
+        .map(|(u, _, _)| {
+            let mut p = vec![0.0; d];
+            f_at(u, &mut p);
+            (u, p)
+        })
+        .collect())
+}
+
+// ---------------------------------------------------------------------------------
+// Curve with curve
+// ---------------------------------------------------------------------------------
+
+pub(crate) fn intersect<A, B>(a: &A, b: &B, tol: f64) -> Result<Vec<CurveIntersection>>
+where
+    A: ParamCurve + ?Sized,
+    B: ParamCurve + ?Sized,
+{
+    check_tol("tol", tol)?;
+    let d = a.dim();
+    if b.dim() != d {
+        return Err(Error::invalid(
+            "other",
+            ErrorKind::Shape,
+            format!(
+                "must have the curve's dimension {d} to be intersected with it, got dimension {}",
+                b.dim()
+            ),
+        ));
+    }
+    if d < 2 {
+        return Err(Error::invalid(
+            "curve",
+            ErrorKind::Shape,
+            format!("must have dimension 2 or more for intersections, got dimension {d}"),
+        ));
+    }
+    let pa = a.pieces()?;
+    let pb = b.pieces()?;
+    let mut search = Search::new(d, tol);
+    for x in &pa {
+        for y in &pb {
+            search.push(x.clone(), y.clone());
+        }
+    }
+    search.run()?;
+    let solver = Solver {
+        a: &pa,
+        b: &pb,
+        da: a.domain(),
+        db: b.domain(),
+        d,
+        tol,
+    };
+    Ok(solver.solve(&search.leaves, None))
+}
+
+pub(crate) fn self_intersections<C: ParamCurve + ?Sized>(
+    curve: &C,
+    tol: f64,
+) -> Result<Vec<CurveIntersection>> {
+    check_dim("self_intersections", curve.dim(), &[2])?;
+    check_tol("tol", tol)?;
+    let pieces = curve.pieces()?;
+    let mut search = Search::new(2, tol);
+    for (i, x) in pieces.iter().enumerate() {
+        for y in &pieces[i + 1..] {
+            search.push(x.clone(), y.clone());
+        }
+        let mut stack = vec![(x.clone(), 0usize)];
+        while let Some((p, depth)) = stack.pop() {
+            if depth >= MAX_SELF_DEPTH || monotone(&p) {
+                continue;
+            }
+            let (l, r) = p.split(0.5);
+            search.push(l.clone(), r.clone());
+            stack.push((l, depth + 1));
+            stack.push((r, depth + 1));
+        }
+    }
+    search.run()?;
+    let domain = curve.domain();
+    let solver = Solver {
+        a: &pieces,
+        b: &pieces,
+        da: domain,
+        db: domain,
+        d: 2,
+        tol,
+    };
+    let period = if curve.is_closed() {
+        Some(domain.1 - domain.0)
+    } else {
+        None
+    };
+    Ok(solver.solve(&search.leaves, Some(period)))
+}
+
+/// Whether every direction `p_j - p_i`, `j > i`, of a 2-D piece lies in one open
+/// half-plane (the largest angular gap between them exceeds pi).
+fn monotone(p: &Piece) -> bool {
+    let n = p.degree();
+    let mut angles = Vec::with_capacity(n * (n + 1) / 2);
+    for i in 0..n {
+        for j in i + 1..=n {
+            let (x, y) = (p.ctrl(j, 0) - p.ctrl(i, 0), p.ctrl(j, 1) - p.ctrl(i, 1));
+            if x != 0.0 || y != 0.0 {
+                angles.push(y.atan2(x));
+            }
+        }
+    }
+    if angles.is_empty() {
+        return true;
+    }
+    angles.sort_by(f64::total_cmp);
+    let mut gap = angles[0] + std::f64::consts::TAU - angles[angles.len() - 1];
+    for w in angles.windows(2) {
+        gap = gap.max(w[1] - w[0]);
+    }
+    gap > std::f64::consts::PI * (1.0 + 1e-12)
+}
+
+/// The subdivision search for candidate parameter pairs.
+struct Search {
+    d: usize,
+    tol: f64,
+    roots: Vec<(Piece, Piece)>,
+    stack: Vec<(Piece, Piece, usize)>,
+    leaves: Vec<(f64, f64)>,
+    lo: [Vec<f64>; 2],
+    hi: [Vec<f64>; 2],
+}
+
+impl Search {
+    fn new(d: usize, tol: f64) -> Self {
+        Search {
+            d,
+            tol,
+            roots: Vec::new(),
+            stack: Vec::new(),
+            leaves: Vec::new(),
+            lo: [vec![0.0; d], vec![0.0; d]],
+            hi: [vec![0.0; d], vec![0.0; d]],
+        }
+    }
+
+    fn push(&mut self, a: Piece, b: Piece) {
+        self.roots.push((a, b));
+    }
+
+    /// Searches every pair pushed, each with its own budget.
+    fn run(&mut self) -> Result<()> {
+        for (a, b) in std::mem::take(&mut self.roots) {
+            self.stack.push((a, b, 0));
+            self.drain()?;
+        }
+        Ok(())
+    }
+
+    fn drain(&mut self) -> Result<()> {
+        let (d, tol) = (self.d, self.tol);
+        let mut count = 0usize;
+        let mut buf = vec![0.0; 4 * d];
+        while let Some((a, b, depth)) = self.stack.pop() {
+            count += 1;
+            if count > MAX_PAIRS {
+                return Err(Error::invalid(
+                    "other",
+                    ErrorKind::Parameter,
+                    format!(
+                        "must not coincide with the curve along a stretch (infinitely many \
+                         intersections): the curves stay within tol = {tol} of each other near \
+                         u = {}, v = {}",
+                        a.start, b.start
+                    ),
+                ));
+            }
+            let [lo0, lo1] = &mut self.lo;
+            let [hi0, hi1] = &mut self.hi;
+            a.ctrl_box(lo0, hi0);
+            b.ctrl_box(lo1, hi1);
+            if (0..d).any(|c| lo0[c] > hi1[c] + tol || lo1[c] > hi0[c] + tol) {
+                continue;
+            }
+            let (fa, fb) = (a.flatness(), b.flatness());
+            if (fa <= tol && fb <= tol) || depth >= MAX_DEPTH {
+                let (p1, rest) = buf.split_at_mut(d);
+                let (q1, rest) = rest.split_at_mut(d);
+                let (p2, q2) = rest.split_at_mut(d);
+                a.ctrl_into(0, p1);
+                a.ctrl_into(a.degree(), q1);
+                b.ctrl_into(0, p2);
+                b.ctrl_into(b.degree(), q2);
+                let (s, t, dist) = segments_closest(p1, q1, p2, q2);
+                if dist <= tol + fa + fb {
+                    self.leaves.push((a.global(s), b.global(t)));
+                }
+                continue;
+            }
+            // A flat piece is still halved while it is the larger of the two, so that
+            // the boxes stay comparable and keep culling (a long straight piece's box
+            // would otherwise overlap every part of the other curve).
+            let (ea, eb) = (extent(lo0, hi0), extent(lo1, hi1));
+            match (fa > tol || ea > eb, fb > tol || eb > ea) {
+                (true, true) => {
+                    let (a0, a1) = a.split(0.5);
+                    let (b0, b1) = b.split(0.5);
+                    self.stack.push((a0.clone(), b0.clone(), depth + 1));
+                    self.stack.push((a0, b1.clone(), depth + 1));
+                    self.stack.push((a1.clone(), b0, depth + 1));
+                    self.stack.push((a1, b1, depth + 1));
+                }
+                (true, false) | (false, false) => {
+                    let (a0, a1) = a.split(0.5);
+                    self.stack.push((a0, b.clone(), depth + 1));
+                    self.stack.push((a1, b, depth + 1));
+                }
+                _ => {
+                    let (b0, b1) = b.split(0.5);
+                    self.stack.push((a.clone(), b0, depth + 1));
+                    self.stack.push((a, b1, depth + 1));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The diagonal of a box.
+fn extent(lo: &[f64], hi: &[f64]) -> f64 {
+    lo.iter()
+        .zip(hi)
+        .map(|(a, b)| (b - a) * (b - a))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// The closest points of the segments `p1 q1` and `p2 q2`: `(s, t, distance)`
+/// (Ericson, *Real-Time Collision Detection*, 5.1.9).
+fn segments_closest(p1: &[f64], q1: &[f64], p2: &[f64], q2: &[f64]) -> (f64, f64, f64) {
+    let d = p1.len();
+    let (mut a, mut e, mut f, mut c, mut b) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for k in 0..d {
+        let (d1, d2, r) = (q1[k] - p1[k], q2[k] - p2[k], p1[k] - p2[k]);
+        a += d1 * d1;
+        e += d2 * d2;
+        f += d2 * r;
+        c += d1 * r;
+        b += d1 * d2;
+    }
+    let (s, t) = if a == 0.0 && e == 0.0 {
+        (0.0, 0.0)
+    } else if a == 0.0 {
+        (0.0, (f / e).clamp(0.0, 1.0))
+    } else if e == 0.0 {
+        ((-c / a).clamp(0.0, 1.0), 0.0)
+    } else {
+        let denom = a * e - b * b;
+        let mut s = if denom > 0.0 {
+            ((b * f - c * e) / denom).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let mut t = (b * s + f) / e;
+        if t < 0.0 {
+            t = 0.0;
+            s = (-c / a).clamp(0.0, 1.0);
+        } else if t > 1.0 {
+            t = 1.0;
+            s = ((b - c) / a).clamp(0.0, 1.0);
+        }
+        (s, t)
+    };
+    let mut dist2 = 0.0;
+    for k in 0..d {
+        let x = p1[k] + s * (q1[k] - p1[k]) - p2[k] - t * (q2[k] - p2[k]);
+        dist2 += x * x;
+    }
+    (s, t, dist2.sqrt())
+}
+
+/// Refinement and merging of the candidates.
+struct Solver<'a> {
+    a: &'a [Piece],
+    b: &'a [Piece],
+    da: (f64, f64),
+    db: (f64, f64),
+    d: usize,
+    tol: f64,
+}
+
+/// Derivatives of both curves at one parameter pair.
+struct Pair {
+    ca: Vec<f64>,
+    cb: Vec<f64>,
+}
+
+impl Solver<'_> {
+    fn eval(&self, ea: &mut PieceEval, eb: &mut PieceEval, s: f64, t: f64, pair: &mut Pair) {
+        ea.derivs(s, 2, &mut pair.ca);
+        eb.derivs(t, 2, &mut pair.cb);
+    }
+
+    fn gap(&self, ea: &mut PieceEval, eb: &mut PieceEval, s: f64, t: f64, pair: &mut Pair) -> f64 {
+        ea.derivs(s, 0, &mut pair.ca[..self.d]);
+        eb.derivs(t, 0, &mut pair.cb[..self.d]);
+        let mut g = 0.0;
+        for c in 0..self.d {
+            let x = pair.ca[c] - pair.cb[c];
+            g += x * x;
+        }
+        g.sqrt()
+    }
+
+    /// Refines every candidate, keeps those within `tol`, merges one contact's copies.
+    /// `diagonal`: for self-intersections, `Some(period)` (None for open curves): drop
+    /// solutions with `u = v` (mod the period) and order `u < v`.
+    fn solve(
+        &self,
+        leaves: &[(f64, f64)],
+        diagonal: Option<Option<f64>>,
+    ) -> Vec<CurveIntersection> {
+        let d = self.d;
+        let mut ea = PieceEval::new(self.a);
+        let mut eb = PieceEval::new(self.b);
+        let mut pair = Pair {
+            ca: vec![0.0; 3 * d],
+            cb: vec![0.0; 3 * d],
+        };
+        let mut found: Vec<(f64, f64, f64)> = Vec::new();
+        for &(s0, t0) in leaves {
+            let Some((mut s, mut t, gap)) = self.refine(&mut ea, &mut eb, &mut pair, s0, t0) else {
+                continue;
+            };
+            if let Some(period) = diagonal {
+                let width = self.da.1 - self.da.0;
+                let near = 1e-9 * width;
+                let mut sep = (s - t).abs();
+                if let Some(p) = period {
+                    sep = sep.min((p - sep).abs());
+                }
+                if sep <= near || self.degenerate_loop(&mut ea, s, t, period) {
+                    continue;
+                }
+                if period.is_some() {
+                    // A closed curve's end is its start.
+                    let end = self.da.1;
+                    if end - s <= near {
+                        s = self.da.0;
+                    }
+                    if end - t <= near {
+                        t = self.da.0;
+                    }
+                }
+                if s > t {
+                    std::mem::swap(&mut s, &mut t);
+                }
+            }
+            found.push((s, t, gap));
+        }
+        found.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
+        let mut kept: Vec<(f64, f64, f64)> = Vec::new();
+        for (s, t, g) in found {
+            let mut merged = false;
+            for k in kept.iter_mut() {
+                let (s0, t0) = (k.0, k.1);
+                let same = (s == s0 && t == t0)
+                    || (1..=3).all(|j| {
+                        let w = j as f64 / 4.0;
+                        self.gap(
+                            &mut ea,
+                            &mut eb,
+                            s0 + w * (s - s0),
+                            t0 + w * (t - t0),
+                            &mut pair,
+                        ) <= self.tol
+                    });
+                if same {
+                    if g < k.2 {
+                        *k = (s, t, g);
+                    }
+                    merged = true;
+                    break;
+                }
+            }
+            if !merged {
+                kept.push((s, t, g));
+            }
+        }
+        kept.sort_by(|x, y| x.0.total_cmp(&y.0));
+        kept.into_iter()
+            .map(|(u, v, _)| {
+                let mut point = vec![0.0; d];
+                ea.derivs(u, 0, &mut point);
+                CurveIntersection { u, v, point }
+            })
+            .collect()
+    }
+
+    /// Whether the curve between `u` and `v` (the shorter way round a closed curve)
+    /// stays within `tol` of `C(u)`: a joint or a cusp, not a loop (2-D).
+    fn degenerate_loop(&self, ea: &mut PieceEval, u: f64, v: f64, period: Option<f64>) -> bool {
+        let (lo, hi) = (u.min(v), u.max(v));
+        let (start, len) = match period {
+            Some(p) if hi - lo > 0.5 * p => (hi, p - (hi - lo)),
+            _ => (lo, hi - lo),
+        };
+        let (mut base, mut q) = ([0.0; 2], [0.0; 2]);
+        ea.derivs(start, 0, &mut base);
+        (1..8).all(|k| {
+            let mut w = start + len * k as f64 / 8.0;
+            if let Some(p) = period {
+                if w > self.da.1 {
+                    w -= p;
+                }
+            }
+            ea.derivs(w, 0, &mut q);
+            super::dist(&base, &q) <= self.tol
+        })
+    }
+
+    /// Gauss-Newton (2-D: Newton) from `(s, t)`, then in 2-D the tangency system when
+    /// the tangents are nearly parallel; `(s, t, gap)` if the gap ends `<= tol`.
+    fn refine(
+        &self,
+        ea: &mut PieceEval,
+        eb: &mut PieceEval,
+        pair: &mut Pair,
+        s0: f64,
+        t0: f64,
+    ) -> Option<(f64, f64, f64)> {
+        let d = self.d;
+        let (mut s, mut t) = (s0, t0);
+        let mut sin = 1.0;
+        for _ in 0..60 {
+            self.eval(ea, eb, s, t, pair);
+            let (ca, cb) = (&pair.ca, &pair.cb);
+            // J = [C_1', -C_2'], r = C_1 - C_2; (J^T J) delta = -J^T r.
+            let (mut aa, mut ab, mut bb, mut ar, mut br, mut rr) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+            for c in 0..d {
+                let (x, y, r) = (ca[d + c], -cb[d + c], ca[c] - cb[c]);
+                aa += x * x;
+                ab += x * y;
+                bb += y * y;
+                ar += x * r;
+                br += y * r;
+                rr += r * r;
+            }
+            if rr == 0.0 {
+                break;
+            }
+            let det = aa * bb - ab * ab;
+            sin = if aa > 0.0 && bb > 0.0 {
+                (det.max(0.0) / (aa * bb)).sqrt()
+            } else {
+                0.0
+            };
+            // Levenberg-Marquardt damping keeps the step finite at a tangency.
+            let mu = 1e-14 * (aa + bb) + f64::MIN_POSITIVE;
+            let det = (aa + mu) * (bb + mu) - ab * ab;
+            let ds = -((bb + mu) * ar - ab * br) / det;
+            let dt = -((aa + mu) * br - ab * ar) / det;
+            let ns = (s + ds).clamp(self.da.0, self.da.1);
+            let nt = (t + dt).clamp(self.db.0, self.db.1);
+            let step = (ns - s).abs() * aa.sqrt() + (nt - t).abs() * bb.sqrt();
+            let moved = ns != s || nt != t;
+            s = ns;
+            t = nt;
+            if !moved || step <= 1e-3 * f64::EPSILON * (1.0 + rr.sqrt()) {
+                break;
+            }
+        }
+        let mut best = (s, t, self.gap(ea, eb, s, t, pair));
+        if d == 2 && sin < 1e-4 {
+            if let Some((ts, tt)) = self.tangency(ea, eb, pair, s, t) {
+                let g = self.gap(ea, eb, ts, tt, pair);
+                if g <= best.2.max(self.tol) && g <= self.tol {
+                    best = (ts, tt, g);
+                }
+            }
+        }
+        (best.2 <= self.tol).then_some(best)
+    }
+
+    /// Newton on `F_1 = (C_2(t) - C_1(s)) . C_1'(s)`, `F_2 = C_1'(s) x C_2'(t)` (2-D).
+    fn tangency(
+        &self,
+        ea: &mut PieceEval,
+        eb: &mut PieceEval,
+        pair: &mut Pair,
+        s0: f64,
+        t0: f64,
+    ) -> Option<(f64, f64)> {
+        let cross = |a: &[f64], b: &[f64]| a[0] * b[1] - a[1] * b[0];
+        let (mut s, mut t) = (s0, t0);
+        for _ in 0..50 {
+            self.eval(ea, eb, s, t, pair);
+            let (ca, cb) = (&pair.ca, &pair.cb);
+            let (p1, d1, dd1) = (&ca[0..2], &ca[2..4], &ca[4..6]);
+            let (p2, d2, dd2) = (&cb[0..2], &cb[2..4], &cb[4..6]);
+            let r = [p2[0] - p1[0], p2[1] - p1[1]];
+            let f1 = r[0] * d1[0] + r[1] * d1[1];
+            let f2 = cross(d1, d2);
+            let j11 = -(d1[0] * d1[0] + d1[1] * d1[1]) + r[0] * dd1[0] + r[1] * dd1[1];
+            let j12 = d2[0] * d1[0] + d2[1] * d1[1];
+            let j21 = cross(dd1, d2);
+            let j22 = cross(d1, dd2);
+            let det = j11 * j22 - j12 * j21;
+            if det == 0.0 || !det.is_finite() {
+                return None;
+            }
+            let ds = -(j22 * f1 - j12 * f2) / det;
+            let dt = -(j11 * f2 - j21 * f1) / det;
+            let ns = (s + ds).clamp(self.da.0, self.da.1);
+            let nt = (t + dt).clamp(self.db.0, self.db.1);
+            let moved = ns != s || nt != t;
+            let small = (ns - s).abs() <= 4.0 * f64::EPSILON * (1.0 + s.abs())
+                && (nt - t).abs() <= 4.0 * f64::EPSILON * (1.0 + t.abs());
+            s = ns;
+            t = nt;
+            if !moved || small {
+                return Some((s, t));
+            }
+        }
+        Some((s, t))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn closest_points_of_segments() {
+        let (s, t, d) = segments_closest(&[0., 0.], &[2., 0.], &[1., -1.], &[1., 1.]);
+        assert_eq!((s, t, d), (0.5, 0.5, 0.0));
+        let (s, t, d) =
+            segments_closest(&[0., 0., 0.], &[1., 0., 0.], &[2., 1., 0.], &[2., 2., 0.]);
+        assert_eq!((s, t), (1.0, 0.0));
+        assert!((d - 2f64.sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn monotone_pieces() {
+        let arch = Piece::polynomial(0., 1., &[0., 0., 1., 2., 2., 0.], 2);
+        assert!(monotone(&arch));
+        let looped = Piece::polynomial(0., 1., &[0., 0., 2., 1., -1., 1., 1., 0.], 2);
+        assert!(!monotone(&looped));
+    }
+}

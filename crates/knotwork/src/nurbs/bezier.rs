@@ -1,0 +1,118 @@
+//! Rational Bezier curves: the segments of a NURBS curve (The NURBS Book, sec. 4.2).
+
+use super::{check_weights, homogenize, Nurbs};
+use crate::bezier::Bezier;
+use crate::error::{check_finite, Result};
+use crate::knots::KnotVector;
+use crate::points::check_points;
+
+/// A rational Bezier curve `C(u) = sum_i B_{n,i}(u) w_i P_i / sum_i B_{n,i}(u) w_i` on
+/// `[0, 1]`, kept with its homogeneous Bezier curve on the points `(w_i P_i, w_i)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RationalBezier {
+    control: Vec<f64>,
+    weights: Vec<f64>,
+    homog: Bezier,
+}
+
+/// One rational Bezier segment of a NURBS curve: the curve on `[start, end]`,
+/// reparametrised to `[0, 1]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RationalBezierSegment {
+    /// Start of the knot span.
+    pub start: f64,
+    /// End of the knot span.
+    pub end: f64,
+    /// The segment, of the curve's degree.
+    pub curve: RationalBezier,
+}
+
+impl RationalBezier {
+    /// A rational Bezier curve from `n + 1` control points of dimension `dim` (flat,
+    /// row-major) and as many finite, positive weights.
+    pub fn new(control: Vec<f64>, dim: usize, weights: Vec<f64>) -> Result<Self> {
+        let n = check_points("control_points", &control, dim)?;
+        check_weights(&weights, n)?;
+        let homog = Bezier::new(homogenize(&control, dim, &weights), dim + 1)?;
+        Ok(RationalBezier {
+            control,
+            weights,
+            homog,
+        })
+    }
+
+    /// The curve whose homogeneous form is `homog` (weights in the last coordinate).
+    pub fn from_homogeneous(homog: &Bezier) -> Result<Self> {
+        let hd = homog.dim();
+        let d = hd - 1;
+        let h = homog.control_points();
+        let weights: Vec<f64> = h.chunks_exact(hd).map(|p| p[d]).collect();
+        check_weights(&weights, weights.len())?;
+        let control: Vec<f64> = h
+            .chunks_exact(hd)
+            .flat_map(|p| p[..d].iter().map(move |&x| x / p[d]))
+            .collect();
+        check_finite("control_points", &control)?;
+        RationalBezier::new(control, d, weights)
+    }
+
+    /// The degree `n`.
+    pub fn degree(&self) -> usize {
+        self.homog.degree()
+    }
+
+    /// The dimension of the (Cartesian) points.
+    pub fn dim(&self) -> usize {
+        self.homog.dim() - 1
+    }
+
+    /// The number of control points.
+    pub fn n_control(&self) -> usize {
+        self.weights.len()
+    }
+
+    /// The Cartesian control points, flat row-major.
+    pub fn control_points(&self) -> &[f64] {
+        &self.control
+    }
+
+    /// The weights.
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    /// The homogeneous Bezier curve on `(w_i P_i, w_i)`.
+    pub fn homogeneous(&self) -> &Bezier {
+        &self.homog
+    }
+
+    /// The point at `u` in `[0, 1]`: de Casteljau on the homogeneous points, projected.
+    pub fn point(&self, u: f64) -> Result<Vec<f64>> {
+        let h = self.homog.point(u)?;
+        let d = self.dim();
+        Ok(h[..d].iter().map(|x| x / h[d]).collect())
+    }
+
+    /// The same curve as a NURBS curve on the knots `0 (n+1 times), 1 (n+1 times)`.
+    pub fn to_nurbs(&self) -> Nurbs {
+        let n = self.n_control();
+        let mut knots = vec![0.0; n];
+        knots.extend(std::iter::repeat_n(1.0, n));
+        let kv = KnotVector::new(knots).expect("0..0, 1..1 is a valid knot vector");
+        Nurbs::new(
+            kv,
+            self.control.clone(),
+            self.dim(),
+            self.weights.clone(),
+            self.degree(),
+        )
+        .expect("a rational Bezier curve's knots fit its control points")
+    }
+
+    /// The same curve with every weight multiplied by `factor > 0` (a rational curve is
+    /// unchanged when all its weights are scaled alike).
+    pub(crate) fn scaled_weights(&self, factor: f64) -> Result<Self> {
+        let weights = self.weights.iter().map(|w| w * factor).collect();
+        RationalBezier::new(self.control.clone(), self.dim(), weights)
+    }
+}

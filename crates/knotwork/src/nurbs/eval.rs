@@ -1,0 +1,134 @@
+//! Evaluation of NURBS curves: projection of the homogeneous curve, and rational
+//! derivatives (The NURBS Book, A4.1 p. 124 and A4.2 p. 127).
+
+use super::Nurbs;
+use crate::basis::check_len;
+use crate::error::{Error, ErrorKind, Result};
+
+impl Nurbs {
+    /// The point at `u` (in the domain; a closed curve wraps `u`).
+    pub fn point(&self, u: f64) -> Result<Vec<f64>> {
+        let mut out = vec![0.0; self.dim()];
+        self.evaluate_into(&[u], &mut out, false)?;
+        Ok(out)
+    }
+
+    /// Evaluates at every `u` into `out` (`us.len() * dim`, row-major) by A4.1: the
+    /// homogeneous point `C^w(u) = (A(u), w(u))` by de Boor, then `C(u) = A(u) / w(u)`.
+    /// Outside the domain is an error unless `extrapolate`; there `w(u)` may reach zero,
+    /// which is an error naming `u`. On error `out` is untouched.
+    pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], extrapolate: bool) -> Result<()> {
+        let (d, hd) = (self.dim(), self.dim() + 1);
+        check_len("out", out.len(), us.len() * d)?;
+        let mut h = vec![0.0; us.len() * hd];
+        self.homog.evaluate_into(us, &mut h, extrapolate)?;
+        check_projectable(us, &h, hd)?;
+        for (o, p) in out.chunks_exact_mut(d).zip(h.chunks_exact(hd)) {
+            let w = p[d];
+            for (oc, &x) in o.iter_mut().zip(&p[..d]) {
+                *oc = x / w;
+            }
+        }
+        Ok(())
+    }
+
+    /// Points and derivatives up to `order` at every `u`, into `out` laid out
+    /// `(order + 1, us.len(), dim)`: `out[k]` holds the `k`-th derivatives.
+    ///
+    /// The NURBS Book, A4.2 (eq. (4.8), p. 127): with `A^(k)` and `w^(k)` the derivatives
+    /// of the homogeneous curve `C^w = (A, w)` (A3.2),
+    /// `C^(k) = (A^(k) - sum_{i=1..k} C(k, i) w^(i) C^(k-i)) / w`.
+    /// Unlike a B-spline's, the derivatives of a rational curve do not vanish above the
+    /// degree.
+    pub fn derivatives_into(
+        &self,
+        us: &[f64],
+        order: usize,
+        out: &mut [f64],
+        extrapolate: bool,
+    ) -> Result<()> {
+        let (d, hd, m) = (self.dim(), self.dim() + 1, us.len());
+        check_len("out", out.len(), (order + 1) * m * d)?;
+        let mut h = vec![0.0; (order + 1) * m * hd];
+        self.homog
+            .derivatives_into(us, order, &mut h, extrapolate)?;
+        check_projectable(us, &h[..m * hd], hd)?;
+        let binom = binomials(order);
+        let mut v = vec![0.0; d];
+        for row in 0..m {
+            let w0 = h[row * hd + d];
+            for k in 0..=order {
+                let hk = &h[(k * m + row) * hd..][..hd];
+                v.copy_from_slice(&hk[..d]);
+                for i in 1..=k {
+                    let wi = h[(i * m + row) * hd + d];
+                    if wi == 0.0 {
+                        continue;
+                    }
+                    let c = binom[k * (order + 1) + i] * wi;
+                    let prev = &out[((k - i) * m + row) * d..][..d];
+                    for (vc, &pc) in v.iter_mut().zip(prev) {
+                        *vc -= c * pc;
+                    }
+                }
+                let o = &mut out[(k * m + row) * d..][..d];
+                for (oc, &vc) in o.iter_mut().zip(&v) {
+                    *oc = vc / w0;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The point and its derivatives up to `order` at one `u`: `order + 1` vectors.
+    pub fn derivatives(&self, u: f64, order: usize) -> Result<Vec<Vec<f64>>> {
+        let d = self.dim();
+        let mut out = vec![0.0; (order + 1) * d];
+        self.derivatives_into(&[u], order, &mut out, false)?;
+        Ok(out.chunks_exact(d).map(<[f64]>::to_vec).collect())
+    }
+}
+
+/// Checks that every homogeneous point has a positive weight (always so in the domain,
+/// where `w(u)` is a convex combination of positive weights; not so when extrapolating).
+fn check_projectable(us: &[f64], h: &[f64], hd: usize) -> Result<()> {
+    for (u, p) in us.iter().zip(h.chunks_exact(hd)) {
+        let w = p[hd - 1];
+        if w.is_nan() || w <= 0.0 {
+            return Err(Error::invalid(
+                "u",
+                ErrorKind::Domain,
+                format!(
+                    "must give a positive weight w(u) to project the rational curve, got \
+                     w({u}) = {w} (the extrapolated denominator reaches zero)"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The binomial coefficients `C(k, i)` for `k, i <= n`, row-major `(n + 1) x (n + 1)`.
+pub(crate) fn binomials(n: usize) -> Vec<f64> {
+    let q = n + 1;
+    let mut b = vec![0.0; q * q];
+    for k in 0..q {
+        b[k * q] = 1.0;
+        for i in 1..=k {
+            b[k * q + i] = b[(k - 1) * q + i - 1] + if i < k { b[(k - 1) * q + i] } else { 0.0 };
+        }
+    }
+    b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::binomials;
+
+    #[test]
+    fn pascal() {
+        let b = binomials(4);
+        assert_eq!(&b[20..25], &[1., 4., 6., 4., 1.]);
+        assert_eq!(&b[10..13], &[1., 2., 1.]);
+    }
+}

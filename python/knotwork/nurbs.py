@@ -1,0 +1,687 @@
+"""Rational curves: :class:`NURBS`, with exact circles, arcs and ellipses.
+
+A NURBS curve ``C(u) = sum_i N_{i,p}(u) w_i P_i / sum_i N_{i,p}(u) w_i`` (The NURBS
+Book, eq. (4.2)) is kept, in the Rust core, as the polynomial B-spline on the weighted
+points ``(w_i P_i, w_i)`` of one more dimension, whose projection ``x / w`` it is. Every
+knot and degree operation of :class:`~knotwork.BSpline` works on that curve unchanged,
+so a NURBS curve offers them all; a rational curve's derivative is not a NURBS curve of
+lower degree, so there is :meth:`NURBS.derivatives` (A4.2) but no ``derivative()``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _core
+from ._arrays import (
+    Floats,
+    as_count,
+    as_degree,
+    as_float_array,
+    as_params,
+    as_points,
+    as_scalar,
+    frozen,
+)
+from .curves import BSpline
+from .errors import ControlPointError, KnotError, ParameterError, ShapeError, WeightError
+from .knots import KnotsLike, KnotVector
+
+__all__ = ["NURBS"]
+
+
+def _as_weights(value: ArrayLike, n_control: int) -> Floats:
+    """Weights as a 1-d float64 array of length ``n_control`` (the core checks the values)."""
+    w = as_float_array(value, "weights", WeightError)
+    if w.ndim != 1:
+        raise WeightError(f"weights must be one-dimensional, got an array of shape {w.shape}")
+    if len(w) != n_control:
+        raise WeightError(
+            f"weights must hold one weight per control point: n_control = {n_control}, "
+            f"got {len(w)} weights"
+        )
+    return w
+
+
+def _as_vector(value: ArrayLike, argument: str) -> Floats:
+    """A point or vector as a 1-d float64 array."""
+    v = as_float_array(value, argument, ParameterError)
+    if v.ndim != 1:
+        raise ShapeError(f"{argument} must be a vector (one-dimensional), got shape {v.shape}")
+    return v
+
+
+def _as_plane(plane: Any) -> tuple[Floats, Floats] | None:
+    if plane is None:
+        return None
+    try:
+        x, y = plane
+    except (TypeError, ValueError) as exc:
+        raise ShapeError(
+            f"plane must be a pair (x_axis, y_axis) of vectors, got {plane!r}"
+        ) from exc
+    return _as_vector(x, "x_axis"), _as_vector(y, "y_axis")
+
+
+def _affine(matrix: ArrayLike, offset: ArrayLike | None, dim: int) -> tuple[Floats, Floats]:
+    """An affine map's ``(out_dim, dim)`` matrix and ``(out_dim,)`` offset, checked."""
+    m = as_float_array(matrix, "matrix", ParameterError)
+    if m.ndim != 2 or m.shape[1] != dim:
+        raise ShapeError(f"matrix must have shape (out_dim, {dim}), got {m.shape}")
+    if offset is None:
+        o = np.zeros(m.shape[0])
+    else:
+        o = as_float_array(offset, "offset", ParameterError)
+    if o.shape != (m.shape[0],):
+        raise ShapeError(f"offset must have shape ({m.shape[0]},), got {o.shape}")
+    return m, o
+
+
+def _fmt(x: float) -> str:
+    return f"{x:g}"
+
+
+class NURBS:
+    """A NURBS curve: ``C(u) = sum_i N_{i,p}(u) w_i P_i / sum_i N_{i,p}(u) w_i``.
+
+    Parameters
+    ----------
+    knots : KnotVector or array_like
+        ``n_control + degree + 1`` non-decreasing knots, each repeated at most
+        ``degree + 1`` times. The domain is ``[knots[degree], knots[n_control]]``.
+    control_points : array_like, shape (n_control, dim) or (n_control,)
+        The points ``P_i`` (Cartesian, not weighted). A 1-d array makes a scalar curve.
+    weights : array_like, shape (n_control,)
+        Finite, positive weights ``w_i``. Equal weights give the B-spline on the same
+        knots and points.
+    degree : int
+        The degree ``p``.
+    periodic : bool, optional
+        A closed curve: the first ``degree`` control points and weights must equal the
+        last ``degree`` ones and the knot spacing must repeat (see :meth:`closed`).
+
+    Examples
+    --------
+    A quarter of the unit circle: the quadratic with weights ``(1, sqrt(2)/2, 1)``.
+
+    >>> import math
+    >>> from knotwork import NURBS
+    >>> w = math.sqrt(2) / 2
+    >>> q = NURBS([0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], [1, w, 1], 2)
+    >>> q
+    <NURBS degree=2 dim=2 n_control=3 domain=[0, 1]>
+    >>> x, y = q(0.5)
+    >>> bool(abs(math.hypot(x, y) - 1) < 1e-15)
+    True
+    """
+
+    __slots__ = ("_control", "_core", "_knots", "_scalar", "_weights")
+
+    def __init__(
+        self,
+        knots: KnotsLike,
+        control_points: ArrayLike,
+        weights: ArrayLike,
+        degree: int,
+        *,
+        periodic: bool = False,
+    ) -> None:
+        kv = knots if isinstance(knots, KnotVector) else KnotVector(knots)
+        points, scalar = as_points(control_points)
+        w = _as_weights(weights, len(points))
+        core = _core.NURBSCore(kv._core, points, w, as_degree(degree), bool(periodic))
+        self._init(core, scalar)
+
+    def _init(self, core: _core.NURBSCore, scalar: bool) -> None:
+        self._core = core
+        self._scalar = scalar
+        self._knots = KnotVector._wrap(core.knots)
+        self._control = frozen(core.control_points)
+        self._weights = frozen(core.weights)
+
+    @classmethod
+    def _wrap(cls, core: _core.NURBSCore, scalar: bool = False) -> NURBS:
+        curve = cls.__new__(cls)
+        curve._init(core, scalar)
+        return curve
+
+    def _same(self, core: _core.NURBSCore) -> NURBS:
+        return NURBS._wrap(core, self._scalar)
+
+    # --- construction -------------------------------------------------------------------
+
+    @classmethod
+    def closed(cls, control_points: ArrayLike, weights: ArrayLike, degree: int) -> NURBS:
+        """The closed curve on ``n`` distinct points and their weights, domain ``[0, n]``.
+
+        As :meth:`BSpline.closed <knotwork.BSpline.closed>`: stored on the integer knots
+        ``-degree .. n + degree`` with the last ``degree`` points (and weights) repeated in
+        front; evaluation wraps any ``u``.
+
+        Examples
+        --------
+        >>> c = NURBS.closed([[0, 0], [1, 0], [1, 1], [0, 1]], [1, 2, 1, 2], 2)
+        >>> c.domain, c.periodic, bool(np.allclose(c(0.5), c(4.5), atol=1e-15))
+        ((0.0, 4.0), True, True)
+        """
+        points, scalar = as_points(control_points)
+        w = _as_weights(weights, len(points))
+        return cls._wrap(_core.NURBSCore.closed(points, w, as_degree(degree)), scalar)
+
+    @classmethod
+    def from_bspline(cls, bspline: BSpline, weights: ArrayLike | None = None) -> NURBS:
+        """The B-spline's knots and control points with ``weights`` (all 1 by default).
+
+        Examples
+        --------
+        >>> from knotwork import BSpline
+        >>> b = BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 2)
+        >>> n = NURBS.from_bspline(b)
+        >>> n.weights.tolist(), bool(np.allclose(n([0.3, 1.7]), b([0.3, 1.7]), atol=1e-15))
+        ([1.0, 1.0, 1.0, 1.0], True)
+        """
+        if not isinstance(bspline, BSpline):
+            raise TypeError(f"bspline must be a BSpline, got {type(bspline).__name__}")
+        w = None if weights is None else _as_weights(weights, bspline.n_control)
+        return cls._wrap(_core.NURBSCore.from_bspline(bspline._core, w), bspline._scalar)
+
+    @classmethod
+    def circle(
+        cls,
+        center: ArrayLike,
+        radius: float,
+        *,
+        plane: tuple[ArrayLike, ArrayLike] | None = None,
+    ) -> NURBS:
+        """The whole circle, exactly: the 9-point rational quadratic (The NURBS Book, 7.5).
+
+        Control points are the corners and edge midpoints of the circumscribed square,
+        weights ``1, sqrt(2)/2, 1, ...``, knots ``0,0,0, 1/4,1/4, 1/2,1/2, 3/4,3/4, 1,1,1``;
+        ``C(0) = C(1) = center + radius x``, counter-clockwise (from ``x`` towards ``y``).
+
+        Parameters
+        ----------
+        center : array_like, shape (dim,)
+            ``dim >= 2``.
+        radius : float
+            Positive.
+        plane : (x_axis, y_axis), optional
+            Two perpendicular direction vectors of dimension ``dim`` (their lengths do not
+            matter); by default the first two coordinate axes.
+
+        Examples
+        --------
+        >>> c = NURBS.circle([1, 2], 3)
+        >>> c.n_control, c(0).tolist(), c(0.25).tolist()
+        (9, [4.0, 2.0], [1.0, 5.0])
+        >>> r = np.hypot(*(c(np.linspace(0, 1, 1000)) - [1, 2]).T)
+        >>> bool(np.all(np.abs(r - 3) <= 1e-15 * 3 * 2))
+        True
+        """
+        c = _as_vector(center, "center")
+        core = _core.NURBSCore.circle(c, as_scalar(radius, "radius"), _as_plane(plane))
+        return cls._wrap(core)
+
+    @classmethod
+    def arc(
+        cls,
+        center: ArrayLike,
+        radius: float,
+        start: float,
+        end: float,
+        *,
+        plane: tuple[ArrayLike, ArrayLike] | None = None,
+    ) -> NURBS:
+        """The circular arc from angle ``start`` to ``end`` (radians), exactly (A7.1).
+
+        One rational quadratic segment per started quarter turn, middle weights
+        ``cos(dtheta / 2)``, on the domain ``[0, 1]``. ``end < start`` runs clockwise;
+        ``|end - start|`` may be at most ``2 pi`` (A7.1 adds 360° to an end below the start
+        instead: pass ``end + 2 pi`` for its behaviour).
+
+        Examples
+        --------
+        >>> import math
+        >>> a = NURBS.arc([0, 0], 2, 0, math.pi)
+        >>> a.n_control, a.weights.round(12).tolist()
+        (5, [1.0, 0.707106781187, 1.0, 0.707106781187, 1.0])
+        >>> a(1).round(12).tolist()
+        [-2.0, 0.0]
+        """
+        c = _as_vector(center, "center")
+        core = _core.NURBSCore.arc(
+            c,
+            as_scalar(radius, "radius"),
+            as_scalar(start, "start"),
+            as_scalar(end, "end"),
+            _as_plane(plane),
+        )
+        return cls._wrap(core)
+
+    @classmethod
+    def ellipse(cls, center: ArrayLike, major_axis: ArrayLike, minor: ArrayLike) -> NURBS:
+        """The whole ellipse ``C(theta) = center + cos(theta) A + sin(theta) B``, exactly.
+
+        Parameters
+        ----------
+        center : array_like, shape (dim,)
+        major_axis : array_like, shape (dim,)
+            The semi-major axis vector ``A`` (from the centre to a vertex).
+        minor : float or array_like, shape (dim,)
+            The semi-minor radius (2-D only: ``B`` is ``A`` turned by +90° and scaled to
+            it), or the semi-minor axis vector ``B``, perpendicular to ``A``.
+
+        Examples
+        --------
+        >>> e = NURBS.ellipse([0, 0], [2, 0], 1)
+        >>> e(0).tolist(), e(0.25).round(15).tolist()
+        ([2.0, 0.0], [0.0, 1.0])
+        >>> x, y = e(np.linspace(0, 1, 100)).T
+        >>> bool(np.allclose((x / 2) ** 2 + y**2, 1, rtol=0, atol=1e-15))
+        True
+        """
+        c = _as_vector(center, "center")
+        a = _as_vector(major_axis, "major_axis")
+        b = as_float_array(minor, "minor", ParameterError)
+        if b.ndim == 0:
+            return cls._wrap(_core.NURBSCore.ellipse(c, a, float(b)))
+        return cls._wrap(_core.NURBSCore.ellipse_in_plane(c, a, _as_vector(b, "minor")))
+
+    @classmethod
+    def elliptic_arc(
+        cls,
+        center: ArrayLike,
+        x_axis: ArrayLike,
+        y_axis: ArrayLike,
+        start: float,
+        end: float,
+    ) -> NURBS:
+        """The arc ``C(theta) = center + cos(theta) X + sin(theta) Y``, ``theta`` from
+        ``start`` to ``end``, exactly (A7.1 mapped by the affine map of ``X`` and ``Y``).
+
+        ``X`` and ``Y`` may be any two independent vectors (conjugate semi-diameters of
+        the ellipse); ``theta`` is the ellipse's parameter angle, not the polar angle.
+
+        Examples
+        --------
+        >>> import math
+        >>> e = NURBS.elliptic_arc([0, 0, 1], [2, 0, 0], [0, 1, 1], 0, math.pi / 2)
+        >>> e(1).round(15).tolist()
+        [0.0, 1.0, 2.0]
+        """
+        core = _core.NURBSCore.elliptic_arc(
+            _as_vector(center, "center"),
+            _as_vector(x_axis, "x_axis"),
+            _as_vector(y_axis, "y_axis"),
+            as_scalar(start, "start"),
+            as_scalar(end, "end"),
+        )
+        return cls._wrap(core)
+
+    # --- properties ---------------------------------------------------------------------
+
+    @property
+    def knots(self) -> Floats:
+        """The knots, a read-only float64 array."""
+        return self._knots.values
+
+    @property
+    def knot_vector(self) -> KnotVector:
+        """The knots as a :class:`~knotwork.KnotVector`."""
+        return self._knots
+
+    @property
+    def control_points(self) -> Floats:
+        """The control points ``P_i``, read-only, ``(n_control, dim)`` (``(n_control,)``
+        for a scalar curve)."""
+        return self._control[:, 0] if self._scalar else self._control
+
+    @property
+    def weights(self) -> Floats:
+        """The weights ``w_i``, read-only, ``(n_control,)``."""
+        return self._weights
+
+    @property
+    def degree(self) -> int:
+        """The degree ``p``."""
+        return int(self._core.degree)
+
+    @property
+    def dim(self) -> int:
+        """The dimension of the points (1 for a scalar curve)."""
+        return int(self._core.dim)
+
+    @property
+    def n_control(self) -> int:
+        """The number of control points."""
+        return len(self._control)
+
+    @property
+    def domain(self) -> tuple[float, float]:
+        """``(knots[degree], knots[n_control])``."""
+        a, b = self._core.domain
+        return float(a), float(b)
+
+    @property
+    def periodic(self) -> bool:
+        """Whether the curve is closed (evaluation wraps ``u``)."""
+        return bool(self._core.periodic)
+
+    @property
+    def is_rational(self) -> bool:
+        """``False`` when all weights are equal (to 8 ulps): the curve is then a B-spline."""
+        return not self._core.is_polynomial()
+
+    @property
+    def homogeneous(self) -> BSpline:
+        """The B-spline of dimension ``dim + 1`` on the points ``(w_i P_i, w_i)``."""
+        return BSpline._wrap(self._core.homogeneous(), False)
+
+    # --- evaluation ---------------------------------------------------------------------
+
+    def __call__(self, u: ArrayLike, *, extrapolate: bool = False) -> Floats:
+        """The points at ``u`` (A4.1): ``u.shape + (dim,)``, ``(dim,)`` for a scalar ``u``.
+
+        Outside the domain raises :class:`~knotwork.DomainError` unless
+        ``extrapolate=True``; there the denominator may vanish, which is an error too.
+        """
+        flat, shape = as_params(u)
+        values = self._core.evaluate(flat, bool(extrapolate))
+        if self._scalar:
+            return values.reshape(shape)
+        return values.reshape((*shape, values.shape[-1]))
+
+    def derivatives(self, u: ArrayLike, order: int, *, extrapolate: bool = False) -> Floats:
+        """The point and its derivatives up to ``order`` (The NURBS Book, A4.2).
+
+        ``C^(k) = (A^(k) - sum_{i=1..k} C(k, i) w^(i) C^(k-i)) / w`` from the derivatives
+        of the homogeneous curve ``(A, w)``. Returns ``(order + 1,) + u.shape + (dim,)``.
+        Derivatives above the degree do not vanish for a rational curve.
+
+        Examples
+        --------
+        The tangent of a circle is perpendicular to its radius:
+
+        >>> c = NURBS.circle([0, 0], 1)
+        >>> p, d1 = c.derivatives(0.1, 1)
+        >>> bool(abs(p @ d1) < 1e-15)
+        True
+        """
+        flat, shape = as_params(u)
+        k = as_count(order, "order")
+        out = self._core.derivatives(flat, k, bool(extrapolate))
+        if self._scalar:
+            return out.reshape((k + 1, *shape))
+        return out.reshape((k + 1, *shape, out.shape[-1]))
+
+    # --- the toolbox: knots -------------------------------------------------------------
+
+    def insert_knot(self, u: float, times: int = 1) -> NURBS:
+        """The same curve with ``u`` inserted ``times`` times (A5.1 on ``(w P, w)``).
+
+        Examples
+        --------
+        >>> c = NURBS.circle([0, 0], 1)
+        >>> d = c.insert_knot(0.1)
+        >>> d.n_control, bool(np.allclose(c([0.05, 0.6]), d([0.05, 0.6]), atol=1e-15))
+        (10, True)
+        """
+        return self._same(self._core.insert_knot(as_scalar(u, "u"), as_count(times, "times")))
+
+    def refine(self, knots: ArrayLike) -> NURBS:
+        """The same curve with all of ``knots`` (non-decreasing, in the domain) inserted in
+        one pass (A5.4)."""
+        flat, _ = as_params(knots, "knots")
+        return self._same(self._core.refine(flat))
+
+    def remove_knot(
+        self, u: float, times: int = 1, *, tol: float = 1e-12, full_output: bool = False
+    ) -> Any:
+        """The curve with the interior knot ``u`` removed ``times`` times (A5.8).
+
+        The homogeneous test runs with the book's tolerance for rational curves
+        ``tol * w_min / (1 + |P|_max)`` (remark on eq. (5.30)), so that the curve moves by
+        at most ``tol``. Raises :class:`~knotwork.KnotError` when fewer than ``times``
+        copies can go; with ``full_output=True`` returns ``(curve, removed, bound)``,
+        ``bound`` a bound on ``max |C(u) - C_new(u)|``.
+
+        Examples
+        --------
+        >>> c = NURBS.circle([0, 0], 1)
+        >>> back = c.insert_knot(0.1, 2).remove_knot(0.1, 2)
+        >>> back.n_control, bool(np.allclose(back.weights, c.weights, atol=1e-15))
+        (9, True)
+        """
+        x, k, t = as_scalar(u, "u"), as_count(times, "times"), as_scalar(tol, "tol")
+        core, removed, bound = self._core.remove_knot(x, k, t)
+        curve = self._same(core)
+        if full_output:
+            return curve, int(removed), float(bound)
+        if removed < k:
+            raise KnotError(
+                f"u = {x} can be removed only {removed} of {k} time(s) within tol = {t:g}; "
+                "pass a larger tol, or full_output=True to see what can go"
+            )
+        return curve
+
+    def simplify(self, tol: float, *, full_output: bool = False) -> Any:
+        """The curve with every knot removed that can go while it moves by at most ``tol``.
+
+        With ``full_output=True`` returns ``(curve, removed, bound)``.
+        """
+        core, removed, bound = self._core.simplify(as_scalar(tol, "tol"))
+        curve = self._same(core)
+        return (curve, int(removed), float(bound)) if full_output else curve
+
+    @property
+    def breakpoints(self) -> Floats:
+        """The distinct knots in the domain: segment ``i`` of :meth:`to_beziers` covers
+        ``[breakpoints[i], breakpoints[i + 1]]``."""
+        a, b = self.domain
+        d = np.unique(self.knots)
+        return d[(d >= a) & (d <= b)]
+
+    def to_beziers(self) -> list[NURBS]:
+        """The rational Bezier segments, one per non-empty knot span of the domain (A5.6).
+
+        Segment ``i`` is the curve on ``[breakpoints[i], breakpoints[i + 1]]``
+        reparametrised to ``[0, 1]``, as a NURBS curve on the Bezier knots
+        ``0 (p + 1 times), 1 (p + 1 times)``.
+
+        Examples
+        --------
+        >>> quarters = NURBS.circle([0, 0], 1).to_beziers()
+        >>> len(quarters), quarters[1].control_points.tolist()
+        (4, [[0.0, 1.0], [-1.0, 1.0], [-1.0, 0.0]])
+        """
+        return [self._same(s) for _, _, s in self._core.to_beziers()]
+
+    @classmethod
+    def from_beziers(
+        cls, curves: list[NURBS], breaks: ArrayLike | None = None, *, tol: float = 1e-12
+    ) -> NURBS:
+        """Joins rational Bezier curves (single-segment NURBS) of one degree, end to start.
+
+        Each curve's weights are scaled (which leaves it unchanged) so that its first
+        weight equals the previous curve's last; ``breaks`` (default ``0, 1, ...,
+        len(curves)``) become knots of multiplicity ``degree``. Consecutive curves must
+        meet within ``tol``.
+
+        Examples
+        --------
+        >>> c = NURBS.circle([0, 0], 1)
+        >>> NURBS.from_beziers(c.to_beziers(), c.breakpoints) == c
+        True
+        """
+        if not curves or not all(isinstance(c, NURBS) for c in curves):
+            raise ControlPointError("curves must be a non-empty list of NURBS curves")
+        b = None if breaks is None else as_params(breaks, "breaks")[0]
+        core = _core.NURBSCore.from_beziers([c._core for c in curves], b, as_scalar(tol, "tol"))
+        return cls._wrap(core, curves[0]._scalar)
+
+    # --- the toolbox: degree ------------------------------------------------------------
+
+    def elevate(self, times: int = 1) -> NURBS:
+        """The same curve with its degree raised by ``times`` (A5.9 on ``(w P, w)``).
+
+        Examples
+        --------
+        >>> c = NURBS.circle([0, 0], 1)
+        >>> e = c.elevate()
+        >>> e.degree, bool(np.allclose(e([0.1, 0.7]), c([0.1, 0.7]), atol=1e-15))
+        (3, True)
+        """
+        return self._same(self._core.elevate(as_count(times, "times")))
+
+    def reduce(self, *, tol: float, full_output: bool = False) -> Any:
+        """The curve with its degree lowered by one, within ``tol`` (scaled as in
+        :meth:`remove_knot`); raises :class:`~knotwork.DegreeError` when it cannot be.
+
+        With ``full_output=True`` returns ``(curve, removed, bound)``.
+        """
+        core, removed, bound = self._core.reduce(as_scalar(tol, "tol"))
+        curve = self._same(core)
+        return (curve, int(removed), float(bound)) if full_output else curve
+
+    # --- the toolbox: cut, join, map ----------------------------------------------------
+
+    def split(self, u: float) -> tuple[NURBS, NURBS]:
+        """The curves on ``[a, u]`` and ``[u, b]``, each clamped, for ``a < u < b``."""
+        left, right = self._core.split(as_scalar(u, "u"))
+        return self._same(left), self._same(right)
+
+    def subcurve(self, u0: float, u1: float) -> NURBS:
+        """The piece on ``[u0, u1]``, clamped.
+
+        Examples
+        --------
+        >>> half = NURBS.circle([0, 0], 1).subcurve(0, 0.5)
+        >>> half(0.5).round(15).tolist()
+        [-1.0, 0.0]
+        """
+        return self._same(self._core.subcurve(as_scalar(u0, "u0"), as_scalar(u1, "u1")))
+
+    def reversed(self) -> NURBS:
+        """The same curve traversed backwards on the same domain: ``Q(u) = C(a + b - u)``."""
+        return self._same(self._core.reversed())
+
+    def reparametrize(self, start: float, end: float) -> NURBS:
+        """The same curve on the domain ``[start, end]`` (an affine change of parameter).
+
+        Examples
+        --------
+        >>> NURBS.circle([0, 0], 1).reparametrize(0, 10).domain
+        (0.0, 10.0)
+        """
+        return self._same(
+            self._core.reparametrized(as_scalar(start, "start"), as_scalar(end, "end"))
+        )
+
+    def to_clamped(self) -> NURBS:
+        """The same curve on the same domain with end knots of multiplicity ``degree + 1``."""
+        return self._same(self._core.clamped_form())
+
+    def join(self, other: NURBS, *, tol: float = 1e-12) -> NURBS:
+        """This curve followed by ``other`` (shifted to continue the domain), joined ``C^0``.
+
+        ``other`` must start where this curve ends, within ``tol``, and have the same
+        degree; its weights are scaled to match at the joint (the curve is unchanged).
+
+        Examples
+        --------
+        >>> import math
+        >>> a = NURBS.arc([0, 0], 1, 0, math.pi / 2)
+        >>> b = NURBS.arc([0, 0], 1, math.pi / 2, math.pi)
+        >>> j = a.join(b)
+        >>> j.domain, j(2).round(15).tolist()
+        ((0.0, 2.0), [-1.0, 0.0])
+        """
+        if not isinstance(other, NURBS):
+            raise TypeError(f"other must be a NURBS curve, got {type(other).__name__}")
+        return self._same(self._core.join(other._core, as_scalar(tol, "tol")))
+
+    def transform(self, matrix: ArrayLike, offset: ArrayLike | None = None) -> NURBS:
+        """The curve under ``x -> matrix @ x + offset``: on the control points, the weights
+        unchanged (rational curves are affinely invariant).
+
+        Examples
+        --------
+        >>> c = NURBS.circle([0, 0], 1)
+        >>> e = c.transform([[2, 0], [0, 1]], [1, 0])
+        >>> e(0.25).round(15).tolist(), bool(np.array_equal(e.weights, c.weights))
+        ([1.0, 1.0], True)
+        """
+        m, o = _affine(matrix, offset, self.dim)
+        core = self._core.transformed(np.ascontiguousarray(m), o)
+        return NURBS._wrap(core, self._scalar and m.shape[0] == 1)
+
+    def to_bspline(self) -> BSpline:
+        """The same curve as a :class:`~knotwork.BSpline`, when all weights are equal.
+
+        Raises :class:`~knotwork.WeightError` naming the first weight that differs.
+
+        Examples
+        --------
+        >>> NURBS([0, 0, 1, 1], [[0, 0], [1, 1]], [2, 2], 1).to_bspline()
+        <BSpline degree=1 dim=2 n_control=2 domain=[0, 1]>
+        """
+        return BSpline._wrap(self._core.to_bspline(), self._scalar)
+
+    # --- value semantics ----------------------------------------------------------------
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, NURBS):
+            return NotImplemented
+        return (
+            self.degree == other.degree
+            and self.periodic == other.periodic
+            and self._scalar == other._scalar
+            and bool(np.array_equal(self.knots, other.knots))
+            and bool(np.array_equal(self._control, other._control))
+            and bool(np.array_equal(self._weights, other._weights))
+        )
+
+    def __hash__(self) -> int:
+        return hash(
+            (
+                self.degree,
+                self.periodic,
+                self.knots.tobytes(),
+                self._control.tobytes(),
+                self._weights.tobytes(),
+            )
+        )
+
+    def __repr__(self) -> str:
+        a, b = self.domain
+        closed = " periodic" if self.periodic else ""
+        return (
+            f"<NURBS degree={self.degree} dim={self.dim} n_control={self.n_control} "
+            f"domain=[{_fmt(a)}, {_fmt(b)}]{closed}>"
+        )
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (
+            _rebuild_nurbs,
+            (
+                self.knots.tolist(),
+                self.control_points.tolist(),
+                self.weights.tolist(),
+                self.degree,
+                self.periodic,
+            ),
+        )
+
+    def _repr_svg_(self) -> str:
+        from ._svg import curve_svg
+
+        return curve_svg(self)
+
+
+def _rebuild_nurbs(
+    knots: list[float], control_points: Any, weights: list[float], degree: int, periodic: bool
+) -> NURBS:
+    return NURBS(knots, control_points, weights, degree, periodic=periodic)

@@ -1,0 +1,763 @@
+"""What the studio computes: a :class:`~knotwork.studio.models.CurveSpec` in, JSON-ready
+dicts out, every number from knotwork.
+
+Nothing here knows about HTTP: :mod:`knotwork.studio.server` wraps these functions.
+Every invalid input raises a :class:`~knotwork.CurveError` whose message comes from
+knotwork (or names the rule and the values, in its style); :func:`error_field` says
+which control of the page it belongs next to.
+
+Sampling: the curve is evaluated on a grid with the same number of parameters in
+every non-empty knot span, the knots themselves included, so that a Bezier segment
+is a contiguous range of the polyline and the grid stays fixed while points move.
+
+Examples
+--------
+>>> from knotwork.studio.models import CurveSpec
+>>> spec = CurveSpec(control_points=[[0, 0], [1, 2], [3, 2], [4, 0]], degree=2, t=0.25)
+>>> out = curve_view(spec)
+>>> out["knots"]["values"], out["construction"]["span"], out["construction"]["point"]
+([0.0, 0.0, 0.0, 1.0, 2.0, 2.0, 2.0], 2, [1.0, 1.5])
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any, Callable
+
+import numpy as np
+
+import knotwork
+
+from .. import symbolic
+from .._arrays import Floats
+from ..curves import Bezier, BSpline
+from ..errors import (
+    ControlPointError,
+    CurveError,
+    DegreeError,
+    FormatError,
+    KnotError,
+    ParameterError,
+    WeightError,
+)
+from ..io import to_dict
+from ..knots import KnotVector
+from ..knots import basis as basis_matrix
+from .models import MAX_DEGREE, CurveSpec, KnotType
+
+__all__ = [
+    "DEFAULT_SPEC",
+    "Built",
+    "build",
+    "curve_view",
+    "edit",
+    "error_field",
+    "has_span_hull",
+    "load_text",
+    "nurbs_class",
+    "save_document",
+    "spec_from_curve",
+    "symbolic_view",
+]
+
+#: The notes' figure: a cubic B-spline on 8 points is five cubic Bezier segments.
+DEFAULT_SPEC = CurveSpec(
+    kind="bspline",
+    knot_type="clamped",
+    degree=3,
+    control_points=[
+        [0.0, 0.0],
+        [1.0, 2.0],
+        [2.5, 2.5],
+        [3.5, 0.5],
+        [5.0, 0.0],
+        [6.0, 2.0],
+        [7.5, 2.5],
+        [8.0, 0.5],
+    ],
+    t=0.3,
+)
+
+#: The highest degree whose exact polynomial is shown (beyond it the text is a wall).
+SYMBOLIC_MAX_DEGREE = 12
+#: The most basis samples returned (they cost n_basis * (degree + 1) numbers per span).
+BASIS_SAMPLES = 1200
+
+_FIELDS: list[tuple[type[CurveError], str]] = [
+    (KnotError, "knots"),
+    (DegreeError, "degree"),
+    (WeightError, "weights"),
+    (ControlPointError, "control_points"),
+    (FormatError, "text"),
+    (ParameterError, "t"),
+]
+
+
+def error_field(exc: CurveError) -> str | None:
+    """The request field a knotwork error belongs to (shown next to that control)."""
+    field = getattr(exc, "studio_field", None)
+    if isinstance(field, str):
+        return field
+    for cls, name in _FIELDS:
+        if isinstance(exc, cls):
+            return name
+    return None
+
+
+def _with_field(exc: CurveError, field: str) -> CurveError:
+    exc.studio_field = field  # type: ignore[attr-defined]
+    return exc
+
+
+def nurbs_class() -> Any | None:
+    """``knotwork.NURBS`` when this build has it (weights are enabled only then)."""
+    return getattr(knotwork, "NURBS", None)
+
+
+@dataclass(frozen=True)
+class Built:
+    """A spec turned into curves.
+
+    ``spline`` is always a B-spline (a Bezier curve as its clamped B-spline) and gives
+    the knots and basis; ``stored_to_point[s]`` is the edited control point behind the
+    B-spline's control point ``s`` (they differ for the notes' closed curve, whose
+    first ``degree`` points repeat the last ones). With weights, ``homogeneous`` is the
+    B-spline of the points ``(w x, w y, w)``: its constructions projected are those of
+    the rational curve ``rational`` (a ``knotwork.NURBS``).
+    """
+
+    spec: CurveSpec
+    points: Floats
+    bezier: Bezier | None
+    spline: BSpline
+    stored_to_point: np.ndarray[Any, np.dtype[np.int64]]
+    weights: Floats | None
+    homogeneous: BSpline | None
+    rational: Any | None
+
+    @property
+    def degree(self) -> int:
+        return self.spline.degree
+
+    def evaluate(self, u: Floats) -> Floats:
+        """Points of the curve (rational when weighted) at ``u``."""
+        if self.rational is not None:
+            return np.asarray(self.rational(u), dtype=np.float64).reshape(len(u), 2)
+        curve: Bezier | BSpline = self.bezier if self.bezier is not None else self.spline
+        return curve(u)
+
+
+def _project(h: Floats) -> Floats:
+    """Homogeneous ``(w x, w y, w)`` rows to ``(x, y)``."""
+    result: Floats = h[:, :2] / h[:, 2:3]
+    return result
+
+
+def build(spec: CurveSpec) -> Built:
+    """The curves of ``spec``, or the knotwork error that says what is wrong."""
+    points = np.asarray(spec.control_points, dtype=np.float64).reshape(-1, 2)
+    n = len(points)
+    bezier: Bezier | None = None
+    if spec.kind == "bezier":
+        if n - 1 > MAX_DEGREE:
+            raise DegreeError(
+                f"the studio draws Bezier curves up to degree {MAX_DEGREE} "
+                f"({MAX_DEGREE + 1} points), got {n} points: use a B-spline"
+            )
+        bezier = Bezier(points)
+        spline = bezier.to_bspline()
+        stored = np.arange(n, dtype=np.int64)
+    else:
+        p = spec.degree
+        if spec.knot_type == "clamped":
+            spline = BSpline.clamped(points, p)
+        elif spec.knot_type == "unclamped":
+            spline = BSpline.unclamped(points, p)
+        elif spec.knot_type == "closed":
+            spline = BSpline.closed(points, p)
+        else:
+            if spec.knots is None:
+                raise KnotError(
+                    f"knot_type 'custom' needs knots: {n} control points of degree {p} "
+                    f"take n_control + degree + 1 = {n + p + 1} knots"
+                )
+            spline = BSpline(spec.knots, points, p, periodic=spec.periodic)
+        if spec.knot_type == "closed":
+            stored = (np.arange(spline.n_control, dtype=np.int64) - p) % n
+        else:
+            stored = np.arange(n, dtype=np.int64)
+    if spec.selected is not None and spec.selected >= n:
+        raise _with_field(
+            ControlPointError(
+                f"selected = {spec.selected} is not a control point: there are {n}, "
+                f"numbered 0 .. {n - 1}"
+            ),
+            "selected",
+        )
+    if spec.weights is None:
+        return Built(spec, points, bezier, spline, stored, None, None, None)
+    nurbs = nurbs_class()
+    if nurbs is None:
+        raise WeightError(
+            "weights need knotwork.NURBS, which this build of knotwork does not have yet; "
+            "remove the weights to draw the (non-rational) curve"
+        )
+    weights = np.asarray(spec.weights, dtype=np.float64)
+    # knotwork checks the weights (count, positive) and says what is wrong
+    try:
+        if spec.knot_type == "closed" and bezier is None and hasattr(nurbs, "closed"):
+            rational = nurbs.closed(points, weights, spline.degree)
+        elif spline.periodic:
+            rational = nurbs(
+                spline.knots, spline.control_points, weights, spline.degree, periodic=True
+            )
+        else:
+            rational = nurbs(spline.knots, spline.control_points, weights, spline.degree)
+    except TypeError as exc:
+        raise WeightError(f"knotwork.NURBS does not take this curve: {exc}") from exc
+    homogeneous = getattr(rational, "homogeneous", None)
+    if not isinstance(homogeneous, BSpline):
+        w = weights[stored]
+        cps = spline.control_points
+        homogeneous = BSpline(
+            spline.knots,
+            np.column_stack([cps * w[:, None], w]),
+            spline.degree,
+            periodic=spline.periodic,
+        )
+    return Built(spec, points, bezier, spline, stored, weights, homogeneous, rational)
+
+
+# --------------------------------------------------------------------------------------
+# Sampling
+# --------------------------------------------------------------------------------------
+
+
+def _grid(breaks: Floats, per: int) -> Floats:
+    """``per`` equal steps in each interval of the increasing ``breaks``, all included."""
+    t = np.arange(per, dtype=np.float64) / per
+    lo, hi = breaks[:-1], breaks[1:]
+    inner = (lo[:, None] + (hi - lo)[:, None] * t).ravel()
+    # The breaks themselves exactly (lo + (hi - lo) * 0 is lo, but keep it explicit).
+    inner[::per] = lo
+    return np.concatenate([inner, breaks[-1:]])
+
+
+def _per_interval(total: int, intervals: int) -> int:
+    return max(4, -(-total // max(intervals, 1)))
+
+
+def _ranges(u: Floats, intervals: Sequence[tuple[float, float]]) -> list[list[int]]:
+    """``[start, stop)`` of the grid parameters in each closed interval."""
+    out = []
+    for lo, hi in intervals:
+        start = int(np.searchsorted(u, lo, side="left"))
+        stop = int(np.searchsorted(u, hi, side="right"))
+        out.append([start, stop])
+    return out
+
+
+def _hull(points: Floats) -> Floats:
+    """The convex hull, counter-clockwise, by Andrew's monotone chain (at most p + 1 points)."""
+    pts = sorted({(float(x), float(y)) for x, y in points})
+    if len(pts) <= 2:
+        return np.array(pts, dtype=np.float64).reshape(-1, 2)
+
+    def cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list[tuple[float, float]] = []
+    for q in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], q) <= 0:
+            lower.pop()
+        lower.append(q)
+    upper: list[tuple[float, float]] = []
+    for q in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], q) <= 0:
+            upper.pop()
+        upper.append(q)
+    return np.array(lower[:-1] + upper[:-1], dtype=np.float64)
+
+
+def _span_hull(curve: Any, u: float, span_points: Floats, points: Floats) -> Floats:
+    """The hull of the span's control points, counter-clockwise.
+
+    From the curve's own ``span_hull`` (indices into ``points``, its control points)
+    where this build has it; otherwise computed here from the span's points.
+    """
+    method = getattr(curve, "span_hull", None)
+    if callable(method):
+        try:
+            index = np.asarray(method(u))
+        except (CurveError, AttributeError, NotImplementedError, TypeError, ValueError):
+            index = np.empty(0)
+        if index.ndim == 1 and len(index) and index.dtype.kind in "iu":
+            if index.min() >= 0 and index.max() < len(points):
+                result: Floats = points[index]
+                return result
+    return _hull(span_points)
+
+
+def _merge(intervals: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    out: list[tuple[float, float]] = []
+    for lo, hi in sorted(intervals):
+        if out and lo <= out[-1][1]:
+            out[-1] = (out[-1][0], max(out[-1][1], hi))
+        else:
+            out.append((lo, hi))
+    return out
+
+
+def _parameter(built: Built) -> float:
+    a, b = built.spline.domain
+    t = built.spec.t
+    return b if t >= 1.0 else min(a + t * (b - a), b)
+
+
+def _construction(built: Built, u: float) -> dict[str, Any]:
+    p = built.degree
+    knots = built.spline.knots
+    if built.bezier is not None:
+        if built.homogeneous is not None:
+            levels = [
+                _project(lv) for lv in Bezier(built.homogeneous.control_points).de_casteljau(u)
+            ]
+        else:
+            levels = built.bezier.de_casteljau(u)
+        span, uu, algorithm = p, u, "de_casteljau"
+        curve: Any = built.bezier
+        cps = built.points
+    else:
+        if built.homogeneous is not None:
+            net = built.homogeneous.de_boor(u)
+            levels = [_project(lv) for lv in net.levels]
+        else:
+            net = built.spline.de_boor(u)
+            levels = net.levels
+        span, uu, algorithm = net.span, net.u, "de_boor"
+        curve = built.spline if built.rational is None else built.rational
+        cps = built.spline.control_points
+    functions = list(range(span - p, span + 1))
+    active = list(dict.fromkeys(int(built.stored_to_point[s]) for s in functions))
+    return {
+        "algorithm": algorithm,
+        "u": float(uu),
+        "t": built.spec.t,
+        "span": int(span),
+        "interval": [float(knots[span]), float(knots[span + 1])],
+        "levels": [np.asarray(lv).tolist() for lv in levels],
+        "point": np.asarray(levels[-1]).reshape(-1).tolist(),
+        "active": active,
+        "active_functions": functions,
+        "hull": _span_hull(curve, float(uu), np.asarray(levels[0]), cps).tolist(),
+    }
+
+
+def _influence(built: Built, u: Floats) -> dict[str, Any] | None:
+    i = built.spec.selected
+    if i is None:
+        return None
+    a, b = built.spline.domain
+    knots = built.spline.knots
+    p = built.degree
+    pieces = []
+    for s in np.flatnonzero(built.stored_to_point == i):
+        lo, hi = max(float(knots[s]), a), min(float(knots[s + p + 1]), b)
+        if lo < hi:
+            pieces.append((lo, hi))
+    intervals = _merge(pieces)
+    return {
+        "point": i,
+        "intervals": [[lo, hi] for lo, hi in intervals],
+        "ranges": _ranges(u, intervals),
+    }
+
+
+def _basis(built: Built) -> dict[str, Any]:
+    knots = built.spline.knots
+    p = built.degree
+    distinct = built.spline.knot_vector.distinct()
+    per = _per_interval(min(built.spec.samples, BASIS_SAMPLES), len(distinct) - 1)
+    u = _grid(distinct, per)
+    dense = basis_matrix(knots, p, u)
+    rational = built.weights is not None
+    if rational:
+        assert built.weights is not None
+        weighted = dense * built.weights[built.stored_to_point]
+        total = weighted.sum(axis=1, keepdims=True)
+        dense = np.divide(weighted, total, out=np.zeros_like(weighted), where=total > 0)
+    functions = []
+    for i in range(dense.shape[1]):
+        start = int(np.searchsorted(u, knots[i], side="left"))
+        stop = int(np.searchsorted(u, knots[i + p + 1], side="right"))
+        functions.append(
+            {
+                "index": i,
+                "point": int(built.stored_to_point[i]),
+                "start": start,
+                "values": dense[start:stop, i].tolist(),
+            }
+        )
+    return {
+        "u": u.tolist(),
+        "range": [float(knots[0]), float(knots[-1])],
+        "degree": p,
+        "rational": rational,
+        "functions": functions,
+    }
+
+
+def _segments(built: Built, breaks: Floats, per: int, n_u: int) -> list[dict[str, Any]]:
+    if built.bezier is not None:
+        cps = built.points.tolist()
+        return [{"interval": [0.0, 1.0], "range": [0, n_u], "control_points": cps}]
+    if built.homogeneous is not None:
+        pieces = [_project(b.control_points) for b in built.homogeneous.to_beziers()]
+    else:
+        pieces = [b.control_points for b in built.spline.to_beziers()]
+    return [
+        {
+            "interval": [float(breaks[k]), float(breaks[k + 1])],
+            "range": [k * per, (k + 1) * per + 1],
+            "control_points": cps.tolist(),
+        }
+        for k, cps in enumerate(pieces)
+    ]
+
+
+def curve_view(spec: CurveSpec) -> dict[str, Any]:
+    """Everything the page draws for ``spec`` (see :class:`~.models.CurveResponse`)."""
+    start = time.perf_counter()
+    built = build(spec)
+    spline = built.spline
+    breaks = spline.breakpoints
+    per = _per_interval(spec.samples, len(breaks) - 1)
+    u = _grid(breaks, per)
+    points = built.evaluate(u)
+    kv = spline.knot_vector
+    u_now = _parameter(built)
+    if spec.knot_type == "closed" and built.bezier is None:
+        as_open = KnotVector.unclamped(len(built.points), spline.degree).values
+    else:
+        as_open = spline.knots
+    out: dict[str, Any] = {
+        "kind": spec.kind,
+        "knot_type": spec.knot_type,
+        "degree": spline.degree,
+        "periodic": spline.periodic,
+        "control_points": built.points.tolist(),
+        "weights": None if built.weights is None else built.weights.tolist(),
+        "nurbs_available": nurbs_class() is not None,
+        "curve": {"u": u.tolist(), "points": points.tolist()},
+        "knots": {
+            "values": spline.knots.tolist(),
+            "distinct": kv.distinct().tolist(),
+            "multiplicities": kv.multiplicities().tolist(),
+            "domain": list(spline.domain),
+            "breakpoints": breaks.tolist(),
+            "knot_points": built.evaluate(breaks).tolist(),
+            "as_open": as_open.tolist(),
+            "implied": built.bezier is not None,
+        },
+        "segments": _segments(built, breaks, per, len(u)),
+        "construction": _construction(built, u_now),
+        "influence": _influence(built, u),
+        "basis": _basis(built) if spec.basis else None,
+    }
+    out["server_ms"] = (time.perf_counter() - start) * 1e3
+    return out
+
+
+# --------------------------------------------------------------------------------------
+# The exact polynomial of the active span
+# --------------------------------------------------------------------------------------
+
+
+def _is_exact(x: float) -> bool:
+    """Whether the float's binary value is the decimal it prints as (0.25 yes, 0.1 no)."""
+    return Fraction(x) == Fraction(repr(x))
+
+
+def _top_level_sum(text: str) -> bool:
+    depth = 0
+    for k, ch in enumerate(text):
+        if ch in "({":
+            depth += 1
+        elif ch in ")}":
+            depth -= 1
+        elif depth == 0 and k > 0 and ch in "+-" and text[k - 1] == " ":
+            return True
+    return False
+
+
+def _term(weight: str, point: str, latex: bool) -> str:
+    if _top_level_sum(weight):
+        weight = rf"\left({weight}\right)" if latex else f"({weight})"
+    if weight == "1":
+        return point
+    return f"{weight}\\,{point}" if latex else f"{weight} {point}"
+
+
+def _join(terms: list[str]) -> str:
+    expr = terms[0]
+    for t in terms[1:]:
+        expr += f" - {t[1:]}" if t.startswith("-") else f" + {t}"
+    return expr
+
+
+def _q(x: Fraction) -> str:
+    return str(x)
+
+
+def _qtex(x: Fraction) -> str:
+    if x.denominator == 1:
+        return str(x.numerator)
+    sign = "-" if x < 0 else ""
+    return rf"{sign}\frac{{{abs(x.numerator)}}}{{{x.denominator}}}"
+
+
+def _unavailable(span: int, interval: list[float], note: str) -> dict[str, Any]:
+    return {
+        "span": span,
+        "interval": interval,
+        "exact": False,
+        "available": False,
+        "note": note,
+        "text": "",
+        "latex": "",
+    }
+
+
+def symbolic_view(spec: CurveSpec) -> dict[str, Any]:
+    """``P(u)`` on the active span (the one holding ``u``) exactly, from
+    :mod:`knotwork.symbolic`, with the span's basis functions.
+
+    The weight polynomials depend only on the knots and the degree. Float knots are
+    converted to fractions only when exact (``0.25``); otherwise the result is for
+    the decimals the knots print as (``0.1`` read as ``1/10``) and says so.
+    """
+    built = build(spec)
+    construction = _construction(built, _parameter(built))
+    span, interval = construction["span"], construction["interval"]
+    p = built.degree
+    if p > SYMBOLIC_MAX_DEGREE:
+        return _unavailable(
+            span,
+            interval,
+            f"the exact polynomial is shown up to degree {SYMBOLIC_MAX_DEGREE}; "
+            f"this curve has degree {p}",
+        )
+    notes = []
+    if built.bezier is not None:
+        pieces = symbolic.bezier_pieces(p)
+        piece = pieces.pieces[0]
+        roots: list[Fraction] = [Fraction(0), Fraction(1)]
+        targets = list(range(p + 1))
+        name = "B"
+        local: tuple[Fraction, ...] = pieces.knots
+        exact = True
+    else:
+        knots = built.spline.knots[span - p : span + p + 2]
+        exact = all(_is_exact(float(x)) for x in knots)
+        values: list[str | float] = [float(x) if exact else repr(float(x)) for x in knots]
+        if not exact:
+            odd = next(float(x) for x in knots if not _is_exact(float(x)))
+            notes.append(
+                f"shown for the knots as decimals: {odd!r} read as {Fraction(repr(odd))} "
+                "(the float is only the binary number nearest to it)"
+            )
+        local_pieces = symbolic.curve_pieces(values, p)
+        piece = local_pieces.pieces[0]
+        local = local_pieces.knots
+        roots = sorted(set(local))
+        targets = [int(built.stored_to_point[s]) for s in range(span - p, span + 1)]
+        name = "N"
+    if built.weights is not None:
+        notes.append(
+            "the weights are not shown: the curve is sum w_i N_i p_i / sum w_i N_i with these N_i"
+        )
+    a, b = piece.interval
+    last = interval[1] >= built.spline.domain[1]
+    # Weights per control point (a closed curve's wrapped copies summed).
+    by_point: dict[int, symbolic.Polynomial] = {}
+    for r, target in enumerate(targets):
+        w = piece.weights[r]
+        by_point[target] = by_point[target] + w if target in by_point else w
+    text_terms, tex_terms = [], []
+    for target, w in by_point.items():
+        if w.is_zero():
+            continue
+        wt = w.to_text(roots=roots, interval=(a, b))
+        wl = w.to_latex(roots=roots, interval=(a, b))
+        text_terms.append(_term(wt, f"p_{target}", False))
+        tex_terms.append(_term(wl, f"p_{{{target}}}", True))
+    right, right_tex = ("<=", r"\le") if last else ("<", "<")
+    cond = f"for {_q(a)} <= u {right} {_q(b)}"
+    cond_tex = rf"{_qtex(a)} \le u {right_tex} {_qtex(b)}"
+    head = (
+        f"Bezier curve of degree n = {p}, Bernstein form"
+        if built.bezier is not None
+        else f"span {span}: [u_{span}, u_{span + 1}), degree p = {p}, knots "
+        f"({', '.join(_q(x) for x in local)})"
+    )
+    lines = [head, f"P(u) = {_join(text_terms)}   {cond}"]
+    tex = [rf"P(u) = {_join(tex_terms)}, \quad {cond_tex}"]
+    for r in range(p + 1):
+        index = r if built.bezier is not None else span - p + r
+        w = piece.weights[r]
+        lines.append(f"{name}_{{{index},{p}}}(u) = {w.to_text(roots=roots, interval=(a, b))}")
+        tex.append(rf"{name}_{{{index},{p}}}(u) = {w.to_latex(roots=roots, interval=(a, b))}")
+    return {
+        "span": span,
+        "interval": interval,
+        "exact": exact,
+        "available": True,
+        "note": "; ".join(notes) or None,
+        "text": "\n".join(lines),
+        "latex": "\\begin{aligned}\n" + " \\\\\n".join(tex) + "\n\\end{aligned}",
+    }
+
+
+# --------------------------------------------------------------------------------------
+# Save, load, edit
+# --------------------------------------------------------------------------------------
+
+
+def _curve_object(built: Built) -> Any:
+    if built.rational is not None:
+        return built.rational
+    return built.bezier if built.bezier is not None else built.spline
+
+
+def save_document(spec: CurveSpec) -> dict[str, Any]:
+    """The save-format document of ``spec`` (knotwork.io.to_dict) and a file name."""
+    built = build(spec)
+    try:
+        document = to_dict(_curve_object(built))
+    except TypeError as exc:
+        raise WeightError(
+            f"the save format cannot hold this curve yet ({exc}); remove the weights to save"
+        ) from exc
+    if spec.name:
+        document["name"] = spec.name
+    stem = re.sub(r"[^A-Za-z0-9_.-]+", "-", spec.name or "curve").strip("-.") or "curve"
+    return {
+        "filename": f"{stem}.json",
+        "document": document,
+        "text": json.dumps(document, indent=2) + "\n",
+    }
+
+
+def _same(a: Floats, b: Floats) -> bool:
+    return a.shape == b.shape and bool(np.array_equal(a, b))
+
+
+def spec_from_curve(
+    curve: Any,
+    *,
+    name: str | None = None,
+    keep: CurveSpec | None = None,
+    weights: Floats | None = None,
+) -> CurveSpec:
+    """The studio spec of a knotwork curve: the knot type recognised where it is one of
+    the notes' uniform kinds, ``custom`` otherwise."""
+    if weights is None and hasattr(curve, "weights"):
+        weights = np.asarray(curve.weights, dtype=np.float64)
+    points = np.asarray(curve.control_points, dtype=np.float64)
+    if points.ndim != 2 or points.shape[1] != 2:
+        dim = 1 if points.ndim == 1 else points.shape[1]
+        raise ControlPointError(f"the studio draws plane curves (dim 2); this curve has dim {dim}")
+    rest: dict[str, Any] = {}
+    if keep is not None:
+        rest = {"t": keep.t, "samples": keep.samples, "name": keep.name}
+    if name is not None:
+        rest["name"] = name
+    w = None if weights is None else weights.tolist()
+    if isinstance(curve, Bezier) or not hasattr(curve, "knots"):
+        n = len(points)
+        degree = min(n - 1, MAX_DEGREE)
+        return CurveSpec(
+            kind="bezier", degree=degree, control_points=points.tolist(), weights=w, **rest
+        )
+    knots = np.asarray(curve.knots, dtype=np.float64)
+    p = int(curve.degree)
+    n = len(points)
+    knot_type: KnotType = "custom"
+    periodic = bool(getattr(curve, "periodic", False))
+    if periodic:
+        distinct = n - p
+        if (
+            distinct >= 1
+            and _same(knots, KnotVector.closed(distinct, p).values)
+            and _same(points[:p], points[distinct:])
+        ):
+            knot_type, points = "closed", points[p:]
+            if w is not None:
+                w = w[p:]
+    elif n >= p + 1:
+        if _same(knots, KnotVector.clamped(n, p).values):
+            knot_type = "clamped"
+        elif _same(knots, KnotVector.unclamped(n, p).values):
+            knot_type = "unclamped"
+    return CurveSpec(
+        kind="bspline",
+        knot_type=knot_type,
+        degree=p,
+        control_points=points.tolist(),
+        knots=knots.tolist() if knot_type == "custom" else None,
+        periodic=periodic and knot_type == "custom",
+        weights=w,
+        **rest,
+    )
+
+
+def load_text(text: str) -> CurveSpec:
+    """The spec of a saved curve's JSON text (knotwork.io.loads)."""
+    from ..io import loads
+
+    curve = loads(text)
+    data = json.loads(text)
+    name = data.get("name") if isinstance(data, dict) else None
+    return spec_from_curve(curve, name=name if isinstance(name, str) else None)
+
+
+def edit(op: str, spec: CurveSpec) -> CurveSpec:
+    """The same curve in a new form: ``elevate`` (degree + 1) or ``insert_knot`` at ``u``."""
+    built = build(spec)
+    u = _parameter(built)
+    ops: dict[str, Callable[[Any], Any]] = {
+        "elevate": lambda c: c.elevate(),
+        "insert_knot": lambda c: (c.to_bspline() if isinstance(c, Bezier) else c).insert_knot(u),
+    }
+    apply = ops[op]
+    if built.homogeneous is not None:
+        h = built.homogeneous
+        base: Any = Bezier(h.control_points) if built.bezier is not None else h
+        result = apply(base)
+        hp = np.asarray(result.control_points)
+        weights = hp[:, 2].copy()
+        projected = _project(hp)
+        if isinstance(result, Bezier):
+            curve: Any = Bezier(projected)
+        else:
+            curve = BSpline(result.knots, projected, result.degree, periodic=result.periodic)
+        return spec_from_curve(curve, keep=spec, weights=weights)
+    return spec_from_curve(apply(_curve_object(built)), keep=spec)
+
+
+def has_span_hull() -> bool:
+    """Whether this build's curves give the span's convex hull themselves."""
+    probe = build(DEFAULT_SPEC).spline
+    method = getattr(probe, "span_hull", None)
+    if not callable(method):
+        return False
+    try:
+        method(1.0)
+    except Exception:
+        return False
+    return True

@@ -1,0 +1,863 @@
+// knotwork studio: the page. It computes no curve itself: it sends the curve it edits
+// to the JSON API and draws what comes back (polyline, knots, segments, construction,
+// hull, influence, basis, polynomial). What it does do: map world <-> screen, keep the
+// last valid curve, show the API's error next to the control that caused it.
+"use strict";
+
+(() => {
+  const SVGNS = "http://www.w3.org/2000/svg";
+  const PALETTE = ["#1f5fbf", "#d9480f", "#2b8a3e", "#9c36b5", "#c2255c", "#0b7285", "#e67700", "#5f3dc4"];
+  const LEVEL_COLOURS = ["#868e96", "#e8590c", "#2f9e44", "#7048e8", "#d6336c", "#1098ad", "#f59f00", "#495057"];
+  const LAYERS = ["curve", "segments", "polygon", "points", "knotpoints", "construction", "hull", "influence", "basis", "polynomial"];
+  const $ = (id) => document.getElementById(id);
+
+  const S = {
+    model: null,       // the last valid spec (what the server accepted)
+    resp: null,        // the last /api/curve response drawn
+    draft: null,       // the spec being dragged (drawn points follow the pointer)
+    inflight: false,
+    queued: null,      // {spec, field} waiting for the in-flight request
+    errors: {},        // field -> message shown
+    layers: Object.fromEntries(LAYERS.map((k) => [k, true])),
+    view: null,        // {scale, ox, oy}
+    drag: null,
+    timings: [],       // per /api/curve call: {rtt, draw, server, bytes}
+    symbolicKey: null,
+    source: null,
+    version: 0,
+  };
+
+  // ---------------------------------------------------------------- helpers
+  function el(name, attrs, parent) {
+    const node = document.createElementNS(SVGNS, name);
+    for (const [k, v] of Object.entries(attrs || {})) node.setAttribute(k, v);
+    if (parent) parent.appendChild(node);
+    return node;
+  }
+  const fmt = (x) => (Math.abs(x) < 1e-12 ? "0" : Number(x.toPrecision(6)).toString());
+  const clone = (o) => JSON.parse(JSON.stringify(o));
+  const sameJSON = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+
+  function numberOrRaw(text) {
+    const t = text.trim();
+    const x = Number(t);
+    return t !== "" && Number.isFinite(x) ? x : t;   // the server rejects what is not a number
+  }
+
+  async function post(path, body) {
+    const res = await fetch(path, {
+      method: "POST",
+      headers: { "Content-Type": "application/json" },
+      body: JSON.stringify(body),
+    });
+    const text = await res.text();
+    let data;
+    try { data = JSON.parse(text); } catch (e) { data = { error: text || res.statusText, type: "HTTP" }; }
+    return { ok: res.ok, status: res.status, data, bytes: text.length };
+  }
+
+  // ---------------------------------------------------------------- errors
+  function errorSlot(field) {
+    return document.querySelector(`.error[data-for="${field}"]`) || $("general-error");
+  }
+  const CONTROL_OF = { degree: "degree", knots: "knots", t: "u", weights: "pw", knot_type: "knot-type", kind: "kind" };
+  function showError(field, message) {
+    const f = document.querySelector(`.error[data-for="${field}"]`) ? field : "general";
+    S.errors[f] = message;
+    errorSlot(f).textContent = message;
+    const c = CONTROL_OF[f] && $(CONTROL_OF[f]);
+    if (c) c.classList.add("invalid");
+  }
+  function clearError(field) {
+    delete S.errors[field];
+    const slot = document.querySelector(`.error[data-for="${field}"]`);
+    if (slot) slot.textContent = "";
+    const c = CONTROL_OF[field] && $(CONTROL_OF[field]);
+    if (c) c.classList.remove("invalid");
+  }
+  function clearErrors(fields) { for (const f of fields) clearError(f); }
+
+  // ---------------------------------------------------------------- requests
+  function basisKey(spec) {
+    return JSON.stringify([spec.kind, spec.knot_type, spec.degree, spec.knots, spec.periodic,
+      spec.weights, spec.control_points.length]);
+  }
+
+  // Sends a candidate spec; on success it becomes the model and is drawn, on failure
+  // the API's message is shown next to `field` (or the field the API names) and the
+  // last valid curve stays. Drags coalesce: one request in flight, the newest waits.
+  function propose(spec, field, opts) {
+    opts = opts || {};
+    if (S.inflight) { S.queued = { spec, field, opts }; return Promise.resolve(null); }
+    return send(spec, field, opts);
+  }
+
+  async function send(spec, field, opts) {
+    S.inflight = true;
+    const needBasis = !S.resp || !S.resp.basis || basisKey(spec) !== basisKey(S.model);
+    const body = Object.assign({}, spec, { basis: needBasis });
+    const t0 = performance.now();
+    let result;
+    try {
+      result = await post("/api/curve", body);
+    } catch (e) {
+      result = { ok: false, data: { error: `the studio server does not answer (${e.message})`, type: "Network" } };
+    }
+    const t1 = performance.now();
+    let accepted = false;
+    if (result.ok) {
+      const resp = result.data;
+      if (!needBasis) resp.basis = S.resp.basis;
+      S.model = Object.assign({}, spec, { degree: resp.degree });
+      S.resp = resp;
+      S.version += 1;
+      clearErrors(opts.clears || [field]);
+      if (field !== "control_points") clearError("control_points");
+      clearError("general");
+      draw();
+      accepted = true;
+      S.timings.push({ rtt: t1 - t0, draw: performance.now() - t1, server: resp.server_ms, bytes: result.bytes, points: spec.control_points.length });
+      if (S.timings.length > 2000) S.timings.shift();
+      $("status").textContent = `${spec.control_points.length} points · ${(t1 - t0).toFixed(1)} ms round trip (server ${resp.server_ms.toFixed(1)} ms)`;
+      updateSymbolic();
+      if (opts.transient) scheduleHash(); else writeHash();
+    } else {
+      const d = result.data || {};
+      const target = (field === "control_points" || field === "text" || field === "knotline") ? field : (d.field && document.querySelector(`.error[data-for="${d.field}"]`) ? d.field : field);
+      showError(target || "general", d.error || `error ${result.status}`);
+      if (S.drag && S.drag.kind === "point") S.draft = null;
+      drawPoints();
+    }
+    S.inflight = false;
+    if (S.queued) {
+      const q = S.queued;
+      S.queued = null;
+      await send(q.spec, q.field, q.opts);
+    }
+    return accepted;
+  }
+
+  async function updateSymbolic(force) {
+    if (!S.model || !S.resp) return;
+    const r = S.resp;
+    const key = JSON.stringify([r.kind, r.knot_type, r.degree, r.knots.values, r.construction.span, !!r.weights]);
+    if (!force && key === S.symbolicKey) return;
+    S.symbolicKey = key;
+    if (!S.layers.polynomial) return;
+    const res = await post("/api/symbolic", Object.assign({}, S.model, { basis: false }));
+    if (key !== S.symbolicKey) return;  // a newer one is on its way
+    if (res.ok) {
+      const d = res.data;
+      $("poly").textContent = d.available ? d.text : "";
+      $("poly-latex").textContent = d.latex;
+      $("poly-note").textContent = d.note || (d.exact ? "exact (knotwork.symbolic)" : "");
+    } else {
+      $("poly").textContent = "";
+      $("poly-note").textContent = res.data.error || "";
+    }
+  }
+
+  // ---------------------------------------------------------------- the URL
+  function hashState() {
+    const m = S.model;
+    const spec = { kind: m.kind, knot_type: m.knot_type, degree: m.degree, control_points: m.control_points, t: m.t };
+    if (m.knot_type === "custom" && m.kind === "bspline") { spec.knots = m.knots; if (m.periodic) spec.periodic = true; }
+    if (m.weights) spec.weights = m.weights;
+    if (m.selected !== null && m.selected !== undefined) spec.selected = m.selected;
+    if (m.name) spec.name = m.name;
+    const off = LAYERS.filter((k) => !S.layers[k]);
+    return off.length ? { curve: spec, hidden: off } : { curve: spec };
+  }
+  let hashTimer = null;
+  function scheduleHash() {
+    clearTimeout(hashTimer);
+    hashTimer = setTimeout(writeHash, 250);
+  }
+  function writeHash() {
+    clearTimeout(hashTimer);
+    const text = "#" + encodeURIComponent(JSON.stringify(hashState()));
+    if (location.hash !== text) history.replaceState(null, "", text);
+  }
+  function readHash() {
+    if (location.hash.length < 2) return null;
+    try {
+      const data = JSON.parse(decodeURIComponent(location.hash.slice(1)));
+      if (!data || typeof data !== "object" || !data.curve) throw new Error("no curve in it");
+      return data;
+    } catch (e) {
+      showError("general", `the link's state is not readable (${e.message}); opening the default curve`);
+      return null;
+    }
+  }
+
+  // ---------------------------------------------------------------- view mapping
+  function viewSize(svg) {
+    const r = svg.getBoundingClientRect();
+    return { w: Math.max(r.width, 10), h: Math.max(r.height, 10) };
+  }
+  function fit() {
+    if (!S.resp) return;
+    const pts = S.resp.control_points.concat(S.resp.curve.points);
+    let [x0, y0, x1, y1] = [Infinity, Infinity, -Infinity, -Infinity];
+    for (const [x, y] of pts) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
+    const { w, h } = viewSize($("view"));
+    const m = 48;
+    const sx = (w - 2 * m) / Math.max(x1 - x0, 1e-9), sy = (h - 2 * m) / Math.max(y1 - y0, 1e-9);
+    let scale = Math.min(sx, sy);
+    if (!Number.isFinite(scale) || scale <= 0) scale = 50;
+    S.view = { scale, ox: w / 2 - scale * (x0 + x1) / 2, oy: h / 2 + scale * (y0 + y1) / 2 };
+  }
+  const toScreen = ([x, y]) => [S.view.ox + S.view.scale * x, S.view.oy - S.view.scale * y];
+  const toWorld = (sx, sy) => [(sx - S.view.ox) / S.view.scale, (S.view.oy - sy) / S.view.scale];
+  function pathOf(points, closed) {
+    let d = "";
+    for (let k = 0; k < points.length; k++) {
+      const [x, y] = toScreen(points[k]);
+      d += (k ? " L" : "M") + x.toFixed(2) + "," + y.toFixed(2);
+    }
+    return closed && points.length > 2 ? d + " Z" : d;
+  }
+  function pointerWorld(evt) {
+    const r = $("view").getBoundingClientRect();
+    return toWorld(evt.clientX - r.left, evt.clientY - r.top);
+  }
+  // Rounds a dragged coordinate to what the view can resolve (keeps files readable).
+  function tidy(x) {
+    const step = Math.pow(10, Math.floor(Math.log10(1 / S.view.scale)));
+    return Math.round(x / step) * step;
+  }
+  const tidyPoint = ([x, y]) => [Number(tidy(x).toPrecision(12)), Number(tidy(y).toPrecision(12))];
+
+  // ---------------------------------------------------------------- drawing: main view
+  // the view's layers, bottom to top; only the control points take the pointer
+  const VIEW_ORDER = ["influence", "hull", "curve", "segments", "polygon", "construction", "knotpoints", "points"];
+  function layerGroup(svg, name) {
+    let g = svg.querySelector(`g[data-layer="${name}"]`);
+    if (!g && svg.id === "view") {
+      for (const layer of VIEW_ORDER) {
+        if (!svg.querySelector(`g[data-layer="${layer}"]`)) {
+          el("g", { "data-layer": layer, id: `layer-${layer}`, "pointer-events": layer === "points" ? "auto" : "none" }, svg);
+        }
+      }
+      g = svg.querySelector(`g[data-layer="${name}"]`);
+    }
+    if (!g) g = el("g", { "data-layer": name, id: `layer-${name}` }, svg);
+    while (g.firstChild) g.removeChild(g.firstChild);
+    g.setAttribute("display", S.layers[name] ? "inline" : "none");
+    return g;
+  }
+
+  function draw() {
+    if (!S.resp) return;
+    if (!S.view) fit();
+    const svg = $("view");
+    const { w, h } = viewSize(svg);
+    svg.setAttribute("viewBox", `0 0 ${w} ${h}`);
+    svg.setAttribute("width", w);
+    svg.setAttribute("height", h);
+    let bg = svg.querySelector("#view-bg");
+    if (!bg) bg = el("rect", { id: "view-bg", fill: "#ffffff" }, svg);
+    bg.setAttribute("width", w); bg.setAttribute("height", h);
+    const r = S.resp;
+    const c = r.construction;
+    const pts = r.curve.points;
+
+    // influence of the selected point: the part of the curve it moves
+    const gi = layerGroup(svg, "influence");
+    if (r.influence) {
+      for (const [a, b] of r.influence.ranges) {
+        el("path", { d: pathOf(pts.slice(a, b)), fill: "none", stroke: "#74c0fc", "stroke-width": 11, "stroke-opacity": 0.55, "stroke-linecap": "round", class: "influence" }, gi);
+      }
+    }
+    // convex hull of the span's control points
+    const gh = layerGroup(svg, "hull");
+    if (c.hull.length) el("path", { d: pathOf(c.hull, true), fill: "#ffe066", "fill-opacity": 0.28, stroke: "#f08c00", "stroke-width": 1, "stroke-dasharray": "3 3", id: "hull-path" }, gh);
+    // the curve
+    const gc = layerGroup(svg, "curve");
+    el("path", { d: pathOf(pts), fill: "none", stroke: "#1d2330", "stroke-width": 2.2, "stroke-linejoin": "round", id: "curve-path" }, gc);
+    // Bezier segments, coloured
+    const gs = layerGroup(svg, "segments");
+    r.segments.forEach((s, k) => {
+      el("path", { d: pathOf(pts.slice(s.range[0], s.range[1])), fill: "none", stroke: PALETTE[k % PALETTE.length], "stroke-width": 2.6, "stroke-linejoin": "round", class: "segment", "data-interval": s.interval.join(",") }, gs);
+    });
+    drawPoints();
+    // knot points P(u_i)
+    const gk = layerGroup(svg, "knotpoints");
+    r.knots.knot_points.forEach((p, k) => {
+      const [x, y] = toScreen(p);
+      el("rect", { x: x - 3.5, y: y - 3.5, width: 7, height: 7, fill: "#fff", stroke: "#1d2330", "stroke-width": 1.4, transform: `rotate(45 ${x} ${y})`, class: "knot-point" }, gk);
+      if (r.knots.knot_points.length <= 24) {
+        const t = el("text", { x: x + 7, y: y + 15, "font-size": 10.5, fill: "#667085", "font-family": "sans-serif" }, gk);
+        t.textContent = `u=${fmt(r.knots.breakpoints[k])}`;
+      }
+    });
+    // the de Casteljau / de Boor construction at u, every level
+    const gx = layerGroup(svg, "construction");
+    c.levels.forEach((level, k) => {
+      const colour = LEVEL_COLOURS[k % LEVEL_COLOURS.length];
+      const lg = el("g", { class: "level", "data-level": k }, gx);
+      if (level.length > 1) el("path", { d: pathOf(level), fill: "none", stroke: colour, "stroke-width": k === 0 ? 1.8 : 1.3 }, lg);
+      for (const p of level) {
+        const [x, y] = toScreen(p);
+        el("circle", { cx: x, cy: y, r: k === c.levels.length - 1 ? 5.5 : 3.2, fill: k === c.levels.length - 1 ? "#e03131" : colour, stroke: "#fff", "stroke-width": 1 }, lg);
+      }
+    });
+    const [px, py] = toScreen(c.point);
+    const label = el("text", { x: px + 8, y: py - 8, "font-size": 12, fill: "#e03131", "font-family": "sans-serif", "font-weight": 600 }, gx);
+    label.textContent = `P(${fmt(c.u)})`;
+
+    drawBasis();
+    syncControls();
+  }
+
+  function drawPoints() {
+    if (!S.resp) return;
+    const svg = $("view");
+    const r = S.resp;
+    const spec = S.draft || S.model;
+    const cps = spec.control_points;
+    const closed = r.knot_type === "closed" && r.kind === "bspline";
+    const gp = layerGroup(svg, "polygon");
+    el("path", { d: pathOf(cps, closed), fill: "none", stroke: "#98a2b3", "stroke-width": 1.2, "stroke-dasharray": "5 4", id: "polygon-path" }, gp);
+    const g = layerGroup(svg, "points");
+    const active = new Set(r.construction.active);
+    const labels = cps.length <= 30;
+    cps.forEach((p, i) => {
+      const [x, y] = toScreen(p);
+      const sel = spec.selected === i;
+      if (active.has(i) && S.layers.construction) el("circle", { cx: x, cy: y, r: 9, fill: "none", stroke: "#f08c00", "stroke-width": 1.5 }, g);
+      el("circle", { cx: x, cy: y, r: sel ? 7.5 : 6, fill: sel ? "#1f5fbf" : "#ffffff", stroke: "#1f5fbf", "stroke-width": 2, class: "cp", "data-index": i, style: "cursor: grab" }, g);
+      if (labels) {
+        const t = el("text", { x: x + 9, y: y - 9, "font-size": 11, fill: "#344054", "font-family": "sans-serif", "pointer-events": "none" }, g);
+        const w = r.weights && spec.weights ? spec.weights[i] : 1;
+        t.textContent = w !== 1 ? `p${i} (w=${fmt(w)})` : `p${i}`;
+      }
+    });
+  }
+
+  // ---------------------------------------------------------------- drawing: basis panel
+  function basisMap() {
+    const svg = $("basis");
+    const { w, h } = viewSize(svg);
+    const r = S.resp;
+    const [k0, k1] = r.basis ? r.basis.range : [r.knots.values[0], r.knots.values[r.knots.values.length - 1]];
+    const left = 34, right = 16, top = 14, plotH = h - 86;
+    const sx = (w - left - right) / Math.max(k1 - k0, 1e-12);
+    return { w, h, k0, k1, left, right, top, plotH, lineY: h - 30,
+      x: (u) => left + (u - k0) * sx, y: (v) => top + (1 - v) * plotH, u: (x) => k0 + (x - left) / sx };
+  }
+
+  let basisDrawn = null;
+  function drawBasis() {
+    const svg = $("basis");
+    const r = S.resp;
+    const m = basisMap();
+    // during a drag of a point nothing here changes: keep what is drawn
+    const key = [r.basis, r.construction.span, r.construction.u, JSON.stringify(r.influence && r.influence.intervals),
+      S.model && S.model.selected, JSON.stringify(r.knots.values), JSON.stringify(S.layers), m.w, m.h].map(String).join("|");
+    if (basisDrawn && basisDrawn.basis === r.basis && basisDrawn.key === key) return;
+    basisDrawn = { basis: r.basis, key };
+    svg.setAttribute("viewBox", `0 0 ${m.w} ${m.h}`);
+    svg.setAttribute("width", m.w);
+    svg.setAttribute("height", m.h);
+    const g = layerGroup(svg, "basis");
+    g.setAttribute("display", "inline");
+    el("rect", { x: 0, y: 0, width: m.w, height: m.h, fill: "#ffffff" }, g);
+    const [a, b] = r.knots.domain;
+    // outside the domain: grey; the span of u: yellow; the influence: blue
+    el("rect", { x: m.x(m.k0), y: m.top, width: Math.max(m.x(a) - m.x(m.k0), 0), height: m.plotH, fill: "#f1f3f5" }, g);
+    el("rect", { x: m.x(b), y: m.top, width: Math.max(m.x(m.k1) - m.x(b), 0), height: m.plotH, fill: "#f1f3f5" }, g);
+    const [s0, s1] = r.construction.interval;
+    el("rect", { x: m.x(s0), y: m.top, width: Math.max(m.x(s1) - m.x(s0), 1), height: m.plotH, fill: "#fff3bf", id: "span-highlight" }, g);
+    if (r.influence && S.layers.influence) {
+      for (const [lo, hi] of r.influence.intervals) {
+        el("rect", { x: m.x(lo), y: m.top, width: Math.max(m.x(hi) - m.x(lo), 1), height: m.plotH, fill: "#74c0fc", "fill-opacity": 0.3, class: "influence-band" }, g);
+      }
+    }
+    // axes
+    el("line", { x1: m.left, y1: m.y(0), x2: m.w - m.right, y2: m.y(0), stroke: "#98a2b3", "stroke-width": 1 }, g);
+    el("line", { x1: m.left, y1: m.y(1), x2: m.w - m.right, y2: m.y(1), stroke: "#e4e7ec", "stroke-width": 1, "stroke-dasharray": "3 3" }, g);
+    for (const v of [0, 1]) {
+      const t = el("text", { x: m.left - 6, y: m.y(v) + 4, "font-size": 10, "text-anchor": "end", fill: "#667085", "font-family": "sans-serif" }, g);
+      t.textContent = String(v);
+    }
+    // the basis functions
+    if (r.basis && S.layers.basis) {
+      const active = new Set(r.construction.active_functions);
+      const many = r.basis.functions.length > 16;
+      for (const f of r.basis.functions) {
+        let d = "";
+        f.values.forEach((v, k) => {
+          const u = r.basis.u[f.start + k];
+          d += (k ? " L" : "M") + m.x(u).toFixed(2) + "," + m.y(v).toFixed(2);
+        });
+        const on = active.has(f.index);
+        const sel = S.model && S.model.selected === f.point;
+        const colour = PALETTE[f.index % PALETTE.length];
+        el("path", { d, fill: "none", stroke: colour, "stroke-width": on || sel ? 2.4 : 1.1, "stroke-opacity": on || sel ? 1 : (many ? 0.35 : 0.55), class: on ? "basis-fn active" : "basis-fn", "data-index": f.index }, g);
+        if (!many && f.values.length) {
+          let k = 0;
+          f.values.forEach((v, j) => { if (v > f.values[k]) k = j; });
+          const lx = m.x(r.basis.u[f.start + k]);
+          const anchor = lx < m.left + 20 ? "start" : lx > m.w - m.right - 20 ? "end" : "middle";
+          const t = el("text", { x: lx + (anchor === "start" ? 3 : anchor === "end" ? -3 : 0), y: Math.max(m.y(f.values[k]) - 4, m.top + 9), "font-size": 10, "text-anchor": anchor, fill: colour, "font-family": "sans-serif" }, g);
+          t.textContent = `${r.basis.rational ? "R" : "N"}${f.index},${r.basis.degree}`;
+        }
+      }
+    }
+    // u
+    const xu = m.x(r.construction.u);
+    el("line", { x1: xu, y1: m.top, x2: xu, y2: m.lineY, stroke: "#e03131", "stroke-width": 1.3, id: "u-line" }, g);
+    // the knot line: every knot, stacked by multiplicity, draggable
+    const y = m.lineY;
+    el("line", { x1: m.left, y1: y, x2: m.w - m.right, y2: y, stroke: "#475467", "stroke-width": 1.5 }, g);
+    el("line", { x1: m.x(a), y1: y, x2: m.x(b), y2: y, stroke: "#1f5fbf", "stroke-width": 3.5 }, g);
+    let first = 0, lastLabel = -Infinity, prevLabel = null;
+    r.knots.distinct.forEach((v, j) => {
+      const mult = r.knots.multiplicities[j];
+      const x = m.x(v);
+      const gap = Math.min(8, 40 / mult);
+      for (let s = 0; s < mult; s++) {
+        const index = first + s;
+        const inside = v >= a && v <= b;
+        el("circle", { cx: x, cy: y - gap * s, r: 4.2, fill: inside ? "#1f5fbf" : "#98a2b3", stroke: "#fff", "stroke-width": 1, class: "knot", "data-index": index, style: r.knots.implied ? "" : "cursor: ew-resize" }, g);
+      }
+      const last = j === r.knots.distinct.length - 1;
+      if (x - lastLabel >= 26 || last) {   // dense knots: label what fits, always the ends
+        if (last && x - lastLabel < 26 && prevLabel) prevLabel.remove();
+        const label = el("text", { x, y: y + 15, "font-size": 10, "text-anchor": "middle", fill: "#475467", "font-family": "sans-serif" }, g);
+        label.textContent = fmt(v);
+        lastLabel = x;
+        prevLabel = label;
+      }
+      if (mult > 1) {
+        const right = x > m.w - m.right - 24;
+        const t = el("text", { x: right ? x - 7 : x + 7, y: y - gap * (mult - 1) - 3, "font-size": 10, "text-anchor": right ? "end" : "start", fill: "#1d2330", "font-family": "sans-serif", class: "multiplicity" }, g);
+        t.textContent = `×${mult}`;
+      }
+      first += mult;
+    });
+    const cap = el("text", { x: m.w - m.right, y: m.h - 4, "font-size": 10, "text-anchor": "end", fill: "#667085", "font-family": "sans-serif" }, g);
+    cap.textContent = r.knots.implied ? "Bernstein basis: the Bezier curve's implied knots" : "drag a knot along the line; knots of equal value stack (multiplicity)";
+  }
+
+  // ---------------------------------------------------------------- the side panel
+  function syncControls() {
+    const r = S.resp, m = S.model;
+    const keep = (f) => S.errors[f] !== undefined;
+    $("kind").value = r.kind;
+    $("knot-type").value = r.knot_type;
+    $("knot-type").disabled = r.kind === "bezier";
+    if (!keep("degree")) $("degree").value = r.degree;
+    $("degree").disabled = r.kind === "bezier";
+    $("degree").title = r.kind === "bezier" ? "a Bezier curve's degree is its number of points - 1: add or delete points, or elevate" : "";
+    $("order").textContent = `order k = ${r.degree + 1}`;
+    if (!keep("knots") && document.activeElement !== $("knots")) $("knots").value = r.knots.values.map(fmt).join(", ");
+    $("knots").disabled = r.kind === "bezier";
+    const n = r.control_points.length;
+    const mults = r.knots.distinct.map((v, j) => (r.knots.multiplicities[j] > 1 ? `${fmt(v)}×${r.knots.multiplicities[j]}` : null)).filter(Boolean);
+    $("knot-summary").textContent = r.knots.implied
+      ? `Bezier: implied knots, degree n = ${r.degree}`
+      : `${r.knots.values.length} knots = n_control + p + 1${r.knot_type === "closed" ? " + p (closed: wrapped)" : ""}; domain [${fmt(r.knots.domain[0])}, ${fmt(r.knots.domain[1])}]` + (mults.length ? `; multiple: ${mults.join(", ")}` : "");
+    $("u").value = m.t;
+    const c = r.construction;
+    $("u-value").textContent = `u = ${fmt(c.u)}`;
+    $("span-info").textContent = `${c.algorithm === "de_boor" ? "de Boor" : "de Casteljau"}, span ${c.span} [${fmt(c.interval[0])}, ${fmt(c.interval[1])}), ${c.levels.length} levels; points ${c.active.join(", ")}`;
+    const i = m.selected;
+    const has = i !== null && i !== undefined && i < n;
+    $("point-fields").hidden = !has;
+    $("point-none").hidden = has;
+    if (has) {
+      if (document.activeElement !== $("px")) $("px").value = fmt(m.control_points[i][0]);
+      if (document.activeElement !== $("py")) $("py").value = fmt(m.control_points[i][1]);
+      if (!keep("weights") && document.activeElement !== $("pw")) $("pw").value = m.weights ? fmt(m.weights[i]) : "1";
+      $("pw").disabled = !r.nurbs_available;
+      $("weight-note").textContent = r.nurbs_available ? "weights make the curve a NURBS (knotwork.NURBS)" : "weights are disabled: this build of knotwork has no knotwork.NURBS yet";
+      $("influence-info").textContent = r.influence ? `moving p${i} changes the curve on ${r.influence.intervals.map(([lo, hi]) => `[${fmt(lo)}, ${fmt(hi)})`).join(" ∪ ")}` : "";
+      $("delete-point").disabled = n <= 1;
+    }
+    $("polynomial-panel").hidden = !S.layers.polynomial;
+    $("source").textContent = S.source ? `— ${S.source}` : (m.name ? `— ${m.name}` : "");
+  }
+
+  // candidate from the curve controls: degree and knots together, so that a degree
+  // change and the knots it needs can be typed one after the other
+  function controlsCandidate(base) {
+    const spec = clone(base);
+    const dtext = $("degree").value.trim();
+    const d = Number(dtext);
+    spec.degree = dtext !== "" && Number.isInteger(d) ? d : dtext;
+    if (spec.knot_type === "custom") {
+      spec.knots = $("knots").value.split(/[\s,;]+/).filter((t) => t !== "").map(numberOrRaw);
+    }
+    return spec;
+  }
+
+  // ---------------------------------------------------------------- interactions
+  function selectPoint(i) {
+    const spec = clone(S.model);
+    spec.selected = i;
+    return propose(spec, "selected");
+  }
+
+  function onViewPointerDown(evt) {
+    if (!S.resp || evt.button !== 0) return;
+    const target = evt.target;
+    const svg = $("view");
+    svg.setPointerCapture(evt.pointerId);
+    if (target.classList && target.classList.contains("cp")) {
+      const i = Number(target.getAttribute("data-index"));
+      const spec = clone(S.model);
+      spec.selected = i;
+      S.drag = { kind: "point", index: i, moved: false, start: [evt.clientX, evt.clientY] };
+      S.draft = spec;
+      propose(spec, "control_points", { transient: true });
+    } else {
+      S.drag = { kind: "pan", start: [evt.clientX, evt.clientY], view: Object.assign({}, S.view), moved: false };
+    }
+  }
+
+  function onViewPointerMove(evt) {
+    const d = S.drag;
+    if (!d) return;
+    const dx = evt.clientX - d.start[0], dy = evt.clientY - d.start[1];
+    if (Math.abs(dx) + Math.abs(dy) > 2) d.moved = true;
+    if (d.kind === "point" && d.moved) {
+      const spec = clone(S.draft || S.model);
+      spec.selected = d.index;
+      spec.control_points[d.index] = tidyPoint(pointerWorld(evt));
+      S.draft = spec;
+      drawPoints();
+      propose(spec, "control_points", { transient: true });
+    } else if (d.kind === "pan" && d.moved) {
+      S.view = { scale: d.view.scale, ox: d.view.ox + dx, oy: d.view.oy + dy };
+      draw();
+    }
+  }
+
+  function onViewPointerUp(evt) {
+    const d = S.drag;
+    S.drag = null;
+    if (!d) return;
+    if (d.kind === "point") {
+      const spec = S.draft;
+      S.draft = null;
+      if (spec) propose(spec, "control_points");
+    } else if (d.kind === "pan" && !d.moved && S.model.selected !== null && S.model.selected !== undefined) {
+      const spec = clone(S.model);
+      spec.selected = null;
+      propose(spec, "selected");
+    }
+    void evt;
+  }
+
+  function onViewDoubleClick(evt) {
+    if (!S.model || (evt.target.classList && evt.target.classList.contains("cp"))) return;
+    const spec = clone(S.model);
+    const p = tidyPoint(pointerWorld(evt));
+    const i = spec.selected !== null && spec.selected !== undefined ? spec.selected + 1 : spec.control_points.length;
+    spec.control_points.splice(i, 0, p);
+    if (spec.weights) spec.weights.splice(i, 0, 1);
+    spec.selected = i;
+    propose(spec, "control_points");
+  }
+
+  function deleteSelected() {
+    const m = S.model;
+    if (!m || m.selected === null || m.selected === undefined) return;
+    const spec = clone(m);
+    spec.control_points.splice(m.selected, 1);
+    if (spec.weights) spec.weights.splice(m.selected, 1);
+    spec.selected = spec.control_points.length ? Math.min(m.selected, spec.control_points.length - 1) : null;
+    propose(spec, "control_points");
+  }
+
+  function onWheel(evt) {
+    if (!S.view) return;
+    evt.preventDefault();
+    const r = $("view").getBoundingClientRect();
+    const sx = evt.clientX - r.left, sy = evt.clientY - r.top;
+    const [wx, wy] = toWorld(sx, sy);
+    const f = Math.exp(-evt.deltaY * 0.0015);
+    const scale = S.view.scale * f;
+    S.view = { scale, ox: sx - scale * wx, oy: sy + scale * wy };
+    draw();
+  }
+
+  // knots: drag on the knot line
+  function onBasisPointerDown(evt) {
+    if (!S.resp || evt.button !== 0) return;
+    const t = evt.target;
+    const svg = $("basis");
+    const m = basisMap();
+    if (t.classList && t.classList.contains("knot")) {
+      if (S.resp.knots.implied) { showError("knotline", "a Bezier curve's knots are implied: switch to B-spline to edit knots"); return; }
+      if (S.resp.knot_type === "closed") { showError("knotline", "the closed curve's knots are the integers -p .. n + p: choose custom knots to edit them"); return; }
+      svg.setPointerCapture(evt.pointerId);
+      S.drag = { kind: "knot", index: Number(t.getAttribute("data-index")), knots: S.resp.knots.values.slice() };
+    } else if (evt.offsetY < m.lineY - 6) {
+      svg.setPointerCapture(evt.pointerId);
+      S.drag = { kind: "u" };
+      setUFromX(evt);
+    }
+  }
+  function setUFromX(evt) {
+    const m = basisMap();
+    const [a, b] = S.resp.knots.domain;
+    const u = m.u(evt.offsetX);
+    const spec = clone(S.model);
+    spec.t = Math.min(1, Math.max(0, (u - a) / (b - a)));
+    propose(spec, "t", { transient: true });
+  }
+  function onBasisPointerMove(evt) {
+    const d = S.drag;
+    if (!d) return;
+    if (d.kind === "u") { setUFromX(evt); return; }
+    if (d.kind !== "knot") return;
+    const m = basisMap();
+    const k = d.index, knots = d.knots.slice();
+    let v = m.u(evt.offsetX);
+    const lo = k > 0 ? knots[k - 1] : -Infinity, hi = k < knots.length - 1 ? knots[k + 1] : Infinity;
+    const px = 5 / ((m.x(1) - m.x(0)) || 1);   // snap to a neighbour within 5 px: multiplicity
+    if (Math.abs(v - lo) < px) v = lo; else if (Math.abs(v - hi) < px) v = hi;
+    else {
+      const range = Math.max(m.k1 - m.k0, 1e-9);
+      const step = Math.pow(10, Math.floor(Math.log10(range)) - 2);
+      v = Number((Math.round(v / step) * step).toPrecision(12));
+    }
+    v = Math.min(hi, Math.max(lo, v));
+    knots[k] = v;
+    const spec = clone(S.model);
+    spec.kind = "bspline";
+    spec.knot_type = "custom";
+    spec.knots = knots;
+    spec.periodic = false;
+    d.spec = spec;
+    propose(spec, "knotline", { transient: true, clears: ["knotline", "knots"] });
+  }
+  function onBasisPointerUp() {
+    const d = S.drag;
+    S.drag = null;
+    if (!d) return;
+    if (d.kind === "knot" && d.spec) propose(d.spec, "knotline", { clears: ["knotline", "knots"] });
+    if (d.kind === "u") { writeHash(); updateSymbolic(); }
+  }
+
+  // ---------------------------------------------------------------- files, export, share
+  function download(name, blob) {
+    const a = document.createElement("a");
+    a.href = URL.createObjectURL(blob);
+    a.download = name;
+    document.body.appendChild(a);
+    a.click();
+    setTimeout(() => { URL.revokeObjectURL(a.href); a.remove(); }, 1000);
+  }
+
+  async function save() {
+    const res = await post("/api/save", Object.assign({}, S.model, { basis: false }));
+    if (!res.ok) { showError("text", res.data.error); return; }
+    clearError("text");
+    download(res.data.filename, new Blob([res.data.text], { type: "application/json" }));
+    $("status").textContent = `saved ${res.data.filename}`;
+  }
+
+  async function loadText(text, name) {
+    const res = await post("/api/load", { text });
+    if (!res.ok) { showError("text", `${name}: ${res.data.error}`); return false; }
+    const spec = res.data;
+    spec.selected = null;
+    S.view = null;
+    const ok = await propose(spec, "text", { clears: ["text", "degree", "knots", "weights"] });
+    if (ok) { S.source = name; fit(); draw(); }
+    return ok;
+  }
+
+  function exportSVGText() {
+    const view = $("view"), basis = $("basis");
+    const v = viewSize(view), b = viewSize(basis);
+    const w = Math.round(Math.max(v.w, b.w)), h = Math.round(v.h + b.h + 8);
+    const out = document.createElementNS(SVGNS, "svg");
+    out.setAttribute("xmlns", SVGNS);
+    out.setAttribute("width", w);
+    out.setAttribute("height", h);
+    out.setAttribute("viewBox", `0 0 ${w} ${h}`);
+    el("rect", { width: w, height: h, fill: "#ffffff" }, out);
+    const top = view.cloneNode(true);
+    top.removeAttribute("id"); top.setAttribute("x", 0); top.setAttribute("y", 0);
+    const bottom = basis.cloneNode(true);
+    bottom.removeAttribute("id"); bottom.setAttribute("x", 0); bottom.setAttribute("y", v.h + 8);
+    out.appendChild(top);
+    out.appendChild(bottom);
+    for (const node of out.querySelectorAll('[display="none"]')) node.remove();
+    return new XMLSerializer().serializeToString(out);
+  }
+
+  function exportSVG() {
+    download("knotwork-view.svg", new Blob([exportSVGText()], { type: "image/svg+xml" }));
+  }
+
+  function exportPNG() {
+    const text = exportSVGText();
+    const img = new Image();
+    const url = URL.createObjectURL(new Blob([text], { type: "image/svg+xml" }));
+    img.onload = () => {
+      const scale = 2;
+      const canvas = document.createElement("canvas");
+      canvas.width = img.width * scale;
+      canvas.height = img.height * scale;
+      const ctx = canvas.getContext("2d");
+      ctx.scale(scale, scale);
+      ctx.drawImage(img, 0, 0);
+      URL.revokeObjectURL(url);
+      canvas.toBlob((blob) => download("knotwork-view.png", blob), "image/png");
+    };
+    img.onerror = () => showError("general", "the browser could not render the SVG to PNG");
+    img.src = url;
+  }
+
+  async function share() {
+    writeHash();
+    try {
+      await navigator.clipboard.writeText(location.href);
+      $("status").textContent = "link copied: it carries the curve";
+    } catch (e) {
+      $("status").textContent = "copy the address bar: it carries the curve";
+    }
+  }
+
+  // ---------------------------------------------------------------- wiring
+  function wire() {
+    const view = $("view");
+    view.addEventListener("pointerdown", onViewPointerDown);
+    view.addEventListener("pointermove", onViewPointerMove);
+    view.addEventListener("pointerup", onViewPointerUp);
+    view.addEventListener("pointercancel", onViewPointerUp);
+    view.addEventListener("dblclick", onViewDoubleClick);
+    view.addEventListener("wheel", onWheel, { passive: false });
+    const basis = $("basis");
+    basis.addEventListener("pointerdown", onBasisPointerDown);
+    basis.addEventListener("pointermove", onBasisPointerMove);
+    basis.addEventListener("pointerup", onBasisPointerUp);
+    basis.addEventListener("pointercancel", onBasisPointerUp);
+
+    $("kind").addEventListener("change", () => {
+      const spec = clone(S.model);
+      spec.kind = $("kind").value;
+      if (spec.kind === "bspline" && spec.knot_type === "custom" && !spec.knots) spec.knot_type = "clamped";
+      propose(spec, "kind", { clears: ["kind", "degree", "knots"] });
+    });
+    $("knot-type").addEventListener("change", () => {
+      const spec = clone(S.model);
+      spec.knot_type = $("knot-type").value;
+      if (spec.knot_type === "custom") { spec.knots = S.resp.knots.as_open.slice(); spec.periodic = false; }
+      else { spec.knots = null; spec.periodic = false; }
+      propose(spec, "knot_type", { clears: ["knot_type", "knots", "degree"] });
+    });
+    $("degree").addEventListener("change", () => {
+      propose(controlsCandidate(S.model), "degree", { clears: ["degree", "knots"] });
+    });
+    $("knots").addEventListener("keydown", (evt) => {
+      if (evt.key === "Enter" && !evt.shiftKey) { evt.preventDefault(); applyKnots(); }
+      if (evt.key === "Escape") { clearError("knots"); $("knots").blur(); syncControls(); }
+    });
+    $("knots").addEventListener("change", applyKnots);
+    $("u").addEventListener("input", () => {
+      const spec = clone(S.model);
+      spec.t = Number($("u").value);
+      propose(spec, "t", { transient: true });
+    });
+    $("u").addEventListener("change", () => { writeHash(); updateSymbolic(); });
+    for (const [id, axis] of [["px", 0], ["py", 1]]) {
+      $(id).addEventListener("change", () => {
+        const spec = clone(S.model);
+        spec.control_points[spec.selected][axis] = numberOrRaw($(id).value);
+        propose(spec, "control_points");
+      });
+    }
+    $("pw").addEventListener("change", () => {
+      const spec = clone(S.model);
+      const n = spec.control_points.length;
+      spec.weights = spec.weights ? spec.weights.slice() : Array(n).fill(1);
+      spec.weights[spec.selected] = numberOrRaw($("pw").value);
+      propose(spec, "weights");
+    });
+    $("delete-point").addEventListener("click", deleteSelected);
+    document.addEventListener("keydown", (evt) => {
+      const tag = (document.activeElement && document.activeElement.tagName) || "";
+      if (["INPUT", "TEXTAREA", "SELECT"].includes(tag)) return;
+      if (evt.key === "Delete" || evt.key === "Backspace") { evt.preventDefault(); deleteSelected(); }
+    });
+    for (const [id, op] of [["elevate", "elevate"], ["insert-knot", "insert_knot"]]) {
+      $(id).addEventListener("click", async () => {
+        const res = await post("/api/edit", { op, curve: Object.assign({}, S.model, { basis: false }) });
+        if (!res.ok) { showError(res.data.field === "degree" ? "degree" : "kind", res.data.error); return; }
+        const spec = res.data;
+        spec.selected = S.model.selected !== null && S.model.selected < spec.control_points.length ? S.model.selected : null;
+        propose(spec, "kind", { clears: ["kind", "degree", "knots"] });
+      });
+    }
+    for (const box of document.querySelectorAll("#layers input[data-layer]")) {
+      box.addEventListener("change", () => {
+        S.layers[box.dataset.layer] = box.checked;
+        draw();
+        writeHash();
+        if (box.dataset.layer === "polynomial" && box.checked) updateSymbolic(true);
+      });
+    }
+    $("file").addEventListener("change", async () => {
+      const f = $("file").files[0];
+      if (f) await loadText(await f.text(), f.name);
+      $("file").value = "";
+    });
+    document.addEventListener("dragover", (evt) => evt.preventDefault());
+    document.addEventListener("drop", async (evt) => {
+      evt.preventDefault();
+      const f = evt.dataTransfer.files[0];
+      if (f) await loadText(await f.text(), f.name);
+    });
+    $("save").addEventListener("click", save);
+    $("export-svg").addEventListener("click", exportSVG);
+    $("export-png").addEventListener("click", exportPNG);
+    $("share").addEventListener("click", share);
+    $("fit").addEventListener("click", () => { fit(); draw(); });
+    window.addEventListener("resize", () => { if (S.resp) draw(); });
+    window.addEventListener("hashchange", async () => {
+      const data = readHash();
+      if (data && S.model && !sameJSON(data.curve, hashState().curve)) await openState(data);
+    });
+  }
+
+  function applyKnots() {
+    if (!S.model || S.model.kind === "bezier") return;
+    const base = clone(S.model);
+    if (base.knot_type !== "custom") { base.knot_type = "custom"; base.periodic = false; }
+    propose(controlsCandidate(base), "knots", { clears: ["knots", "degree"] });
+  }
+
+  async function openState(data) {
+    const spec = Object.assign({ kind: "bspline", knot_type: "clamped", degree: 3, t: 0.5, selected: null }, data.curve);
+    if (Array.isArray(data.hidden)) {
+      for (const k of LAYERS) S.layers[k] = !data.hidden.includes(k);
+      for (const box of document.querySelectorAll("#layers input[data-layer]")) box.checked = S.layers[box.dataset.layer];
+    }
+    S.view = null;
+    return propose(spec, "general");
+  }
+
+  async function start() {
+    wire();
+    const init = await fetch("/api/initial").then((r) => r.json());
+    S.source = init.source;
+    S.model = init.curve;
+    const data = readHash();
+    let ok = false;
+    if (data) ok = await openState(data);
+    if (!ok) ok = await propose(init.curve, "general");
+    if (ok) { fit(); draw(); }
+    document.body.dataset.ready = "1";
+  }
+
+  // for tests and the curious: the page's state and a few of its functions
+  window.studio = { state: S, propose, fit, draw, exportSVGText, loadText };
+  document.addEventListener("DOMContentLoaded", start);
+})();

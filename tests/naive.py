@@ -1,0 +1,148 @@
+"""A naive reference for the tests only: the formulas of the notes, written literally.
+
+Nothing here is fast or clever, and nothing here calls knotwork: it is the independent
+source of expected values for ``test_properties.py`` (and a second opinion next to
+scipy). Pure Python floats, ``math.comb``, plain recursion.
+
+- :func:`cox_de_boor` is the recursion (1.1) / (1.2) of the notes, ``N_{i,p}(u)`` with
+  degree ``p`` (the notes' order is ``k = p + 1``) and the convention ``0/0 = 0``. Spans
+  are half-open ``[t_i, t_{i+1})`` (the notes' closed interval in (1.2) is an erratum:
+  it counts a knot in two spans), except that the last non-empty span that ends at the
+  domain's end ``t_n`` is closed on the right, so ``u = t_n`` evaluates; the same is
+  done at the end of the knot range ``t_m``.
+- :func:`bspline_point` is the literal sum ``sum_i N_{i,p}(u) P_i`` over all ``i``.
+- :func:`de_casteljau` is the literal triangle of repeated ``u : 1 - u`` divisions.
+- :func:`bernstein_point` is ``sum_i C(n, i) u^i (1 - u)^(n - i) P_i`` with ``math.comb``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+Point = list[float]
+
+
+def _ratio(num: float, den: float) -> float:
+    """``num / den`` with the notes' convention ``0/0 = 0`` (a zero-length span)."""
+    if den == 0.0:
+        return 0.0
+    return num / den
+
+
+def domain_end(knots: Sequence[float], degree: int) -> float:
+    """``t_n`` with ``n = m - degree``: where a degree-``degree`` curve's domain ends."""
+    return float(knots[len(knots) - 1 - degree])
+
+
+def _closing_end(knots: Sequence[float], end: float, u: float) -> float | None:
+    """The point ``u`` is at where a span must be closed on the right, if any."""
+    if u == end:
+        return end
+    if u == knots[-1]:
+        return float(knots[-1])
+    return None
+
+
+def degree0(knots: Sequence[float], i: int, u: float, end: float) -> float:
+    """``N_{i,0}(u)``: 1 on the half-open span ``[t_i, t_{i+1})``.
+
+    At ``u == end`` (the domain's end) or ``u == t_m`` only the last non-empty span that
+    ends there counts, closed on the right, so every ``u`` lies in exactly one span.
+    """
+    lo, hi = knots[i], knots[i + 1]
+    closing = _closing_end(knots, end, u)
+    if closing is not None:
+        return 1.0 if lo < hi == closing else 0.0
+    return 1.0 if lo <= u < hi else 0.0
+
+
+def cox_de_boor(
+    knots: Sequence[float], i: int, p: int, u: float, end: float | None = None
+) -> float:
+    """``N_{i,p}(u)`` by the literal recursion (1.1) / (1.2), ``0/0 = 0``.
+
+    ``end`` is where the right-closed span sits; it defaults to the domain's end of a
+    degree-``p`` curve. Pass the top degree's ``end`` when evaluating lower degrees of
+    one triangle, so that every row uses the same degree-0 functions.
+    """
+    t = [float(x) for x in knots]
+    if end is None:
+        end = domain_end(t, p)
+    return _cdb(t, i, p, float(u), end)
+
+
+def _cdb(t: list[float], i: int, p: int, u: float, end: float) -> float:
+    if p == 0:
+        return degree0(t, i, u, end)
+    left = _ratio(u - t[i], t[i + p] - t[i]) * _cdb(t, i, p - 1, u, end)
+    right = _ratio(t[i + p + 1] - u, t[i + p + 1] - t[i + 1]) * _cdb(t, i + 1, p - 1, u, end)
+    return left + right
+
+
+def basis_row(knots: Sequence[float], p: int, u: float, end: float | None = None) -> list[float]:
+    """All ``N_{i,p}(u)``, ``i = 0 .. len(knots) - p - 2``."""
+    n = len(knots) - p - 1
+    return [cox_de_boor(knots, i, p, u, end) for i in range(n)]
+
+
+def basis_derivative(knots: Sequence[float], i: int, p: int, u: float, order: int) -> float:
+    """``d^order/du^order N_{i,p}(u)`` by the literal derivative recursion.
+
+    ``N'_{i,p} = p N_{i,p-1} / (t_{i+p} - t_i) - p N_{i+1,p-1} / (t_{i+p+1} - t_{i+1})``
+    (The NURBS Book, eq. (2.7)), ``0/0 = 0``, the lower-degree functions closed at the
+    degree-``p`` domain's end (one set of spans for the whole evaluation).
+    """
+    t = [float(x) for x in knots]
+    return _dcdb(t, i, p, float(u), order, domain_end(t, p))
+
+
+def _dcdb(t: list[float], i: int, p: int, u: float, order: int, end: float) -> float:
+    if order == 0:
+        return _cdb(t, i, p, u, end)
+    if p == 0:
+        return 0.0
+    a = _ratio(p, t[i + p] - t[i]) * _dcdb(t, i, p - 1, u, order - 1, end)
+    b = _ratio(p, t[i + p + 1] - t[i + 1]) * _dcdb(t, i + 1, p - 1, u, order - 1, end)
+    return a - b
+
+
+def bspline_point(
+    knots: Sequence[float], control: Sequence[Sequence[float]], p: int, u: float
+) -> Point:
+    """``sum_i N_{i,p}(u) P_i`` over every ``i`` (no span search, no de Boor)."""
+    dim = len(control[0])
+    out = [0.0] * dim
+    for i, point in enumerate(control):
+        n = cox_de_boor(knots, i, p, u)
+        for d in range(dim):
+            out[d] += n * float(point[d])
+    return out
+
+
+def de_casteljau(control: Sequence[Sequence[float]], u: float) -> list[list[Point]]:
+    """Every level of the triangle: level 0 the points, each next level ``(1-u) a + u b``."""
+    levels = [[[float(x) for x in point] for point in control]]
+    while len(levels[-1]) > 1:
+        prev = levels[-1]
+        levels.append(
+            [[(1.0 - u) * a + u * b for a, b in zip(p, q)] for p, q in zip(prev, prev[1:])]
+        )
+    return levels
+
+
+def bernstein(n: int, i: int, u: float) -> float:
+    """``B_{n,i}(u) = n! / (i! (n-i)!) u^i (1-u)^(n-i)``."""
+    return math.comb(n, i) * u**i * (1.0 - u) ** (n - i)
+
+
+def bernstein_point(control: Sequence[Sequence[float]], u: float) -> Point:
+    """``sum_i B_{n,i}(u) P_i``."""
+    n = len(control) - 1
+    dim = len(control[0])
+    out = [0.0] * dim
+    for i, point in enumerate(control):
+        b = bernstein(n, i, u)
+        for d in range(dim):
+            out[d] += b * float(point[d])
+    return out

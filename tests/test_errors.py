@@ -1,0 +1,511 @@
+"""Invalid input through the public API: the exception class and a message that names
+the argument, the rule and the values (DESIGN.md, "Conventions"; issue 2, "The Python
+package").
+
+Each case asserts the class (a subclass of ``knotwork.CurveError`` and of ``ValueError``)
+and matches the whole message with a regex, so that a message which loses its values or
+its rule fails here. The expected numbers come from the rule itself, e.g. the notes'
+degree 3 exercise on five points needs ``n + k + 1 = 9`` knots (SEED-NOTES.md, errata:
+the notes print eight).
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any, Callable
+
+import numpy as np
+import pytest
+
+import knotwork as kw
+from knotwork import (
+    ControlPointError,
+    CurveError,
+    DegreeError,
+    DomainError,
+    FormatError,
+    KnotError,
+    ParameterError,
+    ShapeError,
+)
+
+NAN, INF = float("nan"), float("inf")
+
+# The notes' degree 3 exercise on five points, with the corrected nine knots (errata).
+P5 = [[0.0, 0.0], [1.0, 2.0], [2.0, 2.0], [3.0, 0.0], [4.0, 1.0]]
+K9 = [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 2.0, 2.0, 2.0]
+CURVE = kw.BSpline(K9, P5, 3)
+BEZ = kw.Bezier(P5)
+KV = kw.KnotVector(K9)
+# The notes' closed periodic cubic on the unit square: knots -3 .. 7, points wrapped.
+CLOSED = kw.BSpline.closed([[0, 0], [1, 0], [1, 1], [0, 1]], 3)
+# A minimal valid B-spline in the save format.
+GOOD = '"degree": 1, "knots": [0, 0, 1, 1], "control_points": [[0], [1]]'
+
+# The tail of every out-of-domain message: it names the way out.
+EXTRAP = r" \(pass extrapolate=True to evaluate outside\)"
+
+
+def _u_outside(value: str, start: str, end: str) -> str:
+    return rf"^u must lie in the domain \[{start}, {end}\], got u = {value}{EXTRAP}$"
+
+
+def _knot_count(n: int, p: int, got: int) -> str:
+    # n_control + degree + 1 knots; the notes' n + k + 1 with n + 1 points and k = p + 1.
+    return (
+        rf"^knots must number n_control \+ degree \+ 1 = {n} \+ {p} \+ 1 = {n + p + 1} "
+        rf"\(in the notes' notation n \+ k \+ 1 with n \+ 1 = {n} control points and order "
+        rf"k = degree \+ 1 = {p + 1}\), got {got}$"
+    )
+
+
+def _mult(limit: int, value: str, index: int, times: int) -> str:
+    return (
+        rf"^knots may repeat at most degree \+ 1 = {limit} times: knot {value} "
+        rf"\(knots\[{index}\]\) appears {times} times$"
+    )
+
+
+def _nonneg(argument: str, got: str) -> str:
+    return rf"^{argument} must be a non-negative integer, got {got}$"
+
+
+# fmt: off
+CASES = [
+    # --- knots: non-finite, decreasing, too few distinct values, wrong type or rank ---
+    pytest.param(lambda: kw.KnotVector([0, NAN, 1]), KnotError,
+                 r"^knots must be finite: knots\[1\] = NaN$", id="knots-nan"),
+    pytest.param(lambda: kw.KnotVector([0, 1, INF]), KnotError,
+                 r"^knots must be finite: knots\[2\] = inf$", id="knots-inf"),
+    pytest.param(lambda: kw.BSpline([-INF, 0, 1, 1], [[0], [1]], 1), KnotError,
+                 r"^knots must be finite: knots\[0\] = -inf$", id="bspline-knots-neg-inf"),
+    # The message of DESIGN.md, word for word.
+    pytest.param(lambda: kw.KnotVector([0, 0.1, 0.2, 0.5, 0.3]), KnotError,
+                 r"^knots must be non-decreasing: knots\[4\] = 0\.3 < knots\[3\] = 0\.5$",
+                 id="knots-decreasing"),
+    pytest.param(lambda: kw.BSpline([0, 0, 2, 1, 3, 3], [[0]] * 4, 1), KnotError,
+                 r"^knots must be non-decreasing: knots\[3\] = 1 < knots\[2\] = 2$",
+                 id="bspline-knots-decreasing"),
+    pytest.param(lambda: kw.KnotVector([1, 1, 1]), KnotError,
+                 r"^knots must hold at least two distinct values, got 3 knot\(s\) all equal$",
+                 id="knots-all-equal"),
+    pytest.param(lambda: kw.KnotVector([]), KnotError,
+                 r"^knots must hold at least two distinct values, got 0 knot\(s\)",
+                 id="knots-empty"),
+    pytest.param(lambda: kw.KnotVector([[0, 1], [2, 3]]), ShapeError,
+                 r"^knots must be one-dimensional, got an array of shape \(2, 2\)$",
+                 id="knots-2d"),
+    pytest.param(lambda: kw.KnotVector(["a", "b"]), KnotError,
+                 r"^knots must hold real numbers, got dtype <U1$", id="knots-strings"),
+    pytest.param(lambda: kw.KnotVector([0, 1j]), KnotError,
+                 r"^knots must hold real numbers, got dtype complex128$", id="knots-complex"),
+    # --- knot count: the notes' 8-knot erratum needs 9 = n + k + 1 ---
+    pytest.param(lambda: kw.BSpline([0, 0, 0, 0, 1, 2, 2, 2], P5, 3), KnotError,
+                 _knot_count(5, 3, 8), id="knot-count-notes-erratum-8"),
+    pytest.param(lambda: kw.BSpline([0, 0, 0, 0, 1, 2, 3, 3, 3, 3], P5, 3), KnotError,
+                 _knot_count(5, 3, 10), id="knot-count-too-many"),
+    # --- degree ---
+    pytest.param(lambda: kw.BSpline(K9, P5, -1), DegreeError, _nonneg("degree", "-1"),
+                 id="degree-negative"),
+    pytest.param(lambda: kw.BSpline(K9, P5, 3.0), DegreeError, _nonneg("degree", r"3\.0"),
+                 id="degree-float"),
+    pytest.param(lambda: kw.BSpline([0, 0, 1, 1], [[0], [1]], True), DegreeError,
+                 _nonneg("degree", "True"), id="degree-bool"),
+    pytest.param(lambda: kw.BSpline(K9, P5, "3"), DegreeError, _nonneg("degree", "'3'"),
+                 id="degree-string"),
+    pytest.param(lambda: kw.BSpline(K9, P5, None), DegreeError, _nonneg("degree", "None"),
+                 id="degree-none"),
+    pytest.param(lambda: kw.BSpline([0, 0, 0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]], 4),
+                 DegreeError, r"^degree 4 needs at least 5 control points, got 3$",
+                 id="degree-too-high"),
+    pytest.param(lambda: kw.BSpline([0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]], 3),
+                 DegreeError, r"^degree 3 needs at least 4 control points, got 3$",
+                 id="degree-equals-n-points"),
+    pytest.param(lambda: kw.BSpline.clamped([[0, 0], [1, 1], [2, 0]], 4), DegreeError,
+                 r"^degree 4 needs at least 5 control points, got 3$", id="clamped-degree-high"),
+    pytest.param(lambda: kw.BSpline.unclamped(P5, 5), DegreeError,
+                 r"^degree 5 needs at least 6 control points, got 5$",
+                 id="unclamped-degree-high"),
+    pytest.param(lambda: kw.BSpline.closed([[0, 0], [1, 1]], 3), DegreeError,
+                 r"^degree 3 needs at least 4 control points, got 2$", id="closed-degree-high"),
+    pytest.param(lambda: kw.BSpline.closed(P5, -2), DegreeError, _nonneg("degree", "-2"),
+                 id="closed-degree-negative"),
+    pytest.param(lambda: kw.KnotVector.clamped(3, 4), DegreeError,
+                 r"^degree 4 needs at least 5 control points, got 3$",
+                 id="knotvector-clamped-degree-high"),
+    pytest.param(lambda: kw.KnotVector.clamped(4, False), DegreeError, _nonneg("degree", "False"),
+                 id="knotvector-clamped-degree-bool"),
+    pytest.param(lambda: kw.KnotVector.clamped(-3, 1), ParameterError,
+                 _nonneg("n_control", "-3"), id="knotvector-clamped-n-negative"),
+    pytest.param(lambda: kw.KnotVector.clamped(4.5, 1), ParameterError,
+                 _nonneg("n_control", r"4\.5"), id="knotvector-clamped-n-float"),
+    pytest.param(lambda: kw.basis([0, 0, 1, 1], 3, 0.5), DegreeError,
+                 r"^degree 3 needs at least degree \+ 2 = 5 knots, got 4$",
+                 id="basis-degree-too-high"),
+    pytest.param(lambda: kw.basis(K9, -1, 0.5), DegreeError, _nonneg("degree", "-1"),
+                 id="basis-degree-negative"),
+    pytest.param(lambda: kw.basis(K9, 2.5, 0.5), DegreeError, _nonneg("degree", r"2\.5"),
+                 id="basis-degree-float"),
+    pytest.param(lambda: kw.basis_triangle(K9, True, 0.5), DegreeError,
+                 _nonneg("degree", "True"), id="triangle-degree-bool"),
+    pytest.param(lambda: KV.span(0.5, 9), DegreeError,
+                 r"^degree 9 needs at least degree \+ 2 = 11 knots, got 9$",
+                 id="span-degree-too-high"),
+    # --- multiplicity > degree + 1 at the start, inside, at the end ---
+    pytest.param(lambda: kw.BSpline([0, 0, 0, 0, 0, 1, 2, 2, 2, 2], [[0, 0]] * 6, 3), KnotError,
+                 _mult(4, "0", 0, 5), id="multiplicity-start"),
+    pytest.param(lambda: kw.BSpline([0, 0, 1, 1, 1, 2, 2], [[0, 0]] * 5, 1), KnotError,
+                 _mult(2, "1", 2, 3), id="multiplicity-interior"),
+    pytest.param(lambda: kw.BSpline([0, 0, 1, 2, 2, 2], [[0, 0]] * 4, 1), KnotError,
+                 _mult(2, "2", 3, 3), id="multiplicity-end"),
+    # --- empty domain [knots[p], knots[n]] ---
+    pytest.param(lambda: kw.BSpline([0, 1, 2, 2, 3, 4], [[0, 0]] * 3, 2), KnotError,
+                 r"^knots must give a non-empty domain \[knots\[2\], knots\[3\]\], got \[2, 2\]$",
+                 id="empty-domain-knots"),
+    pytest.param(lambda: kw.BSpline.clamped(P5, 3, domain=(1, 1)), ParameterError,
+                 r"^domain must be \(start, end\) with finite start < end, got \(1, 1\)$",
+                 id="domain-empty"),
+    pytest.param(lambda: kw.BSpline.unclamped(P5, 3, domain=(1, 0)), ParameterError,
+                 r"^domain must be \(start, end\) with finite start < end, got \(1, 0\)$",
+                 id="domain-reversed"),
+    pytest.param(lambda: kw.BSpline.clamped(P5, 3, domain=(0, NAN)), ParameterError,
+                 r"^domain must be \(start, end\) with finite start < end, got \(0, NaN\)$",
+                 id="domain-nan"),
+    pytest.param(lambda: kw.KnotVector.clamped(5, 3, domain=(-INF, 1)), ParameterError,
+                 r"^domain must be \(start, end\) with finite start < end, got \(-inf, 1\)$",
+                 id="domain-inf"),
+    pytest.param(lambda: kw.KnotVector.unclamped(4, 3, domain=(0, 1, 2)), ShapeError,
+                 r"^domain must be a pair \(start, end\), got \(0, 1, 2\)$", id="domain-triple"),
+    # --- control points: empty, zero dimension, ragged, rank, dtype, non-finite ---
+    pytest.param(lambda: kw.BSpline([0, 1], [], 0), ControlPointError,
+                 r"^control_points must hold at least one point, got none$",
+                 id="points-empty-list"),
+    pytest.param(lambda: kw.BSpline([0, 1], np.zeros((0, 2)), 0), ControlPointError,
+                 r"^control_points must hold at least one point, got none$",
+                 id="points-empty-array"),
+    pytest.param(lambda: kw.Bezier([]), ControlPointError,
+                 r"^control_points must hold at least one point, got none$", id="bezier-empty"),
+    pytest.param(lambda: kw.BSpline.closed([], 1), ControlPointError,
+                 r"^control_points must hold at least one point, got none$", id="closed-empty"),
+    pytest.param(lambda: kw.BSpline([0, 0, 1, 1], np.zeros((2, 0)), 1), ControlPointError,
+                 r"^control_points must have at least one coordinate per point, got dimension 0$",
+                 id="points-dimension-0"),
+    pytest.param(lambda: kw.BSpline([0, 0, 1, 1], [[0, 0], [1]], 1), ControlPointError,
+                 r"^control_points must be a rectangular array of numbers: rows have different "
+                 r"lengths$", id="points-ragged"),
+    pytest.param(lambda: kw.Bezier([[0, 0], [1], [2, 2]]), ControlPointError,
+                 r"^control_points must be a rectangular array of numbers: rows have different "
+                 r"lengths$", id="bezier-ragged"),
+    pytest.param(lambda: kw.BSpline([0, 0, 1, 1], np.zeros((2, 2, 2)), 1), ShapeError,
+                 r"^control_points must be \(n_points, dim\) or \(n_points,\), got an array of "
+                 r"shape \(2, 2, 2\)$", id="points-3d"),
+    pytest.param(lambda: kw.Bezier(np.zeros((3, 1, 2))), ShapeError,
+                 r"^control_points must be \(n_points, dim\) or \(n_points,\), got an array of "
+                 r"shape \(3, 1, 2\)$", id="bezier-points-3d"),
+    pytest.param(lambda: kw.BSpline([0, 0, 1, 1], 5.0, 1), ShapeError,
+                 r"^control_points must be \(n_points, dim\) or \(n_points,\), got an array of "
+                 r"shape \(\)$", id="points-0d"),
+    pytest.param(lambda: kw.BSpline([0, 0, 1, 1], [[0, 1j], [1, 1]], 1), ControlPointError,
+                 r"^control_points must hold real numbers, got dtype complex128$",
+                 id="points-complex"),
+    pytest.param(lambda: kw.Bezier([["a", "b"], ["c", "d"]]), ControlPointError,
+                 r"^control_points must hold real numbers, got dtype <U1$", id="points-strings"),
+    pytest.param(lambda: kw.BSpline([0, 0, 1, 1], [[True], [False]], 1), ControlPointError,
+                 r"^control_points must hold real numbers, got dtype bool$", id="points-bool"),
+    # Flat (row-major) index: [[0, 0], [1, nan]] has its NaN at index 3.
+    pytest.param(lambda: kw.BSpline([0, 0, 1, 1], [[0, 0], [1, NAN]], 1), ControlPointError,
+                 r"^control_points must be finite: control_points\[3\] = NaN$", id="points-nan"),
+    pytest.param(lambda: kw.BSpline.clamped([[0, 0], [-INF, 1]], 1), ControlPointError,
+                 r"^control_points must be finite: control_points\[2\] = -inf$",
+                 id="points-neg-inf"),
+    pytest.param(lambda: kw.Bezier([0, 1, INF]), ControlPointError,
+                 r"^control_points must be finite: control_points\[2\] = inf$",
+                 id="bezier-points-inf"),
+    pytest.param(lambda: kw.BSpline.closed([[0, 0], [NAN, 1], [1, 1]], 1), ControlPointError,
+                 r"^control_points must be finite: control_points\[2\] = NaN$",
+                 id="closed-points-nan"),
+    # --- closed curves that do not wrap ---
+    # Period n - p = 4 points for 7 points of degree 3: point 0 must equal point 4.
+    pytest.param(lambda: kw.BSpline(CLOSED.knots, [*CLOSED.control_points[:-1], [5, 5]], 3,
+                                    periodic=True), KnotError,
+                 r"^a closed curve must wrap: control point 2 must equal control point 6 "
+                 r"\(period 4 points for degree 3\), got \[0\.0, 1\.0\] and \[5\.0, 5\.0\]$",
+                 id="periodic-points-do-not-wrap"),
+    pytest.param(lambda: kw.BSpline(CLOSED.knots + np.r_[0, 0, 0, 0, 0.5, [0] * 6],
+                                    CLOSED.control_points, 3, periodic=True), KnotError,
+                 r"^a closed curve must wrap: knots\[4\] - knots\[0\] must equal the period "
+                 r"knots\[7\] - knots\[3\] = 4, got 4\.5$", id="periodic-knots-do-not-wrap"),
+    # --- u: outside the domain on both sides, non-finite, wrong type or rank ---
+    pytest.param(lambda: CURVE(-0.5), DomainError, _u_outside(r"-0\.5", "0", "2"),
+                 id="u-below-domain"),
+    pytest.param(lambda: CURVE([0.5, 2.5]), DomainError, _u_outside(r"2\.5", "0", "2"),
+                 id="u-above-domain"),
+    pytest.param(lambda: BEZ(1.5), DomainError, _u_outside(r"1\.5", "0", "1"),
+                 id="bezier-u-above"),
+    pytest.param(lambda: BEZ(-1e-9), DomainError, _u_outside(r"-0\.000000001", "0", "1"),
+                 id="bezier-u-just-below"),
+    pytest.param(lambda: CURVE.derivatives(-1, 1), DomainError, _u_outside("-1", "0", "2"),
+                 id="derivatives-u-below"),
+    pytest.param(lambda: CURVE.de_boor(3), DomainError, _u_outside("3", "0", "2"),
+                 id="de-boor-u-above"),
+    pytest.param(lambda: kw.basis(K9, 3, -1), DomainError, _u_outside("-1", "0", "2"),
+                 id="basis-u-below"),
+    pytest.param(lambda: kw.basis_derivatives(K9, 3, [0, 3], 1), DomainError,
+                 _u_outside("3", "0", "2"), id="basis-derivatives-u-above"),
+    pytest.param(lambda: kw.basis_sparse(K9, 3, [0.5, 5]), DomainError,
+                 _u_outside("5", "0", "2"), id="basis-sparse-u-above"),
+    pytest.param(lambda: kw.basis_function(K9, 3, 0, 7), DomainError,
+                 _u_outside("7", "0", "2"), id="basis-function-u-above"),
+    pytest.param(lambda: kw.basis_triangle(K9, 3, -0.25), DomainError,
+                 _u_outside(r"-0\.25", "0", "2"), id="triangle-u-below"),
+    pytest.param(lambda: KV.span(2.5, 3), DomainError, _u_outside(r"2\.5", "0", "2"),
+                 id="span-u-above"),
+    pytest.param(lambda: CURVE(NAN), ParameterError, r"^u must be finite: u\[0\] = NaN$",
+                 id="u-nan"),
+    pytest.param(lambda: CURVE([0.5, INF]), ParameterError, r"^u must be finite: u\[1\] = inf$",
+                 id="u-inf-in-array"),
+    pytest.param(lambda: CURVE(NAN, extrapolate=True), ParameterError,
+                 r"^u must be finite: u\[0\] = NaN$", id="u-nan-extrapolate"),
+    pytest.param(lambda: CLOSED(-INF), ParameterError, r"^u must be finite: u\[0\] = -inf$",
+                 id="closed-u-inf"),
+    pytest.param(lambda: kw.basis(K9, 3, [0.5, NAN]), ParameterError,
+                 r"^u must be finite: u\[1\] = NaN$", id="basis-u-nan"),
+    pytest.param(lambda: KV.span(NAN, 3), ParameterError, r"^u must be finite: u\[0\] = NaN$",
+                 id="span-u-nan"),
+    pytest.param(lambda: CURVE("a"), ParameterError, r"^u must hold real numbers, got dtype <U1$",
+                 id="u-string"),
+    pytest.param(lambda: CURVE.de_boor([0.5, 1]), ShapeError,
+                 r"^u must be a scalar, got an array of shape \(2,\)$", id="de-boor-u-array"),
+    pytest.param(lambda: kw.basis_triangle(K9, 3, [[1.0]]), ShapeError,
+                 r"^u must be a scalar, got an array of shape \(1, 1\)$", id="triangle-u-2d"),
+    pytest.param(lambda: BEZ.split([0.5]), ShapeError,
+                 r"^u must be a scalar, got an array of shape \(1,\)$", id="split-u-array"),
+    # --- Bezier split and de Casteljau ---
+    pytest.param(lambda: BEZ.split(1.5), DomainError, _u_outside(r"1\.5", "0", "1"),
+                 id="split-above-1"),
+    pytest.param(lambda: BEZ.split(-0.5), DomainError, _u_outside(r"-0\.5", "0", "1"),
+                 id="split-below-0"),
+    pytest.param(lambda: BEZ.split(NAN), ParameterError, r"^u must be finite: u\[0\] = NaN$",
+                 id="split-nan"),
+    pytest.param(lambda: BEZ.de_casteljau(NAN), ParameterError,
+                 r"^u must be finite: u\[0\] = NaN$", id="de-casteljau-nan"),
+    # --- orders and indices ---
+    pytest.param(lambda: CURVE.derivatives(0.5, -1), ParameterError, _nonneg("order", "-1"),
+                 id="derivatives-order-negative"),
+    pytest.param(lambda: CURVE.derivatives(0.5, 1.0), ParameterError, _nonneg("order", r"1\.0"),
+                 id="derivatives-order-float"),
+    pytest.param(lambda: CURVE.derivative(True), ParameterError, _nonneg("order", "True"),
+                 id="derivative-order-bool"),
+    pytest.param(lambda: BEZ.derivative(-1), ParameterError, _nonneg("order", "-1"),
+                 id="bezier-derivative-order-negative"),
+    pytest.param(lambda: kw.basis_derivatives(K9, 3, 0.5, 1.5), ParameterError,
+                 _nonneg("order", r"1\.5"), id="basis-derivatives-order-float"),
+    pytest.param(lambda: kw.basis_sparse(K9, 3, 0.5, order=-2), ParameterError,
+                 _nonneg("order", "-2"), id="basis-sparse-order-negative"),
+    # Five cubic basis functions on nine knots: indices 0 .. 4.
+    pytest.param(lambda: kw.basis_function(K9, 3, 5, 0.5), ParameterError,
+                 r"^index must lie in 0 \.\. 4, got 5$", id="basis-index-too-high"),
+    pytest.param(lambda: kw.basis_function(K9, 3, -1, 0.5), ParameterError,
+                 _nonneg("index", "-1"), id="basis-index-negative"),
+    # --- the JSON save format ---
+    pytest.param(lambda: kw.loads("{not json"), FormatError,
+                 r"^not valid JSON: Expecting property name enclosed in double quotes: line 1 "
+                 r"column 2 \(char 1\)$", id="json-invalid"),
+    pytest.param(lambda: kw.loads("{" + GOOD + ', "colour": "red"}'), FormatError,
+                 r"^unknown field\(s\) \['colour'\]; allowed: \['control_points', 'degree', "
+                 r"'format', 'kind', 'knots', 'name', 'periodic', 'version', 'weights'\]$",
+                 id="json-unknown-field"),
+    pytest.param(lambda: kw.loads('{"degree": 1, "control_points": [[0], [1]]}'), FormatError,
+                 r"^knots is required for a B-spline$", id="json-missing-knots"),
+    pytest.param(lambda: kw.loads('{"knots": [0, 0, 1, 1], "control_points": [[0], [1]]}'),
+                 FormatError, r"^degree is required for a B-spline$", id="json-missing-degree"),
+    pytest.param(lambda: kw.loads('{"degree": 1, "knots": [0, 0, 1, 1]}'), FormatError,
+                 r"^control_points is required$", id="json-missing-control-points"),
+    pytest.param(lambda: kw.loads('{"degree": 1, "knots": [0, 0, 1, 1], '
+                                  '"control_points": [[0], [NaN]]}'), FormatError,
+                 r"^control_points must be finite, got nan$", id="json-nan-point"),
+    pytest.param(lambda: kw.loads('{"degree": 1, "knots": [0, 0, 1, Infinity], '
+                                  '"control_points": [[0], [1]]}'), FormatError,
+                 r"^knots must be finite, got inf$", id="json-infinity-knot"),
+    pytest.param(lambda: kw.loads('{"degree": true, "knots": [0, 0, 1, 1], '
+                                  '"control_points": [[0], [1]]}'), FormatError,
+                 r"^degree must be an integer, got True$", id="json-bool-degree"),
+    pytest.param(lambda: kw.loads('{"degree": "1", "knots": [0, 0, 1, 1], '
+                                  '"control_points": [[0], [1]]}'), FormatError,
+                 r"^degree must be an integer, got '1'$", id="json-string-degree"),
+    pytest.param(lambda: kw.loads('{"kind": "bezier", "knots": [0, 0, 1, 1], '
+                                  '"control_points": [[0], [1]]}'), FormatError,
+                 r"^a Bezier curve takes no \['knots'\]: its knots are implied$",
+                 id="json-bezier-with-knots"),
+    pytest.param(lambda: kw.loads('{"kind": "spline", "control_points": [[0], [1]]}'),
+                 FormatError, r"^kind must be 'bspline', 'bezier' or 'nurbs', got 'spline'$",
+                 id="json-unknown-kind"),
+    pytest.param(lambda: kw.loads('{"kind": "nurbs", "degree": 1, "knots": [0, 0, 1, 1], '
+                                  '"control_points": [[0], [1]]}'),
+                 FormatError, r"^weights is required for a NURBS curve$",
+                 id="json-nurbs-without-weights"),
+    pytest.param(lambda: kw.loads('{"degree": 1, "knots": [0, 0, 1, 1], '
+                                  '"control_points": [[0], [1]], "weights": [1, 1]}'),
+                 FormatError, r"^weights belong to kind 'nurbs', not to a B-spline$",
+                 id="json-bspline-with-weights"),
+    pytest.param(lambda: kw.loads("[1, 2]"), FormatError,
+                 r"^a curve must be a JSON object, got list$", id="json-not-an-object"),
+    pytest.param(lambda: kw.loads('{"version": 2, ' + GOOD + "}"), FormatError,
+                 r"^version must be 1, got 2$", id="json-version-2"),
+    pytest.param(lambda: kw.loads('{"format": "svg", ' + GOOD + "}"), FormatError,
+                 r"^format must be 'knotwork', got 'svg'$", id="json-wrong-format"),
+    pytest.param(lambda: kw.loads('{"degree": 1, "knots": [0, 0, 1, 1], '
+                                  '"control_points": [["a"], [1]]}'), FormatError,
+                 r"^control_points must hold numbers, got 'a'$", id="json-string-point"),
+    pytest.param(lambda: kw.loads("{" + GOOD + ', "periodic": "yes"}'), FormatError,
+                 r"^periodic must be true or false, got 'yes'$", id="json-periodic-string"),
+    pytest.param(lambda: kw.from_dict({"degree": 1, "knots": "0011", "control_points": [0, 1]}),
+                 FormatError, r"^knots must be a list of numbers$", id="dict-knots-string"),
+    pytest.param(lambda: kw.from_dict(None), FormatError,
+                 r"^a curve must be a JSON object, got NoneType$", id="dict-none"),
+    # The notes' erratum in a file: the core's rule, not a format error.
+    pytest.param(lambda: kw.from_dict({"degree": 3, "knots": [0, 0, 0, 0, 1, 2, 2, 2],
+                                       "control_points": P5}), KnotError,
+                 _knot_count(5, 3, 8), id="dict-notes-erratum-8-knots"),
+    pytest.param(lambda: kw.from_dict({"degree": -1, "knots": [0, 0, 1, 1],
+                                       "control_points": [0, 1]}), DegreeError,
+                 _nonneg("degree", "-1"), id="dict-degree-negative"),
+]
+# fmt: on
+
+# Sample parameters on and between the knots of CURVE, with its values before any call.
+U = np.linspace(0.0, 2.0, 9)
+BEFORE = {
+    "curve": CURVE(U).copy(),
+    "curve_points": CURVE.control_points.copy(),
+    "curve_knots": CURVE.knots.copy(),
+    "bezier": BEZ(U / 2).copy(),
+    "closed": CLOSED(U).copy(),
+    "kv": KV.values.copy(),
+}
+
+
+def _assert_unchanged() -> None:
+    """The shared objects evaluate and look exactly as before (bitwise)."""
+    np.testing.assert_array_equal(CURVE(U), BEFORE["curve"])
+    np.testing.assert_array_equal(CURVE.control_points, BEFORE["curve_points"])
+    np.testing.assert_array_equal(CURVE.knots, BEFORE["curve_knots"])
+    np.testing.assert_array_equal(BEZ(U / 2), BEFORE["bezier"])
+    np.testing.assert_array_equal(CLOSED(U), BEFORE["closed"])
+    np.testing.assert_array_equal(KV.values, BEFORE["kv"])
+
+
+def test_there_are_at_least_40_distinct_cases() -> None:
+    ids = [case.id for case in CASES]
+    assert len(ids) == len(set(ids))
+    assert len(ids) >= 40
+
+
+@pytest.mark.parametrize(("call", "error", "message"), CASES)
+def test_bad_input_raises_its_class_with_a_clear_message(
+    call: Callable[[], Any], error: type[CurveError], message: str
+) -> None:
+    with pytest.raises(error) as info:
+        call()
+    # The exact class, not just a subclass of it (DomainError is a ParameterError).
+    assert type(info.value) is error
+    assert isinstance(info.value, CurveError)
+    assert isinstance(info.value, ValueError)
+    text = str(info.value)
+    assert re.search(message, text), f"{text!r} does not match {message!r}"
+    assert "panic" not in text.lower()
+    # A failed call leaves the objects it was called on as they were.
+    _assert_unchanged()
+
+
+def test_error_classes_form_one_hierarchy() -> None:
+    for cls in (
+        ControlPointError,
+        DegreeError,
+        DomainError,
+        FormatError,
+        KnotError,
+        ParameterError,
+        ShapeError,
+        kw.WeightError,
+    ):
+        assert issubclass(cls, CurveError)
+        assert issubclass(cls, ValueError)
+    # Out of the domain is a kind of bad parameter.
+    assert issubclass(DomainError, ParameterError)
+
+
+def test_a_failed_call_leaves_the_curve_as_it_was() -> None:
+    curve = kw.BSpline.clamped(P5, 3)
+    before = curve(U).copy()
+    derivs = curve.derivatives(U, 3).copy()
+    for bad in (-1.0, 2.5, NAN, INF):
+        with pytest.raises(ParameterError):
+            curve(bad)
+        with pytest.raises(ParameterError):
+            curve.derivatives([0.5, bad], 2)
+        with pytest.raises(ParameterError):
+            curve.de_boor(bad)
+    with pytest.raises(ParameterError):
+        curve.derivatives(0.5, -1)
+    np.testing.assert_array_equal(curve(U), before)
+    np.testing.assert_array_equal(curve.derivatives(U, 3), derivs)
+    assert curve == kw.BSpline.clamped(P5, 3)
+
+
+def test_a_failed_bezier_call_leaves_the_curve_as_it_was() -> None:
+    curve = kw.Bezier(P5)
+    u = np.linspace(0, 1, 11)
+    before = curve(u).copy()
+    for bad in (-0.5, 1.5, NAN):
+        with pytest.raises(ParameterError):
+            curve.split(bad)
+        with pytest.raises(ParameterError):
+            curve(bad)
+    np.testing.assert_array_equal(curve(u), before)
+    np.testing.assert_array_equal(curve.control_points, np.array(P5))
+
+
+def test_a_rejected_input_array_is_not_modified() -> None:
+    # Validation rejects, never repairs: the caller's unsorted knots stay unsorted.
+    knots = np.array([0.0, 0.0, 0.5, 0.3, 1.0, 1.0])
+    points = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0], [3.0, NAN]])
+    with pytest.raises(KnotError):
+        kw.BSpline(knots, [*points[:3].tolist(), [3.0, 1.0]], 1)
+    np.testing.assert_array_equal(knots, [0.0, 0.0, 0.5, 0.3, 1.0, 1.0])
+    with pytest.raises(ControlPointError, match=r"control_points\[7\] = NaN"):
+        kw.BSpline([0, 0, 1, 2, 3, 3], points, 1)
+    assert np.isnan(points[3, 1])
+
+
+def test_load_names_the_file(tmp_path: Any) -> None:
+    path = tmp_path / "erratum.json"
+    path.write_text('{"degree": 3, "knots": [0, 0, 0, 0, 1, 2, 2, 2], "control_points": '
+                    "[[0, 0], [1, 2], [2, 2], [3, 0], [4, 1]]}")  # fmt: skip
+    with pytest.raises(KnotError) as info:
+        kw.load(path)
+    text = str(info.value)
+    assert text.startswith(f"{path}: ")
+    assert re.search(_knot_count(5, 3, 8)[1:], text)
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"degree": 1, "knots": [0, 0, 1, 1], "control_points": [[0], [1]], "x": 1}')
+    with pytest.raises(FormatError, match=rf"^{re.escape(str(bad))}: unknown field\(s\) \['x'\]"):
+        kw.load(bad)
+
+
+def test_load_missing_file_is_an_os_error(tmp_path: Any) -> None:
+    with pytest.raises(FileNotFoundError):
+        kw.load(tmp_path / "missing.json")
+
+
+@pytest.mark.parametrize("u", [2.0, -1.0], ids=["above-1", "below-0"])
+def test_de_casteljau_outside_0_1_is_a_domain_error(u: float) -> None:
+    value = f"{u:g}".replace(".", r"\.")
+    with pytest.raises(DomainError, match=_u_outside(value, "0", "1")):
+        BEZ.de_casteljau(u)
+
+
+@pytest.mark.parametrize("u", [NAN, INF], ids=["nan", "inf"])
+def test_multiplicity_of_non_finite_u_is_a_parameter_error(u: float) -> None:
+    with pytest.raises(ParameterError, match=r"^u must be finite"):
+        KV.multiplicity(u)

@@ -1,0 +1,242 @@
+"""``knotwork tour``: one self-contained, well-formed HTML page that walks the notes.
+
+The page is written once per module, through the command line, and inspected with
+:mod:`html.parser`: well-formed, nothing fetched from outside (only in-page anchors),
+every figure an inline ``<svg>``, every exercise marked passed, the errata with the
+right values (SEED-NOTES: nine knots for degree 3 on five points, 0 .. 7 for the
+periodic cubic on four).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import re
+import sys
+import time
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("matplotlib")
+
+from knotwork import explain, symbolic
+from knotwork.cli import build_parser, main
+from knotwork.tour import DEFAULT_DIR, to_html
+
+VOID = {"meta", "br", "hr", "img", "input", "link", "wbr", "col", "source", "area", "base"}
+
+
+class _Page(HTMLParser):
+    """Checks nesting and collects what the tests look at."""
+
+    def __init__(self) -> None:
+        super().__init__(convert_charrefs=True)
+        self.stack: list[str] = []
+        self.errors: list[str] = []
+        self.links: list[tuple[str, str, str]] = []  # (tag, attribute, value)
+        self.tags: dict[str, int] = {}
+        self.ids: list[str] = []
+        self.exercises: list[dict[str, str]] = []
+        self.sections: list[str] = []
+        self.text_by_section: dict[str, list[str]] = {}
+        self._section_stack: list[str] = []
+
+    def _attrs(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        self.tags[tag] = self.tags.get(tag, 0) + 1
+        for name, value in attrs:
+            if name in ("href", "src", "xlink:href", "action", "data", "poster", "srcset"):
+                self.links.append((tag, name, value or ""))
+            if name == "id" and value:
+                self.ids.append(value)
+            if name == "style" and value and "url(" in value:
+                self.links.extend(("style", "url", u) for u in re.findall(r"url\(([^)]*)\)", value))
+
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        self._attrs(tag, attrs)
+        d = {k: v or "" for k, v in attrs}
+        if tag == "section":
+            classes = d.get("class", "").split()
+            if "exercise" in classes:
+                self.exercises.append(d)
+            self._section_stack.append(d.get("id", ""))
+            if d.get("id"):
+                self.sections.append(d["id"])
+        if tag not in VOID:
+            self.stack.append(tag)
+
+    def handle_startendtag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        self._attrs(tag, attrs)
+
+    def handle_endtag(self, tag: str) -> None:
+        if tag in VOID:
+            return
+        if not self.stack or self.stack[-1] != tag:
+            self.errors.append(f"</{tag}> closes <{self.stack[-1] if self.stack else None}>")
+            return
+        self.stack.pop()
+        if tag == "section":
+            self._section_stack.pop()
+
+    def handle_data(self, data: str) -> None:
+        for sid in self._section_stack:
+            self.text_by_section.setdefault(sid, []).append(data)
+
+    def section_text(self, sid: str) -> str:
+        return re.sub(r"\s+", " ", "".join(self.text_by_section.get(sid, [])))
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, str, int, float]:
+    out = tmp_path_factory.mktemp("tour")
+    buf = io.StringIO()
+    start = time.process_time()  # CPU time: a busy machine must not fail the test
+    with contextlib.redirect_stdout(buf):
+        status = main(["tour", "--out", str(out)])
+    seconds = time.process_time() - start
+    return out, buf.getvalue(), status, seconds
+
+
+@pytest.fixture(scope="module")
+def page(written: tuple[Path, str, int, float]) -> tuple[str, _Page]:
+    out = written[0]
+    text = (out / "index.html").read_text(encoding="utf-8")
+    parser = _Page()
+    parser.feed(text)
+    parser.close()
+    return text, parser
+
+
+def test_the_command_writes_one_file_and_prints_its_path(
+    written: tuple[Path, str, int, float],
+) -> None:
+    out, printed, status, seconds = written
+    assert status == 0
+    assert printed.strip() == str((out / "index.html").resolve())
+    assert [p.name for p in out.iterdir()] == ["index.html"]
+    assert seconds < 15
+
+
+def test_without_matplotlib_the_command_says_what_to_install(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.setitem(sys.modules, "matplotlib", None)
+    assert main(["tour", "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("knotwork: error: ") and "knotwork[plot]" in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_default_folder() -> None:
+    assert DEFAULT_DIR == "knotwork-tour"
+    assert build_parser().parse_args(["tour"]).out == "knotwork-tour"
+
+
+def test_well_formed(page: tuple[str, _Page]) -> None:
+    text, parser = page
+    assert text.startswith("<!DOCTYPE html>")
+    assert parser.errors == []
+    assert parser.stack == []
+    assert len(parser.ids) == len(set(parser.ids)), "ids must be unique across the figures"
+    assert "\ue000" not in text and "\ue001" not in text
+
+
+def test_nothing_external(page: tuple[str, _Page]) -> None:
+    text, parser = page
+    for tag, attr, value in parser.links:
+        assert value.startswith("#"), (tag, attr, value)
+    for tag in ("script", "link", "img", "iframe", "object", "embed"):
+        assert tag not in parser.tags
+    # The only URLs are the XML namespaces of the inline SVG (never fetched).
+    urls = set(re.findall(r"https?://[^\s\"'<>)]+", text))
+    assert urls <= {"http://www.w3.org/2000/svg", "http://www.w3.org/1999/xlink"}
+
+
+def test_every_figure_is_inline_svg(page: tuple[str, _Page]) -> None:
+    text, parser = page
+    assert parser.tags.get("figure", 0) >= 12
+    assert parser.tags.get("svg", 0) == parser.tags["figure"]
+    for figure in re.findall(r"<figure.*?</figure>", text, flags=re.S):
+        assert figure.count("<svg") == 1
+        assert "viewBox" in figure
+    assert "could not be drawn" not in text
+
+
+def test_walks_the_notes_in_order(page: tuple[str, _Page]) -> None:
+    _, parser = page
+    top = [s for s in parser.sections if not s.startswith("ex-")]
+    assert top == [
+        "bernstein",
+        "de-casteljau",
+        "bezier-properties",
+        "why-bsplines",
+        "definitions",
+        "knot-vectors",
+        "cox-de-boor",
+        "exercises",
+        "periodic",
+        "bspline-properties",
+        "errata",
+    ]
+
+
+def test_every_check_passed(page: tuple[str, _Page]) -> None:
+    text, _ = page
+    assert re.search(r"All \d+ checks passed", text)
+    assert 'class="check fail"' not in text
+    assert "FAILED" not in text
+
+
+def test_every_exercise_is_marked_passed(page: tuple[str, _Page]) -> None:
+    _, parser = page
+    ids = [e["id"] for e in parser.exercises]
+    assert ids == [
+        "ex-degree2-3points",
+        "ex-degree1-4points",
+        "ex-degree3-5points",
+        "ex-degree1-5points",
+    ]
+    for exercise in parser.exercises:
+        assert "passed" in exercise["class"].split(), exercise
+        assert exercise["data-status"] == "passed"
+    text = parser.section_text("ex-degree1-4points")
+    # The notes' answer, as a student reads it (minus signs are typographic).
+    assert "(2 \u2212 u) p1 + (u \u2212 1) p2" in text
+    assert "for 1 \u2264 u < 2" in text
+
+
+def test_errata_section(page: tuple[str, _Page]) -> None:
+    _, parser = page
+    text = parser.section_text("errata")
+    assert "(0, 0, 0, 0, 1, 2, 2, 2, 2)" in text
+    assert "(0, 1, 2, 3, 4, 5, 6, 7)" in text
+    assert "knots must have n_control + degree + 1 = 5 + 3 + 1 = 9 values" in text
+    assert "n (P1 \u2212 P0)" in text
+    assert "C1" in text  # the double knot of a cubic: C^(p - r) = C^1
+
+
+def test_periodic_section_has_the_notes_matrix(page: tuple[str, _Page]) -> None:
+    _, parser = page
+    text = parser.section_text("periodic")
+    assert "uniform_matrix(3) is the notes' M: identical" in text
+
+
+def test_no_raw_latex_or_text_markup(page: tuple[str, _Page]) -> None:
+    _, parser = page
+    body = " ".join(parser.section_text(s) for s in parser.sections if not s.startswith("ex-"))
+    for raw in ("\\frac", "$$", "\\le", "\\begin", "_{", "^{", "<="):
+        assert raw not in body, raw
+
+
+def test_to_html_renders_derivations() -> None:
+    d = explain.basis([0, 0, 1, 2, 3, 3], 1, notation="order")
+    out = to_html(d)
+    assert "N<sub>1,2</sub>" in out
+    assert '<span class="fr">' in out  # (1.1) as stacked fractions
+    assert "&lt;" in out  # "0 <= u < 1", escaped
+    assert "\\frac" not in out and "$" not in out
+    matrix = to_html(symbolic.uniform_matrix(3))
+    assert matrix.count("<tr>") == 4 + 1 + 4  # M, the row of powers, the column of points
+    with pytest.raises(TypeError):
+        to_html(object())  # type: ignore[arg-type]
