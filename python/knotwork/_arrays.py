@@ -113,6 +113,17 @@ def as_domain(value: Any) -> tuple[float, float] | None:
     return float(array[0]), float(array[1])
 
 
+def as_affine(matrix: ArrayLike, offset: ArrayLike | None, dim: int) -> tuple[Floats, Floats]:
+    """An affine map's ``(out_dim, dim)`` matrix and ``(out_dim,)`` offset, checked."""
+    m = as_float_array(matrix, "matrix", ParameterError)
+    if m.ndim != 2 or m.shape[1] != dim:
+        raise ShapeError(f"matrix must have shape (out_dim, {dim}), got {m.shape}")
+    o = np.zeros(m.shape[0]) if offset is None else as_float_array(offset, "offset", ParameterError)
+    if o.shape != (m.shape[0],):
+        raise ShapeError(f"offset must have shape ({m.shape[0]},), got {o.shape}")
+    return m, o
+
+
 def frozen(array: Floats) -> Floats:
     """A read-only view of a read-only copy of ``array``: curves are immutable values.
 

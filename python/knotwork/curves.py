@@ -16,17 +16,19 @@ from numpy.typing import ArrayLike
 from . import _core
 from ._arrays import (
     Floats,
+    as_affine,
     as_count,
     as_degree,
     as_domain,
-    as_float_array,
     as_params,
     as_points,
     as_scalar,
     frozen,
 )
+from ._core import BSplineCore as _BSplineCore
 from ._geometry import GeometryMixin
-from .errors import ControlPointError, KnotError, ParameterError, ShapeError
+from ._toolbox import SplineToolbox
+from .errors import ControlPointError, ShapeError
 from .knots import KnotsLike, KnotVector
 
 __all__ = ["BSpline", "Bezier", "DeBoorNet"]
@@ -195,7 +197,7 @@ class Bezier(GeometryMixin):
         >>> Bezier([[1, 0], [0, 1]]).transform([[0, -1], [1, 0]], [1, 1]).control_points.tolist()
         [[1.0, 2.0], [0.0, 1.0]]
         """
-        m, o = _affine(matrix, offset, self.dim)
+        m, o = as_affine(matrix, offset, self.dim)
         return Bezier._wrap(self._core.transformed(m, o), self._scalar and m.shape[0] == 1)
 
     def __eq__(self, other: object) -> bool:
@@ -230,7 +232,7 @@ class DeBoorNet(NamedTuple):
     levels: list[Floats]
 
 
-class BSpline(GeometryMixin):
+class BSpline(GeometryMixin, SplineToolbox):
     """A B-spline curve ``P(u) = sum_i N_{i,p}(u) p_i``.
 
     Parameters
@@ -258,6 +260,7 @@ class BSpline(GeometryMixin):
     """
 
     __slots__ = ("_control", "_core", "_knots", "_scalar")
+    _core: _BSplineCore
 
     def __init__(
         self,
@@ -272,14 +275,14 @@ class BSpline(GeometryMixin):
         core = _core.BSplineCore(kv._core, points, as_degree(degree), bool(periodic))
         self._init(core, scalar)
 
-    def _init(self, core: _core.BSplineCore, scalar: bool) -> None:
+    def _init(self, core: _BSplineCore, scalar: bool) -> None:
         self._core = core
         self._scalar = scalar
         self._knots = KnotVector._wrap(core.knots)
         self._control = frozen(core.control_points)
 
     @classmethod
-    def _wrap(cls, core: _core.BSplineCore, scalar: bool) -> BSpline:
+    def _wrap(cls, core: _BSplineCore, scalar: bool) -> BSpline:
         curve = cls.__new__(cls)
         curve._init(core, scalar)
         return curve
@@ -452,80 +455,6 @@ class BSpline(GeometryMixin):
         span, uu, levels = self._core.de_boor(as_scalar(u, "u"))
         return DeBoorNet(int(span), float(uu), [np.asarray(level) for level in levels])
 
-    def reversed(self) -> BSpline:
-        """The same curve traversed backwards on the same domain: ``Q(u) = P(a + b - u)``."""
-        return BSpline._wrap(self._core.reversed(), self._scalar)
-
-    # --- the toolbox: knots -------------------------------------------------------------
-
-    def insert_knot(self, u: float, times: int = 1) -> BSpline:
-        """The same curve with ``u`` inserted ``times`` times (The NURBS Book, A5.1).
-
-        ``u`` must lie in the domain (a closed curve wraps it); the multiplicity of ``u``
-        may reach at most ``degree``.
-
-        Examples
-        --------
-        >>> c = BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 2)
-        >>> d = c.insert_knot(0.5)
-        >>> d.knots.tolist(), bool(np.allclose(c([0.2, 0.7]), d([0.2, 0.7]), atol=1e-15))
-        ([0.0, 0.0, 0.0, 0.5, 1.0, 2.0, 2.0, 2.0], True)
-        """
-        return self._same(self._core.insert_knot(as_scalar(u, "u"), as_count(times, "times")))
-
-    def refine(self, knots: ArrayLike) -> BSpline:
-        """The same curve with all of ``knots`` inserted in one pass (The NURBS Book, A5.4).
-
-        ``knots`` must be non-decreasing and in the domain; ``O(n + len(knots))``.
-        """
-        flat, _ = as_params(knots, "knots")
-        return self._same(self._core.refine(flat))
-
-    def remove_knot(
-        self, u: float, times: int = 1, *, tol: float = 1e-12, full_output: bool = False
-    ) -> Any:
-        """The curve with the interior knot ``u`` removed ``times`` times (The NURBS Book, A5.8).
-
-        Each removal happens only if the curve moves by at most ``tol`` in all. Raises
-        :class:`~knotwork.KnotError` when fewer than ``times`` copies can go; with
-        ``full_output=True`` returns ``(curve, removed, bound)`` instead, ``bound`` being
-        a bound on ``max |C(u) - C_new(u)|``.
-
-        Examples
-        --------
-        >>> c = BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 2)
-        >>> c.insert_knot(0.5).remove_knot(0.5) == c
-        True
-        """
-        x, k, t = as_scalar(u, "u"), as_count(times, "times"), as_scalar(tol, "tol")
-        core, removed, bound = self._core.remove_knot(x, k, t)
-        curve = self._same(core)
-        if full_output:
-            return curve, int(removed), float(bound)
-        if removed < k:
-            raise KnotError(
-                f"u = {x} can be removed only {removed} of {k} time(s) within tol = {t:g}; "
-                "pass a larger tol, or full_output=True to see what can go"
-            )
-        return curve
-
-    def simplify(self, tol: float, *, full_output: bool = False) -> Any:
-        """The curve with every knot removed that can go while it moves by at most ``tol``.
-
-        With ``full_output=True`` returns ``(curve, removed, bound)``.
-        """
-        core, removed, bound = self._core.simplify(as_scalar(tol, "tol"))
-        curve = self._same(core)
-        return (curve, int(removed), float(bound)) if full_output else curve
-
-    @property
-    def breakpoints(self) -> Floats:
-        """The distinct knots in the domain: segment ``i`` of :meth:`to_beziers` covers
-        ``[breakpoints[i], breakpoints[i + 1]]``."""
-        a, b = self.domain
-        d = self._knots.distinct()
-        return d[(d >= a) & (d <= b)]
-
     def to_beziers(self) -> list[Bezier]:
         """The Bezier segments, one per non-empty knot span of the domain (A5.6).
 
@@ -554,76 +483,6 @@ class BSpline(GeometryMixin):
         b = None if breaks is None else as_params(breaks, "breaks")[0]
         core = _core.BSplineCore.from_beziers([c._core for c in curves], b, as_scalar(tol, "tol"))
         return cls._wrap(core, curves[0]._scalar)
-
-    # --- the toolbox: degree ------------------------------------------------------------
-
-    def elevate(self, times: int = 1) -> BSpline:
-        """The same curve with its degree raised by ``times``, continuity kept (cf. A5.9).
-
-        An unclamped curve comes back clamped on the same domain; a closed one stays closed.
-        """
-        return self._same(self._core.elevate(as_count(times, "times")))
-
-    def reduce(self, *, tol: float, full_output: bool = False) -> Any:
-        """The curve with its degree lowered by one, within ``tol`` (cf. A5.11).
-
-        Raises :class:`~knotwork.DegreeError` with the bound reached when a segment cannot
-        be reduced within ``tol``. With ``full_output=True`` returns ``(curve, removed, bound)``.
-        """
-        core, removed, bound = self._core.reduce(as_scalar(tol, "tol"))
-        curve = self._same(core)
-        return (curve, int(removed), float(bound)) if full_output else curve
-
-    # --- the toolbox: cut, join, map ----------------------------------------------------
-
-    def split(self, u: float) -> tuple[BSpline, BSpline]:
-        """The curves on ``[a, u]`` and ``[u, b]``, each clamped, for ``a < u < b``."""
-        left, right = self._core.split(as_scalar(u, "u"))
-        return self._same(left), self._same(right)
-
-    def subcurve(self, u0: float, u1: float) -> BSpline:
-        """The piece on ``[u0, u1]``, clamped."""
-        return self._same(self._core.subcurve(as_scalar(u0, "u0"), as_scalar(u1, "u1")))
-
-    def reparametrize(self, start: float, end: float) -> BSpline:
-        """The same curve on the domain ``[start, end]`` (an affine change of parameter).
-
-        Examples
-        --------
-        >>> BSpline.clamped([[0, 0], [1, 1], [2, 0]], 2).reparametrize(0, 10).domain
-        (0.0, 10.0)
-        """
-        return self._same(
-            self._core.reparametrized(as_scalar(start, "start"), as_scalar(end, "end"))
-        )
-
-    def to_clamped(self) -> BSpline:
-        """The same curve on the same domain with end knots of multiplicity ``degree + 1``."""
-        return self._same(self._core.clamped_form())
-
-    def join(self, other: BSpline, *, tol: float = 1e-12) -> BSpline:
-        """This curve followed by ``other`` (shifted to continue the domain), joined ``C^0``.
-
-        ``other`` must start where this curve ends, within ``tol``, and have the same degree.
-        """
-        if not isinstance(other, BSpline):
-            raise TypeError(f"other must be a BSpline, got {type(other).__name__}")
-        return self._same(self._core.join(other._core, as_scalar(tol, "tol")))
-
-    def transform(self, matrix: ArrayLike, offset: ArrayLike | None = None) -> BSpline:
-        """The curve under ``x -> matrix @ x + offset`` (affine invariance: on the control points).
-
-        Examples
-        --------
-        >>> c = BSpline.clamped([[0, 0], [1, 1], [2, 0]], 2)
-        >>> c.transform(2 * np.eye(2), [1, 0]).control_points.tolist()
-        [[1.0, 0.0], [3.0, 2.0], [5.0, 0.0]]
-        """
-        m, o = _affine(matrix, offset, self.dim)
-        return BSpline._wrap(self._core.transformed(m, o), self._scalar and m.shape[0] == 1)
-
-    def _same(self, core: _core.BSplineCore) -> BSpline:
-        return BSpline._wrap(core, self._scalar)
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, BSpline):
@@ -667,17 +526,6 @@ def _check_out(out: Any, shape: tuple[int, ...]) -> None:
         raise ShapeError(f"out must have shape {shape}, got {out.shape}")
     if not (out.flags.c_contiguous and out.flags.writeable):
         raise ShapeError("out must be C-contiguous and writeable")
-
-
-def _affine(matrix: ArrayLike, offset: ArrayLike | None, dim: int) -> tuple[Floats, Floats]:
-    """An affine map's ``(out_dim, dim)`` matrix and ``(out_dim,)`` offset, checked."""
-    m = as_float_array(matrix, "matrix", ParameterError)
-    if m.ndim != 2 or m.shape[1] != dim:
-        raise ShapeError(f"matrix must have shape (out_dim, {dim}), got {m.shape}")
-    o = np.zeros(m.shape[0]) if offset is None else as_float_array(offset, "offset", ParameterError)
-    if o.shape != (m.shape[0],):
-        raise ShapeError(f"offset must have shape ({m.shape[0]},), got {o.shape}")
-    return m, o
 
 
 def _rebuild_bspline(

@@ -26,8 +26,10 @@ from ._arrays import (
     as_scalar,
     frozen,
 )
+from ._core import NURBSCore as _NURBSCore
+from ._toolbox import SplineToolbox
 from .curves import BSpline
-from .errors import ControlPointError, KnotError, ParameterError, ShapeError, WeightError
+from .errors import ControlPointError, ParameterError, ShapeError, WeightError
 from .knots import KnotsLike, KnotVector
 
 __all__ = ["NURBS"]
@@ -66,25 +68,11 @@ def _as_plane(plane: Any) -> tuple[Floats, Floats] | None:
     return _as_vector(x, "x_axis"), _as_vector(y, "y_axis")
 
 
-def _affine(matrix: ArrayLike, offset: ArrayLike | None, dim: int) -> tuple[Floats, Floats]:
-    """An affine map's ``(out_dim, dim)`` matrix and ``(out_dim,)`` offset, checked."""
-    m = as_float_array(matrix, "matrix", ParameterError)
-    if m.ndim != 2 or m.shape[1] != dim:
-        raise ShapeError(f"matrix must have shape (out_dim, {dim}), got {m.shape}")
-    if offset is None:
-        o = np.zeros(m.shape[0])
-    else:
-        o = as_float_array(offset, "offset", ParameterError)
-    if o.shape != (m.shape[0],):
-        raise ShapeError(f"offset must have shape ({m.shape[0]},), got {o.shape}")
-    return m, o
-
-
 def _fmt(x: float) -> str:
     return f"{x:g}"
 
 
-class NURBS:
+class NURBS(SplineToolbox):
     """A NURBS curve: ``C(u) = sum_i N_{i,p}(u) w_i P_i / sum_i N_{i,p}(u) w_i``.
 
     Parameters
@@ -119,6 +107,7 @@ class NURBS:
     """
 
     __slots__ = ("_control", "_core", "_knots", "_scalar", "_weights")
+    _core: _NURBSCore
 
     def __init__(
         self,
@@ -135,7 +124,7 @@ class NURBS:
         core = _core.NURBSCore(kv._core, points, w, as_degree(degree), bool(periodic))
         self._init(core, scalar)
 
-    def _init(self, core: _core.NURBSCore, scalar: bool) -> None:
+    def _init(self, core: _NURBSCore, scalar: bool) -> None:
         self._core = core
         self._scalar = scalar
         self._knots = KnotVector._wrap(core.knots)
@@ -143,12 +132,12 @@ class NURBS:
         self._weights = frozen(core.weights)
 
     @classmethod
-    def _wrap(cls, core: _core.NURBSCore, scalar: bool = False) -> NURBS:
+    def _wrap(cls, core: _NURBSCore, scalar: bool = False) -> NURBS:
         curve = cls.__new__(cls)
         curve._init(core, scalar)
         return curve
 
-    def _same(self, core: _core.NURBSCore) -> NURBS:
+    def _same(self, core: _NURBSCore) -> NURBS:
         return NURBS._wrap(core, self._scalar)
 
     # --- construction -------------------------------------------------------------------
@@ -417,72 +406,7 @@ class NURBS:
             return out.reshape((k + 1, *shape))
         return out.reshape((k + 1, *shape, out.shape[-1]))
 
-    # --- the toolbox: knots -------------------------------------------------------------
-
-    def insert_knot(self, u: float, times: int = 1) -> NURBS:
-        """The same curve with ``u`` inserted ``times`` times (A5.1 on ``(w P, w)``).
-
-        Examples
-        --------
-        >>> c = NURBS.circle([0, 0], 1)
-        >>> d = c.insert_knot(0.1)
-        >>> d.n_control, bool(np.allclose(c([0.05, 0.6]), d([0.05, 0.6]), atol=1e-15))
-        (10, True)
-        """
-        return self._same(self._core.insert_knot(as_scalar(u, "u"), as_count(times, "times")))
-
-    def refine(self, knots: ArrayLike) -> NURBS:
-        """The same curve with all of ``knots`` (non-decreasing, in the domain) inserted in
-        one pass (A5.4)."""
-        flat, _ = as_params(knots, "knots")
-        return self._same(self._core.refine(flat))
-
-    def remove_knot(
-        self, u: float, times: int = 1, *, tol: float = 1e-12, full_output: bool = False
-    ) -> Any:
-        """The curve with the interior knot ``u`` removed ``times`` times (A5.8).
-
-        The homogeneous test runs with the book's tolerance for rational curves
-        ``tol * w_min / (1 + |P|_max)`` (remark on eq. (5.30)), so that the curve moves by
-        at most ``tol``. Raises :class:`~knotwork.KnotError` when fewer than ``times``
-        copies can go; with ``full_output=True`` returns ``(curve, removed, bound)``,
-        ``bound`` a bound on ``max |C(u) - C_new(u)|``.
-
-        Examples
-        --------
-        >>> c = NURBS.circle([0, 0], 1)
-        >>> back = c.insert_knot(0.1, 2).remove_knot(0.1, 2)
-        >>> back.n_control, bool(np.allclose(back.weights, c.weights, atol=1e-15))
-        (9, True)
-        """
-        x, k, t = as_scalar(u, "u"), as_count(times, "times"), as_scalar(tol, "tol")
-        core, removed, bound = self._core.remove_knot(x, k, t)
-        curve = self._same(core)
-        if full_output:
-            return curve, int(removed), float(bound)
-        if removed < k:
-            raise KnotError(
-                f"u = {x} can be removed only {removed} of {k} time(s) within tol = {t:g}; "
-                "pass a larger tol, or full_output=True to see what can go"
-            )
-        return curve
-
-    def simplify(self, tol: float, *, full_output: bool = False) -> Any:
-        """The curve with every knot removed that can go while it moves by at most ``tol``.
-
-        With ``full_output=True`` returns ``(curve, removed, bound)``.
-        """
-        core, removed, bound = self._core.simplify(as_scalar(tol, "tol"))
-        curve = self._same(core)
-        return (curve, int(removed), float(bound)) if full_output else curve
-
-    @property
-    def breakpoints(self) -> Floats:
-        """The distinct knots in the domain: segment ``i`` of :meth:`to_beziers` covers
-        ``[breakpoints[i], breakpoints[i + 1]]``."""
-        a, b = self.domain
-        d = np.unique(self.knots)
-        return d[(d >= a) & (d <= b)]
+    # --- the toolbox (the rest is SplineToolbox's) -------------------------------------
 
     def to_beziers(self) -> list[NURBS]:
         """The rational Bezier segments, one per non-empty knot span of the domain (A5.6).
@@ -521,102 +445,6 @@ class NURBS:
         b = None if breaks is None else as_params(breaks, "breaks")[0]
         core = _core.NURBSCore.from_beziers([c._core for c in curves], b, as_scalar(tol, "tol"))
         return cls._wrap(core, curves[0]._scalar)
-
-    # --- the toolbox: degree ------------------------------------------------------------
-
-    def elevate(self, times: int = 1) -> NURBS:
-        """The same curve with its degree raised by ``times`` (A5.9 on ``(w P, w)``).
-
-        Examples
-        --------
-        >>> c = NURBS.circle([0, 0], 1)
-        >>> e = c.elevate()
-        >>> e.degree, bool(np.allclose(e([0.1, 0.7]), c([0.1, 0.7]), atol=1e-15))
-        (3, True)
-        """
-        return self._same(self._core.elevate(as_count(times, "times")))
-
-    def reduce(self, *, tol: float, full_output: bool = False) -> Any:
-        """The curve with its degree lowered by one, within ``tol`` (scaled as in
-        :meth:`remove_knot`); raises :class:`~knotwork.DegreeError` when it cannot be.
-
-        With ``full_output=True`` returns ``(curve, removed, bound)``.
-        """
-        core, removed, bound = self._core.reduce(as_scalar(tol, "tol"))
-        curve = self._same(core)
-        return (curve, int(removed), float(bound)) if full_output else curve
-
-    # --- the toolbox: cut, join, map ----------------------------------------------------
-
-    def split(self, u: float) -> tuple[NURBS, NURBS]:
-        """The curves on ``[a, u]`` and ``[u, b]``, each clamped, for ``a < u < b``."""
-        left, right = self._core.split(as_scalar(u, "u"))
-        return self._same(left), self._same(right)
-
-    def subcurve(self, u0: float, u1: float) -> NURBS:
-        """The piece on ``[u0, u1]``, clamped.
-
-        Examples
-        --------
-        >>> half = NURBS.circle([0, 0], 1).subcurve(0, 0.5)
-        >>> half(0.5).round(15).tolist()
-        [-1.0, 0.0]
-        """
-        return self._same(self._core.subcurve(as_scalar(u0, "u0"), as_scalar(u1, "u1")))
-
-    def reversed(self) -> NURBS:
-        """The same curve traversed backwards on the same domain: ``Q(u) = C(a + b - u)``."""
-        return self._same(self._core.reversed())
-
-    def reparametrize(self, start: float, end: float) -> NURBS:
-        """The same curve on the domain ``[start, end]`` (an affine change of parameter).
-
-        Examples
-        --------
-        >>> NURBS.circle([0, 0], 1).reparametrize(0, 10).domain
-        (0.0, 10.0)
-        """
-        return self._same(
-            self._core.reparametrized(as_scalar(start, "start"), as_scalar(end, "end"))
-        )
-
-    def to_clamped(self) -> NURBS:
-        """The same curve on the same domain with end knots of multiplicity ``degree + 1``."""
-        return self._same(self._core.clamped_form())
-
-    def join(self, other: NURBS, *, tol: float = 1e-12) -> NURBS:
-        """This curve followed by ``other`` (shifted to continue the domain), joined ``C^0``.
-
-        ``other`` must start where this curve ends, within ``tol``, and have the same
-        degree; its weights are scaled to match at the joint (the curve is unchanged).
-
-        Examples
-        --------
-        >>> import math
-        >>> a = NURBS.arc([0, 0], 1, 0, math.pi / 2)
-        >>> b = NURBS.arc([0, 0], 1, math.pi / 2, math.pi)
-        >>> j = a.join(b)
-        >>> j.domain, j(2).round(15).tolist()
-        ((0.0, 2.0), [-1.0, 0.0])
-        """
-        if not isinstance(other, NURBS):
-            raise TypeError(f"other must be a NURBS curve, got {type(other).__name__}")
-        return self._same(self._core.join(other._core, as_scalar(tol, "tol")))
-
-    def transform(self, matrix: ArrayLike, offset: ArrayLike | None = None) -> NURBS:
-        """The curve under ``x -> matrix @ x + offset``: on the control points, the weights
-        unchanged (rational curves are affinely invariant).
-
-        Examples
-        --------
-        >>> c = NURBS.circle([0, 0], 1)
-        >>> e = c.transform([[2, 0], [0, 1]], [1, 0])
-        >>> e(0.25).round(15).tolist(), bool(np.array_equal(e.weights, c.weights))
-        ([1.0, 1.0], True)
-        """
-        m, o = _affine(matrix, offset, self.dim)
-        core = self._core.transformed(np.ascontiguousarray(m), o)
-        return NURBS._wrap(core, self._scalar and m.shape[0] == 1)
 
     def to_bspline(self) -> BSpline:
         """The same curve as a :class:`~knotwork.BSpline`, when all weights are equal.

@@ -1,0 +1,203 @@
+"""The toolbox methods that B-splines and NURBS curves share.
+
+Both classes hold a compiled core with the same operations (the NURBS core runs them
+on the homogeneous curve ``(w P, w)``), so the Python side of each operation is written
+once here: check the arguments, call the core, wrap the result in the caller's class.
+"""
+
+from __future__ import annotations
+
+from typing import Any, TypeVar
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ._arrays import Floats, as_affine, as_count, as_params, as_scalar
+from .errors import KnotError
+
+__all__ = ["SplineToolbox"]
+
+S = TypeVar("S", bound="SplineToolbox")
+
+
+class SplineToolbox:
+    """Knot, degree, cut-and-join and affine operations; each returns a new curve."""
+
+    __slots__ = ()
+
+    # Provided by the class: its core object, whether it is scalar-valued, its domain,
+    # dimension and knots, and how to wrap a core object of the same kind.
+    _core: Any
+    _scalar: bool
+
+    @property
+    def domain(self) -> tuple[float, float]:
+        raise NotImplementedError
+
+    @property
+    def dim(self) -> int:
+        raise NotImplementedError
+
+    @property
+    def knots(self) -> Floats:
+        raise NotImplementedError
+
+    @classmethod
+    def _wrap(cls: type[S], core: Any, scalar: bool) -> S:
+        raise NotImplementedError
+
+    def _same(self: S, core: Any) -> S:
+        return type(self)._wrap(core, self._scalar)
+
+    # --- knots -------------------------------------------------------------------------
+
+    def insert_knot(self: S, u: float, times: int = 1) -> S:
+        """The same curve with ``u`` inserted ``times`` times (The NURBS Book, A5.1).
+
+        ``u`` must lie in the domain (a closed curve wraps it); the multiplicity of ``u``
+        may reach at most ``degree``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from knotwork import BSpline
+        >>> c = BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 2)
+        >>> d = c.insert_knot(0.5)
+        >>> d.knots.tolist(), bool(np.allclose(c([0.2, 0.7]), d([0.2, 0.7]), atol=1e-15))
+        ([0.0, 0.0, 0.0, 0.5, 1.0, 2.0, 2.0, 2.0], True)
+        """
+        return self._same(self._core.insert_knot(as_scalar(u, "u"), as_count(times, "times")))
+
+    def refine(self: S, knots: ArrayLike) -> S:
+        """The same curve with all of ``knots`` inserted in one pass (The NURBS Book, A5.4).
+
+        ``knots`` must be non-decreasing and in the domain; ``O(n + len(knots))``.
+        """
+        flat, _ = as_params(knots, "knots")
+        return self._same(self._core.refine(flat))
+
+    def remove_knot(
+        self: S, u: float, times: int = 1, *, tol: float = 1e-12, full_output: bool = False
+    ) -> Any:
+        """The curve with the interior knot ``u`` removed ``times`` times (The NURBS Book, A5.8).
+
+        Each removal happens only if the curve moves by at most ``tol`` in all (for a
+        NURBS curve the homogeneous test runs with the book's ``tol * w_min / (1 + |P|_max)``,
+        remark on eq. (5.30)). Raises :class:`~knotwork.KnotError` when fewer than
+        ``times`` copies can go; with ``full_output=True`` returns ``(curve, removed,
+        bound)`` instead, ``bound`` being a bound on ``max |C(u) - C_new(u)|``.
+
+        Examples
+        --------
+        >>> from knotwork import BSpline
+        >>> c = BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 2)
+        >>> c.insert_knot(0.5).remove_knot(0.5) == c
+        True
+        """
+        x, k, t = as_scalar(u, "u"), as_count(times, "times"), as_scalar(tol, "tol")
+        core, removed, bound = self._core.remove_knot(x, k, t)
+        curve = self._same(core)
+        if full_output:
+            return curve, int(removed), float(bound)
+        if removed < k:
+            raise KnotError(
+                f"u = {x} can be removed only {removed} of {k} time(s) within tol = {t:g}; "
+                "pass a larger tol, or full_output=True to see what can go"
+            )
+        return curve
+
+    def simplify(self: S, tol: float, *, full_output: bool = False) -> Any:
+        """The curve with every knot removed that can go while it moves by at most ``tol``.
+
+        With ``full_output=True`` returns ``(curve, removed, bound)``.
+        """
+        core, removed, bound = self._core.simplify(as_scalar(tol, "tol"))
+        curve = self._same(core)
+        return (curve, int(removed), float(bound)) if full_output else curve
+
+    @property
+    def breakpoints(self) -> Floats:
+        """The distinct knots in the domain: segment ``i`` of ``to_beziers()`` covers
+        ``[breakpoints[i], breakpoints[i + 1]]``."""
+        a, b = self.domain
+        d = np.unique(self.knots)
+        return d[(d >= a) & (d <= b)]
+
+    # --- degree ------------------------------------------------------------------------
+
+    def elevate(self: S, times: int = 1) -> S:
+        """The same curve with its degree raised by ``times``, continuity kept (cf. A5.9).
+
+        An unclamped curve comes back clamped on the same domain; a closed one stays closed.
+        """
+        return self._same(self._core.elevate(as_count(times, "times")))
+
+    def reduce(self: S, *, tol: float, full_output: bool = False) -> Any:
+        """The curve with its degree lowered by one, within ``tol`` (cf. A5.11).
+
+        Raises :class:`~knotwork.DegreeError` with the bound reached when a segment cannot
+        be reduced within ``tol``. With ``full_output=True`` returns ``(curve, removed, bound)``.
+        """
+        core, removed, bound = self._core.reduce(as_scalar(tol, "tol"))
+        curve = self._same(core)
+        return (curve, int(removed), float(bound)) if full_output else curve
+
+    # --- cut, join, map ----------------------------------------------------------------
+
+    def split(self: S, u: float) -> tuple[S, S]:
+        """The curves on ``[a, u]`` and ``[u, b]``, each clamped, for ``a < u < b``."""
+        left, right = self._core.split(as_scalar(u, "u"))
+        return self._same(left), self._same(right)
+
+    def subcurve(self: S, u0: float, u1: float) -> S:
+        """The piece on ``[u0, u1]``, clamped."""
+        return self._same(self._core.subcurve(as_scalar(u0, "u0"), as_scalar(u1, "u1")))
+
+    def reversed(self: S) -> S:
+        """The same curve traversed backwards on the same domain: ``Q(u) = P(a + b - u)``."""
+        return self._same(self._core.reversed())
+
+    def reparametrize(self: S, start: float, end: float) -> S:
+        """The same curve on the domain ``[start, end]`` (an affine change of parameter).
+
+        Examples
+        --------
+        >>> from knotwork import BSpline
+        >>> BSpline.clamped([[0, 0], [1, 1], [2, 0]], 2).reparametrize(0, 10).domain
+        (0.0, 10.0)
+        """
+        return self._same(
+            self._core.reparametrized(as_scalar(start, "start"), as_scalar(end, "end"))
+        )
+
+    def to_clamped(self: S) -> S:
+        """The same curve on the same domain with end knots of multiplicity ``degree + 1``."""
+        return self._same(self._core.clamped_form())
+
+    def join(self: S, other: S, *, tol: float = 1e-12) -> S:
+        """This curve followed by ``other`` (shifted to continue the domain), joined ``C^0``.
+
+        ``other`` must be of the same class and degree and start where this curve ends,
+        within ``tol`` (a NURBS curve's weights are scaled to match at the joint, which
+        leaves it unchanged).
+        """
+        if not isinstance(other, type(self)):
+            raise TypeError(f"other must be a {type(self).__name__}, got {type(other).__name__}")
+        return self._same(self._core.join(other._core, as_scalar(tol, "tol")))
+
+    def transform(self: S, matrix: ArrayLike, offset: ArrayLike | None = None) -> S:
+        """The curve under ``x -> matrix @ x + offset``: by affine invariance, the map of
+        the control points (a NURBS curve keeps its weights).
+
+        ``matrix`` is ``(out_dim, dim)``; the result has dimension ``out_dim``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from knotwork import BSpline
+        >>> c = BSpline.clamped([[0, 0], [1, 1], [2, 0]], 2)
+        >>> c.transform(2 * np.eye(2), [1, 0]).control_points.tolist()
+        [[1.0, 0.0], [3.0, 2.0], [5.0, 0.0]]
+        """
+        m, o = as_affine(matrix, offset, self.dim)
+        return type(self)._wrap(self._core.transformed(m, o), self._scalar and m.shape[0] == 1)
