@@ -519,6 +519,43 @@ def test_self_intersection_of_the_loop_cubic() -> None:
     assert len(CUSP.self_intersections().u) == 0
 
 
+def _polyline_crossings(p: np.ndarray, q: np.ndarray | None = None) -> int:
+    """Proper crossings of the segments of polyline ``p`` with those of ``q`` (or with
+    its own non-adjacent segments), by the orientation test."""
+    count = 0
+    a, b = p[:-1], p[1:]
+    for i in range(len(a)):
+        if q is None:
+            c, d = a[i + 2 :], b[i + 2 :]
+        else:
+            c, d = q[:-1], q[1:]
+        r, s = b[i] - a[i], d - c
+        den = r[0] * s[:, 1] - r[1] * s[:, 0]
+        w = c - a[i]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (w[:, 0] * s[:, 1] - w[:, 1] * s[:, 0]) / den
+            v = (w[:, 0] * r[1] - w[:, 1] * r[0]) / den
+        count += int(np.sum((t >= 0) & (t < 1) & (v >= 0) & (v < 1)))
+    return count
+
+
+@settings(max_examples=20, deadline=None)
+@given(st.integers(0, 2**31 - 1))
+def test_random_curves_cross_as_their_polylines(seed: int) -> None:
+    # Random curves cross transversally: the counts of their fine polylines (flattened to
+    # 1e-6, far below the spacing of distinct crossings) agree.
+    rng = np.random.default_rng(seed)
+    a = BSpline.clamped(rng.normal(size=(int(rng.integers(4, 12)), 2)), 3)
+    b = BSpline.clamped(rng.normal(size=(int(rng.integers(2, 8)), 2)), 1)
+    pa, pb = a.flatten(1e-6).points, b.flatten(1e-6).points
+    hits = a.intersect(b)
+    assert len(hits.u) == _polyline_crossings(pa, pb)
+    np.testing.assert_allclose(a(hits.u), b(hits.v), atol=1e-10)
+    own = a.self_intersections()
+    assert len(own.u) == _polyline_crossings(pa)
+    assert np.all(own.u < own.v)
+
+
 def test_intersection_errors() -> None:
     three = Bezier([[0, 0, 0], [1, 1, 1]])
     with pytest.raises(ShapeError, match="dimension"):

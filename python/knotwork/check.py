@@ -748,8 +748,8 @@ def _convex_hull(
     for j in spans:
         lo, hi = float(knots[j]), float(knots[j + 1])
         u = np.linspace(lo, hi, per_span)
-        if j != spans[-1]:
-            u = u[:-1]  # u_{j+1} belongs to the next span
+        if j != spans[-1] or (isinstance(curve, BSpline) and curve.periodic):
+            u = u[:-1]  # u_{j+1} belongs to the next span (on a closed curve, b is a)
         values = _eval(curve, u)
         local = pts[j - p : j + 1]
         if dim == 2:
@@ -929,6 +929,9 @@ def check(
     u = _samples(knots, spans, per_span)
     a, b = spline.domain
     periodic = isinstance(curve, BSpline) and curve.periodic
+    if periodic:
+        # On a closed curve u = b is u = a again (a degree-0 curve jumps there).
+        u = u[u < b]
     clamped = (
         not periodic and bool(np.all(knots[1 : p + 1] == a)),
         not periodic and bool(np.all(knots[n : n + p] == b)),

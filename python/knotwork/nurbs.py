@@ -27,6 +27,7 @@ from ._arrays import (
     frozen,
 )
 from ._core import NURBSCore as _NURBSCore
+from ._geometry import GeometryMixin
 from ._toolbox import SplineToolbox
 from .curves import BSpline
 from .errors import ControlPointError, ParameterError, ShapeError, WeightError
@@ -72,7 +73,7 @@ def _fmt(x: float) -> str:
     return f"{x:g}"
 
 
-class NURBS(SplineToolbox):
+class NURBS(GeometryMixin, SplineToolbox):
     """A NURBS curve: ``C(u) = sum_i N_{i,p}(u) w_i P_i / sum_i N_{i,p}(u) w_i``.
 
     Parameters

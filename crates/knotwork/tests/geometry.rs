@@ -735,6 +735,19 @@ fn flatten_meets_its_tolerance() {
     let poly = h.flatten(1e-4).unwrap();
     assert!(max_deviation(&h, &poly) <= 1e-4);
     assert_eq!(c.flatten(0.0).unwrap_err().kind(), ErrorKind::Parameter);
+    // A curve that jumps at u = 1 (multiplicity 3 for degree 2): no chord across the gap.
+    let kv = KnotVector::new(vec![0., 0., 0., 1., 1., 1., 2., 2., 2.]).unwrap();
+    let jump = BSpline::new(
+        kv,
+        vec![0., 0., 1., 1., 2., 0., 5., 5., 6., 6., 7., 5.],
+        2,
+        2,
+    )
+    .unwrap();
+    let poly = jump.flatten(1e-3).unwrap();
+    let k = poly.u.iter().position(|&u| u == 1.0).unwrap();
+    assert_eq!(poly.u[k + 1], 1.0);
+    assert_eq!(&poly.points[2 * k..2 * k + 4], &[2., 0., 5., 5.]);
 }
 
 // ---------------------------------------------------------------------------------

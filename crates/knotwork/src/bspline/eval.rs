@@ -82,11 +82,13 @@ impl BSpline {
         if !self.periodic {
             return u;
         }
-        // [a, b): the end of the period is its start again (this matters for degree 0,
-        // whose closed curve jumps there).
+        // The end of the period evaluates in the last span (the same point as the start
+        // for degree >= 1, and no point of the curve then depends on a control point
+        // whose support it is outside of); a degree-0 closed curve jumps there, so its
+        // end is its start again.
         let (a, b) = self.domain();
-        if a <= u && u < b {
-            return u;
+        if a <= u && u <= b {
+            return if u == b && self.degree == 0 { a } else { u };
         }
         let w = a + (u - a).rem_euclid(b - a);
         if w < b {

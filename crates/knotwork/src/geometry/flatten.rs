@@ -60,7 +60,8 @@ fn uniform_steps(p: &Piece, tol: f64) -> usize {
 pub struct Polyline {
     /// The vertices, flat, `dim` per point.
     pub points: Vec<f64>,
-    /// The curve parameter of each vertex, increasing.
+    /// The curve parameter of each vertex, increasing (repeated only where the curve
+    /// jumps, at a knot of multiplicity `degree + 1`).
     pub u: Vec<f64>,
 }
 
@@ -78,6 +79,13 @@ pub(crate) fn flatten<C: ParamCurve + ?Sized>(curve: &C, tol: f64) -> Result<Pol
     out.points.extend_from_slice(&pt);
     out.u.push(pieces[0].start);
     for piece in pieces {
+        // A curve that jumps at a knot of multiplicity `p + 1`: start the piece anew
+        // (its parameter repeats) instead of bridging the gap with a chord.
+        piece.ctrl_into(0, &mut pt);
+        if pt[..] != out.points[out.points.len() - d..] {
+            out.points.extend_from_slice(&pt);
+            out.u.push(piece.start);
+        }
         let mut stack = vec![(piece, 0usize)];
         while let Some((p, depth)) = stack.pop() {
             if depth >= MAX_DEPTH || p.flatness() <= tol {
