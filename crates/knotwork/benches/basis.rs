@@ -1,0 +1,98 @@
+//! Basis-matrix kernels without Python: the dense `(m, n_basis)` matrix (20 cubic basis
+//! functions) and the sparse one (first index + `degree + 1` values, 100 functions), at
+//! 1e3 and 1e6 parameters of a non-uniform knot vector, on one thread.
+//!
+//! `cargo bench -p knotwork --bench basis` (quick sample sizes; see `eval.rs`).
+
+// criterion_group! defines an undocumented `pub fn`.
+#![allow(missing_docs)]
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use knotwork::{basis, KnotVector};
+
+/// A deterministic generator in [0, 1) (no `rand` dependency).
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Clamped knots for `n` basis functions of `degree`, interior spacing 0.5..1.5.
+fn knots(n: usize, degree: usize) -> KnotVector {
+    let mut rng = Lcg(7);
+    let mut t = vec![0.0; degree + 1];
+    let mut x = 0.0;
+    for _ in 0..n - degree {
+        x += 0.5 + rng.next();
+        t.push(x);
+    }
+    let last = *t.last().unwrap();
+    t.extend(std::iter::repeat_n(last, degree));
+    KnotVector::new(t).unwrap()
+}
+
+/// `m` sorted parameters of the domain `[a, b]`.
+fn params(a: f64, b: f64, m: usize) -> Vec<f64> {
+    let mut rng = Lcg(11);
+    let mut u: Vec<f64> = (0..m).map(|_| a + (b - a) * rng.next()).collect();
+    u.sort_by(f64::total_cmp);
+    u
+}
+
+/// Quick settings: 10 samples, 0.3 s warm-up, 1 s of measurement per benchmark.
+fn quick<M: criterion::measurement::Measurement>(g: &mut criterion::BenchmarkGroup<'_, M>) {
+    g.sample_size(10)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1));
+}
+
+fn dense(c: &mut Criterion) {
+    knotwork::threads::set_num_threads(1);
+    let (p, n) = (3, 20);
+    let kv = knots(n, p);
+    let (a, b) = kv.domain(p).unwrap();
+    let mut g = c.benchmark_group("basis_dense_cubic_20");
+    quick(&mut g);
+    for m in [1_000usize, 1_000_000] {
+        let us = params(a, b, m);
+        let mut out = vec![0.0; m * n];
+        g.throughput(Throughput::Elements(m as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(m), &us, |bch, us| {
+            bch.iter(|| basis::dense_into(&kv, p, black_box(us), &mut out).unwrap())
+        });
+    }
+    g.finish();
+}
+
+fn sparse(c: &mut Criterion) {
+    knotwork::threads::set_num_threads(1);
+    let (p, n) = (3, 100);
+    let kv = knots(n, p);
+    let (a, b) = kv.domain(p).unwrap();
+    let mut g = c.benchmark_group("basis_sparse_cubic_100");
+    quick(&mut g);
+    for m in [1_000usize, 1_000_000] {
+        let us = params(a, b, m);
+        let mut first = vec![0usize; m];
+        let mut values = vec![0.0; m * (p + 1)];
+        g.throughput(Throughput::Elements(m as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(m), &us, |bch, us| {
+            bch.iter(|| {
+                basis::sparse_into(&kv, p, black_box(us), 0, &mut first, &mut values).unwrap()
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, dense, sparse);
+criterion_main!(benches);

@@ -1,0 +1,53 @@
+//! Bezier evaluation (de Casteljau) without Python: 2-D curves of degree 3 and 10 at
+//! 1e3 and 1e6 parameters of `[0, 1]`, on one thread.
+//!
+//! `cargo bench -p knotwork --bench bezier` (quick sample sizes; see `eval.rs`).
+
+// criterion_group! defines an undocumented `pub fn`.
+#![allow(missing_docs)]
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use knotwork::Bezier;
+
+/// A deterministic generator in [0, 1) (no `rand` dependency).
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn bezier(c: &mut Criterion) {
+    knotwork::threads::set_num_threads(1);
+    let mut rng = Lcg(5);
+    let mut g = c.benchmark_group("bezier_2d");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1));
+    for degree in [3usize, 10] {
+        let control = (0..(degree + 1) * 2).map(|_| rng.next()).collect();
+        let curve = Bezier::new(control, 2).unwrap();
+        for m in [1_000usize, 1_000_000] {
+            let us: Vec<f64> = (0..m).map(|i| i as f64 / (m - 1) as f64).collect();
+            let mut out = vec![0.0; m * 2];
+            g.throughput(Throughput::Elements(m as u64));
+            g.bench_with_input(
+                BenchmarkId::new(format!("degree{degree}"), m),
+                &us,
+                |b, us| b.iter(|| curve.evaluate_into(black_box(us), &mut out, false).unwrap()),
+            );
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bezier);
+criterion_main!(benches);

@@ -1,0 +1,118 @@
+//! B-spline evaluation kernels without Python: a cubic 3-D curve on 100 control points
+//! and non-uniform knots, at 1e3 and 1e6 parameters in sorted and in random order,
+//! points and derivatives, on one thread (and on two for the sorted 1e6 points).
+//!
+//! `cargo bench -p knotwork --bench eval`. The sample sizes are small on purpose
+//! (the whole `cargo bench` runs in a few minutes on two cores); pass
+//! `-- --sample-size 50 --measurement-time 5` for a careful run.
+
+// criterion_group! defines an undocumented `pub fn`.
+#![allow(missing_docs)]
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use knotwork::{BSpline, KnotVector};
+
+/// A deterministic generator in [0, 1) (no `rand` dependency).
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// A clamped curve of `degree` on `n` control points in `dim` dimensions whose interior
+/// knots are spaced 0.5..1.5 apart (non-uniform, as a fitted curve's are).
+fn curve(n: usize, dim: usize, degree: usize) -> BSpline {
+    let mut rng = Lcg(7);
+    let mut knots = vec![0.0; degree + 1];
+    let mut x = 0.0;
+    for _ in 0..n - degree {
+        x += 0.5 + rng.next();
+        knots.push(x);
+    }
+    let last = *knots.last().unwrap();
+    knots.extend(std::iter::repeat_n(last, degree));
+    let control = (0..n * dim).map(|_| rng.next() * 2.0 - 1.0).collect();
+    BSpline::new(KnotVector::new(knots).unwrap(), control, dim, degree).unwrap()
+}
+
+/// `m` parameters of `c`'s domain: sorted, and the same values in random order.
+fn params(c: &BSpline, m: usize) -> (Vec<f64>, Vec<f64>) {
+    let (a, b) = c.domain();
+    let mut rng = Lcg(11);
+    let random: Vec<f64> = (0..m).map(|_| a + (b - a) * rng.next()).collect();
+    let mut sorted = random.clone();
+    sorted.sort_by(f64::total_cmp);
+    (sorted, random)
+}
+
+/// Quick settings: 10 samples, 0.3 s warm-up, 1 s of measurement per benchmark.
+fn quick<M: criterion::measurement::Measurement>(g: &mut criterion::BenchmarkGroup<'_, M>) {
+    g.sample_size(10)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1));
+}
+
+fn eval(c: &mut Criterion) {
+    let cu = curve(100, 3, 3);
+    let mut g = c.benchmark_group("eval_cubic_3d");
+    quick(&mut g);
+    for m in [1_000usize, 1_000_000] {
+        let (sorted, random) = params(&cu, m);
+        let mut out = vec![0.0; m * 3];
+        g.throughput(Throughput::Elements(m as u64));
+        for (order, us) in [("sorted", &sorted), ("random", &random)] {
+            knotwork::threads::set_num_threads(1);
+            g.bench_with_input(
+                BenchmarkId::new(format!("{order}/1thread"), m),
+                us,
+                |b, us| b.iter(|| cu.evaluate_into(black_box(us), &mut out, false).unwrap()),
+            );
+        }
+        if m >= knotwork::bspline::PARALLEL_MIN {
+            knotwork::threads::set_num_threads(2);
+            g.bench_with_input(BenchmarkId::new("sorted/2threads", m), &sorted, |b, us| {
+                b.iter(|| cu.evaluate_into(black_box(us), &mut out, false).unwrap())
+            });
+        }
+    }
+    g.finish();
+    knotwork::threads::set_num_threads(1);
+}
+
+fn derivatives(c: &mut Criterion) {
+    let cu = curve(100, 3, 3);
+    knotwork::threads::set_num_threads(1);
+    let mut g = c.benchmark_group("derivatives_cubic_3d");
+    quick(&mut g);
+    let m = 1_000_000;
+    let (sorted, random) = params(&cu, m);
+    g.throughput(Throughput::Elements(m as u64));
+    for order in [1usize, 2] {
+        let mut out = vec![0.0; (order + 1) * m * 3];
+        for (name, us) in [("sorted", &sorted), ("random", &random)] {
+            g.bench_with_input(
+                BenchmarkId::new(format!("order{order}/{name}"), m),
+                us,
+                |b, us| {
+                    b.iter(|| {
+                        cu.derivatives_into(black_box(us), order, &mut out, false)
+                            .unwrap()
+                    })
+                },
+            );
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, eval, derivatives);
+criterion_main!(benches);

@@ -1,0 +1,77 @@
+//! Knot refinement without Python: 1,000 knots inserted in one pass (The NURBS Book,
+//! A5.4) into a cubic 3-D curve on 100 control points, against the same knots inserted
+//! one at a time (A5.1), the way a per-knot API (tinyspline, scipy's `insert`) does it.
+//!
+//! `cargo bench -p knotwork --bench refine` (quick sample sizes; see `eval.rs`).
+
+// criterion_group! defines an undocumented `pub fn`.
+#![allow(missing_docs)]
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use knotwork::{BSpline, KnotVector};
+
+/// A deterministic generator in [0, 1) (no `rand` dependency).
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// A clamped cubic on `n` 3-D control points, interior knots spaced 0.5..1.5 apart.
+fn curve(n: usize) -> BSpline {
+    let (dim, degree) = (3, 3);
+    let mut rng = Lcg(7);
+    let mut knots = vec![0.0; degree + 1];
+    let mut x = 0.0;
+    for _ in 0..n - degree {
+        x += 0.5 + rng.next();
+        knots.push(x);
+    }
+    let last = *knots.last().unwrap();
+    knots.extend(std::iter::repeat_n(last, degree));
+    let control = (0..n * dim).map(|_| rng.next() * 2.0 - 1.0).collect();
+    BSpline::new(KnotVector::new(knots).unwrap(), control, dim, degree).unwrap()
+}
+
+/// `r` new knots, sorted, spread evenly over the domain (none on an existing knot).
+fn new_knots(c: &BSpline, r: usize) -> Vec<f64> {
+    let (a, b) = c.domain();
+    (0..r)
+        .map(|i| a + (b - a) * (i as f64 + 0.5 + 1e-3) / r as f64)
+        .collect()
+}
+
+fn refine(c: &mut Criterion) {
+    let cu = curve(100);
+    let x = new_knots(&cu, 1_000);
+    let mut g = c.benchmark_group("refine_cubic_3d_1000_knots");
+    g.sample_size(10)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1));
+    g.throughput(Throughput::Elements(x.len() as u64));
+    g.bench_function("refine (A5.4)", |b| {
+        b.iter(|| cu.refine(black_box(&x)).unwrap())
+    });
+    g.bench_function("insert_knot loop (A5.1)", |b| {
+        b.iter(|| {
+            let mut c = cu.clone();
+            for &u in black_box(&x) {
+                c = c.insert_knot(u, 1).unwrap();
+            }
+            c
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, refine);
+criterion_main!(benches);
