@@ -90,7 +90,7 @@ CASES = [
                  r"^knots must hold at least two distinct values, got 3 knot\(s\) all equal$",
                  id="knots-all-equal"),
     pytest.param(lambda: kw.KnotVector([]), KnotError,
-                 r"^knots must hold at least two distinct values, got 0 knot\(s\)",
+                 r"^knots must hold at least two distinct values, got no knots$",
                  id="knots-empty"),
     pytest.param(lambda: kw.KnotVector([[0, 1], [2, 3]]), ShapeError,
                  r"^knots must be one-dimensional, got an array of shape \(2, 2\)$",

@@ -10,6 +10,12 @@ __all__ = [
     "BezierCore",
     "KnotVectorCore",
     "NURBSCore",
+    "fit_bezier",
+    "fit_interpolate",
+    "fit_least_squares",
+    "fit_parameters",
+    "fit_smooth",
+    "fit_tolerance",
     "get_num_threads",
     "set_num_threads",
 ]
@@ -254,3 +260,54 @@ class NURBSCore:
     def intersect_plane(
         self, point: _Floats, normal: _Floats, tol: float
     ) -> tuple[_Floats, _Floats]: ...
+
+# Fitting (crates/knotwork-python/src/fit.rs).
+def fit_parameters(points: _Floats, parametrization: str, closed: bool = False) -> _Floats: ...
+def fit_interpolate(
+    points: _Floats,
+    degree: int,
+    parametrization: str = "chord",
+    parameters: _Floats | None = None,
+    knots_kind: str = "auto",
+    knots: _Floats | None = None,
+    start: list[tuple[int, _Floats]] = ...,
+    end: list[tuple[int, _Floats]] = ...,
+    closed: bool = False,
+) -> BSplineCore: ...
+def fit_least_squares(
+    points: _Floats,
+    n_control: int,
+    degree: int,
+    parametrization: str = "chord",
+    parameters: _Floats | None = None,
+    weights: _Floats | None = None,
+    fix_ends: bool = True,
+    start_tangent: _Floats | None = None,
+    end_tangent: _Floats | None = None,
+    knots: _Floats | None = None,
+) -> BSplineCore: ...
+def fit_tolerance(
+    points: _Floats,
+    tol: float,
+    degree: int,
+    parametrization: str = "chord",
+    parameters: _Floats | None = None,
+) -> tuple[BSplineCore, float]: ...
+def fit_smooth(
+    points: _Floats,
+    degree: int,
+    n_control: int | None = None,
+    parametrization: str = "chord",
+    parameters: _Floats | None = None,
+    weights: _Floats | None = None,
+    lam: float | None = None,
+    penalty: str = "difference",
+) -> tuple[BSplineCore, float, float, float, float]: ...
+def fit_bezier(
+    points: _Floats,
+    degree: int,
+    parametrization: str = "chord",
+    parameters: _Floats | None = None,
+    weights: _Floats | None = None,
+    fix_ends: bool = True,
+) -> BezierCore: ...

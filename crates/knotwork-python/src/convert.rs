@@ -82,3 +82,26 @@ pub(crate) fn array3(
 ) -> PyResult<Bound<'_, PyArray3<f64>>> {
     PyArray1::from_vec(py, v).reshape(shape)
 }
+
+/// A new numpy array of `shape`, filled by `fill` with the interpreter released.
+///
+/// The array comes from numpy's allocator (zeroed; large ones are backed by huge pages
+/// where the system allows), so a million-point result does not take a page fault per
+/// 4 KiB as a fresh Rust `Vec` would, and it is handed to Python without a copy.
+pub(crate) fn computed<'py, D, S>(
+    py: Python<'py>,
+    shape: S,
+    fill: impl FnOnce(&mut [f64]) -> knotwork::Result<()> + Send,
+) -> PyResult<Bound<'py, numpy::PyArray<f64, D>>>
+where
+    D: numpy::ndarray::Dimension,
+    S: numpy::ndarray::IntoDimension<Dim = D>,
+{
+    let out = numpy::PyArray::<f64, D>::zeros(py, shape, false);
+    {
+        let mut view = out.readwrite();
+        let buffer = view.as_slice_mut().map_err(|_| shape_err(py, "out"))?;
+        py.detach(|| fill(buffer)).map_err(|e| core_err(py, e))?;
+    }
+    Ok(out)
+}

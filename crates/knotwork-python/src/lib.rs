@@ -9,11 +9,12 @@
 //! merged by pyo3's `multiple-pymethods`).
 
 mod convert;
+mod fit;
 mod geometry;
 mod nurbs;
 mod ops;
 
-use convert::{array1, array2, array3, core_err, points, Floats};
+use convert::{array1, array2, array3, computed, core_err, points, Floats};
 use knotwork::{basis, BSpline, Bezier, KnotVector};
 use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadwriteArray2};
 use pyo3::prelude::*;
@@ -96,11 +97,10 @@ impl PyKnotVector {
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let us = u.floats("u")?;
         let n = self.inner.n_basis(degree).map_err(|e| core_err(py, e))?;
-        let mut out = vec![0.0; (order + 1) * us.len() * n];
         let kv = &self.inner;
-        py.detach(|| basis::dense_derivatives_into(kv, degree, us, order, &mut out))
-            .map_err(|e| core_err(py, e))?;
-        array3(py, out, [order + 1, us.len(), n])
+        computed(py, [order + 1, us.len(), n], |out| {
+            basis::dense_derivatives_into(kv, degree, us, order, out)
+        })
     }
 
     /// Sparse basis: first index `(len(u),)` and values `(order + 1, len(u), degree + 1)`.
@@ -261,10 +261,9 @@ impl PyBSpline {
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let us = u.floats("u")?;
         let c = &self.inner;
-        let mut out = vec![0.0; us.len() * c.dim()];
-        py.detach(|| c.evaluate_into(us, &mut out, extrapolate))
-            .map_err(|e| core_err(py, e))?;
-        array2(py, out, us.len(), c.dim())
+        computed(py, [us.len(), c.dim()], |out| {
+            c.evaluate_into(us, out, extrapolate)
+        })
     }
 
     /// Evaluates into the caller's `(len(u), dim)` buffer.
@@ -293,10 +292,9 @@ impl PyBSpline {
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let us = u.floats("u")?;
         let c = &self.inner;
-        let mut out = vec![0.0; (order + 1) * us.len() * c.dim()];
-        py.detach(|| c.derivatives_into(us, order, &mut out, extrapolate))
-            .map_err(|e| core_err(py, e))?;
-        array3(py, out, [order + 1, us.len(), c.dim()])
+        computed(py, [order + 1, us.len(), c.dim()], |out| {
+            c.derivatives_into(us, order, out, extrapolate)
+        })
     }
 
     fn derivative(&self, py: Python<'_>, order: usize) -> PyResult<Self> {
@@ -375,10 +373,9 @@ impl PyBezier {
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let us = u.floats("u")?;
         let c = &self.inner;
-        let mut out = vec![0.0; us.len() * c.dim()];
-        py.detach(|| c.evaluate_into(us, &mut out, extrapolate))
-            .map_err(|e| core_err(py, e))?;
-        array2(py, out, us.len(), c.dim())
+        computed(py, [us.len(), c.dim()], |out| {
+            c.evaluate_into(us, out, extrapolate)
+        })
     }
 
     fn de_casteljau<'py>(
@@ -442,6 +439,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyBSpline>()?;
     m.add_class::<PyBezier>()?;
     nurbs::register(m)?;
+    fit::register(m)?;
     m.add("PARALLEL_MIN", knotwork::bspline::PARALLEL_MIN)?;
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;

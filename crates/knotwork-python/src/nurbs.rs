@@ -1,6 +1,6 @@
 //! Binding of rational curves (`knotwork::nurbs`).
 
-use crate::convert::{array1, array2, array3, core_err, points, Floats};
+use crate::convert::{array1, array2, computed, core_err, points, Floats};
 use crate::{wrap_bspline, PyBSpline, PyKnotVector};
 use knotwork::nurbs::{Nurbs, RationalBezier};
 use knotwork::{Error, ErrorKind};
@@ -264,10 +264,9 @@ impl PyNurbs {
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let us = u.floats("u")?;
         let c = &self.inner;
-        let mut out = vec![0.0; us.len() * c.dim()];
-        py.detach(|| c.evaluate_into(us, &mut out, extrapolate))
-            .map_err(|e| core_err(py, e))?;
-        array2(py, out, us.len(), c.dim())
+        computed(py, [us.len(), c.dim()], |out| {
+            c.evaluate_into(us, out, extrapolate)
+        })
     }
 
     fn derivatives<'py>(
@@ -279,10 +278,9 @@ impl PyNurbs {
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let us = u.floats("u")?;
         let c = &self.inner;
-        let mut out = vec![0.0; (order + 1) * us.len() * c.dim()];
-        py.detach(|| c.derivatives_into(us, order, &mut out, extrapolate))
-            .map_err(|e| core_err(py, e))?;
-        array3(py, out, [order + 1, us.len(), c.dim()])
+        computed(py, [order + 1, us.len(), c.dim()], |out| {
+            c.derivatives_into(us, order, out, extrapolate)
+        })
     }
 
     fn insert_knot(&self, py: Python<'_>, u: f64, times: usize) -> PyResult<Self> {

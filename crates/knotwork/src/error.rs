@@ -228,6 +228,9 @@ impl fmt::Display for Error {
                 "knots must be non-decreasing: knots[{index}] = {value} < knots[{}] = {previous}",
                 index - 1
             ),
+            Error::TooFewDistinctKnots { len: 0 } => {
+                write!(f, "knots must hold at least two distinct values, got no knots")
+            }
             Error::TooFewDistinctKnots { len } => write!(
                 f,
                 "knots must hold at least two distinct values, got {len} knot(s) all equal"

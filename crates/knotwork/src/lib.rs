@@ -26,6 +26,7 @@ pub mod basis;
 pub mod bezier;
 pub mod bspline;
 pub mod error;
+pub mod fit;
 pub mod geometry;
 pub mod knots;
 pub mod nurbs;
@@ -39,5 +40,7 @@ pub use knots::KnotVector;
 
 /// One import for the common types: `use knotwork::prelude::*;`.
 pub mod prelude {
+    pub use crate::geometry::{CurveGeometry, ParamCurve};
+    pub use crate::nurbs::Nurbs;
     pub use crate::{BSpline, Bezier, Error, KnotVector, Result};
 }

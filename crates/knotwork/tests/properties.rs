@@ -521,11 +521,11 @@ proptest! {
         for u in params(&c.t, a, b, &picks) {
             let s = naive::span(&c.t, u, b).unwrap();
             let got = curve.point(u).unwrap();
-            for k in 0..c.dim {
+            for (k, &x) in got.iter().enumerate() {
                 let coords = (s - c.p..=s).map(|j| c.control[j * c.dim + k]);
                 let (lo, hi) = coords.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(x), h.max(x)));
-                prop_assert!(lo - tol <= got[k] && got[k] <= hi + tol,
-                    "u = {u}: coordinate {k} = {} outside [{lo}, {hi}]", got[k]);
+                prop_assert!(lo - tol <= x && x <= hi + tol,
+                    "u = {u}: coordinate {k} = {x} outside [{lo}, {hi}]");
             }
         }
     }
@@ -624,7 +624,8 @@ fn check_fd(
     } else {
         cap
     };
-    if !(h > 0.0) || h > cap {
+    // h is 0 or NaN when the curve's (k-1)-th derivative vanishes (s = 0).
+    if h.is_nan() || h <= 0.0 || h > cap {
         h = cap;
     }
     let (up, um) = (u + h, u - h);
@@ -808,8 +809,10 @@ proptest! {
 // Closed (periodic) curves.
 // ---------------------------------------------------------------------------------
 
-fn closed_curves() -> impl Strategy<Value = (usize, usize, Vec<f64>)> {
-    (1usize..=6, 0usize..6, 1usize..=3).prop_flat_map(|(p, extra, dim)| {
+fn closed_curves(
+    degrees: std::ops::RangeInclusive<usize>,
+) -> impl Strategy<Value = (usize, usize, Vec<f64>)> {
+    (degrees, 0usize..6, 1usize..=3).prop_flat_map(|(p, extra, dim)| {
         (
             Just(p),
             Just(dim),
@@ -824,7 +827,7 @@ proptest! {
     /// `u + 3N` give the same point. Wrapping rounds `u + jN` by `eps (|u| + 3N)`, which
     /// moves the point by that times `M_1`.
     #[test]
-    fn closed_curve_wraps((p, dim, pts) in closed_curves(), fracs in vec(0.0f64..1.0, 8)) {
+    fn closed_curve_wraps((p, dim, pts) in closed_curves(0..=6), fracs in vec(0.0f64..1.0, 8)) {
         let curve = BSpline::closed(pts.clone(), dim, p).unwrap();
         let n_pts = (pts.len() / dim) as f64;
         prop_assert_eq!(curve.domain(), (0.0, n_pts));
@@ -862,7 +865,7 @@ proptest! {
     /// `C^(p-1)` across the seam: derivatives of order `0 ..= p - 1` at the start (right
     /// side) and the end (left side) of the domain agree, to `REL` of their rounding scale.
     #[test]
-    fn closed_curve_is_smooth_across_the_seam((p, dim, pts) in closed_curves()) {
+    fn closed_curve_is_smooth_across_the_seam((p, dim, pts) in closed_curves(1..=6)) {
         let curve = BSpline::closed(pts, dim, p).unwrap();
         let (a, b) = curve.domain();
         let c = Curve { p, t: curve.knots().values().to_vec(), dim, control: curve.control_points().to_vec() };

@@ -864,8 +864,8 @@ fn extrapolation_left_of_an_empty_first_span() {
 }
 
 /// The notes' closed curve `sum_i N_{0,k}((u - i) mod N) p_i` at degree 0 is `p_j` on
-/// `[j, j+1)`, and at `u = N` it is `p_0` (the argument wraps to 0). The core evaluates
-/// `u = N` on the closed last span and returns `p_{N-1}`: `P(N) != P(0)`.
+/// `[j, j+1)`, and at `u = N` it is `p_0` (the argument wraps to 0). The core once
+/// evaluated `u = N` on the closed last span and returned `p_{N-1}`: `P(N) != P(0)`.
 #[test]
 fn closed_degree_zero_wraps_at_the_domain_end() {
     let curve = BSpline::closed(vec![1., 2., 3.], 1, 0).unwrap();

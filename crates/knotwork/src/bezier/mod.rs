@@ -7,6 +7,7 @@
 //! at `O(n^2)` per point (Farin, *Curves and Surfaces for CAGD*, 5th ed., 4.1).
 
 mod degree;
+mod fast;
 
 use crate::bspline::BSpline;
 use crate::error::{Error, Result};
@@ -66,12 +67,25 @@ impl Bezier {
     pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], extrapolate: bool) -> Result<()> {
         check_parameters(us, extrapolate)?;
         crate::basis::check_len("out", out.len(), us.len() * self.dim)?;
+        let d = self.dim;
+        let inside = us
+            .iter()
+            .fold(true, |acc, &u| acc & (0.0..=1.0).contains(&u));
+        if inside && self.degree() <= fast::MAX_VS_DEGREE && us.len() > self.degree() {
+            let form = fast::ScaledBernstein::new(self);
+            crate::bspline::for_chunks(us, out, d, |u, o| form.evaluate(u, o));
+        } else {
+            crate::bspline::for_chunks(us, out, d, |u, o| self.de_casteljau_chunk(u, o));
+        }
+        Ok(())
+    }
+
+    fn de_casteljau_chunk(&self, us: &[f64], out: &mut [f64]) {
         let mut work = self.control.clone();
         for (&u, o) in us.iter().zip(out.chunks_exact_mut(self.dim)) {
             self.de_casteljau_in_place(u, &mut work);
             o.copy_from_slice(&work[..self.dim]);
         }
-        Ok(())
     }
 
     /// Runs de Casteljau's triangle in `work` (a copy of the control points is written

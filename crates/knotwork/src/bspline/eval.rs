@@ -113,9 +113,9 @@ impl BSpline {
             let form = PolyForm::new(self);
             let t = self.knots.values();
             let run = |u: &[f64], o: &mut [f64]| form.evaluate(t, u, o, |x| self.wrap(x));
-            self.for_chunks(us, out, d, run);
+            for_chunks(us, out, d, run);
         } else {
-            self.for_chunks(us, out, d, |u, o| self.evaluate_chunk(u, o));
+            for_chunks(us, out, d, |u, o| self.evaluate_chunk(u, o));
         }
         Ok(())
     }
@@ -126,26 +126,6 @@ impl BSpline {
         self.degree >= 1
             && self.degree <= MAX_POLY_DEGREE
             && m >= 4 * (self.n_control() - self.degree)
-    }
-
-    /// Runs `work` over matching chunks of parameters and outputs (`width` values per
-    /// parameter), on rayon's threads from [`PARALLEL_MIN`] parameters on.
-    fn for_chunks(
-        &self,
-        us: &[f64],
-        out: &mut [f64],
-        width: usize,
-        work: impl Fn(&[f64], &mut [f64]) + Sync,
-    ) {
-        if us.len() >= PARALLEL_MIN {
-            crate::threads::install(|| {
-                us.par_chunks(CHUNK)
-                    .zip(out.par_chunks_mut(CHUNK * width))
-                    .for_each(|(u, o)| work(u, o))
-            });
-        } else {
-            work(us, out);
-        }
     }
 
     pub(super) fn evaluate_chunk(&self, us: &[f64], out: &mut [f64]) {
@@ -181,11 +161,8 @@ impl BSpline {
     ) -> Result<()> {
         self.check_parameters(us, extrapolate)?;
         check_len("out", out.len(), (order + 1) * us.len() * self.dim)?;
-        if self.use_poly_form(us.len()) {
-            out.fill(0.0);
-            let form = PolyForm::new(self);
-            form.derivatives(self.knots.values(), us, order, out, |x| self.wrap(x));
-            return Ok(());
+        if self.use_poly_form(us.len()) && !us.is_empty() {
+            return self.poly_derivatives(us, order, out);
         }
         let (p, d, m) = (self.degree, self.dim, us.len());
         let q = p + 1;
@@ -209,6 +186,24 @@ impl BSpline {
                     }
                 }
             }
+        }
+        Ok(())
+    }
+
+    /// [`Self::derivatives_into`] for many parameters: the `k`-th derivatives are the
+    /// values of the derivative curve `P^(k)` (The NURBS Book, eq. (3.8)), each evaluated
+    /// by the fast path into its slab of `out`.
+    fn poly_derivatives(&self, us: &[f64], order: usize, out: &mut [f64]) -> Result<()> {
+        let (m, d) = (us.len(), self.dim);
+        let top = order.min(self.degree);
+        out[(top + 1) * m * d..].fill(0.0);
+        let mut curve = self.clone();
+        for (k, slab) in out[..(top + 1) * m * d].chunks_mut(m * d).enumerate() {
+            if k > 0 {
+                curve = curve.derivative(1)?;
+            }
+            // The parameters are checked (or may extrapolate) already.
+            curve.evaluate_into(us, slab, true)?;
         }
         Ok(())
     }
@@ -237,6 +232,26 @@ impl BSpline {
             levels.push(next);
         }
         Ok(DeBoorNet { span, u, levels })
+    }
+}
+
+/// Runs `work` over matching chunks of parameters and outputs (`width` values per
+/// parameter), on the configured threads from [`PARALLEL_MIN`] parameters on. The chunks
+/// are fixed, so the results do not depend on the number of threads.
+pub(crate) fn for_chunks(
+    us: &[f64],
+    out: &mut [f64],
+    width: usize,
+    work: impl Fn(&[f64], &mut [f64]) + Sync,
+) {
+    if us.len() >= PARALLEL_MIN {
+        crate::threads::install(|| {
+            us.par_chunks(CHUNK)
+                .zip(out.par_chunks_mut(CHUNK * width))
+                .for_each(|(u, o)| work(u, o))
+        });
+    } else {
+        work(us, out);
     }
 }
 

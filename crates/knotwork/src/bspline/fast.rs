@@ -274,48 +274,6 @@ impl PolyForm {
             }
         }
     }
-
-    /// Points and derivatives up to `order` (`<= degree`) into `out` laid out
-    /// `(order + 1, us.len(), dim)`: the `k`-th derivative in `s` by Horner on
-    /// `c_{j+k} (j+k)!/j!`, times `(1/h)^k`.
-    pub(crate) fn derivatives(
-        &self,
-        knots: &[f64],
-        us: &[f64],
-        order: usize,
-        out: &mut [f64],
-        wrap: impl Fn(f64) -> f64,
-    ) {
-        let (p, d, m) = (self.degree, self.dim, us.len());
-        let n = self.starts.len() + p;
-        let mut cursor = SpanCursor::new(p, n - 1);
-        let top = order.min(p);
-        for (row, &u) in us.iter().enumerate() {
-            let u = wrap(u);
-            let idx = cursor.find(knots, u) - p;
-            let s = (u - self.mid(idx)) * self.inv_h[idx];
-            let c = &self.coeffs[idx * (p + 1) * d..][..(p + 1) * d];
-            let mut hk = 1.0;
-            for k in 0..=top {
-                let o = &mut out[(k * m + row) * d..][..d];
-                // Horner on the k-th derivative's coefficients (j + k)!/j! c_{j+k}.
-                for (cc, oc) in o.iter_mut().enumerate() {
-                    let mut acc = 0.0;
-                    for j in (0..=p - k).rev() {
-                        acc = acc * s + falling(j + k, k) * c[(j + k) * d + cc];
-                    }
-                    *oc = acc * hk;
-                }
-                hk *= self.inv_h[idx];
-            }
-        }
-    }
-}
-
-/// `n (n-1) ... (n-k+1)` as a float.
-#[inline]
-fn falling(n: usize, k: usize) -> f64 {
-    ((n + 1 - k)..=n).map(|x| x as f64).product()
 }
 
 #[cfg(test)]
@@ -360,7 +318,7 @@ mod tests {
                 }
                 let order = p.min(3);
                 let mut fd = vec![0.0; (order + 1) * us.len() * d];
-                PolyForm::new(&c).derivatives(c.knots().values(), &us, order, &mut fd, |x| x);
+                c.derivatives_into(&us, order, &mut fd, false).unwrap();
                 let mut sd = vec![0.0; (order + 1) * us.len() * d];
                 let mut open = c.clone();
                 open.periodic = false;

@@ -24,6 +24,7 @@ use crate::points::check_points;
 pub(crate) use decompose::distance;
 pub use decompose::BezierSegment;
 pub(crate) use edit::affine_points;
+pub(crate) use eval::for_chunks;
 pub use eval::{DeBoorNet, PARALLEL_MIN};
 pub use remove::Removal;
 

@@ -21,6 +21,9 @@
 //! These are low-level kernels: the fitting functions check their inputs and turn a
 //! singular or ill-conditioned system into an [`crate::Error`] that names the cause.
 
+// Banded kernels index several arrays by the same row and column, as LINPACK does.
+#![allow(clippy::needless_range_loop)]
+
 /// A square matrix given row by row as sparse entries, to be factorised by [`BandLu`].
 ///
 /// The last `border` columns may be dense (the wrap-around columns of a cyclic system);
@@ -350,11 +353,8 @@ impl BandLu {
     /// An estimate of the 1-norm condition number `||A||_1 ||A^{-1}||_1` (a lower
     /// bound, almost always within a factor 3 of the truth).
     pub fn condition(&self) -> f64 {
-        let inv = inverse_norm1_estimate(
-            self.n,
-            |x| self.solve(x, 1),
-            |x| self.solve_transposed(x),
-        );
+        let inv =
+            inverse_norm1_estimate(self.n, |x| self.solve(x, 1), |x| self.solve_transposed(x));
         self.norm1 * inv
     }
 }
@@ -388,16 +388,13 @@ pub fn inverse_norm1_estimate(
             .map(|&v| if v >= 0.0 { 1.0 } else { -1.0 })
             .collect();
         solve_t(&mut z);
-        let (j, zmax) = z
-            .iter()
-            .enumerate()
-            .fold((0, 0.0f64), |(bj, bv), (i, &v)| {
-                if v.abs() > bv {
-                    (i, v.abs())
-                } else {
-                    (bj, bv)
-                }
-            });
+        let (j, zmax) = z.iter().enumerate().fold((0, 0.0f64), |(bj, bv), (i, &v)| {
+            if v.abs() > bv {
+                (i, v.abs())
+            } else {
+                (bj, bv)
+            }
+        });
         let ztx: f64 = z.iter().zip(&x).map(|(a, b)| a * b).sum();
         if iter > 0 && (zmax <= ztx || j == last_j) {
             break;
@@ -725,10 +722,10 @@ mod tests {
             qr.add_row(0, &[1.0, i as f64], &[*y], 1.0);
         }
         let x = qr.solve().unwrap();
-        // Normal equations: [5 10; 10 30] x = [25.1, 69.3].
+        // Normal equations: [5 10; 10 30] x = [25.1, 70.1].
         let det = 5.0 * 30.0 - 100.0;
-        let a = (30.0 * 25.1 - 10.0 * 69.3) / det;
-        let b = (5.0 * 69.3 - 10.0 * 25.1) / det;
+        let a = (30.0 * 25.1 - 10.0 * 70.1) / det;
+        let b = (5.0 * 70.1 - 10.0 * 25.1) / det;
         assert!((x[0] - a).abs() < 1e-13 && (x[1] - b).abs() < 1e-13);
         let rss: f64 = ys
             .iter()

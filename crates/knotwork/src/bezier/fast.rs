@@ -1,0 +1,151 @@
+//! Bezier evaluation in `O(n)` per point: Horner on the Bernstein form.
+//!
+//! Schumaker & Volk, "Efficient evaluation of multivariate polynomials", CAGD 3 (1986):
+//! for `u <= 1/2`, `P(u) = (1-u)^n sum_i C(n,i) s^i p_i` with `s = u / (1-u) <= 1`, and
+//! for `u > 1/2` the mirror image with `s = (1-u)/u`. Every term is a positive multiple
+//! of a control point, so Horner's rounding stays `O(n)` ulps of `sum_i B_{n,i}(u) |p_i|`,
+//! as de Casteljau's does, at `n` multiply-adds per coordinate instead of `n(n+1)/2`.
+//! Used up to [`MAX_VS_DEGREE`], where `C(n,i)` and `2^n` stay far from overflow.
+
+use super::Bezier;
+
+/// Highest degree evaluated this way (de Casteljau above it).
+pub(crate) const MAX_VS_DEGREE: usize = 200;
+
+/// The control points scaled by their binomial coefficients, `C(n,i) p_i`.
+pub(crate) struct ScaledBernstein {
+    n: usize,
+    dim: usize,
+    q: Vec<f64>,
+}
+
+impl ScaledBernstein {
+    pub(crate) fn new(curve: &Bezier) -> Self {
+        let (n, d) = (curve.degree(), curve.dim());
+        let mut binom = 1.0;
+        let mut q = Vec::with_capacity((n + 1) * d);
+        for i in 0..=n {
+            if i > 0 {
+                binom = binom * (n + 1 - i) as f64 / i as f64;
+            }
+            q.extend(
+                curve.control_points()[i * d..(i + 1) * d]
+                    .iter()
+                    .map(|&x| binom * x),
+            );
+        }
+        ScaledBernstein { n, dim: d, q }
+    }
+
+    /// Evaluates every `u` in `[0, 1]` into `out`.
+    pub(crate) fn evaluate(&self, us: &[f64], out: &mut [f64]) {
+        match self.dim {
+            1 => self.eval_fixed::<1>(us, out),
+            2 => self.eval_fixed::<2>(us, out),
+            3 => self.eval_fixed::<3>(us, out),
+            4 => self.eval_fixed::<4>(us, out),
+            _ => self.eval_any(us, out),
+        }
+    }
+
+    #[inline(always)]
+    fn eval_fixed<const D: usize>(&self, us: &[f64], out: &mut [f64]) {
+        let n = self.n;
+        let rows: Vec<[f64; D]> = self
+            .q
+            .chunks_exact(D)
+            .map(|c| {
+                let mut r = [0.0; D];
+                r.copy_from_slice(c);
+                r
+            })
+            .collect();
+        for (&u, o) in us.iter().zip(out.chunks_exact_mut(D)) {
+            let mut acc;
+            let scale;
+            if u <= 0.5 {
+                let v = 1.0 - u;
+                let s = u / v;
+                acc = rows[n];
+                for row in rows[..n].iter().rev() {
+                    for k in 0..D {
+                        acc[k] = acc[k] * s + row[k];
+                    }
+                }
+                scale = v.powi(n as i32);
+            } else {
+                let s = (1.0 - u) / u;
+                acc = rows[0];
+                for row in &rows[1..] {
+                    for k in 0..D {
+                        acc[k] = acc[k] * s + row[k];
+                    }
+                }
+                scale = u.powi(n as i32);
+            }
+            for (oc, a) in o.iter_mut().zip(acc) {
+                *oc = a * scale;
+            }
+        }
+    }
+
+    fn eval_any(&self, us: &[f64], out: &mut [f64]) {
+        let (n, d) = (self.n, self.dim);
+        for (&u, o) in us.iter().zip(out.chunks_exact_mut(d)) {
+            let (s, scale, order): (f64, f64, Box<dyn Iterator<Item = usize>>) = if u <= 0.5 {
+                (
+                    (u / (1.0 - u)),
+                    (1.0 - u).powi(n as i32),
+                    Box::new((0..=n).rev()),
+                )
+            } else {
+                ((1.0 - u) / u, u.powi(n as i32), Box::new(0..=n))
+            };
+            o.fill(0.0);
+            for i in order {
+                let row = &self.q[i * d..(i + 1) * d];
+                for (oc, &r) in o.iter_mut().zip(row) {
+                    *oc = *oc * s + r;
+                }
+            }
+            for oc in o.iter_mut() {
+                *oc *= scale;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn agrees_with_de_casteljau() {
+        let mut seed = 3u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+        };
+        for n in [1usize, 2, 3, 5, 10, 20, 40] {
+            for d in 1..=5 {
+                let control: Vec<f64> = (0..(n + 1) * d).map(|_| next()).collect();
+                let b = Bezier::new(control, d).unwrap();
+                let us: Vec<f64> = (0..=500).map(|i| i as f64 / 500.0).collect();
+                let mut fast = vec![0.0; us.len() * d];
+                ScaledBernstein::new(&b).evaluate(&us, &mut fast);
+                let mut slow = vec![0.0; us.len() * d];
+                b.de_casteljau_chunk(&us, &mut slow);
+                // Both are O(n) ulps of sum_i B_i |p_i| <= 2 (points in [-2, 2]).
+                let tol = 4.0 * (n as f64 + 1.0) * f64::EPSILON * 2.0;
+                for (x, y) in fast.iter().zip(&slow) {
+                    assert!((x - y).abs() <= tol, "n={n} d={d}: {x} vs {y}");
+                }
+                // The ends are the end points exactly.
+                assert_eq!(&fast[..d], &b.control_points()[..d]);
+                assert_eq!(&fast[500 * d..], &b.control_points()[n * d..]);
+            }
+        }
+    }
+}

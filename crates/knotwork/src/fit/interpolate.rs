@@ -1,0 +1,527 @@
+//! Global interpolation (The NURBS Book, 2nd ed., section 9.2): A9.1 with end
+//! derivatives (9.2.2, and A9.2 for the C2 cubic), and closed (periodic) curves.
+
+use super::banded::SparseRows;
+use super::params::{
+    averaged_knots, check_user_knots, closed_parameters, data_knots, distance, not_a_knot_knots,
+};
+use super::{
+    check_data, check_finite_values, check_given_parameters, closest_parameters, ill_conditioned,
+    open_parameters, well_conditioned, Parameters,
+};
+use crate::basis::{derivatives_into, nonzero_into, BasisScratch};
+use crate::error::{Error, ErrorKind, Result};
+use crate::knots::{find_span, KnotVector};
+use crate::BSpline;
+
+/// A derivative prescribed at one end of an interpolant: `C^(order)(u_end) = value`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EndCondition {
+    /// The order of the derivative, `1 ..= degree`.
+    pub order: usize,
+    /// The derivative vector (with respect to the curve's parameter), `dim` values.
+    pub value: Vec<f64>,
+}
+
+impl EndCondition {
+    /// `C^(order) = value` at that end.
+    pub fn new(order: usize, value: Vec<f64>) -> Self {
+        EndCondition { order, value }
+    }
+
+    /// A zero derivative of order `order` in dimension `dim`.
+    pub fn zero(order: usize, dim: usize) -> Self {
+        EndCondition {
+            order,
+            value: vec![0.0; dim],
+        }
+    }
+}
+
+/// Which knots an interpolant gets.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum Knots {
+    /// Averaging (eq. (9.8)); with end conditions of orders `1 ..= (p-1)/2` at both
+    /// ends of an odd degree (e.g. a cubic's first or second derivatives), the knots at
+    /// the data of the classic complete / natural / clamped spline (A9.2). A closed
+    /// curve of odd degree gets knots at the parameters, of even degree at their
+    /// midpoints.
+    #[default]
+    Auto,
+    /// Averaging, eq. (9.8), over the parameters with each end repeated once per end
+    /// condition (section 9.2.2); for a closed curve the cyclic average of `p`
+    /// consecutive parameters.
+    Average,
+    /// de Boor's not-a-knot knots (no end conditions, open curves only).
+    NotAKnot,
+    /// These knots (`n_points + n_conditions + degree + 1` values, open curves only).
+    Given(Vec<f64>),
+}
+
+/// Options of [`interpolate`].
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Interpolation {
+    /// The parameters of the points (default: chord length).
+    pub parameters: Parameters,
+    /// The knots (default: [`Knots::Auto`]).
+    pub knots: Knots,
+    /// Derivatives prescribed at the first point.
+    pub start: Vec<EndCondition>,
+    /// Derivatives prescribed at the last point.
+    pub end: Vec<EndCondition>,
+    /// A closed curve through the points and back to the first (periodic, C^(p-1)
+    /// everywhere, the seam included).
+    pub closed: bool,
+}
+
+impl Interpolation {
+    /// The natural cubic spline ends: zero second derivatives (scipy's `"natural"`).
+    pub fn natural(dim: usize) -> Self {
+        Interpolation {
+            start: vec![EndCondition::zero(2, dim)],
+            end: vec![EndCondition::zero(2, dim)],
+            ..Default::default()
+        }
+    }
+
+    /// The clamped cubic spline ends: zero first derivatives (scipy's `"clamped"`).
+    pub fn clamped(dim: usize) -> Self {
+        Interpolation {
+            start: vec![EndCondition::zero(1, dim)],
+            end: vec![EndCondition::zero(1, dim)],
+            ..Default::default()
+        }
+    }
+}
+
+/// The B-spline of degree `degree` through `points` (flat, `dim` per point):
+/// `C(u_k) = Q_k` at the parameters `u_k`, and the end conditions if any.
+///
+/// Open curves follow The NURBS Book's A9.1: parameters, knots (averaged, eq. (9.8),
+/// by default), then the banded collocation system
+/// `sum_j N_{j,p}(u_k) P_j = Q_k`, here with the rows
+/// `sum_j N^(r)_{j,p}(u_0) P_j = D^(r)_0` of the end derivatives added next to their
+/// end point (the general form of eqs. (9.11)-(9.12) and of A9.2), solved by banded LU
+/// with partial pivoting (`O(n p^2)`). The domain is `[u_0, u_m]` (`[0, 1]` for computed
+/// parameters); the curve is clamped, so `P_0 = Q_0`.
+///
+/// A closed curve interpolates `Q_0 .. Q_{N-1}` and returns to `Q_0` at `u_N` (the
+/// closing chord counts in the parameters). Its knots depend only on the cyclic
+/// sequence of parameter gaps, so a cyclic shift of the points gives the same curve,
+/// shifted in parameter. The cyclic collocation system is banded with `p` dense border
+/// columns (the wrap-around), solved by the same pivoting LU.
+///
+/// Errors: too few points for the degree (`DegreeError`); non-finite data; consecutive
+/// equal points with chord or centripetal parameters (duplicate parameters); given knots
+/// that violate the Schoenberg-Whitney condition (`KnotError`); a singular or
+/// ill-conditioned system, with its condition estimate.
+pub fn interpolate(
+    points: &[f64],
+    dim: usize,
+    degree: usize,
+    options: &Interpolation,
+) -> Result<BSpline> {
+    let n = check_data(points, dim)?;
+    if degree == 0 {
+        return Err(Error::invalid(
+            "degree",
+            ErrorKind::Degree,
+            "must be at least 1 for interpolation, got 0",
+        ));
+    }
+    if options.closed {
+        return interpolate_closed(points, dim, n, degree, options);
+    }
+    let p = degree;
+    let start = check_ends("start", &options.start, p, dim)?;
+    let end = check_ends("end", &options.end, p, dim)?;
+    let (kl, kr) = (start.len(), end.len());
+    if n < 2 {
+        return Err(Error::invalid(
+            "points",
+            ErrorKind::Degree,
+            format!("must number at least 2 for an open interpolant, got {n}"),
+        ));
+    }
+    let n_control = n + kl + kr;
+    if n_control < p + 1 {
+        return Err(Error::invalid(
+            "points",
+            ErrorKind::Degree,
+            format!(
+                "are too few for degree {p}: it needs at least {} conditions, got {n} point(s) and \
+                 {} end derivative(s)",
+                p + 1,
+                kl + kr
+            ),
+        ));
+    }
+    if matches!(options.knots, Knots::Auto | Knots::Average) && kl.max(kr) + 1 > p {
+        return Err(Error::invalid(
+            "end_derivatives",
+            ErrorKind::Parameter,
+            format!(
+                "may number at most degree - 1 = {} per end with automatic knots, got {} at the                  start and {} at the end (pass knots to prescribe up to degree)",
+                p - 1,
+                kl,
+                kr
+            ),
+        ));
+    }
+    let u = open_parameters(points, dim, n, &options.parameters, true)?;
+    if let Parameters::Method(m) = options.parameters {
+        check_no_repeats(points, dim, n, false, m)?;
+    }
+    let t = match &options.knots {
+        Knots::Auto if kl + kr > 0 && p % 2 == 1 && kl == kr && kl == (p - 1) / 2 => {
+            data_knots(&u, p)
+        }
+        Knots::Auto | Knots::Average => averaged_knots(&augmented(&u, kl, kr), p),
+        Knots::NotAKnot => {
+            if kl + kr > 0 {
+                return Err(Error::invalid(
+                    "knots",
+                    ErrorKind::Knot,
+                    "\"not-a-knot\" replaces end conditions and cannot be combined with them",
+                ));
+            }
+            not_a_knot_knots(&u, p)
+        }
+        Knots::Given(t) => check_user_knots(t, n_control, p, &u)?.values().to_vec(),
+    };
+    let knots = KnotVector::new(t)?;
+    knots.check_multiplicity(p)?;
+    let t = knots.values();
+    check_interpolation_sw(t, p, &u, kl, kr)?;
+
+    // The collocation rows: Q_0 and its derivatives, the interior, the end's derivatives
+    // (highest order first) and Q_m: each row's columns lie in span - p ..= span.
+    let q = p + 1;
+    let mut rows = SparseRows::new(n_control, 0);
+    let mut rhs = Vec::with_capacity(n_control * dim);
+    let mut s = BasisScratch::new(p);
+    let mut ders = vec![0.0; q * q];
+    let hi = n_control - 1;
+    let mut end_rows = |rows: &mut SparseRows,
+                        rhs: &mut Vec<f64>,
+                        u: f64,
+                        conds: &[EndCondition],
+                        point: &[f64],
+                        point_first: bool| {
+        let span = find_span(t, p, hi, u);
+        let top = conds.last().map_or(0, |c| c.order);
+        derivatives_into(t, span, u, p, top, &mut ders, &mut s);
+        let mut push = |rows: &mut SparseRows, order: usize, value: &[f64]| {
+            // Equilibrate: derivative rows grow like span^-order, and unscaled rows
+            // would make the condition estimate measure the scaling, not the problem.
+            let row = &ders[order * q..(order + 1) * q];
+            let big = row.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let sc = if big > 0.0 { 1.0 / big } else { 1.0 };
+            rows.push((0..q).map(|j| (span - p + j, row[j] * sc)));
+            rhs.extend(value.iter().map(|v| v * sc));
+        };
+        if point_first {
+            push(rows, 0, point);
+            for c in conds {
+                push(rows, c.order, &c.value);
+            }
+        } else {
+            for c in conds.iter().rev() {
+                push(rows, c.order, &c.value);
+            }
+            push(rows, 0, point);
+        }
+    };
+    end_rows(&mut rows, &mut rhs, u[0], &start, &points[..dim], true);
+    let mut vals = vec![0.0; q];
+    let mut s2 = BasisScratch::new(p);
+    for k in 1..n - 1 {
+        let span = find_span(t, p, hi, u[k]);
+        nonzero_into(t, span, u[k], p, &mut vals, &mut s2);
+        rows.push((0..q).map(|j| (span - p + j, vals[j])));
+        rhs.extend_from_slice(&points[k * dim..(k + 1) * dim]);
+    }
+    end_rows(
+        &mut rows,
+        &mut rhs,
+        u[n - 1],
+        &end,
+        &points[(n - 1) * dim..],
+        false,
+    );
+    let given = matches!(options.knots, Knots::Given(_));
+    let cause = || {
+        let mut c = closest_parameters(&u);
+        if given {
+            c.push_str(", or the knots nearly violate the Schoenberg-Whitney condition");
+        }
+        c
+    };
+    let lu = rows
+        .factor()
+        .map_err(|_| ill_conditioned("interpolation", f64::INFINITY, &cause()))?;
+    let cond = lu.condition();
+    if !well_conditioned(cond) {
+        return Err(ill_conditioned("interpolation", cond, &cause()));
+    }
+    lu.solve(&mut rhs, dim);
+    BSpline::new(knots, rhs, dim, p)
+}
+
+/// Checks and sorts the end conditions of one end.
+fn check_ends(
+    which: &'static str,
+    conds: &[EndCondition],
+    degree: usize,
+    dim: usize,
+) -> Result<Vec<EndCondition>> {
+    let mut sorted = conds.to_vec();
+    sorted.sort_by_key(|c| c.order);
+    for (i, c) in sorted.iter().enumerate() {
+        if c.order == 0 || c.order > degree {
+            return Err(Error::invalid(
+                "end_derivatives",
+                ErrorKind::Parameter,
+                format!(
+                    "at the {which} must have orders 1 ..= degree = {degree}, got order {}",
+                    c.order
+                ),
+            ));
+        }
+        if i > 0 && sorted[i - 1].order == c.order {
+            return Err(Error::invalid(
+                "end_derivatives",
+                ErrorKind::Parameter,
+                format!(
+                    "at the {which} must give each order once, got order {} twice",
+                    c.order
+                ),
+            ));
+        }
+        if c.value.len() != dim {
+            return Err(Error::invalid(
+                "end_derivatives",
+                ErrorKind::Shape,
+                format!(
+                    "at the {which} must have dimension {dim} like the points, got {} value(s) \
+                     for order {}",
+                    c.value.len(),
+                    c.order
+                ),
+            ));
+        }
+        check_finite_values("end_derivatives", &c.value)?;
+    }
+    Ok(sorted)
+}
+
+/// The parameters with the first repeated `1 + kl` and the last `1 + kr` times.
+fn augmented(u: &[f64], kl: usize, kr: usize) -> Vec<f64> {
+    let n = u.len();
+    let mut tau = Vec::with_capacity(n + kl + kr);
+    tau.extend(std::iter::repeat_n(u[0], kl));
+    tau.extend_from_slice(u);
+    tau.extend(std::iter::repeat_n(u[n - 1], kr));
+    tau
+}
+
+/// Consecutive equal points give equal chord (or centripetal) parameters: a singular
+/// interpolation system. `closed` also checks the closing pair.
+fn check_no_repeats(
+    points: &[f64],
+    dim: usize,
+    n: usize,
+    closed: bool,
+    method: super::Parametrization,
+) -> Result<()> {
+    if method == super::Parametrization::Uniform {
+        return Ok(());
+    }
+    if closed && n > 1 && distance(points, dim, 0, n - 1) == 0.0 {
+        return Err(Error::invalid(
+            "points",
+            ErrorKind::Parameter,
+            format!(
+                "of a closed curve must be given once each: points[{}] repeats points[0] = {:?} (the \
+                 curve returns to points[0] by itself; a repeat is a duplicate parameter). Drop the \
+                 last point",
+                n - 1,
+                &points[..dim]
+            ),
+        ));
+    }
+    for k in 1..n {
+        if distance(points, dim, k - 1, k) == 0.0 {
+            return Err(Error::invalid(
+                "points",
+                ErrorKind::Parameter,
+                format!(
+                    "must not repeat consecutively: points[{k}] = points[{}] = {:?} get the same \
+                     parameter (duplicate parameters make the interpolation system singular). \
+                     Drop the repeat or use parametrization=\"uniform\"",
+                    k - 1,
+                    &points[k * dim..(k + 1) * dim]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Schoenberg-Whitney for interpolation: the row of each data point `Q_k` (row index
+/// `j = k + kl`) needs `N_j(u_k) != 0`, i.e. `t_j < u_k < t_{j+p+1}` inside (The NURBS
+/// Book, section 9.2.1; de Boor XIII). The end rows with derivatives are left to the
+/// pivoting and the condition estimate.
+fn check_interpolation_sw(t: &[f64], p: usize, u: &[f64], kl: usize, kr: usize) -> Result<()> {
+    let n = u.len();
+    let n_control = n + kl + kr;
+    let mut s = BasisScratch::new(p);
+    let mut vals = vec![0.0; p + 1];
+    for (k, &uk) in u.iter().enumerate() {
+        if (k == 0 && kl > 0) || (k == n - 1 && kr > 0) {
+            continue;
+        }
+        let j = k + kl;
+        let span = find_span(t, p, n_control - 1, uk);
+        let ok = span >= j && span <= j + p && {
+            nonzero_into(t, span, uk, p, &mut vals, &mut s);
+            vals[j + p - span] > 0.0
+        };
+        if !ok {
+            return Err(Error::invalid(
+                "knots",
+                ErrorKind::Knot,
+                format!(
+                    "must satisfy the Schoenberg-Whitney condition: point {k}'s parameter u = {uk} \
+                     must lie inside the support (knots[{j}], knots[{}]) = ({}, {}) of basis \
+                     function {j}, or the interpolation system is singular",
+                    j + p + 1,
+                    t[j],
+                    t[j + p + 1]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A closed interpolant: see [`interpolate`].
+fn interpolate_closed(
+    points: &[f64],
+    dim: usize,
+    n: usize,
+    p: usize,
+    options: &Interpolation,
+) -> Result<BSpline> {
+    if !options.start.is_empty() || !options.end.is_empty() {
+        return Err(Error::invalid(
+            "end_derivatives",
+            ErrorKind::Parameter,
+            "do not apply to a closed curve (it has no ends)",
+        ));
+    }
+    if matches!(options.knots, Knots::NotAKnot | Knots::Given(_)) {
+        return Err(Error::invalid(
+            "knots",
+            ErrorKind::Knot,
+            "of a closed interpolant must be automatic or \"average\" (they follow the cyclic \
+             parameters)",
+        ));
+    }
+    if n < p + 1 {
+        return Err(Error::invalid(
+            "points",
+            ErrorKind::Degree,
+            format!(
+                "are too few for a closed curve of degree {p}: it needs at least {} distinct \
+                 points, got {n}",
+                p + 1
+            ),
+        ));
+    }
+    let u = match &options.parameters {
+        Parameters::Method(m) => {
+            check_no_repeats(points, dim, n, true, *m)?;
+            closed_parameters(points, dim, *m)?
+        }
+        Parameters::Given(u) => {
+            check_given_parameters(u, n + 1, true)?;
+            u.clone()
+        }
+    };
+    let period = u[n] - u[0];
+    // Cyclic parameters: ut(i) = u[i mod n] + floor(i / n) * period.
+    let ut = |i: isize| -> f64 {
+        let (r, q) = (i.rem_euclid(n as isize), i.div_euclid(n as isize));
+        u[r as usize] + q as f64 * period
+    };
+    let average = matches!(options.knots, Knots::Average) || p % 2 == 0;
+    let c = (p / 2) as isize;
+    let mut one: Vec<f64> = (0..n as isize)
+        .map(|k| {
+            if average {
+                (0..p as isize).map(|i| ut(k - c + i)).sum::<f64>() / p as f64
+            } else {
+                u[k as usize]
+            }
+        })
+        .collect();
+    one.push(one[0] + period);
+    // The full knot vector T_i = one~(i - p), n_control = n + p.
+    let tt = |k: isize| -> f64 {
+        let (r, q) = (k.rem_euclid(n as isize), k.div_euclid(n as isize));
+        one[r as usize] + q as f64 * period
+    };
+    let mut t: Vec<f64> = (0..(n + 2 * p + 1) as isize)
+        .map(|i| tt(i - p as isize))
+        .collect();
+    t[p] = one[0];
+    t[p + n] = one[n];
+    let knots = KnotVector::new(t)?;
+    let t = knots.values();
+    let (a, b) = (t[p], t[p + n]);
+
+    // Rows sorted by span; columns (unrolled c, reduced mod n) renumbered
+    // new = (c - p) mod n so that the wrap-around columns 0 .. p - 1 are the border.
+    let mut s = BasisScratch::new(p);
+    let mut vals = vec![0.0; p + 1];
+    let mut order: Vec<(usize, f64, usize)> = (0..n)
+        .map(|k| {
+            let mut w = a + (u[k] - a).rem_euclid(period);
+            if w >= b {
+                w = a;
+            }
+            (find_span(t, p, p + n - 1, w), w, k)
+        })
+        .collect();
+    order.sort_by(|x, y| x.0.cmp(&y.0).then(x.1.total_cmp(&y.1)));
+    let mut rows = SparseRows::new(n, p);
+    let mut rhs = Vec::with_capacity(n * dim);
+    for &(span, w, k) in &order {
+        nonzero_into(t, span, w, p, &mut vals, &mut s);
+        rows.push((0..=p).map(|j| {
+            let cm = (span - p + j) % n;
+            ((cm + n - p) % n, vals[j])
+        }));
+        rhs.extend_from_slice(&points[k * dim..(k + 1) * dim]);
+    }
+    let cause = || {
+        let mut sorted = u.clone();
+        sorted.sort_by(f64::total_cmp);
+        closest_parameters(&sorted)
+    };
+    let lu = rows
+        .factor()
+        .map_err(|_| ill_conditioned("closed interpolation", f64::INFINITY, &cause()))?;
+    let cond = lu.condition();
+    if !well_conditioned(cond) {
+        return Err(ill_conditioned("closed interpolation", cond, &cause()));
+    }
+    lu.solve(&mut rhs, dim);
+    let mut control = Vec::with_capacity((n + p) * dim);
+    for j in 0..n + p {
+        let new = (j % n + n - p) % n;
+        control.extend_from_slice(&rhs[new * dim..(new + 1) * dim]);
+    }
+    BSpline::new_periodic(knots, control, dim, p)
+}
