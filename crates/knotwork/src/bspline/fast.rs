@@ -65,7 +65,8 @@ impl Lookup {
     fn new(starts: &[f64], ends: &[f64], start: f64, end: f64) -> Lookup {
         let nonempty: Vec<usize> = (0..starts.len()).filter(|&i| ends[i] > starts[i]).collect();
         let (first, last) = (nonempty[0], nonempty[nonempty.len() - 1]);
-        let count = 2 * nonempty.len();
+        // Fine buckets: a parameter's span is then almost always its bucket's or the next.
+        let count = 4 * nonempty.len();
         let scale = count as f64 / (end - start);
         let mut bucket = Vec::with_capacity(count);
         let mut idx = first;
@@ -97,6 +98,9 @@ impl Lookup {
         }
         let b = (((u - self.start) * self.scale) as usize).min(self.bucket.len() - 1);
         let mut idx = self.bucket[b] as usize;
+        // One branch-free step covers nearly every case (`ends[last] > u` here, so it never
+        // passes the last span); the loop only runs where a bucket holds several spans.
+        idx += usize::from(ends[idx] <= u);
         while idx < self.last && ends[idx] <= u {
             idx += 1;
         }
@@ -241,10 +245,18 @@ impl PolyForm {
         out: &mut [f64],
         wrap: &impl Fn(f64) -> f64,
     ) {
+        // Sorted parameters walk from span to span; others go straight to the buckets
+        // (trying the previous span first would mispredict nearly every time).
+        let sorted = us.windows(2).fold(true, |acc, w| acc & (w[0] <= w[1]));
         let mut last = self.lookup.first;
         for (&u, o) in us.iter().zip(out.chunks_exact_mut(D)) {
             let u = wrap(u);
-            let sp = &self.spans[self.locate(u, &mut last)];
+            let idx = if sorted {
+                self.locate(u, &mut last)
+            } else {
+                self.lookup.find(&self.ends, u)
+            };
+            let sp = &self.spans[idx];
             let s = (u - sp.mid) * sp.inv_h;
             let mut acc = [0.0; D];
             acc.copy_from_slice(&sp.c[P * D..(P + 1) * D]);
