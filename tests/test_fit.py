@@ -36,7 +36,8 @@ REL = 1e-10
 def walk(n: int, dim: int, seed: int) -> np.ndarray:
     """A random walk: no two consecutive points equal."""
     rng = np.random.default_rng(seed)
-    return np.cumsum(rng.normal(size=(n, dim)) + 0.3, axis=0)
+    out: np.ndarray = np.cumsum(rng.normal(size=(n, dim)) + 0.3, axis=0)
+    return out
 
 
 def ring(n: int, seed: int, dim: int = 2) -> np.ndarray:
@@ -44,7 +45,7 @@ def ring(n: int, seed: int, dim: int = 2) -> np.ndarray:
     rng = np.random.default_rng(seed)
     a = 2 * np.pi * (np.arange(n) + 0.4 * rng.random(n)) / n
     r = 3 + rng.random(n)
-    pts = np.c_[r * np.cos(a), r * np.sin(a)]
+    pts: np.ndarray = np.c_[r * np.cos(a), r * np.sin(a)]
     if dim > 2:
         pts = np.c_[pts, rng.normal(size=(n, dim - 2))]
     return pts
@@ -67,13 +68,13 @@ def test_interpolants_pass_through_every_point(
 ) -> None:
     for dim in (1, 2, 3):
         q = walk(17, dim, degree * 10 + dim)
-        c = interpolate(q, degree, parametrization=parametrization, knots=knots)  # type: ignore[arg-type]
+        c = interpolate(q, degree, parametrization=parametrization, knots=knots)
         u = parameters(q, parametrization)  # type: ignore[arg-type]
         assert np.abs(c(u) - q).max() <= 1e-12 * np.abs(q).max()
         assert c.domain == (0.0, 1.0)
     # Scalar data make a scalar curve.
     y = walk(12, 1, 3)[:, 0]
-    c = interpolate(y, degree, parametrization=np.linspace(0, 2, 12), knots=knots)  # type: ignore[arg-type]
+    c = interpolate(y, degree, parametrization=np.linspace(0, 2, 12), knots=knots)
     assert c(np.linspace(0, 2, 12)).shape == (12,)
     assert np.abs(c(np.linspace(0, 2, 12)) - y).max() <= 1e-12 * np.abs(y).max()
 
@@ -83,7 +84,7 @@ def test_interpolation_matches_scipy(degree: int) -> None:
     q = walk(30, 3, degree)
     x = parameters(q)
     for knots in (None, "not-a-knot"):
-        c = interpolate(q, degree, knots=knots)  # type: ignore[arg-type]
+        c = interpolate(q, degree, knots=knots)
         s = make_interp_spline(x, q, k=degree, t=c.knots)
         assert rel(c.control_points, s.c) < REL
     # With t=None scipy builds not-a-knot knots: the same ones.
@@ -149,12 +150,12 @@ def test_closed_interpolation_is_invariant_to_a_cyclic_shift(
 ) -> None:
     n = degree + 8
     q = ring(n, degree, dim=3)
-    c = interpolate(q, degree, closed=True, knots=knots)  # type: ignore[arg-type]
+    c = interpolate(q, degree, closed=True, knots=knots)
     u = parameters(q, closed=True)
     assert np.abs(c(u[:-1]) - q).max() <= 1e-12 * np.abs(q).max()
     v = np.linspace(0, 1, 211)
     for s in range(1, n):
-        cs = interpolate(np.roll(q, -s, axis=0), degree, closed=True, knots=knots)  # type: ignore[arg-type]
+        cs = interpolate(np.roll(q, -s, axis=0), degree, closed=True, knots=knots)
         # The same point set, the parameter shifted by u_s: C_s(v) = C(v + u_s).
         assert np.abs(cs(v) - c(v + u[s])).max() <= 1e-12 * np.abs(q).max()
 
@@ -298,17 +299,17 @@ def test_smoothing_properties() -> None:
     truth = np.c_[np.sin(5 * x), np.cos(3 * x)]
     q = truth + rng.normal(scale=0.05, size=(300, 2))
     for penalty in ("difference", "second-derivative"):
-        s = smooth(q, 30, parametrization=x, penalty=penalty, full_output=True)  # type: ignore[call-overload]
+        s = smooth(q, 30, parametrization=x, penalty=penalty, full_output=True)
         err = np.sqrt(((s.curve(x) - truth) ** 2).mean())
         assert err < 0.5 * 0.05, penalty
         assert 4 < s.dof < 30
         # lam -> infinity leaves the least-squares line in u (both penalties vanish
         # exactly on lines traversed uniformly).
-        line = smooth(q, 30, parametrization=x, penalty=penalty, lam=1e12)  # type: ignore[call-overload]
+        line = smooth(q, 30, parametrization=x, penalty=penalty, lam=1e12)
         ls = fit(q, 2, 1, parametrization=x, fix_ends=False)
         assert np.abs(line(x) - ls(x)).max() < 1e-6
         # lam = 0 is the plain least squares on the same knots.
-        zero = smooth(q, 30, parametrization=x, penalty=penalty, lam=0.0)  # type: ignore[call-overload]
+        zero = smooth(q, 30, parametrization=x, penalty=penalty, lam=0.0)
         ref = fit(q, 30, 3, parametrization=x, fix_ends=False, knots=zero.knots)
         assert rel(zero.control_points, ref.control_points) < REL
     with pytest.raises(DegreeError, match="second-derivative"):
@@ -360,7 +361,9 @@ def test_errors_name_the_cause() -> None:
     with pytest.raises(KnotError, match="Schoenberg-Whitney"):
         fit(q, 6, 2, parametrization=x, knots=[0, 0, 0, 0.5, 0.7, 0.9, 1, 1, 1], fix_ends=False)
     with pytest.raises(KnotError, match="Schoenberg-Whitney"):
-        interpolate(q[:5], 2, parametrization=[0, 0.1, 0.2, 0.3, 1], knots=[0, 0, 0, 0.8, 0.9, 1, 1, 1])
+        interpolate(
+            q[:5], 2, parametrization=[0, 0.1, 0.2, 0.3, 1], knots=[0, 0, 0, 0.8, 0.9, 1, 1, 1]
+        )
     # Nearly coincident parameters: ill-conditioned, with the estimate.
     with pytest.raises(ParameterError, match=r"condition estimate \d\.\d+e\d+"):
         interpolate(
@@ -378,7 +381,7 @@ def test_errors_name_the_cause() -> None:
     with pytest.raises(ShapeError, match="end_derivatives"):
         interpolate(q, end_derivatives=([0, 0, 0], None))
     with pytest.raises(ParameterError, match="parametrization"):
-        interpolate(q, parametrization="arc")  # type: ignore[arg-type]
+        interpolate(q, parametrization="arc")
     with pytest.raises(ParameterError, match="n_control"):
         fit(q, 11)
     with pytest.raises(WeightError, match="non-negative"):

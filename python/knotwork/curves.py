@@ -200,6 +200,24 @@ class Bezier(GeometryMixin):
         m, o = as_affine(matrix, offset, self.dim)
         return Bezier._wrap(self._core.transformed(m, o), self._scalar and m.shape[0] == 1)
 
+    @classmethod
+    def fit(cls, points: ArrayLike, degree: int, **options: Any) -> Bezier:
+        """The least-squares Bezier curve of ``degree`` to ``points``.
+
+        See :func:`knotwork.fit.fit_bezier` for the options (``parametrization``,
+        ``weights``, ``fix_ends``).
+
+        Examples
+        --------
+        >>> t = np.linspace(0, 1, 9)
+        >>> b = Bezier.fit(np.column_stack([t, t**2]), 2, parametrization="uniform")
+        >>> np.round(b.control_points, 12).tolist()
+        [[0.0, 0.0], [0.5, 0.0], [1.0, 1.0]]
+        """
+        from .fit import fit_bezier
+
+        return fit_bezier(points, degree, **options)
+
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Bezier):
             return NotImplemented
@@ -511,6 +529,59 @@ class BSpline(GeometryMixin, SplineToolbox):
             _rebuild_bspline,
             (self.knots.tolist(), self.control_points.tolist(), self.degree, self.periodic),
         )
+
+    # --- fitting: curves through and near data (knotwork.fit) ---------------------------
+
+    @classmethod
+    def interpolate(cls, points: ArrayLike, degree: int = 3, **options: Any) -> BSpline:
+        """The B-spline through every point (The NURBS Book, A9.1; banded solve).
+
+        See :func:`knotwork.fit.interpolate` for the options (``parametrization``,
+        ``knots``, ``end_derivatives``, ``bc_type``, ``closed``).
+
+        Examples
+        --------
+        >>> pts = [[0, 0], [1, 2], [3, 3], [4, 0]]
+        >>> c = BSpline.interpolate(pts, 3, parametrization="uniform")
+        >>> np.round(c([0, 1 / 3, 2 / 3, 1]), 12).tolist()
+        [[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0]]
+        """
+        from .fit import interpolate
+
+        return interpolate(points, degree, **options)
+
+    @classmethod
+    def fit(cls, points: ArrayLike, n_control: int, degree: int = 3, **options: Any) -> BSpline:
+        """The least-squares B-spline with ``n_control`` control points (sec. 9.4.1).
+
+        See :func:`knotwork.fit.fit` for the options (``parametrization``, ``weights``,
+        ``fix_ends``, ``end_tangents``, ``knots``).
+        """
+        from .fit import fit
+
+        return fit(points, n_control, degree, **options)
+
+    @classmethod
+    def fit_tolerance(cls, points: ArrayLike, tol: float, degree: int = 3, **options: Any) -> Any:
+        """Adds control points until the curve is within ``tol`` of every point.
+
+        See :func:`knotwork.fit.fit_tolerance`.
+        """
+        from .fit import fit_tolerance
+
+        return fit_tolerance(points, tol, degree, **options)
+
+    @classmethod
+    def smooth(
+        cls, points: ArrayLike, n_control: int | None = None, degree: int = 3, **options: Any
+    ) -> Any:
+        """A smoothing spline with a roughness penalty, ``lam`` given or chosen by GCV.
+
+        See :func:`knotwork.fit.smooth`.
+        """
+        from .fit import smooth
+
+        return smooth(points, n_control, degree, **options)
 
     def _repr_svg_(self) -> str:
         from ._svg import curve_svg

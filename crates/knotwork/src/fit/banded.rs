@@ -89,6 +89,83 @@ pub struct BandLu {
     norm1: f64,
 }
 
+/// A (bordered) banded matrix of known band widths, filled entry by entry and then
+/// factorised: the direct route for systems whose row structure is known in advance.
+#[derive(Debug, Clone)]
+pub struct BandBuilder {
+    lu: BandLu,
+}
+
+impl BandBuilder {
+    /// A zero `n x n` matrix with `kl` sub- and `ku` super-diagonals and `border` dense
+    /// last columns.
+    pub fn new(n: usize, border: usize, kl: usize, ku: usize) -> Self {
+        assert!(border <= n, "border {border} exceeds the size {n}");
+        let w = 2 * kl + ku + 1;
+        BandBuilder {
+            lu: BandLu {
+                n,
+                nb: border,
+                kl,
+                ku,
+                w,
+                band: vec![0.0; n * w],
+                border: vec![0.0; n * border],
+                piv: vec![0; n],
+                norm1: 0.0,
+            },
+        }
+    }
+
+    /// Adds `v` to entry `(i, c)`.
+    ///
+    /// # Panics
+    /// If the entry lies outside the band and the border.
+    #[inline]
+    pub fn add(&mut self, i: usize, c: usize, v: f64) {
+        let lu = &mut self.lu;
+        let nm = lu.n - lu.nb;
+        if c >= nm {
+            lu.border[i * lu.nb + c - nm] += v;
+        } else {
+            assert!(
+                c + lu.kl >= i && c <= i + lu.ku,
+                "entry ({i}, {c}) outside the band"
+            );
+            let k = lu.idx(i, c);
+            lu.band[k] += v;
+        }
+    }
+
+    /// LU factorisation with partial pivoting. `Err(j)` if column `j` has no non-zero
+    /// pivot left (the matrix is singular).
+    pub fn factor(self) -> Result<BandLu, usize> {
+        let mut lu = self.lu;
+        let (n, nb, kl, ku, w) = (lu.n, lu.nb, lu.kl, lu.ku, lu.w);
+        let nm = n - nb;
+        let mut colsum = vec![0.0; n];
+        for i in 0..n {
+            let lo = i.saturating_sub(kl);
+            let hi = (i + ku + 1).min(nm);
+            if lo < hi {
+                let row = &lu.band[i * w + lo + kl - i..i * w + hi + kl - i];
+                for (cs, v) in colsum[lo..hi].iter_mut().zip(row) {
+                    *cs += v.abs();
+                }
+            }
+            for (cs, v) in colsum[nm..]
+                .iter_mut()
+                .zip(&lu.border[i * nb..(i + 1) * nb])
+            {
+                *cs += v.abs();
+            }
+        }
+        lu.norm1 = colsum.iter().fold(0.0, |m: f64, &s| m.max(s));
+        lu.eliminate()?;
+        Ok(lu)
+    }
+}
+
 impl BandLu {
     fn factor(rows: &SparseRows) -> Result<BandLu, usize> {
         let (n, nb) = (rows.n, rows.border);
@@ -105,41 +182,14 @@ impl BandLu {
                 }
             }
         }
-        let w = 2 * kl + ku + 1;
-        let mut lu = BandLu {
-            n,
-            nb,
-            kl,
-            ku,
-            w,
-            band: vec![0.0; n * w],
-            border: vec![0.0; n * nb],
-            piv: vec![0; n],
-            norm1: 0.0,
-        };
-        let mut colsum = vec![0.0; n];
+        let mut b = BandBuilder::new(n, nb, kl, ku);
         for i in 0..n {
             let range = rows.starts[i]..rows.starts[i + 1];
             for (&c, &v) in rows.cols[range.clone()].iter().zip(&rows.vals[range]) {
-                if c < nm {
-                    let k = lu.idx(i, c);
-                    lu.band[k] += v;
-                } else {
-                    lu.border[i * nb + c - nm] += v;
-                }
+                b.add(i, c, v);
             }
         }
-        for i in 0..n {
-            for c in i.saturating_sub(kl)..(i + ku + 1).min(nm) {
-                colsum[c] += lu.band[lu.idx(i, c)].abs();
-            }
-            for b in 0..nb {
-                colsum[nm + b] += lu.border[i * nb + b].abs();
-            }
-        }
-        lu.norm1 = colsum.iter().fold(0.0, |m: f64, &s| m.max(s));
-        lu.eliminate()?;
-        Ok(lu)
+        b.factor()
     }
 
     /// Index of entry `(i, c)` in the band storage (`i - kl <= c <= i + ku + kl`).
@@ -149,7 +199,7 @@ impl BandLu {
     }
 
     fn eliminate(&mut self) -> Result<(), usize> {
-        let (n, nb, kl) = (self.n, self.nb, self.kl);
+        let (n, nb, kl, w) = (self.n, self.nb, self.kl, self.w);
         let nm = n - nb;
         for j in 0..nm {
             let last = (j + kl).min(n - 1);
@@ -167,27 +217,35 @@ impl BandLu {
                 return Err(j);
             }
             let hi = (j + self.ku + kl).min(nm - 1);
+            let len = hi - j + 1;
             if r != j {
-                for c in j..=hi {
-                    let (a, b) = (self.idx(j, c), self.idx(r, c));
-                    self.band.swap(a, b);
-                }
-                for b in 0..nb {
-                    self.border.swap(j * nb + b, r * nb + b);
-                }
+                // Columns j ..= hi of rows j and r (r > j), both contiguous.
+                let (head, tail) = self.band.split_at_mut(r * w);
+                let a = &mut head[j * w + kl..j * w + kl + len];
+                let b = &mut tail[j + kl - r..j + kl - r + len];
+                a.swap_with_slice(b);
+                let (head, tail) = self.border.split_at_mut(r * nb);
+                head[j * nb..(j + 1) * nb].swap_with_slice(&mut tail[..nb]);
             }
-            let pivot = self.band[self.idx(j, j)];
+            let pivot = self.band[j * w + kl];
             for i in j + 1..=last {
-                let k = self.idx(i, j);
+                let k = i * w + j + kl - i;
                 let l = self.band[k] / pivot;
                 self.band[k] = l;
                 if l != 0.0 {
-                    for c in j + 1..=hi {
-                        let (a, b) = (self.idx(i, c), self.idx(j, c));
-                        self.band[a] -= l * self.band[b];
+                    let (head, tail) = self.band.split_at_mut(i * w);
+                    let prow = &head[j * w + kl + 1..j * w + kl + len];
+                    let start = j + 1 + kl - i;
+                    let irow = &mut tail[start..start + len - 1];
+                    for (a, &b) in irow.iter_mut().zip(prow) {
+                        *a -= l * b;
                     }
-                    for b in 0..nb {
-                        self.border[i * nb + b] -= l * self.border[j * nb + b];
+                    if nb > 0 {
+                        let (head, tail) = self.border.split_at_mut(i * nb);
+                        let prow = &head[j * nb..(j + 1) * nb];
+                        for (a, &b) in tail[..nb].iter_mut().zip(prow) {
+                            *a -= l * b;
+                        }
                     }
                 }
             }
@@ -244,83 +302,137 @@ impl BandLu {
 
     /// Solves `A X = B` in place for `B` with `n` rows of `cols` values (row-major).
     pub fn solve(&self, b: &mut [f64], cols: usize) {
-        let (n, nb, kl) = (self.n, self.nb, self.kl);
+        let (n, nb, kl, w) = (self.n, self.nb, self.kl, self.w);
         let nm = n - nb;
         assert_eq!(b.len(), n * cols, "right-hand side must be n x cols");
+        if cols == 1 {
+            return self.solve_one(b);
+        }
         for j in 0..n {
             let r = self.piv[j];
             if r != j {
-                for c in 0..cols {
-                    b.swap(j * cols + c, r * cols + c);
-                }
+                let (head, tail) = b.split_at_mut(r * cols);
+                head[j * cols..(j + 1) * cols].swap_with_slice(&mut tail[..cols]);
             }
             let last = if j < nm { (j + kl).min(n - 1) } else { n - 1 };
+            let (head, tail) = b.split_at_mut((j + 1) * cols);
+            let bj = &head[j * cols..];
             for i in j + 1..=last {
                 let l = if j < nm {
-                    self.band[self.idx(i, j)]
+                    self.band[i * w + j + kl - i]
                 } else {
                     self.border[i * nb + j - nm]
                 };
                 if l != 0.0 {
-                    for c in 0..cols {
-                        b[i * cols + c] -= l * b[j * cols + c];
+                    let bi = &mut tail[(i - j - 1) * cols..(i - j) * cols];
+                    for (a, &v) in bi.iter_mut().zip(bj) {
+                        *a -= l * v;
                     }
                 }
             }
         }
         for i in (0..n).rev() {
+            let (head, tail) = b.split_at_mut((i + 1) * cols);
+            let bi = &mut head[i * cols..];
             if i < nm {
                 let hi = (i + self.ku + kl).min(nm - 1);
-                for c in i + 1..=hi {
-                    let u = self.band[self.idx(i, c)];
+                let urow = &self.band[i * w + kl + 1..i * w + kl + 1 + (hi - i)];
+                for (m, &u) in urow.iter().enumerate() {
                     if u != 0.0 {
-                        for k in 0..cols {
-                            b[i * cols + k] -= u * b[c * cols + k];
+                        let xc = &tail[m * cols..(m + 1) * cols];
+                        for (a, &x) in bi.iter_mut().zip(xc) {
+                            *a -= u * x;
                         }
                     }
                 }
                 for bc in 0..nb {
                     let u = self.border[i * nb + bc];
                     if u != 0.0 {
-                        for k in 0..cols {
-                            b[i * cols + k] -= u * b[(nm + bc) * cols + k];
+                        let xc = &tail[(nm + bc - i - 1) * cols..(nm + bc - i) * cols];
+                        for (a, &x) in bi.iter_mut().zip(xc) {
+                            *a -= u * x;
                         }
                     }
                 }
-                let d = self.band[self.idx(i, i)];
-                for k in 0..cols {
-                    b[i * cols + k] /= d;
+                let d = self.band[i * w + kl];
+                for a in bi.iter_mut() {
+                    *a /= d;
                 }
             } else {
                 for bc in i - nm + 1..nb {
                     let u = self.border[i * nb + bc];
-                    for k in 0..cols {
-                        b[i * cols + k] -= u * b[(nm + bc) * cols + k];
+                    let xc = &tail[(nm + bc - i - 1) * cols..(nm + bc - i) * cols];
+                    for (a, &x) in bi.iter_mut().zip(xc) {
+                        *a -= u * x;
                     }
                 }
                 let d = self.border[i * nb + i - nm];
-                for k in 0..cols {
-                    b[i * cols + k] /= d;
+                for a in bi.iter_mut() {
+                    *a /= d;
                 }
             }
         }
     }
 
+    /// [`BandLu::solve`] for one right-hand side (the condition estimate's solves).
+    fn solve_one(&self, b: &mut [f64]) {
+        let (n, nb, kl, w) = (self.n, self.nb, self.kl, self.w);
+        let nm = n - nb;
+        for j in 0..nm {
+            let r = self.piv[j];
+            b.swap(j, r);
+            let bj = b[j];
+            let last = (j + kl).min(n - 1);
+            for i in j + 1..=last {
+                b[i] -= self.band[i * w + j + kl - i] * bj;
+            }
+        }
+        for j in nm..n {
+            let r = self.piv[j];
+            b.swap(j, r);
+            let bj = b[j];
+            for i in j + 1..n {
+                b[i] -= self.border[i * nb + j - nm] * bj;
+            }
+        }
+        for i in (nm..n).rev() {
+            let row = &self.border[i * nb..(i + 1) * nb];
+            let mut s = b[i];
+            for bc in i - nm + 1..nb {
+                s -= row[bc] * b[nm + bc];
+            }
+            b[i] = s / row[i - nm];
+        }
+        for i in (0..nm).rev() {
+            let hi = (i + self.ku + kl).min(nm - 1);
+            let urow = &self.band[i * w + kl + 1..i * w + kl + 1 + (hi - i)];
+            let mut s = b[i];
+            for (&u, &x) in urow.iter().zip(&b[i + 1..=hi]) {
+                s -= u * x;
+            }
+            for (&u, &x) in self.border[i * nb..(i + 1) * nb].iter().zip(&b[nm..]) {
+                s -= u * x;
+            }
+            b[i] = s / self.band[i * w + kl];
+        }
+    }
+
     /// Solves `A^T x = b` in place (one right-hand side).
     pub fn solve_transposed(&self, b: &mut [f64]) {
-        let (n, nb, kl) = (self.n, self.nb, self.kl);
+        let (n, nb, kl, w) = (self.n, self.nb, self.kl, self.w);
         let nm = n - nb;
         // U^T y = b, column by column of U (row i of U scatters into later entries).
         for i in 0..n {
             if i < nm {
-                b[i] /= self.band[self.idx(i, i)];
+                b[i] /= self.band[i * w + kl];
                 let yi = b[i];
                 let hi = (i + self.ku + kl).min(nm - 1);
-                for c in i + 1..=hi {
-                    b[c] -= self.band[self.idx(i, c)] * yi;
+                let urow = &self.band[i * w + kl + 1..i * w + kl + 1 + (hi - i)];
+                for (bc, &u) in b[i + 1..=hi].iter_mut().zip(urow) {
+                    *bc -= u * yi;
                 }
-                for bc in 0..nb {
-                    b[nm + bc] -= self.border[i * nb + bc] * yi;
+                for (bc, &u) in b[nm..].iter_mut().zip(&self.border[i * nb..(i + 1) * nb]) {
+                    *bc -= u * yi;
                 }
             } else {
                 b[i] /= self.border[i * nb + i - nm];
@@ -336,7 +448,7 @@ impl BandLu {
             let mut s = 0.0;
             for i in j + 1..=last {
                 let l = if j < nm {
-                    self.band[self.idx(i, j)]
+                    self.band[i * w + j + kl - i]
                 } else {
                     self.border[i * nb + j - nm]
                 };
@@ -360,7 +472,8 @@ impl BandLu {
 }
 
 /// Hager's estimate of `||A^{-1}||_1` with Higham's extra test vector (Higham, *Accuracy
-/// and Stability of Numerical Algorithms*, Alg. 15.4), from solves with `A` and `A^T`.
+/// and Stability of Numerical Algorithms*, Alg. 15.4), from at most five solves with
+/// `A` and `A^T`: a lower bound, in practice within a factor 3 of the truth.
 pub fn inverse_norm1_estimate(
     n: usize,
     solve: impl Fn(&mut [f64]),
@@ -372,7 +485,10 @@ pub fn inverse_norm1_estimate(
     let mut x = vec![1.0 / n as f64; n];
     let mut est = 0.0f64;
     let mut last_j = usize::MAX;
-    for iter in 0..5 {
+    // Two iterations: Hager's estimate settles there in the vast majority of cases
+    // (Higham, section 15.3), and a lower bound within a small factor is all the
+    // refusal threshold needs.
+    for iter in 0..2 {
         let mut y = x.clone();
         solve(&mut y);
         let e: f64 = y.iter().map(|v| v.abs()).sum();
@@ -629,7 +745,15 @@ fn givens(a: f64, b: f64) -> (f64, f64, f64) {
     if b == 0.0 {
         return (1.0, 0.0, a);
     }
-    let r = a.hypot(b);
+    // sqrt(a^2 + b^2) directly where it cannot overflow or underflow (libm's hypot
+    // is several times slower and the rotations are the hot loop of least squares).
+    let (x, y) = (a.abs(), b.abs());
+    let big = x.max(y);
+    let r = if big < 1e150 && big > 1e-150 {
+        (a * a + b * b).sqrt()
+    } else {
+        a.hypot(b)
+    };
     (a / r, b / r, r)
 }
 

@@ -1,7 +1,7 @@
 //! Global interpolation (The NURBS Book, 2nd ed., section 9.2): A9.1 with end
 //! derivatives (9.2.2, and A9.2 for the C2 cubic), and closed (periodic) curves.
 
-use super::banded::SparseRows;
+use super::banded::{BandBuilder, SparseRows};
 use super::params::{
     averaged_knots, check_user_knots, closed_parameters, data_knots, distance, not_a_knot_knots,
 };
@@ -11,7 +11,7 @@ use super::{
 };
 use crate::basis::{derivatives_into, nonzero_into, BasisScratch};
 use crate::error::{Error, ErrorKind, Result};
-use crate::knots::{find_span, KnotVector};
+use crate::knots::{find_span, KnotVector, SpanCursor};
 use crate::BSpline;
 
 /// A derivative prescribed at one end of an interpolant: `C^(order)(u_end) = value`.
@@ -101,7 +101,8 @@ impl Interpolation {
 /// by default), then the banded collocation system
 /// `sum_j N_{j,p}(u_k) P_j = Q_k`, here with the rows
 /// `sum_j N^(r)_{j,p}(u_0) P_j = D^(r)_0` of the end derivatives added next to their
-/// end point (the general form of eqs. (9.11)-(9.12) and of A9.2), solved by banded LU
+/// end point (section 9.2.2 in general; for the cubic with knots at the data
+/// this is A9.2, whose P_1 and P_{n+1} are eqs. (9.14)-(9.15)), solved by banded LU
 /// with partial pivoting (`O(n p^2)`). The domain is `[u_0, u_m]` (`[0, 1]` for computed
 /// parameters); the curve is clamped, so `P_0 = Q_0`.
 ///
@@ -192,63 +193,85 @@ pub fn interpolate(
     let knots = KnotVector::new(t)?;
     knots.check_multiplicity(p)?;
     let t = knots.values();
-    check_interpolation_sw(t, p, &u, kl, kr)?;
+    if matches!(options.knots, Knots::Given(_)) {
+        // The automatic knots satisfy Schoenberg-Whitney by construction.
+        check_interpolation_sw(t, p, &u, kl, kr)?;
+    }
 
-    // The collocation rows: Q_0 and its derivatives, the interior, the end's derivatives
-    // (highest order first) and Q_m: each row's columns lie in span - p ..= span.
+    // The collocation rows: Q_0 and its derivatives (ascending order), the interior
+    // points, the last point's derivatives (descending) and Q_m. Row r has its columns
+    // in span_r - p ..= span_r, so the band widths are known before any basis value.
     let q = p + 1;
-    let mut rows = SparseRows::new(n_control, 0);
-    let mut rhs = Vec::with_capacity(n_control * dim);
+    let hi = n_control - 1;
+    let (span_a, span_b) = (find_span(t, p, hi, u[0]), find_span(t, p, hi, u[n - 1]));
+    let mut spans = Vec::with_capacity(n_control);
+    spans.extend(std::iter::repeat_n(span_a, kl + 1));
+    let mut cursor = SpanCursor::new(p, hi);
+    spans.extend(u[1..n - 1].iter().map(|&x| cursor.find(t, x)));
+    spans.extend(std::iter::repeat_n(span_b, kr + 1));
+    let (mut below, mut above) = (0, 0);
+    for (r, &sp) in spans.iter().enumerate() {
+        below = below.max(r.saturating_sub(sp - p));
+        above = above.max(sp.saturating_sub(r));
+    }
+    let mut a = BandBuilder::new(n_control, 0, below, above);
+    let mut rhs = vec![0.0; n_control * dim];
     let mut s = BasisScratch::new(p);
     let mut ders = vec![0.0; q * q];
-    let hi = n_control - 1;
-    let mut end_rows = |rows: &mut SparseRows,
-                        rhs: &mut Vec<f64>,
-                        u: f64,
-                        conds: &[EndCondition],
-                        point: &[f64],
-                        point_first: bool| {
-        let span = find_span(t, p, hi, u);
-        let top = conds.last().map_or(0, |c| c.order);
-        derivatives_into(t, span, u, p, top, &mut ders, &mut s);
-        let mut push = |rows: &mut SparseRows, order: usize, value: &[f64]| {
+    // The rows at one end: (row, order, value) with order 0 the point itself.
+    let mut end_rows = |a: &mut BandBuilder,
+                        rhs: &mut [f64],
+                        span: usize,
+                        x: f64,
+                        rows: &[(usize, usize, &[f64])]| {
+        let top = rows.iter().map(|r| r.1).max().unwrap_or(0);
+        derivatives_into(t, span, x, p, top, &mut ders, &mut s);
+        for &(r, order, value) in rows {
             // Equilibrate: derivative rows grow like span^-order, and unscaled rows
             // would make the condition estimate measure the scaling, not the problem.
             let row = &ders[order * q..(order + 1) * q];
             let big = row.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            let sc = if big > 0.0 { 1.0 / big } else { 1.0 };
-            rows.push((0..q).map(|j| (span - p + j, row[j] * sc)));
-            rhs.extend(value.iter().map(|v| v * sc));
-        };
-        if point_first {
-            push(rows, 0, point);
-            for c in conds {
-                push(rows, c.order, &c.value);
+            let sc = if order > 0 && big > 0.0 {
+                1.0 / big
+            } else {
+                1.0
+            };
+            for (j, &v) in row.iter().enumerate() {
+                a.add(r, span - p + j, v * sc);
             }
-        } else {
-            for c in conds.iter().rev() {
-                push(rows, c.order, &c.value);
+            for (o, &v) in rhs[r * dim..(r + 1) * dim].iter_mut().zip(value) {
+                *o = v * sc;
             }
-            push(rows, 0, point);
         }
     };
-    end_rows(&mut rows, &mut rhs, u[0], &start, &points[..dim], true);
+    let mut left: Vec<(usize, usize, &[f64])> = vec![(0, 0, &points[..dim])];
+    left.extend(
+        start
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (i + 1, c.order, &c.value[..])),
+    );
+    end_rows(&mut a, &mut rhs, span_a, u[0], &left);
     let mut vals = vec![0.0; q];
     let mut s2 = BasisScratch::new(p);
     for k in 1..n - 1 {
-        let span = find_span(t, p, hi, u[k]);
+        let r = k + kl;
+        let span = spans[r];
         nonzero_into(t, span, u[k], p, &mut vals, &mut s2);
-        rows.push((0..q).map(|j| (span - p + j, vals[j])));
-        rhs.extend_from_slice(&points[k * dim..(k + 1) * dim]);
+        for (j, &v) in vals.iter().enumerate() {
+            a.add(r, span - p + j, v);
+        }
+        rhs[r * dim..(r + 1) * dim].copy_from_slice(&points[k * dim..(k + 1) * dim]);
     }
-    end_rows(
-        &mut rows,
-        &mut rhs,
-        u[n - 1],
-        &end,
-        &points[(n - 1) * dim..],
-        false,
-    );
+    let base = kl + n - 1;
+    let mut right: Vec<(usize, usize, &[f64])> = end
+        .iter()
+        .rev()
+        .enumerate()
+        .map(|(i, c)| (base + i, c.order, &c.value[..]))
+        .collect();
+    right.push((base + kr, 0, &points[(n - 1) * dim..]));
+    end_rows(&mut a, &mut rhs, span_b, u[n - 1], &right);
     let given = matches!(options.knots, Knots::Given(_));
     let cause = || {
         let mut c = closest_parameters(&u);
@@ -257,7 +280,7 @@ pub fn interpolate(
         }
         c
     };
-    let lu = rows
+    let lu = a
         .factor()
         .map_err(|_| ill_conditioned("interpolation", f64::INFINITY, &cause()))?;
     let cond = lu.condition();
@@ -377,12 +400,13 @@ fn check_interpolation_sw(t: &[f64], p: usize, u: &[f64], kl: usize, kr: usize) 
     let n_control = n + kl + kr;
     let mut s = BasisScratch::new(p);
     let mut vals = vec![0.0; p + 1];
+    let mut cursor = SpanCursor::new(p, n_control - 1);
     for (k, &uk) in u.iter().enumerate() {
         if (k == 0 && kl > 0) || (k == n - 1 && kr > 0) {
             continue;
         }
         let j = k + kl;
-        let span = find_span(t, p, n_control - 1, uk);
+        let span = cursor.find(t, uk);
         let ok = span >= j && span <= j + p && {
             nonzero_into(t, span, uk, p, &mut vals, &mut s);
             vals[j + p - span] > 0.0

@@ -12,7 +12,7 @@ use super::{
 };
 use crate::basis::{nonzero_into, BasisScratch};
 use crate::error::{Error, ErrorKind, Result};
-use crate::knots::{find_span, KnotVector};
+use crate::knots::{KnotVector, SpanCursor};
 use crate::BSpline;
 
 /// Options of [`least_squares`].
@@ -251,12 +251,13 @@ pub(crate) fn solve_least_squares(
     let mut s = BasisScratch::new(p);
     let mut vals = vec![0.0; p + 1];
     let mut rhs = vec![0.0; dim];
+    let mut cursor = SpanCursor::new(p, n - 1);
     for k in 0..m {
         let w = weights.map_or(1.0, |w| w[k]);
         if w == 0.0 {
             continue;
         }
-        let span = find_span(t, p, n - 1, u[k]);
+        let span = cursor.find(t, u[k]);
         nonzero_into(t, span, u[k], p, &mut vals, &mut s);
         rhs.copy_from_slice(&points[k * dim..(k + 1) * dim]);
         let first = span - p;

@@ -4,7 +4,7 @@
 
 use crate::basis::{nonzero_into, BasisScratch};
 use crate::error::{Error, ErrorKind, Result};
-use crate::knots::{find_span, KnotVector};
+use crate::knots::{KnotVector, SpanCursor};
 
 /// How parameters `u_k` are assigned to data points `Q_k` (The NURBS Book, 9.2.1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -328,6 +328,7 @@ pub(crate) fn schoenberg_whitney(
     let mut s = BasisScratch::new(p);
     let mut vals = vec![0.0; p + 1];
     let mut j = lo;
+    let mut cursor = SpanCursor::new(p, n - 1);
     for (k, &u) in params.iter().enumerate() {
         if j >= hi {
             break;
@@ -335,7 +336,7 @@ pub(crate) fn schoenberg_whitney(
         if !active(k) {
             continue;
         }
-        let span = find_span(knots, p, n - 1, u);
+        let span = cursor.find(knots, u);
         if span < j {
             continue;
         }

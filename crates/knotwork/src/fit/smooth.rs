@@ -7,7 +7,7 @@ use super::params::{data_knots, uniform_knots};
 use super::{check_data, check_weights, ill_conditioned, open_parameters, Parameters};
 use crate::basis::{derivatives_into, nonzero_into, BasisScratch};
 use crate::error::{Error, ErrorKind, Result};
-use crate::knots::{find_span, KnotVector};
+use crate::knots::{KnotVector, SpanCursor};
 use crate::BSpline;
 
 /// The roughness penalty of [`smooth`].
@@ -188,13 +188,14 @@ pub fn smooth(points: &[f64], dim: usize, degree: usize, options: &Smoothing) ->
     let mut s = BasisScratch::new(p);
     let mut vals = vec![0.0; p + 1];
     let mut n_eff = 0usize;
+    let mut cursor = SpanCursor::new(p, n - 1);
     for k in 0..m {
         let w = weights.map_or(1.0, |w| w[k]);
         if w == 0.0 {
             continue;
         }
         n_eff += 1;
-        let span = find_span(t, p, n - 1, u[k]);
+        let span = cursor.find(t, u[k]);
         nonzero_into(t, span, u[k], p, &mut vals, &mut s);
         r0.add_row(span - p, &vals, &points[k * dim..(k + 1) * dim], w.sqrt());
     }
