@@ -14,6 +14,7 @@ from numpy.typing import ArrayLike
 
 from ._arrays import Floats, as_affine, as_count, as_params, as_scalar
 from .errors import KnotError
+from .knots import KnotVector
 
 __all__ = ["SplineToolbox"]
 
@@ -25,22 +26,48 @@ class SplineToolbox:
 
     __slots__ = ()
 
-    # Provided by the class: its core object, whether it is scalar-valued, its domain,
-    # dimension and knots, and how to wrap a core object of the same kind.
+    # Provided by the class: its core object, whether it is scalar-valued, its knots and
+    # control points (read-only arrays), and how to wrap a core object of the same kind.
     _core: Any
     _scalar: bool
-
-    @property
-    def domain(self) -> tuple[float, float]:
-        raise NotImplementedError
-
-    @property
-    def dim(self) -> int:
-        raise NotImplementedError
+    _knots: KnotVector
+    _control: Floats
 
     @property
     def knots(self) -> Floats:
-        raise NotImplementedError
+        """The knots, a read-only float64 array."""
+        return self._knots.values
+
+    @property
+    def knot_vector(self) -> KnotVector:
+        """The knots as a :class:`~knotwork.KnotVector`."""
+        return self._knots
+
+    @property
+    def degree(self) -> int:
+        """The degree ``p`` (the notes' order is ``k = p + 1``)."""
+        return int(self._core.degree)
+
+    @property
+    def dim(self) -> int:
+        """The dimension of the points (1 for a scalar-valued curve)."""
+        return int(self._core.dim)
+
+    @property
+    def n_control(self) -> int:
+        """The number of control points."""
+        return len(self._control)
+
+    @property
+    def domain(self) -> tuple[float, float]:
+        """``(knots[degree], knots[n_control])``."""
+        a, b = self._core.domain
+        return float(a), float(b)
+
+    @property
+    def periodic(self) -> bool:
+        """Whether the curve is closed (evaluation wraps ``u``)."""
+        return bool(self._core.periodic)
 
     @classmethod
     def _wrap(cls: type[S], core: Any, scalar: bool) -> S:

@@ -373,45 +373,9 @@ class BSpline(GeometryMixin, SplineToolbox):
         return cls._wrap(_core.BSplineCore.closed(points, as_degree(degree)), scalar)
 
     @property
-    def knots(self) -> Floats:
-        """The knots, a read-only float64 array."""
-        return self._knots.values
-
-    @property
-    def knot_vector(self) -> KnotVector:
-        """The knots as a :class:`KnotVector`."""
-        return self._knots
-
-    @property
     def control_points(self) -> Floats:
         """The control points, read-only, ``(n_control, dim)`` (``(n_control,)`` if scalar)."""
         return self._control[:, 0] if self._scalar else self._control
-
-    @property
-    def degree(self) -> int:
-        """The degree ``p``."""
-        return int(self._core.degree)
-
-    @property
-    def dim(self) -> int:
-        """The dimension of the points (1 for a scalar spline)."""
-        return int(self._core.dim)
-
-    @property
-    def n_control(self) -> int:
-        """The number of control points."""
-        return len(self._control)
-
-    @property
-    def domain(self) -> tuple[float, float]:
-        """``(knots[degree], knots[n_control])``."""
-        a, b = self._core.domain
-        return float(a), float(b)
-
-    @property
-    def periodic(self) -> bool:
-        """Whether the curve is closed (evaluation wraps ``u``)."""
-        return bool(self._core.periodic)
 
     def __call__(
         self, u: ArrayLike, *, extrapolate: bool = False, out: Floats | None = None

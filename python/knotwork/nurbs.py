@@ -314,16 +314,6 @@ class NURBS(GeometryMixin, SplineToolbox):
     # --- properties ---------------------------------------------------------------------
 
     @property
-    def knots(self) -> Floats:
-        """The knots, a read-only float64 array."""
-        return self._knots.values
-
-    @property
-    def knot_vector(self) -> KnotVector:
-        """The knots as a :class:`~knotwork.KnotVector`."""
-        return self._knots
-
-    @property
     def control_points(self) -> Floats:
         """The control points ``P_i``, read-only, ``(n_control, dim)`` (``(n_control,)``
         for a scalar curve)."""
@@ -333,32 +323,6 @@ class NURBS(GeometryMixin, SplineToolbox):
     def weights(self) -> Floats:
         """The weights ``w_i``, read-only, ``(n_control,)``."""
         return self._weights
-
-    @property
-    def degree(self) -> int:
-        """The degree ``p``."""
-        return int(self._core.degree)
-
-    @property
-    def dim(self) -> int:
-        """The dimension of the points (1 for a scalar curve)."""
-        return int(self._core.dim)
-
-    @property
-    def n_control(self) -> int:
-        """The number of control points."""
-        return len(self._control)
-
-    @property
-    def domain(self) -> tuple[float, float]:
-        """``(knots[degree], knots[n_control])``."""
-        a, b = self._core.domain
-        return float(a), float(b)
-
-    @property
-    def periodic(self) -> bool:
-        """Whether the curve is closed (evaluation wraps ``u``)."""
-        return bool(self._core.periodic)
 
     @property
     def is_rational(self) -> bool:

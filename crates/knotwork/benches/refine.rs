@@ -13,18 +13,8 @@ use std::time::Duration;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use knotwork::{BSpline, KnotVector};
 
-/// A deterministic generator in [0, 1) (no `rand` dependency).
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+mod common;
+use common::Lcg;
 
 /// A clamped cubic on `n` 3-D control points, interior knots spaced 0.5..1.5 apart.
 fn curve(n: usize) -> BSpline {

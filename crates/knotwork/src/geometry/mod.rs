@@ -333,22 +333,7 @@ pub(crate) fn check_tol(argument: &'static str, tol: f64) -> Result<()> {
 
 /// Checks that `u` is finite and lies in `[a, b]`.
 pub(crate) fn check_in_domain(argument: &'static str, u: f64, (a, b): (f64, f64)) -> Result<()> {
-    if !u.is_finite() {
-        return Err(Error::NonFinite {
-            argument,
-            index: 0,
-            value: u,
-        });
-    }
-    if u < a || u > b {
-        return Err(Error::OutOfDomain {
-            argument,
-            u,
-            start: a,
-            end: b,
-        });
-    }
-    Ok(())
+    crate::knots::check_in(argument, u, a, b)
 }
 
 /// Checks that a curve has the dimension an operation needs.
