@@ -10,6 +10,7 @@
 use rayon::prelude::*;
 
 use super::fast::{PolyForm, MAX_POLY_DEGREE};
+use super::segments::{SegmentForm, MAX_SEGMENT_DEGREE};
 use super::BSpline;
 use crate::basis::{check_len, derivatives_into, nonzero_into, BasisScratch};
 use crate::error::{Error, Result};
@@ -114,10 +115,29 @@ impl BSpline {
             let t = self.knots.values();
             let run = |u: &[f64], o: &mut [f64]| form.evaluate(t, u, o, |x| self.wrap(x));
             for_chunks(us, out, d, run);
+        } else if self.use_segment_form(us.len()) && !(extrapolate && self.any_outside(us)) {
+            // (Far outside its span the scaled Bernstein form loses the accuracy that de
+            // Boor's extrapolation keeps, so extrapolated batches take the basis path.)
+            let form = SegmentForm::new(self)?;
+            for_chunks(us, out, d, |u, o| form.evaluate(u, o, |x| self.wrap(x)));
         } else {
             for_chunks(us, out, d, |u, o| self.evaluate_chunk(u, o));
         }
         Ok(())
+    }
+
+    /// Whether some parameter lies outside the domain (a closed curve wraps them all in).
+    fn any_outside(&self, us: &[f64]) -> bool {
+        let (a, b) = self.domain();
+        !self.periodic && !us.iter().fold(true, |acc, &u| acc & (u >= a) & (u <= b))
+    }
+
+    /// Whether evaluating `m` points goes span by span in Bernstein form: the degrees
+    /// above the power form's, with enough points per span to pay for the decomposition.
+    fn use_segment_form(&self, m: usize) -> bool {
+        self.degree > MAX_POLY_DEGREE
+            && self.degree <= MAX_SEGMENT_DEGREE
+            && m >= 4 * (self.n_control() - self.degree)
     }
 
     /// Whether evaluating `m` points goes through the per-span power form: low degree

@@ -52,7 +52,7 @@ pub(crate) struct PolyForm {
 /// or one of the few after it. Before and after the domain (extrapolation) the first and
 /// last non-empty spans are used, as [`crate::knots::find_span`] does.
 #[derive(Debug, Clone)]
-struct Lookup {
+pub(crate) struct Lookup {
     start: f64,
     end: f64,
     scale: f64,
@@ -62,7 +62,7 @@ struct Lookup {
 }
 
 impl Lookup {
-    fn new(starts: &[f64], ends: &[f64], start: f64, end: f64) -> Lookup {
+    pub(crate) fn new(starts: &[f64], ends: &[f64], start: f64, end: f64) -> Lookup {
         let nonempty: Vec<usize> = (0..starts.len()).filter(|&i| ends[i] > starts[i]).collect();
         let (first, last) = (nonempty[0], nonempty[nonempty.len() - 1]);
         // Fine buckets: a parameter's span is then almost always its bucket's or the next.
@@ -89,7 +89,7 @@ impl Lookup {
 
     /// The power-form index of the span of `u`.
     #[inline(always)]
-    fn find(&self, ends: &[f64], u: f64) -> usize {
+    pub(crate) fn find(&self, ends: &[f64], u: f64) -> usize {
         if u < self.start {
             return self.first;
         }

@@ -16,6 +16,7 @@ mod fast;
 mod insert;
 mod periodic;
 mod remove;
+mod segments;
 
 use crate::error::{Error, Result};
 use crate::knots::KnotVector;

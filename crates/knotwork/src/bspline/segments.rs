@@ -1,0 +1,160 @@
+//! Evaluation of higher degrees span by span in Bernstein form.
+//!
+//! Above [`super::fast::MAX_POLY_DEGREE`] the power form loses accuracy, so each non-empty
+//! span keeps its Bezier control points instead (the Bezier decomposition, A5.6 by
+//! refinement) and a point is evaluated by Horner on the scaled Bernstein form
+//! (Schumaker & Volk, as for [`crate::Bezier`]): `O(degree)` per coordinate, every term a
+//! positive multiple of a control point, so the rounding stays `O(p)` ulps of
+//! `sum_i B_i |Q_i|`, as de Boor's does.
+
+use super::fast::Lookup;
+use super::BSpline;
+use crate::error::Result;
+
+/// Highest degree evaluated this way (de Boor above it: the binomials of the scaled
+/// form stay small and exact).
+pub(crate) const MAX_SEGMENT_DEGREE: usize = 24;
+
+/// Per-span scaled Bezier control points `C(p, i) Q_i` of a curve.
+pub(crate) struct SegmentForm {
+    degree: usize,
+    dim: usize,
+    starts: Vec<f64>,
+    ends: Vec<f64>,
+    inv_h: Vec<f64>,
+    scaled: Vec<f64>,
+    lookup: Lookup,
+}
+
+impl SegmentForm {
+    /// The Bernstein form of every non-empty span of the domain (empty spans get
+    /// zeros and are never used).
+    pub(crate) fn new(curve: &BSpline) -> Result<SegmentForm> {
+        let (p, d) = (curve.degree, curve.dim);
+        let t = curve.knots.values();
+        let n = curve.n_control();
+        let q = p + 1;
+        let starts: Vec<f64> = (p..n).map(|k| t[k]).collect();
+        let ends: Vec<f64> = (p..n).map(|k| t[k + 1]).collect();
+        let inv_h: Vec<f64> = (p..n)
+            .map(|k| {
+                if t[k + 1] > t[k] {
+                    1.0 / (t[k + 1] - t[k])
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let binom: Vec<f64> = (0..=p)
+            .scan(1.0, |c, i| {
+                if i > 0 {
+                    *c = *c * (p + 1 - i) as f64 / i as f64;
+                }
+                Some(*c)
+            })
+            .collect();
+        let mut scaled = vec![0.0; (n - p) * q * d];
+        let mut segments = curve.to_beziers()?.into_iter();
+        for idx in 0..n - p {
+            if inv_h[idx] == 0.0 {
+                continue;
+            }
+            let seg = segments
+                .next()
+                .expect("one Bezier segment per non-empty span");
+            let block = &mut scaled[idx * q * d..(idx + 1) * q * d];
+            for (i, (out, qi)) in block
+                .chunks_exact_mut(d)
+                .zip(seg.curve.control_points().chunks_exact(d))
+                .enumerate()
+            {
+                for (o, &x) in out.iter_mut().zip(qi) {
+                    *o = binom[i] * x;
+                }
+            }
+        }
+        let lookup = Lookup::new(&starts, &ends, t[p], t[n]);
+        Ok(SegmentForm {
+            degree: p,
+            dim: d,
+            starts,
+            ends,
+            inv_h,
+            scaled,
+            lookup,
+        })
+    }
+
+    /// Evaluates every `u` (already wrapped / checked) into `out` (`us.len() * dim`).
+    pub(crate) fn evaluate(&self, us: &[f64], out: &mut [f64], wrap: impl Fn(f64) -> f64) {
+        let (p, d) = (self.degree, self.dim);
+        let q = p + 1;
+        for (&u, o) in us.iter().zip(out.chunks_exact_mut(d)) {
+            let u = wrap(u);
+            let idx = self.lookup.find(&self.ends, u);
+            let s = (u - self.starts[idx]) * self.inv_h[idx];
+            let rows = &self.scaled[idx * q * d..(idx + 1) * q * d];
+            // Horner in s / (1 - s) from the last point, or (1 - s) / s from the first.
+            let (ratio, scale, forward) = if s <= 0.5 {
+                (s / (1.0 - s), (1.0 - s).powi(p as i32), false)
+            } else {
+                ((1.0 - s) / s, s.powi(p as i32), true)
+            };
+            let row = |i: usize| &rows[i * d..(i + 1) * d];
+            let first = if forward { 0 } else { p };
+            o.copy_from_slice(row(first));
+            for step in 1..=p {
+                let i = if forward { step } else { p - step };
+                for (oc, &r) in o.iter_mut().zip(row(i)) {
+                    *oc = *oc * ratio + r;
+                }
+            }
+            for oc in o.iter_mut() {
+                *oc *= scale;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::KnotVector;
+
+    #[test]
+    fn agrees_with_de_boor() {
+        let mut seed = 11u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for p in [4usize, 5, 7, 10] {
+            for d in [1usize, 2, 3, 5] {
+                let n = p + 8;
+                let mut knots: Vec<f64> = (0..n + p + 1).map(|_| 10.0 * next()).collect();
+                knots.sort_by(f64::total_cmp);
+                knots[p + 3] = knots[p + 2];
+                let control: Vec<f64> = (0..n * d).map(|_| 4.0 * next() - 2.0).collect();
+                let c = BSpline::new(KnotVector::new(knots).unwrap(), control, d, p).unwrap();
+                let (a, b) = c.domain();
+                let mut us: Vec<f64> = (0..=400)
+                    .map(|i| (a + (b - a) * i as f64 / 400.0).min(b))
+                    .collect();
+                us.extend_from_slice(&c.knots().values()[p..=n]);
+                let mut fast = vec![0.0; us.len() * d];
+                SegmentForm::new(&c)
+                    .unwrap()
+                    .evaluate(&us, &mut fast, |x| x);
+                let mut slow = vec![0.0; us.len() * d];
+                c.evaluate_chunk(&us, &mut slow);
+                // Both round to O(p) ulps of sum |N_i P_i| <= 2 (points in [-2, 2]).
+                let tol = 8.0 * (p as f64 + 1.0) * f64::EPSILON * 2.0;
+                for (x, y) in fast.iter().zip(&slow) {
+                    assert!((x - y).abs() <= tol, "p={p} d={d}: {x} vs {y}");
+                }
+            }
+        }
+    }
+}
