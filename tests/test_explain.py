@@ -305,3 +305,12 @@ def test_derivation_notation_is_checked():
 def test_doctests():
     result = doctest.testmod(explain, optionflags=doctest.ELLIPSIS)
     assert result.attempted > 5 and result.failed == 0
+
+
+def test_the_title_follows_the_notation_it_is_rendered_in() -> None:
+    # The derivation is built in degree notation; rendered in the notes' order notation
+    # its title must say order k = 2 too, not only its body.
+    d = explain.basis([0, 0, 1, 2, 3, 3], 1)
+    assert d.to_text().splitlines()[0].endswith("degree p = 1")
+    assert "order k = 2" in d.to_text(notation="order").splitlines()[0]
+    assert "order k = 2" in d.to_markdown(notation="order").splitlines()[0]

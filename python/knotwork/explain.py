@@ -83,11 +83,14 @@ class Derivation:
     data: Mapping[str, Any]
     notation: Notation
     _build: Callable[[_Renderer, Notation], list[str]] = field(repr=False, compare=False)
+    # The title in another notation than the derivation's own (None: the same words).
+    _title_in: Callable[[Notation], str] | None = field(default=None, repr=False, compare=False)
 
     def _render(self, fmt: str, notation: Notation | None) -> str:
         nt = self.notation if notation is None else _check_notation(notation)
         r = _RENDERERS[fmt]
-        return r.join([r.heading(self.title), *self._build(r, nt)])
+        title = self.title if self._title_in is None else self._title_in(nt)
+        return r.join([r.heading(title), *self._build(r, nt)])
 
     def to_text(self, notation: Notation | None = None) -> str:
         """Plain text (in the derivation's notation unless ``notation`` is given)."""
@@ -584,8 +587,12 @@ def basis(
             )
         return blocks
 
-    title = f"Cox-de Boor recursion: B-spline basis functions of {_words(p, nt)}"
-    return Derivation(title, functions, {"triangle": tri, "curve": curve}, nt, build)
+    def title_in(notation: Notation) -> str:
+        return f"Cox-de Boor recursion: B-spline basis functions of {_words(p, notation)}"
+
+    return Derivation(
+        title_in(nt), functions, {"triangle": tri, "curve": curve}, nt, build, title_in
+    )
 
 
 def _words(p: int, nt: Notation) -> str:
