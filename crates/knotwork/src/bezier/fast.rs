@@ -12,6 +12,21 @@ use super::Bezier;
 /// Highest degree evaluated this way (de Casteljau above it).
 pub(crate) const MAX_VS_DEGREE: usize = 200;
 
+/// `x^n` by binary powering, inlined: `f64::powi` with an exponent not known at compile
+/// time becomes a call into the runtime library per point.
+#[inline(always)]
+pub(crate) fn ipow(x: f64, n: usize) -> f64 {
+    let (mut base, mut e, mut acc) = (x, n, 1.0);
+    while e > 0 {
+        if e & 1 == 1 {
+            acc *= base;
+        }
+        base *= base;
+        e >>= 1;
+    }
+    acc
+}
+
 /// The control points scaled by their binomial coefficients, `C(n,i) p_i`.
 pub(crate) struct ScaledBernstein {
     n: usize,
@@ -72,7 +87,7 @@ impl ScaledBernstein {
                         acc[k] = acc[k] * s + row[k];
                     }
                 }
-                scale = v.powi(n as i32);
+                scale = ipow(v, n);
             } else {
                 let s = (1.0 - u) / u;
                 acc = rows[0];
@@ -81,7 +96,7 @@ impl ScaledBernstein {
                         acc[k] = acc[k] * s + row[k];
                     }
                 }
-                scale = u.powi(n as i32);
+                scale = ipow(u, n);
             }
             for (oc, a) in o.iter_mut().zip(acc) {
                 *oc = a * scale;
@@ -92,19 +107,17 @@ impl ScaledBernstein {
     fn eval_any(&self, us: &[f64], out: &mut [f64]) {
         let (n, d) = (self.n, self.dim);
         for (&u, o) in us.iter().zip(out.chunks_exact_mut(d)) {
-            let (s, scale, order): (f64, f64, Box<dyn Iterator<Item = usize>>) = if u <= 0.5 {
-                (
-                    (u / (1.0 - u)),
-                    (1.0 - u).powi(n as i32),
-                    Box::new((0..=n).rev()),
-                )
+            // Horner from the last point in s = u / (1 - u), or from the first in (1 - u) / u.
+            let forward = u > 0.5;
+            let (s, scale) = if forward {
+                ((1.0 - u) / u, ipow(u, n))
             } else {
-                ((1.0 - u) / u, u.powi(n as i32), Box::new(0..=n))
+                (u / (1.0 - u), ipow(1.0 - u, n))
             };
             o.fill(0.0);
-            for i in order {
-                let row = &self.q[i * d..(i + 1) * d];
-                for (oc, &r) in o.iter_mut().zip(row) {
+            for step in 0..=n {
+                let i = if forward { step } else { n - step };
+                for (oc, &r) in o.iter_mut().zip(&self.q[i * d..(i + 1) * d]) {
                     *oc = *oc * s + r;
                 }
             }

@@ -9,6 +9,8 @@
 mod degree;
 mod fast;
 
+pub(crate) use fast::ipow;
+
 use crate::bspline::BSpline;
 use crate::error::{Error, Result};
 use crate::knots::KnotVector;

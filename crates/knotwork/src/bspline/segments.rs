@@ -9,6 +9,7 @@
 
 use super::fast::Lookup;
 use super::BSpline;
+use crate::bezier::ipow;
 use crate::error::Result;
 
 /// Highest degree evaluated this way (de Boor above it: the binomials of the scaled
@@ -96,9 +97,9 @@ impl SegmentForm {
             let rows = &self.scaled[idx * q * d..(idx + 1) * q * d];
             // Horner in s / (1 - s) from the last point, or (1 - s) / s from the first.
             let (ratio, scale, forward) = if s <= 0.5 {
-                (s / (1.0 - s), (1.0 - s).powi(p as i32), false)
+                (s / (1.0 - s), ipow(1.0 - s, p), false)
             } else {
-                ((1.0 - s) / s, s.powi(p as i32), true)
+                ((1.0 - s) / s, ipow(s, p), true)
             };
             let row = |i: usize| &rows[i * d..(i + 1) * d];
             let first = if forward { 0 } else { p };
