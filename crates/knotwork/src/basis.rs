@@ -359,6 +359,9 @@ pub fn sparse_into(
 
 /// Checks every parameter is finite and inside `[a, b]`, naming the first that is not.
 pub(crate) fn check_params(us: &[f64], a: f64, b: f64) -> Result<()> {
+    if within(us, a, b) {
+        return Ok(());
+    }
     for (index, &u) in us.iter().enumerate() {
         if !u.is_finite() {
             return Err(Error::NonFinite {
@@ -377,6 +380,28 @@ pub(crate) fn check_params(us: &[f64], a: f64, b: f64) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Checks that every parameter is finite, naming the first that is not.
+pub(crate) fn check_finite(us: &[f64]) -> Result<()> {
+    if us.iter().fold(true, |ok, &u| ok & u.is_finite()) {
+        return Ok(());
+    }
+    match us.iter().position(|u| !u.is_finite()) {
+        Some(index) => Err(Error::NonFinite {
+            argument: "u",
+            index,
+            value: us[index],
+        }),
+        None => Ok(()),
+    }
+}
+
+/// Whether every `u` lies in `[a, b]` (NaN does not): one branch-free pass that
+/// vectorises, where a loop with early exits costs about a nanosecond a parameter; the
+/// checks above scan again only to name the first offender.
+pub(crate) fn within(us: &[f64], a: f64, b: f64) -> bool {
+    us.iter().fold(true, |ok, &u| ok & (u >= a) & (u <= b))
 }
 
 /// Checks a buffer's length.

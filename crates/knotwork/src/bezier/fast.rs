@@ -6,6 +6,11 @@
 //! of a control point, so Horner's rounding stays `O(n)` ulps of `sum_i B_{n,i}(u) |p_i|`,
 //! as de Casteljau's does, at `n` multiply-adds per coordinate instead of `n(n+1)/2`.
 //! Used up to [`MAX_VS_DEGREE`], where `C(n,i)` and `2^n` stay far from overflow.
+//!
+//! Four parameters run in step (one AVX register, chosen at run time where the CPU has
+//! it): the half of `[0, 1]` a parameter lies in picks its ratio and the order of the
+//! rows by selects, so that neither SIMD nor unsorted parameters meet a branch. Every
+//! instruction set computes the same bits (no fused multiply-adds).
 
 use super::Bezier;
 
@@ -26,6 +31,28 @@ pub(crate) fn ipow(x: f64, n: usize) -> f64 {
     }
     acc
 }
+
+/// `x^n` for each lane, as [`ipow`].
+#[inline(always)]
+fn ipow_lanes(x: [f64; LANES], n: usize) -> [f64; LANES] {
+    let (mut base, mut e, mut acc) = (x, n, [1.0; LANES]);
+    while e > 0 {
+        if e & 1 == 1 {
+            for l in 0..LANES {
+                acc[l] *= base[l];
+            }
+        }
+        for b in base.iter_mut() {
+            *b *= *b;
+        }
+        e >>= 1;
+    }
+    acc
+}
+
+/// Parameters evaluated together by [`ScaledBernstein`]: four lanes fill two SSE2 or one
+/// AVX register.
+const LANES: usize = 4;
 
 /// The control points scaled by their binomial coefficients, `C(n,i) p_i`.
 pub(crate) struct ScaledBernstein {
@@ -54,6 +81,26 @@ impl ScaledBernstein {
 
     /// Evaluates every `u` in `[0, 1]` into `out`.
     pub(crate) fn evaluate(&self, us: &[f64], out: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            #[allow(unsafe_code)]
+            // SAFETY: `evaluate_avx2` requires only that the CPU supports AVX2, which
+            // was detected just above; its body is the same safe code as `by_dim`.
+            return unsafe { self.evaluate_avx2(us, out) };
+        }
+        self.by_dim(us, out);
+    }
+
+    /// [`Self::by_dim`] compiled for AVX2: the lanes of [`Self::eval_fixed`] fill one
+    /// 256-bit register and the row selects become single blends.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn evaluate_avx2(&self, us: &[f64], out: &mut [f64]) {
+        self.by_dim(us, out);
+    }
+
+    #[inline(always)]
+    fn by_dim(&self, us: &[f64], out: &mut [f64]) {
         match self.dim {
             1 => self.eval_fixed::<1>(us, out),
             2 => self.eval_fixed::<2>(us, out),
@@ -63,10 +110,16 @@ impl ScaledBernstein {
         }
     }
 
+    /// [`Self::evaluate`] for `D` coordinates, [`LANES`] parameters at a time.
+    ///
+    /// The two halves of `[0, 1]` differ only in the ratio and in the order the rows are
+    /// taken: each lane picks its ratio by min/max and its row by a select, not by a
+    /// branch, so that the lanes run in step (SIMD) and unsorted parameters cost no
+    /// mispredictions.
     #[inline(always)]
     fn eval_fixed<const D: usize>(&self, us: &[f64], out: &mut [f64]) {
         let n = self.n;
-        let rows: Vec<[f64; D]> = self
+        let forward: Vec<[f64; D]> = self
             .q
             .chunks_exact(D)
             .map(|c| {
@@ -75,29 +128,48 @@ impl ScaledBernstein {
                 r
             })
             .collect();
-        for (&u, o) in us.iter().zip(out.chunks_exact_mut(D)) {
-            let mut acc;
-            let scale;
-            if u <= 0.5 {
-                let v = 1.0 - u;
-                let s = u / v;
-                acc = rows[n];
-                for row in rows[..n].iter().rev() {
-                    for k in 0..D {
-                        acc[k] = acc[k] * s + row[k];
-                    }
-                }
-                scale = ipow(v, n);
-            } else {
-                let s = (1.0 - u) / u;
-                acc = rows[0];
-                for row in &rows[1..] {
-                    for k in 0..D {
-                        acc[k] = acc[k] * s + row[k];
-                    }
-                }
-                scale = ipow(u, n);
+        let backward: Vec<[f64; D]> = forward.iter().rev().copied().collect();
+        let mut u_chunks = us.chunks_exact(LANES);
+        let mut o_chunks = out.chunks_exact_mut(LANES * D);
+        for (uc, oc) in (&mut u_chunks).zip(&mut o_chunks) {
+            let mut s = [0.0; LANES];
+            let mut den = [0.0; LANES];
+            let mut upper = [false; LANES];
+            for l in 0..LANES {
+                let (u, v) = (uc[l], 1.0 - uc[l]);
+                den[l] = u.max(v);
+                s[l] = u.min(v) / den[l];
+                upper[l] = u > 0.5;
             }
+            let mut acc = [[0.0; LANES]; D];
+            for (j, (f, b)) in forward.iter().zip(&backward).enumerate() {
+                for k in 0..D {
+                    for l in 0..LANES {
+                        let row = if upper[l] { f[k] } else { b[k] };
+                        acc[k][l] = if j == 0 { row } else { acc[k][l] * s[l] + row };
+                    }
+                }
+            }
+            let scale = ipow_lanes(den, n);
+            for l in 0..LANES {
+                for k in 0..D {
+                    oc[l * D + k] = acc[k][l] * scale[l];
+                }
+            }
+        }
+        let tail = o_chunks.into_remainder();
+        for (&u, o) in u_chunks.remainder().iter().zip(tail.chunks_exact_mut(D)) {
+            let v = 1.0 - u;
+            let (num, den) = (u.min(v), u.max(v));
+            let rows = if u > 0.5 { &forward } else { &backward };
+            let s = num / den;
+            let mut acc = rows[0];
+            for row in &rows[1..] {
+                for k in 0..D {
+                    acc[k] = acc[k] * s + row[k];
+                }
+            }
+            let scale = ipow(den, n);
             for (oc, a) in o.iter_mut().zip(acc) {
                 *oc = a * scale;
             }
@@ -141,7 +213,7 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
         };
-        for n in [1usize, 2, 3, 5, 10, 20, 40] {
+        for n in [0usize, 1, 2, 3, 5, 10, 20, 40] {
             for d in 1..=5 {
                 let control: Vec<f64> = (0..(n + 1) * d).map(|_| next()).collect();
                 let b = Bezier::new(control, d).unwrap();
@@ -155,6 +227,25 @@ mod tests {
                 for (x, y) in fast.iter().zip(&slow) {
                     assert!((x - y).abs() <= tol, "n={n} d={d}: {x} vs {y}");
                 }
+                // Unsorted parameters (both halves within one group of lanes) agree too.
+                let mixed: Vec<f64> = (0..=500)
+                    .map(|i| ((i * 263) % 501) as f64 / 500.0)
+                    .collect();
+                let mut shuffled = vec![0.0; us.len() * d];
+                ScaledBernstein::new(&b).evaluate(&mixed, &mut shuffled);
+                for (i, row) in shuffled.chunks_exact(d).enumerate() {
+                    let at = (i * 263) % 501;
+                    assert_eq!(
+                        row,
+                        &fast[at * d..(at + 1) * d],
+                        "n={n} d={d} u={}",
+                        mixed[i]
+                    );
+                }
+                // Every instruction set computes the same bits (no fused multiply-adds).
+                let mut portable = vec![0.0; us.len() * d];
+                ScaledBernstein::new(&b).by_dim(&us, &mut portable);
+                assert_eq!(portable, fast);
                 // The ends are the end points exactly.
                 assert_eq!(&fast[..d], &b.control_points()[..d]);
                 assert_eq!(&fast[500 * d..], &b.control_points()[n * d..]);

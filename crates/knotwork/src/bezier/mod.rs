@@ -12,7 +12,7 @@ mod fast;
 pub(crate) use fast::ipow;
 
 use crate::bspline::BSpline;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::knots::KnotVector;
 use crate::points::{check_points, lerp_into};
 
@@ -70,9 +70,7 @@ impl Bezier {
         check_parameters(us, extrapolate)?;
         crate::basis::check_len("out", out.len(), us.len() * self.dim)?;
         let d = self.dim;
-        let inside = us
-            .iter()
-            .fold(true, |acc, &u| acc & (0.0..=1.0).contains(&u));
+        let inside = !extrapolate || crate::basis::within(us, 0.0, 1.0);
         if inside && self.degree() <= fast::MAX_VS_DEGREE && us.len() > self.degree() {
             let form = fast::ScaledBernstein::new(self);
             crate::bspline::for_chunks(us, out, d, |u, o| form.evaluate(u, o));
@@ -219,16 +217,10 @@ impl Bezier {
 /// Checks that every parameter is finite, and in `[0, 1]` unless extrapolating.
 fn check_parameters(us: &[f64], extrapolate: bool) -> Result<()> {
     if extrapolate {
-        return match us.iter().position(|u| !u.is_finite()) {
-            Some(index) => Err(Error::NonFinite {
-                argument: "u",
-                index,
-                value: us[index],
-            }),
-            None => Ok(()),
-        };
+        crate::basis::check_finite(us)
+    } else {
+        crate::basis::check_params(us, 0.0, 1.0)
     }
-    crate::basis::check_params(us, 0.0, 1.0)
 }
 
 #[cfg(test)]

@@ -12,8 +12,10 @@ use rayon::prelude::*;
 use super::fast::{PolyForm, MAX_POLY_DEGREE};
 use super::segments::{SegmentForm, MAX_SEGMENT_DEGREE};
 use super::BSpline;
-use crate::basis::{check_len, derivatives_into, nonzero_into, BasisScratch};
-use crate::error::{Error, Result};
+use crate::basis::{
+    check_finite, check_len, check_params, derivatives_into, nonzero_into, BasisScratch,
+};
+use crate::error::Result;
 use crate::knots::SpanCursor;
 
 /// Number of points from which evaluation runs on several threads.
@@ -45,36 +47,11 @@ impl BSpline {
     /// Maps each parameter to the one evaluated: wrapped for a closed curve, else
     /// checked against the domain (unless `extrapolate`).
     fn check_parameters(&self, us: &[f64], extrapolate: bool) -> Result<()> {
-        let check_domain = !(extrapolate || self.periodic);
+        if extrapolate || self.periodic {
+            return check_finite(us);
+        }
         let (a, b) = self.domain();
-        // One branch-free pass (it vectorises; NaN fails every comparison); the scan
-        // below only runs to name the first offending parameter.
-        let ok = if check_domain {
-            us.iter().fold(true, |acc, &u| acc & (u >= a) & (u <= b))
-        } else {
-            us.iter().fold(true, |acc, &u| acc & u.is_finite())
-        };
-        if ok {
-            return Ok(());
-        }
-        for (index, &u) in us.iter().enumerate() {
-            if !u.is_finite() {
-                return Err(Error::NonFinite {
-                    argument: "u",
-                    index,
-                    value: u,
-                });
-            }
-            if check_domain && (u < a || u > b) {
-                return Err(Error::OutOfDomain {
-                    argument: "u",
-                    u,
-                    start: a,
-                    end: b,
-                });
-            }
-        }
-        Ok(())
+        check_params(us, a, b)
     }
 
     /// `u` wrapped into the domain for a closed curve, else unchanged.
