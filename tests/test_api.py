@@ -709,6 +709,27 @@ def test_bezier_derivative_and_end_tangents() -> None:
     q = np.diff(CUBIC, axis=0)
     expected = 3 * ((1 - u) ** 2 * q[0] + 2 * u * (1 - u) * q[1] + u**2 * q[2])
     _close(d(u[:, 0]), expected, atol=16 * EPS)
+    # curve(u, nu) evaluates the same hodographs, and writes into out= on request.
+    _close(curve(u[:, 0], 1), expected, atol=16 * EPS)
+    # P''(u) = 6[(1-u)(p2 - 2 p1 + p0) + u (p3 - 2 p2 + p1)]: [6, -12] to [-6, -12].
+    second = (1 - u) * np.array([6.0, -12.0]) + u * np.array([-6.0, -12.0])
+    buffer = np.full((11, 2), np.nan)
+    assert curve(u[:, 0], 2, out=buffer) is buffer
+    _close(buffer, second, atol=16 * EPS)
+    np.testing.assert_array_equal(curve(u[:, 0], 4), np.zeros((11, 2)))
+    np.testing.assert_array_equal(curve(u[:, 0], 0), curve(u[:, 0]))
+
+
+def test_bezier_out_and_unsorted_parameters() -> None:
+    # Parameters in any order, both halves of [0, 1] mixed (the kernel picks each
+    # half's form per parameter), into a reused buffer: the Bernstein form's values.
+    u = np.random.default_rng(4).permutation(np.linspace(0, 1, 1001))
+    for points in (CUBIC, P5, np.random.default_rng(5).uniform(-1, 1, (11, 3))):
+        curve = Bezier(points)
+        buffer = np.empty((len(u), np.shape(points)[1]))
+        assert curve(u, out=buffer) is buffer
+        _close(buffer, _bernstein(points, u), atol=32 * EPS * np.max(np.abs(points)))
+        np.testing.assert_array_equal(buffer[np.argsort(u)], curve(np.sort(u)))
 
 
 def test_bezier_reversed_is_the_same_curve_backwards() -> None:

@@ -298,6 +298,29 @@ CASES = [
                  id="derivative-order-bool"),
     pytest.param(lambda: BEZ.derivative(-1), ParameterError, _nonneg("order", "-1"),
                  id="bezier-derivative-order-negative"),
+    pytest.param(lambda: CURVE(0.5, -1), ParameterError, _nonneg("nu", "-1"), id="nu-negative"),
+    pytest.param(lambda: CURVE(0.5, 1.5), ParameterError, _nonneg("nu", r"1\.5"),
+                 id="nu-float"),
+    pytest.param(lambda: BEZ(0.5, True), ParameterError, _nonneg("nu", "True"),
+                 id="bezier-nu-bool"),
+    pytest.param(lambda: kw.NURBS.circle([0, 0], 1)(0.5, -2), ParameterError,
+                 _nonneg("nu", "-2"), id="nurbs-nu-negative"),
+    pytest.param(lambda: CURVE(2.5, 1), DomainError, _u_outside(r"2\.5", "0", "2"),
+                 id="nu-outside"),
+    # --- out: the result's shape, float64, C-contiguous and writeable ---
+    pytest.param(lambda: CURVE([0.5, 1], out=np.empty((3, 2))), ShapeError,
+                 r"^out must have shape \(2, 2\), got \(3, 2\)$", id="out-shape"),
+    pytest.param(lambda: CURVE([0.5, 1], out=np.empty((2, 2), np.float32)), ShapeError,
+                 r"^out must be a float64 numpy array, got ndarray$", id="out-dtype"),
+    pytest.param(lambda: CURVE([0.5, 1], out=[[0, 0], [0, 0]]), ShapeError,
+                 r"^out must be a float64 numpy array, got list$", id="out-list"),
+    pytest.param(lambda: CURVE([0.5, 1], out=np.empty((2, 2), order="F")), ShapeError,
+                 r"^out must be C-contiguous and writeable$", id="out-fortran"),
+    pytest.param(lambda: BEZ([0.5, 1], 1, out=np.empty(2)), ShapeError,
+                 r"^out must have shape \(2, 2\), got \(2,\)$", id="bezier-out-shape"),
+    pytest.param(lambda: CURVE.derivatives([0.5, 1], 2, out=np.empty((2, 2, 2))), ShapeError,
+                 r"^out must have shape \(3, 2, 2\), got \(2, 2, 2\)$",
+                 id="derivatives-out-shape"),
     pytest.param(lambda: kw.basis_derivatives(K9, 3, 0.5, 1.5), ParameterError,
                  _nonneg("order", r"1\.5"), id="basis-derivatives-order-float"),
     pytest.param(lambda: kw.basis_sparse(K9, 3, 0.5, order=-2), ParameterError,
@@ -464,6 +487,24 @@ def test_a_failed_bezier_call_leaves_the_curve_as_it_was() -> None:
             curve(bad)
     np.testing.assert_array_equal(curve(u), before)
     np.testing.assert_array_equal(curve.control_points, np.array(P5))
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        pytest.param(lambda c, b, o: c([0.5, 2.5], out=o), id="bspline"),
+        pytest.param(lambda c, b, o: c([0.5, NAN], 1, out=o), id="bspline-nu"),
+        pytest.param(lambda c, b, o: b([0.5, 1.5], out=o), id="bezier"),
+        pytest.param(lambda c, b, o: b([0.5, 1.5], 2, out=o), id="bezier-nu"),
+        pytest.param(lambda c, b, o: c.derivatives([0.5, 3.0], 0, out=o[None]), id="derivatives"),
+    ],
+)
+def test_a_failed_call_leaves_out_as_it_was(call: Callable[..., Any]) -> None:
+    # The parameters are checked before anything is written.
+    out = np.full((2, 2), 7.0)
+    with pytest.raises(ParameterError):
+        call(CURVE, BEZ, out)
+    np.testing.assert_array_equal(out, 7.0)
 
 
 def test_a_rejected_input_array_is_not_modified() -> None:

@@ -197,6 +197,10 @@ def test_derivatives_match_finite_differences() -> None:
     np.testing.assert_array_equal(d[0], c(u))
     assert np.max(np.abs(d[4])) > 1  # not zero above the degree
     assert c.derivatives(0.5, 2).shape == (3, 2)
+    # c(u, nu) is the nu-th of them (the finite differences above vouch for it).
+    for nu in range(order + 1):
+        np.testing.assert_array_equal(c(u, nu), d[nu])
+    assert c(0.5, 1).shape == (2,)
 
 
 def test_equal_weights_are_the_bspline() -> None:

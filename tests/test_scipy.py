@@ -254,6 +254,22 @@ def test_derivative_curve(p: int, k: int) -> None:
             _check(got, scipy_d(u), _tol(case, u, k), (k, case))
 
 
+@pytest.mark.parametrize("p", DEGREES)
+def test_call_with_nu_and_out(p: int) -> None:
+    """``curve(u, nu)`` is scipy's ``spl(u, nu)``; ``out=`` gets the same values."""
+    for case in CASES[p]:
+        u = _params(case, _rng(case))
+        for nu in range(4):  # nu > p included: those are zero
+            ref = _ref(case, u, nu)
+            _check(case.curve(u, nu), ref, _tol(case, u, nu), (nu, case))
+            buffer = np.full(ref.shape, np.nan)
+            assert case.curve(u, nu, out=buffer) is buffer
+            np.testing.assert_array_equal(buffer, case.curve(u, nu))
+        every = np.full((4, *_ref(case, u).shape), np.nan)
+        assert case.curve.derivatives(u, 3, out=every) is every
+        np.testing.assert_array_equal(every, case.curve.derivatives(u, 3))
+
+
 def test_derivative_of_degree_zero_is_zero() -> None:
     for case in CASES[0]:
         u = _params(case, _rng(case))
@@ -279,6 +295,8 @@ def _check_extrapolated(case: Case, u: np.ndarray) -> None:
     ders = case.curve.derivatives(u, 2, extrapolate=True)
     for nu in range(3):
         _check(ders[nu], _ref(case, u, nu, True), _tol(case, u, nu, True), (nu, case))
+        got_nu = case.curve(u, nu, extrapolate=True)
+        _check(got_nu, _ref(case, u, nu, True), _tol(case, u, nu, True), (nu, case))
 
 
 @pytest.mark.parametrize("p", DEGREES)

@@ -41,6 +41,22 @@ def _shape_result(values: Floats, shape: tuple[int, ...], scalar: bool) -> Float
     return values.reshape((*shape, values.shape[-1]))
 
 
+def _evaluate(
+    core: _core.BezierCore | _BSplineCore,
+    u: ArrayLike,
+    scalar: bool,
+    extrapolate: bool,
+    out: Floats | None,
+) -> Floats:
+    """The points of ``core`` at ``u``, in a new array or written into ``out``."""
+    flat, shape = as_params(u)
+    if out is None:
+        return _shape_result(core.evaluate(flat, bool(extrapolate)), shape, scalar)
+    _check_out(out, shape if scalar else (*shape, int(core.dim)))
+    core.evaluate_into(flat, out.reshape(len(flat), int(core.dim)), bool(extrapolate))
+    return out
+
+
 def _fmt(x: float) -> str:
     return f"{x:g}"
 
@@ -65,7 +81,7 @@ class Bezier(GeometryMixin):
     [[0.0, 0.0], [3.0, 0.0]]
     """
 
-    __slots__ = ("_control", "_core", "_scalar")
+    __slots__ = ("_control", "_core", "_derived", "_scalar")
 
     def __init__(self, control_points: ArrayLike) -> None:
         points, scalar = as_points(control_points)
@@ -75,6 +91,8 @@ class Bezier(GeometryMixin):
         self._core = core
         self._scalar = scalar
         self._control = frozen(core.control_points)
+        # Hodographs made for ``curve(u, nu)``, by order (the curve is immutable).
+        self._derived: dict[int, Bezier] = {}
 
     @classmethod
     def _wrap(cls, core: _core.BezierCore, scalar: bool) -> Bezier:
@@ -102,10 +120,32 @@ class Bezier(GeometryMixin):
         """Always ``(0.0, 1.0)``."""
         return (0.0, 1.0)
 
-    def __call__(self, u: ArrayLike, *, extrapolate: bool = False) -> Floats:
-        """The points at ``u`` (in ``[0, 1]`` unless ``extrapolate=True``)."""
-        flat, shape = as_params(u)
-        return _shape_result(self._core.evaluate(flat, bool(extrapolate)), shape, self._scalar)
+    def __call__(
+        self,
+        u: ArrayLike,
+        nu: int = 0,
+        *,
+        extrapolate: bool = False,
+        out: Floats | None = None,
+    ) -> Floats:
+        """The points at ``u`` (in ``[0, 1]`` unless ``extrapolate=True``), or with
+        ``nu > 0`` the ``nu``-th derivatives there (as scipy's ``BSpline(x, nu)``).
+
+        ``out``, a C-contiguous writeable float64 array of the result's shape, receives
+        the values instead of a new array (and is returned).
+
+        Examples
+        --------
+        >>> b = Bezier([[0, 0], [1, 2], [3, 0]])
+        >>> b(0.5).tolist(), b(0.5, 1).tolist(), b(0.5, 2).tolist()
+        ([1.25, 1.0], [3.0, 0.0], [2.0, -8.0])
+        """
+        k = as_count(nu, "nu")
+        if k == 0:
+            return _evaluate(self._core, u, self._scalar, extrapolate, out)
+        if k not in self._derived:
+            self._derived[k] = self.derivative(k)
+        return self._derived[k](u, extrapolate=extrapolate, out=out)
 
     def de_casteljau(self, u: float, *, extrapolate: bool = False) -> list[Floats]:
         """Every level of de Casteljau's construction at ``u``.
@@ -277,7 +317,7 @@ class BSpline(GeometryMixin, SplineToolbox):
     ([1.5, 0.5], [3.0, 1.0])
     """
 
-    __slots__ = ("_control", "_core", "_knots", "_scalar")
+    __slots__ = ("_control", "_core", "_derived", "_knots", "_scalar")
     _core: _BSplineCore
 
     def __init__(
@@ -298,6 +338,8 @@ class BSpline(GeometryMixin, SplineToolbox):
         self._scalar = scalar
         self._knots = KnotVector._wrap(core.knots)
         self._control = frozen(core.control_points)
+        # Derivative curves made for ``curve(u, nu)``, by order (the curve is immutable).
+        self._derived: dict[int, BSpline] = {}
 
     @classmethod
     def _wrap(cls, core: _BSplineCore, scalar: bool) -> BSpline:
@@ -378,14 +420,22 @@ class BSpline(GeometryMixin, SplineToolbox):
         return self._control[:, 0] if self._scalar else self._control
 
     def __call__(
-        self, u: ArrayLike, *, extrapolate: bool = False, out: Floats | None = None
+        self,
+        u: ArrayLike,
+        nu: int = 0,
+        *,
+        extrapolate: bool = False,
+        out: Floats | None = None,
     ) -> Floats:
-        """The points at ``u``.
+        """The points at ``u``, or with ``nu > 0`` the ``nu``-th derivatives there.
 
         Outside the domain raises :class:`~knotwork.DomainError` unless
         ``extrapolate=True``, which continues the first and last spans' polynomials.
-        A closed curve wraps any ``u``. ``out``, a C-contiguous writeable float64 array of
-        the result's shape, receives the points instead of a new array (and is returned).
+        A closed curve wraps any ``u``. ``nu`` evaluates the derivative curve
+        (:meth:`derivative`, made once and kept), as scipy's ``BSpline(x, nu)`` does;
+        :meth:`derivatives` gives every order up to ``nu`` at once. ``out``, a
+        C-contiguous writeable float64 array of the result's shape, receives the values
+        instead of a new array (and is returned).
 
         Examples
         --------
@@ -393,19 +443,29 @@ class BSpline(GeometryMixin, SplineToolbox):
         >>> buffer = np.empty((3, 2))
         >>> c([0, 0.5, 1], out=buffer) is buffer
         True
+        >>> c(0.0, 1).tolist(), c(0.0, 2).tolist()
+        ([2.0, 4.0], [2.0, -8.0])
         """
-        flat, shape = as_params(u)
-        if out is None:
-            return _shape_result(self._core.evaluate(flat, bool(extrapolate)), shape, self._scalar)
-        expected = shape if self._scalar else (*shape, self.dim)
-        _check_out(out, expected)
-        self._core.evaluate_into(flat, out.reshape(len(flat), self.dim), bool(extrapolate))
-        return out
+        k = as_count(nu, "nu")
+        if k == 0:
+            return _evaluate(self._core, u, self._scalar, extrapolate, out)
+        if k not in self._derived:
+            self._derived[k] = self.derivative(k)
+        return self._derived[k](u, extrapolate=extrapolate, out=out)
 
-    def derivatives(self, u: ArrayLike, order: int, *, extrapolate: bool = False) -> Floats:
+    def derivatives(
+        self,
+        u: ArrayLike,
+        order: int,
+        *,
+        extrapolate: bool = False,
+        out: Floats | None = None,
+    ) -> Floats:
         """The point and its derivatives up to ``order`` in one pass (The NURBS Book, A3.2).
 
-        Returns ``(order + 1,) + u.shape + (dim,)`` (``dim`` dropped for a scalar spline).
+        Returns ``(order + 1,) + u.shape + (dim,)`` (``dim`` dropped for a scalar spline);
+        ``out``, a C-contiguous writeable float64 array of that shape, receives them
+        instead of a new array (and is returned).
 
         Examples
         --------
@@ -415,10 +475,15 @@ class BSpline(GeometryMixin, SplineToolbox):
         """
         flat, shape = as_params(u)
         k = as_count(order, "order")
-        out = self._core.derivatives(flat, k, bool(extrapolate))
-        if self._scalar:
-            return out.reshape((k + 1, *shape))
-        return out.reshape((k + 1, *shape, out.shape[-1]))
+        dims = shape if self._scalar else (*shape, self.dim)
+        if out is None:
+            values = self._core.derivatives(flat, k, bool(extrapolate))
+            return values.reshape((k + 1, *dims))
+        _check_out(out, (k + 1, *dims))
+        self._core.derivatives_into(
+            flat, k, out.reshape(k + 1, len(flat), self.dim), bool(extrapolate)
+        )
+        return out
 
     def derivative(self, order: int = 1) -> BSpline:
         """The ``order``-th derivative as a B-spline of degree ``degree - order``.

@@ -336,12 +336,25 @@ class NURBS(GeometryMixin, SplineToolbox):
 
     # --- evaluation ---------------------------------------------------------------------
 
-    def __call__(self, u: ArrayLike, *, extrapolate: bool = False) -> Floats:
-        """The points at ``u`` (A4.1): ``u.shape + (dim,)``, ``(dim,)`` for a scalar ``u``.
+    def __call__(self, u: ArrayLike, nu: int = 0, *, extrapolate: bool = False) -> Floats:
+        """The points at ``u`` (A4.1): ``u.shape + (dim,)``, ``(dim,)`` for a scalar ``u``;
+        with ``nu > 0`` the ``nu``-th derivatives there (:meth:`derivatives`' last order).
 
         Outside the domain raises :class:`~knotwork.DomainError` unless
         ``extrapolate=True``; there the denominator may vanish, which is an error too.
+
+        Examples
+        --------
+        The velocity of a circle about the origin is perpendicular to the position:
+
+        >>> c = NURBS.circle([0, 0], 2)
+        >>> u = np.linspace(0, 1, 7)
+        >>> bool(np.all(abs(np.sum(c(u) * c(u, 1), axis=-1)) < 1e-14))
+        True
         """
+        k = as_count(nu, "nu")
+        if k > 0:
+            return np.ascontiguousarray(self.derivatives(u, k, extrapolate=extrapolate)[k])
         flat, shape = as_params(u)
         values = self._core.evaluate(flat, bool(extrapolate))
         if self._scalar:

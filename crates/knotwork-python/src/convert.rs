@@ -98,10 +98,17 @@ where
     S: numpy::ndarray::IntoDimension<Dim = D>,
 {
     let out = numpy::PyArray::<f64, D>::zeros(py, shape, false);
-    {
-        let mut view = out.readwrite();
-        let buffer = view.as_slice_mut().map_err(|_| shape_err(py, "out"))?;
-        py.detach(|| fill(buffer)).map_err(|e| core_err(py, e))?;
-    }
+    fill_into(py, &mut out.readwrite(), fill)?;
     Ok(out)
+}
+
+/// Runs `fill` on the caller's buffer `out` (C-contiguous, its shape checked by the
+/// Python layer) with the GIL released.
+pub(crate) fn fill_into<D: numpy::ndarray::Dimension>(
+    py: Python<'_>,
+    out: &mut numpy::PyReadwriteArray<'_, f64, D>,
+    fill: impl FnOnce(&mut [f64]) -> knotwork::Result<()> + Send,
+) -> PyResult<()> {
+    let buffer = out.as_slice_mut().map_err(|_| shape_err(py, "out"))?;
+    py.detach(|| fill(buffer)).map_err(|e| core_err(py, e))
 }

@@ -14,9 +14,12 @@ mod geometry;
 mod nurbs;
 mod ops;
 
-use convert::{array1, array2, array3, computed, core_err, points, Floats};
+use convert::{array1, array2, array3, computed, core_err, fill_into, points, Floats};
 use knotwork::{basis, BSpline, Bezier, KnotVector};
-use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadwriteArray2};
+use numpy::{
+    PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadwriteArray2,
+    PyReadwriteArray3,
+};
 use pyo3::prelude::*;
 
 /// A validated knot vector (see `knotwork.KnotVector`).
@@ -276,11 +279,7 @@ impl PyBSpline {
     ) -> PyResult<()> {
         let us = u.floats("u")?;
         let c = &self.inner;
-        let buffer = out
-            .as_slice_mut()
-            .map_err(|_| convert::shape_err(py, "out"))?;
-        py.detach(|| c.evaluate_into(us, buffer, extrapolate))
-            .map_err(|e| core_err(py, e))
+        fill_into(py, &mut out, |o| c.evaluate_into(us, o, extrapolate))
     }
 
     fn derivatives<'py>(
@@ -294,6 +293,22 @@ impl PyBSpline {
         let c = &self.inner;
         computed(py, [order + 1, us.len(), c.dim()], |out| {
             c.derivatives_into(us, order, out, extrapolate)
+        })
+    }
+
+    /// Derivatives up to `order` into the caller's `(order + 1, len(u), dim)` buffer.
+    fn derivatives_into(
+        &self,
+        py: Python<'_>,
+        u: PyReadonlyArray1<'_, f64>,
+        order: usize,
+        mut out: PyReadwriteArray3<'_, f64>,
+        extrapolate: bool,
+    ) -> PyResult<()> {
+        let us = u.floats("u")?;
+        let c = &self.inner;
+        fill_into(py, &mut out, |o| {
+            c.derivatives_into(us, order, o, extrapolate)
         })
     }
 
@@ -376,6 +391,19 @@ impl PyBezier {
         computed(py, [us.len(), c.dim()], |out| {
             c.evaluate_into(us, out, extrapolate)
         })
+    }
+
+    /// Evaluates into the caller's `(len(u), dim)` buffer.
+    fn evaluate_into(
+        &self,
+        py: Python<'_>,
+        u: PyReadonlyArray1<'_, f64>,
+        mut out: PyReadwriteArray2<'_, f64>,
+        extrapolate: bool,
+    ) -> PyResult<()> {
+        let us = u.floats("u")?;
+        let c = &self.inner;
+        fill_into(py, &mut out, |o| c.evaluate_into(us, o, extrapolate))
     }
 
     fn de_casteljau<'py>(
