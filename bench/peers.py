@@ -311,24 +311,16 @@ def bspline_builders(
 
     def knotwork_() -> Impl:
         curve = kw.BSpline(t, c, p)
-        if nu == 0:
-            return Impl(lambda: curve(u), lambda r: r, m)
-        return Impl(lambda: curve.derivatives(u, nu), lambda r: r[nu], m)
+        curve(u[:1], nu)  # makes the derivative curve it keeps, as scipy's set-up does
+        return Impl(lambda: curve(u, nu), lambda r: r, m)
 
     b["knotwork"] = knotwork_
 
     def knotwork_out() -> Impl:
-        import inspect
-
         curve = kw.BSpline(t, c, p)
-        fn = curve.__call__ if nu == 0 else curve.derivatives
-        if "out" not in inspect.signature(fn).parameters:
-            raise NotApplicable("no out= yet")
-        if nu == 0:
-            buf = np.empty((m, dim))
-            return Impl(lambda: curve(u, out=buf), lambda r: r, m)
-        buf = np.empty((nu + 1, m, dim))
-        return Impl(lambda: curve.derivatives(u, nu, out=buf), lambda r: r[nu], m)
+        buf = np.empty((m, dim))
+        curve(u[:1], nu)
+        return Impl(lambda: curve(u, nu, out=buf), lambda r: r, m)
 
     b["knotwork out="] = knotwork_out
 
@@ -413,6 +405,27 @@ def rhino_curve(t: np.ndarray, c: np.ndarray, p: int) -> Any:
     return nc
 
 
+def build_all_orders(case: Case) -> dict[str, Callable[[], Impl]]:
+    """Orders 0..nu at once: knotwork's ``derivatives`` (one basis pass, A3.2) against
+    scipy called once per order; the peers that return every order per point (geomdl,
+    rhino3dm) are timed by the single-order rows already."""
+    nu, order, m = (case.params[k] for k in ("nu", "order", "m"))
+    t, c = make_curve(100, 3, 3)
+    u = make_params(t[3], t[-1], m, order)
+    curve = kw.BSpline(t, c, 3)
+    buf = np.empty((nu + 1, m, 3))
+
+    def scipy_() -> Impl:
+        spl = scipy_interp.BSpline(t, c, 3)
+        return Impl(lambda: [spl(u, k) for k in range(nu + 1)], np.stack, m)
+
+    return {
+        "knotwork": lambda: Impl(lambda: curve.derivatives(u, nu), lambda r: r, m),
+        "knotwork out=": lambda: Impl(lambda: curve.derivatives(u, nu, out=buf), lambda r: r, m),
+        "scipy": scipy_,
+    }
+
+
 def build_eval(case: Case) -> dict[str, Callable[[], Impl]]:
     p, dim, order, m, cfg = (case.params[k] for k in ("degree", "dim", "order", "m", "cfg"))
     t, c = make_curve(100, dim, p)
@@ -426,10 +439,11 @@ def build_bezier(case: Case) -> dict[str, Callable[[], Impl]]:
     c = rng.uniform(-1, 1, (p + 1, 2))
     u = make_params(0.0, 1.0, m, "sorted")
     b = bspline_builders(bezier_knots(p), c, p, u, cfg)
-    # knotwork's own Bezier class (de Casteljau), not the B-spline path.
+    # knotwork's own Bezier class (scaled Bernstein form), not the B-spline path.
     curve = kw.Bezier(c)
+    buf = np.empty((m, 2))
     b["knotwork"] = lambda: Impl(lambda: curve(u), lambda r: r, m)
-    b.pop("knotwork out=")
+    b["knotwork out="] = lambda: Impl(lambda: curve(u, out=buf), lambda r: r, m)
 
     def dhermes() -> Impl:
         bz = bezier_mod.Curve(np.asfortranarray(c.T), degree=p)
@@ -651,9 +665,24 @@ def make_cases(cfg: Config) -> list[Case]:
                         f"derivative {nu}, {order}",
                         m,
                         "pt",
-                        8 * 3 * (nu + 1) + 8,  # knotwork writes orders 0..nu
+                        8 * 3 + 8,
                         build_eval,
                         dict(degree=3, dim=3, order=order, m=m, cfg=cfg, nu=nu),
+                    )
+                )
+    for nu in (1, 2):
+        for order in ("sorted", "random"):
+            for m in (small, large):
+                cases.append(
+                    Case(
+                        f"orders{nu}-d3-3d-{order}-{m}",
+                        "Derivatives (cubic, 3-D)",
+                        f"orders 0..{nu} at once, {order}",
+                        m,
+                        "pt",
+                        8 * 3 * (nu + 1) + 8,
+                        build_all_orders,
+                        dict(order=order, m=m, nu=nu),
                     )
                 )
     for p in (3, 10):
@@ -1251,10 +1280,10 @@ def main() -> int:
         "",
         "## How each library is called",
         "",
-        "- knotwork: `BSpline(t, c, p)(u)`, `.derivatives(u, k)[k]` (it computes orders 0..k), "
-        "`Bezier(c)(u)` (de Casteljau), `basis(t, p, u)`, `basis_sparse(t, p, u)`, "
-        "`.refine(x)`; interpolation and least squares through `BSpline.interpolate` / "
-        "`BSpline.fit` once they exist.",
+        "- knotwork: `BSpline(t, c, p)(u, nu)` (the derivative curve made once and kept, "
+        "as scipy's), `.derivatives(u, k)` for orders 0..k at once (against scipy once per "
+        "order), `Bezier(c)(u)` (scaled Bernstein form), `basis(t, p, u)`, "
+        "`basis_sparse(t, p, u)`, `.refine(x)`, `BSpline.interpolate`, `BSpline.fit`.",
         "- scipy: `BSpline(t, c, p)(u, nu)`, `BSpline.design_matrix` (`.toarray()` for dense), "
         "`scipy.interpolate.insert` once per knot, `make_interp_spline`, `make_lsq_spline`.",
         "- dhermes/bezier: `Curve(nodes, degree).evaluate_multi(u)`.",
