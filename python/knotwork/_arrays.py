@@ -18,15 +18,22 @@ from .errors import ControlPointError, DegreeError, KnotError, ParameterError, S
 Floats = NDArray[np.float64]
 
 
+_F64 = np.dtype(np.float64)
+
+
 def as_float_array(value: ArrayLike, argument: str, error: type[Exception]) -> Floats:
     """``value`` as a C-contiguous float64 array, or ``error`` naming ``argument``."""
+    # The common case first, in a few attribute reads (a call on a few points is
+    # otherwise dominated by these checks).
+    if type(value) is np.ndarray and value.dtype is _F64 and value.flags.c_contiguous:
+        return value
     try:
         array = np.asarray(value)
     except ValueError as exc:  # numpy refuses ragged nested sequences
         raise error(
             f"{argument} must be a rectangular array of numbers: rows have different lengths"
         ) from exc
-    if array.dtype == object:
+    if array.dtype.kind == "O":
         raise error(f"{argument} must be a rectangular array of numbers, got {value!r}")
     if array.dtype.kind not in "iuf":
         raise error(f"{argument} must hold real numbers, got dtype {array.dtype}")
@@ -57,8 +64,12 @@ def as_knots(value: ArrayLike) -> Floats:
 
 def as_params(value: ArrayLike, argument: str = "u") -> tuple[Floats, tuple[int, ...]]:
     """Parameters flattened to 1-d, with the shape to give back to the result."""
+    if type(value) is float:  # one point: skip the array checks
+        return np.array([value]), ()
     array = as_float_array(value, argument, ParameterError)
-    return np.ascontiguousarray(array.reshape(-1)), array.shape
+    if array.ndim == 1:
+        return array, array.shape
+    return array.reshape(-1), array.shape
 
 
 def as_degree(value: Any, argument: str = "degree") -> int:

@@ -38,6 +38,8 @@ def _shape_result(values: Floats, shape: tuple[int, ...], scalar: bool) -> Float
     """``(m, dim)`` results in the parameters' shape (``dim`` dropped for scalar curves)."""
     if scalar:
         return values.reshape(shape)
+    if len(shape) == 1:  # already (m, dim)
+        return values
     return values.reshape((*shape, values.shape[-1]))
 
 
