@@ -723,13 +723,14 @@ def test_bezier_derivative_and_end_tangents() -> None:
 def test_bezier_out_and_unsorted_parameters() -> None:
     # Parameters in any order, both halves of [0, 1] mixed (the kernel picks each
     # half's form per parameter), into a reused buffer: the Bernstein form's values.
-    u = np.random.default_rng(4).permutation(np.linspace(0, 1, 1001))
+    u = np.random.default_rng(4).permutation(np.linspace(0, 1, 5001))
     for points in (CUBIC, P5, np.random.default_rng(5).uniform(-1, 1, (11, 3))):
         curve = Bezier(points)
-        buffer = np.empty((len(u), np.shape(points)[1]))
+        buffer = np.full((len(u), np.shape(points)[1]), np.nan)
         assert curve(u, out=buffer) is buffer
         _close(buffer, _bernstein(points, u), atol=32 * EPS * np.max(np.abs(points)))
         np.testing.assert_array_equal(buffer[np.argsort(u)], curve(np.sort(u)))
+        np.testing.assert_array_equal(curve(u[:100]), buffer[:100])  # a small batch
 
 
 def test_bezier_reversed_is_the_same_curve_backwards() -> None:

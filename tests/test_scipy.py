@@ -270,6 +270,24 @@ def test_call_with_nu_and_out(p: int) -> None:
         np.testing.assert_array_equal(every, case.curve.derivatives(u, 3))
 
 
+@pytest.mark.parametrize("p", DEGREES)
+def test_large_batches(p: int) -> None:
+    """From 4096 points the result array is filled in place (and the core may run in
+    parallel): the same bits as small batches, scipy's values, every row written."""
+    for case in CASES[p][:8]:
+        rng = _rng(case)
+        u = np.concatenate([_params(case, rng), rng.uniform(*case.domain, 20_000)])
+        rng.shuffle(u)
+        got = case.curve(u)
+        _check(got, _ref(case, u), _tol(case, u, 0), case)
+        pieces = np.concatenate([case.curve(piece) for piece in np.array_split(u, 16)])
+        np.testing.assert_array_equal(got, pieces)
+        ders = case.curve.derivatives(u, 2)
+        for nu in range(3):
+            _check(ders[nu], _ref(case, u, nu), _tol(case, u, nu), (nu, case))
+        _check(case.curve(u, 1), ders[1], _tol(case, u, 1), case)  # another path
+
+
 def test_derivative_of_degree_zero_is_zero() -> None:
     for case in CASES[0]:
         u = _params(case, _rng(case))

@@ -43,6 +43,13 @@ def _shape_result(values: Floats, shape: tuple[int, ...], scalar: bool) -> Float
     return values.reshape((*shape, values.shape[-1]))
 
 
+# From this many parameters a result is allocated uninitialised (``np.empty``) and filled
+# in place, as an ``out=`` buffer is: the core's zeroed arrays cost one more pass over
+# the memory (about 1.3 ns a 2-D point at 1e6 points, more than the evaluation itself).
+# The core checks the parameters before it writes, and a failed call drops the array.
+_FILL_EMPTY_FROM = 4096
+
+
 def _evaluate(
     core: _core.BezierCore | _BSplineCore,
     u: ArrayLike,
@@ -52,10 +59,14 @@ def _evaluate(
 ) -> Floats:
     """The points of ``core`` at ``u``, in a new array or written into ``out``."""
     flat, shape = as_params(u)
+    dim = int(core.dim)
     if out is None:
-        return _shape_result(core.evaluate(flat, bool(extrapolate)), shape, scalar)
-    _check_out(out, shape if scalar else (*shape, int(core.dim)))
-    core.evaluate_into(flat, out.reshape(len(flat), int(core.dim)), bool(extrapolate))
+        if len(flat) < _FILL_EMPTY_FROM:
+            return _shape_result(core.evaluate(flat, bool(extrapolate)), shape, scalar)
+        out = np.empty(shape if scalar else (*shape, dim))
+    else:
+        _check_out(out, shape if scalar else (*shape, dim))
+    core.evaluate_into(flat, out.reshape(len(flat), dim), bool(extrapolate))
     return out
 
 
@@ -479,9 +490,12 @@ class BSpline(GeometryMixin, SplineToolbox):
         k = as_count(order, "order")
         dims = shape if self._scalar else (*shape, self.dim)
         if out is None:
-            values = self._core.derivatives(flat, k, bool(extrapolate))
-            return values.reshape((k + 1, *dims))
-        _check_out(out, (k + 1, *dims))
+            if len(flat) < _FILL_EMPTY_FROM:
+                values = self._core.derivatives(flat, k, bool(extrapolate))
+                return values.reshape((k + 1, *dims))
+            out = np.empty((k + 1, *dims))
+        else:
+            _check_out(out, (k + 1, *dims))
         self._core.derivatives_into(
             flat, k, out.reshape(k + 1, len(flat), self.dim), bool(extrapolate)
         )
