@@ -21,6 +21,8 @@ use crate::knots::SpanCursor;
 pub(crate) const MAX_POLY_DEGREE: usize = 3;
 /// Highest dimension with a specialised kernel.
 const MAX_FIXED_DIM: usize = 4;
+/// Parameters whose spans are looked up together before they are evaluated.
+const LOOKUP_BLOCK: usize = 64;
 /// Coefficients of one span in the specialised kernels.
 const BLOCK: usize = (MAX_POLY_DEGREE + 1) * MAX_FIXED_DIM;
 
@@ -246,27 +248,46 @@ impl PolyForm {
         wrap: &impl Fn(f64) -> f64,
     ) {
         // Sorted parameters walk from span to span; others go straight to the buckets
-        // (trying the previous span first would mispredict nearly every time).
-        let sorted = us.windows(2).fold(true, |acc, w| acc & (w[0] <= w[1]));
-        let mut last = self.lookup.first;
-        for (&u, o) in us.iter().zip(out.chunks_exact_mut(D)) {
-            let u = wrap(u);
-            let idx = if sorted {
-                self.locate(u, &mut last)
-            } else {
-                self.lookup.find(&self.ends, u)
-            };
-            let sp = &self.spans[idx];
-            let s = (u - sp.mid) * sp.inv_h;
-            let mut acc = [0.0; D];
-            acc.copy_from_slice(&sp.c[P * D..(P + 1) * D]);
-            for j in (0..P).rev() {
-                for (a, &c) in acc.iter_mut().zip(&sp.c[j * D..(j + 1) * D]) {
-                    *a = *a * s + c;
-                }
+        // (trying the previous span first would mispredict nearly every time), a block
+        // of lookups first and then their evaluations, so that the lookups' dependent
+        // loads overlap instead of waiting on each point's Horner chain.
+        if us.windows(2).fold(true, |acc, w| acc & (w[0] <= w[1])) {
+            let mut last = self.lookup.first;
+            for (&u, o) in us.iter().zip(out.chunks_exact_mut(D)) {
+                let u = wrap(u);
+                self.horner::<P, D>(self.locate(u, &mut last), u, o);
             }
-            o.copy_from_slice(&acc);
+            return;
         }
+        let mut idx = [0u32; LOOKUP_BLOCK];
+        let mut w = [0.0; LOOKUP_BLOCK];
+        for (ub, ob) in us
+            .chunks(LOOKUP_BLOCK)
+            .zip(out.chunks_mut(LOOKUP_BLOCK * D))
+        {
+            for ((i, wu), &u) in idx.iter_mut().zip(w.iter_mut()).zip(ub) {
+                *wu = wrap(u);
+                *i = self.lookup.find(&self.ends, *wu) as u32;
+            }
+            for ((&i, &u), o) in idx.iter().zip(&w).zip(ob.chunks_exact_mut(D)) {
+                self.horner::<P, D>(i as usize, u, o);
+            }
+        }
+    }
+
+    /// The point at `u` from span `idx`'s power form, into `o`.
+    #[inline(always)]
+    fn horner<const P: usize, const D: usize>(&self, idx: usize, u: f64, o: &mut [f64]) {
+        let sp = &self.spans[idx];
+        let s = (u - sp.mid) * sp.inv_h;
+        let mut acc = [0.0; D];
+        acc.copy_from_slice(&sp.c[P * D..(P + 1) * D]);
+        for j in (0..P).rev() {
+            for (a, &c) in acc.iter_mut().zip(&sp.c[j * D..(j + 1) * D]) {
+                *a = *a * s + c;
+            }
+        }
+        o.copy_from_slice(&acc);
     }
 
     fn eval_any(&self, knots: &[f64], us: &[f64], out: &mut [f64], wrap: &impl Fn(f64) -> f64) {
@@ -328,6 +349,11 @@ mod tests {
                 for (x, y) in fast.iter().zip(&slow) {
                     assert!((x - y).abs() <= 1e-13 * 2.0, "p={p} d={d}: {x} vs {y}");
                 }
+                // The batch above is unsorted (block lookups); its sorted head walks the
+                // spans instead, to the same bits.
+                let mut walked = vec![0.0; 301 * d];
+                PolyForm::new(&c).evaluate(c.knots().values(), &us[..301], &mut walked, |x| x);
+                assert_eq!(walked, fast[..301 * d], "p={p} d={d}");
                 let order = p.min(3);
                 let mut fd = vec![0.0; (order + 1) * us.len() * d];
                 c.derivatives_into(&us, order, &mut fd, false).unwrap();

@@ -88,25 +88,60 @@ impl SegmentForm {
 
     /// Evaluates every `u` (already wrapped / checked) into `out` (`us.len() * dim`).
     pub(crate) fn evaluate(&self, us: &[f64], out: &mut [f64], wrap: impl Fn(f64) -> f64) {
+        match self.dim {
+            1 => self.eval_dim::<1>(us, out, &wrap),
+            2 => self.eval_dim::<2>(us, out, &wrap),
+            3 => self.eval_dim::<3>(us, out, &wrap),
+            4 => self.eval_dim::<4>(us, out, &wrap),
+            _ => self.eval_any(us, out, &wrap),
+        }
+    }
+
+    /// The local parameter of `u` in its span and where that span's rows start.
+    #[inline(always)]
+    fn locate(&self, u: f64) -> (f64, usize) {
+        let idx = self.lookup.find(&self.ends, u);
+        (
+            (u - self.starts[idx]) * self.inv_h[idx],
+            idx * (self.degree + 1) * self.dim,
+        )
+    }
+
+    /// [`Self::evaluate`] for `D` coordinates. Horner in `s / (1 - s)` from the last
+    /// row, or in `(1 - s) / s` from the first: the ratio by min/max and the direction
+    /// by a select, so that parameters in random order meet no unpredictable branch.
+    #[inline(always)]
+    fn eval_dim<const D: usize>(&self, us: &[f64], out: &mut [f64], wrap: &impl Fn(f64) -> f64) {
+        let p = self.degree;
+        for (&u, o) in us.iter().zip(out.chunks_exact_mut(D)) {
+            let (s, base) = self.locate(wrap(u));
+            let rows = &self.scaled[base..base + (p + 1) * D];
+            let (ratio, scale, mut i, step) = ratios(s, p);
+            let mut acc = [0.0; D];
+            acc.copy_from_slice(&rows[i * D..(i + 1) * D]);
+            for _ in 0..p {
+                i = i.wrapping_add_signed(step);
+                for (a, &r) in acc.iter_mut().zip(&rows[i * D..(i + 1) * D]) {
+                    *a = *a * ratio + r;
+                }
+            }
+            for (oc, a) in o.iter_mut().zip(acc) {
+                *oc = a * scale;
+            }
+        }
+    }
+
+    /// [`Self::eval_dim`] for any dimension.
+    fn eval_any(&self, us: &[f64], out: &mut [f64], wrap: &impl Fn(f64) -> f64) {
         let (p, d) = (self.degree, self.dim);
-        let q = p + 1;
         for (&u, o) in us.iter().zip(out.chunks_exact_mut(d)) {
-            let u = wrap(u);
-            let idx = self.lookup.find(&self.ends, u);
-            let s = (u - self.starts[idx]) * self.inv_h[idx];
-            let rows = &self.scaled[idx * q * d..(idx + 1) * q * d];
-            // Horner in s / (1 - s) from the last point, or (1 - s) / s from the first.
-            let (ratio, scale, forward) = if s <= 0.5 {
-                (s / (1.0 - s), ipow(1.0 - s, p), false)
-            } else {
-                ((1.0 - s) / s, ipow(s, p), true)
-            };
-            let row = |i: usize| &rows[i * d..(i + 1) * d];
-            let first = if forward { 0 } else { p };
-            o.copy_from_slice(row(first));
-            for step in 1..=p {
-                let i = if forward { step } else { p - step };
-                for (oc, &r) in o.iter_mut().zip(row(i)) {
+            let (s, base) = self.locate(wrap(u));
+            let rows = &self.scaled[base..base + (p + 1) * d];
+            let (ratio, scale, mut i, step) = ratios(s, p);
+            o.copy_from_slice(&rows[i * d..(i + 1) * d]);
+            for _ in 0..p {
+                i = i.wrapping_add_signed(step);
+                for (oc, &r) in o.iter_mut().zip(&rows[i * d..(i + 1) * d]) {
                     *oc = *oc * ratio + r;
                 }
             }
@@ -115,6 +150,20 @@ impl SegmentForm {
             }
         }
     }
+}
+
+/// For local parameter `s` in `[0, 1]`: Horner's ratio (at most 1), the power that
+/// scales the sum, the first row and the step between rows (Schumaker & Volk, as in
+/// `crate::bezier`): `s / (1 - s)` from row `p` down for `s <= 1/2`, `(1 - s) / s` from
+/// row 0 up above.
+#[inline(always)]
+fn ratios(s: f64, p: usize) -> (f64, f64, usize, isize) {
+    let t = 1.0 - s;
+    let (num, den) = (s.min(t), s.max(t));
+    let upper = s > 0.5;
+    let first = if upper { 0 } else { p };
+    let step = if upper { 1 } else { -1 };
+    (num / den, ipow(den, p), first, step)
 }
 
 #[cfg(test)]
