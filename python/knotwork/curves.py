@@ -8,7 +8,7 @@ curves), a scalar ``u`` to ``(dim,)``.
 
 from __future__ import annotations
 
-from typing import Any, NamedTuple
+from typing import Any, NamedTuple, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -68,6 +68,21 @@ def _evaluate(
         _check_out(out, shape if scalar else (*shape, dim))
     core.evaluate_into(flat, out.reshape(len(flat), dim), bool(extrapolate))
     return out
+
+
+_Curve = TypeVar("_Curve", "Bezier", "BSpline")
+
+
+def _call(curve: _Curve, u: ArrayLike, nu: int, extrapolate: bool, out: Floats | None) -> Floats:
+    """``curve(u, nu)``: the points, or the values of the ``nu``-th derivative curve
+    (made on first use and kept in ``curve._derived``; the curve is immutable)."""
+    k = as_count(nu, "nu")
+    if k == 0:
+        return _evaluate(curve._core, u, curve._scalar, extrapolate, out)
+    derived = curve._derived.get(k)
+    if derived is None:
+        derived = curve._derived[k] = curve.derivative(k)
+    return derived(u, extrapolate=extrapolate, out=out)
 
 
 def _fmt(x: float) -> str:
@@ -153,12 +168,7 @@ class Bezier(GeometryMixin):
         >>> b(0.5).tolist(), b(0.5, 1).tolist(), b(0.5, 2).tolist()
         ([1.25, 1.0], [3.0, 0.0], [2.0, -8.0])
         """
-        k = as_count(nu, "nu")
-        if k == 0:
-            return _evaluate(self._core, u, self._scalar, extrapolate, out)
-        if k not in self._derived:
-            self._derived[k] = self.derivative(k)
-        return self._derived[k](u, extrapolate=extrapolate, out=out)
+        return _call(self, u, nu, extrapolate, out)
 
     def de_casteljau(self, u: float, *, extrapolate: bool = False) -> list[Floats]:
         """Every level of de Casteljau's construction at ``u``.
@@ -459,12 +469,7 @@ class BSpline(GeometryMixin, SplineToolbox):
         >>> c(0.0, 1).tolist(), c(0.0, 2).tolist()
         ([2.0, 4.0], [2.0, -8.0])
         """
-        k = as_count(nu, "nu")
-        if k == 0:
-            return _evaluate(self._core, u, self._scalar, extrapolate, out)
-        if k not in self._derived:
-            self._derived[k] = self.derivative(k)
-        return self._derived[k](u, extrapolate=extrapolate, out=out)
+        return _call(self, u, nu, extrapolate, out)
 
     def derivatives(
         self,
