@@ -1,5 +1,5 @@
-//! Bezier evaluation (de Casteljau) without Python: 2-D curves of degree 3 and 10 at
-//! 1e3 and 1e6 parameters of `[0, 1]`, on one thread.
+//! Bezier evaluation (the scaled Bernstein form, four parameters in step) without Python:
+//! 2-D curves of degree 3 and 10 at 1e3 and 1e6 parameters of `[0, 1]`, on one thread.
 //!
 //! `cargo bench -p knotwork --bench bezier` (quick sample sizes; see `eval.rs`).
 
