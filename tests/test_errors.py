@@ -42,12 +42,18 @@ CLOSED = kw.BSpline.closed([[0, 0], [1, 0], [1, 1], [0, 1]], 3)
 # A minimal valid B-spline in the save format.
 GOOD = '"degree": 1, "knots": [0, 0, 1, 1], "control_points": [[0], [1]]'
 
-# The tail of every out-of-domain message: it names the way out.
+# The tail of an out-of-domain message from a call that takes ``extrapolate``: it names
+# the way out (a call without one says nothing of it).
 EXTRAP = r" \(pass extrapolate=True to evaluate outside\)"
 
 
 def _u_outside(value: str, start: str, end: str) -> str:
     return rf"^u must lie in the domain \[{start}, {end}\], got u = {value}{EXTRAP}$"
+
+
+def _u_outside_only(value: str, start: str, end: str) -> str:
+    """The message of a call that has no ``extrapolate``."""
+    return rf"^u must lie in the domain \[{start}, {end}\], got u = {value}$"
 
 
 def _knot_count(n: int, p: int, got: int) -> str:
@@ -246,20 +252,24 @@ CASES = [
                  id="bezier-u-just-below"),
     pytest.param(lambda: CURVE.derivatives(-1, 1), DomainError, _u_outside("-1", "0", "2"),
                  id="derivatives-u-below"),
-    pytest.param(lambda: CURVE.de_boor(3), DomainError, _u_outside("3", "0", "2"),
+    pytest.param(lambda: CURVE.de_boor(3), DomainError, _u_outside_only("3", "0", "2"),
                  id="de-boor-u-above"),
-    pytest.param(lambda: kw.basis(K9, 3, -1), DomainError, _u_outside("-1", "0", "2"),
+    pytest.param(lambda: kw.basis(K9, 3, -1), DomainError, _u_outside_only("-1", "0", "2"),
                  id="basis-u-below"),
     pytest.param(lambda: kw.basis_derivatives(K9, 3, [0, 3], 1), DomainError,
-                 _u_outside("3", "0", "2"), id="basis-derivatives-u-above"),
+                 _u_outside_only("3", "0", "2"), id="basis-derivatives-u-above"),
     pytest.param(lambda: kw.basis_sparse(K9, 3, [0.5, 5]), DomainError,
-                 _u_outside("5", "0", "2"), id="basis-sparse-u-above"),
+                 _u_outside_only("5", "0", "2"), id="basis-sparse-u-above"),
     pytest.param(lambda: kw.basis_function(K9, 3, 0, 7), DomainError,
-                 _u_outside("7", "0", "2"), id="basis-function-u-above"),
+                 _u_outside_only("7", "0", "2"), id="basis-function-u-above"),
     pytest.param(lambda: kw.basis_triangle(K9, 3, -0.25), DomainError,
-                 _u_outside(r"-0\.25", "0", "2"), id="triangle-u-below"),
-    pytest.param(lambda: KV.span(2.5, 3), DomainError, _u_outside(r"2\.5", "0", "2"),
+                 _u_outside_only(r"-0\.25", "0", "2"), id="triangle-u-below"),
+    pytest.param(lambda: KV.span(2.5, 3), DomainError, _u_outside_only(r"2\.5", "0", "2"),
                  id="span-u-above"),
+    pytest.param(lambda: CURVE.tangent(2.5), DomainError, _u_outside_only(r"2\.5", "0", "2"),
+                 id="tangent-u-above"),
+    pytest.param(lambda: kw.NURBS.from_bspline(CURVE)(2.5), DomainError,
+                 _u_outside(r"2\.5", "0", "2"), id="nurbs-u-above"),
     pytest.param(lambda: CURVE(NAN), ParameterError, r"^u must be finite: u\[0\] = NaN$",
                  id="u-nan"),
     pytest.param(lambda: CURVE([0.5, INF]), ParameterError, r"^u must be finite: u\[1\] = inf$",
@@ -281,9 +291,9 @@ CASES = [
     pytest.param(lambda: BEZ.split([0.5]), ShapeError,
                  r"^u must be a scalar, got an array of shape \(1,\)$", id="split-u-array"),
     # --- Bezier split and de Casteljau ---
-    pytest.param(lambda: BEZ.split(1.5), DomainError, _u_outside(r"1\.5", "0", "1"),
+    pytest.param(lambda: BEZ.split(1.5), DomainError, _u_outside_only(r"1\.5", "0", "1"),
                  id="split-above-1"),
-    pytest.param(lambda: BEZ.split(-0.5), DomainError, _u_outside(r"-0\.5", "0", "1"),
+    pytest.param(lambda: BEZ.split(-0.5), DomainError, _u_outside_only(r"-0\.5", "0", "1"),
                  id="split-below-0"),
     pytest.param(lambda: BEZ.split(NAN), ParameterError, r"^u must be finite: u\[0\] = NaN$",
                  id="split-nan"),

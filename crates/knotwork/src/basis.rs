@@ -376,6 +376,7 @@ pub(crate) fn check_params(us: &[f64], a: f64, b: f64) -> Result<()> {
                 u,
                 start: a,
                 end: b,
+                extrapolable: false,
             });
         }
     }

@@ -142,6 +142,8 @@ pub enum Error {
         start: f64,
         /// Domain end.
         end: f64,
+        /// Whether the call that failed takes `extrapolate` (the message then names it).
+        extrapolable: bool,
     },
     /// A basis index outside `0 .. n_basis`.
     IndexOutOfRange {
@@ -169,6 +171,28 @@ pub enum Error {
 }
 
 impl Error {
+    /// This error as raised by a call that takes `extrapolate` (`offered`) or not: an
+    /// out-of-domain parameter's message names the way out only where there is one.
+    /// Other errors are unchanged.
+    pub fn offering_extrapolation(self, offered: bool) -> Error {
+        match self {
+            Error::OutOfDomain {
+                argument,
+                u,
+                start,
+                end,
+                ..
+            } => Error::OutOfDomain {
+                argument,
+                u,
+                start,
+                end,
+                extrapolable: offered,
+            },
+            other => other,
+        }
+    }
+
     /// The class of this error (the Python exception it becomes).
     pub fn kind(&self) -> ErrorKind {
         match self {
@@ -294,11 +318,17 @@ impl fmt::Display for Error {
                 u,
                 start,
                 end,
-            } => write!(
-                f,
-                "{argument} must lie in the domain [{start}, {end}], got {argument} = {u} \
-                 (pass extrapolate=True to evaluate outside)"
-            ),
+                extrapolable,
+            } => {
+                write!(
+                    f,
+                    "{argument} must lie in the domain [{start}, {end}], got {argument} = {u}"
+                )?;
+                if *extrapolable {
+                    write!(f, " (pass extrapolate=True to evaluate outside)")?;
+                }
+                Ok(())
+            }
             Error::IndexOutOfRange {
                 argument,
                 index,

@@ -263,6 +263,7 @@ pub(crate) fn check_in(argument: &'static str, u: f64, a: f64, b: f64) -> Result
             u,
             start: a,
             end: b,
+            extrapolable: false,
         });
     }
     Ok(())

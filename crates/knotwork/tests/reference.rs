@@ -767,6 +767,13 @@ fn errors_domain_and_index() {
         curve.knots().span(-1.0, 1),
         Err(Error::OutOfDomain { u, start, end, .. }) if u == -1.0 && start == 0.0 && end == 3.0
     ));
+    // A call without `extrapolate` does not offer it.
+    check_error(
+        curve.knots().span(-1.0, 1).unwrap_err(),
+        ErrorKind::Domain,
+        "DomainError",
+        "u must lie in the domain [0, 3], got u = -1",
+    );
     check_error(
         basis::one(&ex_2_2_knots(), 2, 8, 2.5).unwrap_err(),
         ErrorKind::Parameter,

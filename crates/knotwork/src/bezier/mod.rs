@@ -67,7 +67,7 @@ impl Bezier {
     /// Evaluates at every `u` into `out` (`us.len() * dim`, row-major). `u` must lie in
     /// `[0, 1]` unless `extrapolate` (the polynomial continues outside).
     pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], extrapolate: bool) -> Result<()> {
-        check_parameters(us, extrapolate)?;
+        check_parameters(us, extrapolate).map_err(|e| e.offering_extrapolation(true))?;
         crate::basis::check_len("out", out.len(), us.len() * self.dim)?;
         let d = self.dim;
         let inside = !extrapolate || crate::basis::within(us, 0.0, 1.0);
@@ -108,7 +108,7 @@ impl Bezier {
     /// polygon, level `n` the single point `P(u)` (the notes draw these at
     /// `u = 0.25, 0.5, 0.75`). `u` must lie in `[0, 1]` unless `extrapolate`.
     pub fn de_casteljau(&self, u: f64, extrapolate: bool) -> Result<Vec<Vec<f64>>> {
-        check_parameters(&[u], extrapolate)?;
+        check_parameters(&[u], extrapolate).map_err(|e| e.offering_extrapolation(true))?;
         let d = self.dim;
         let mut levels = vec![self.control.clone()];
         for level in 1..self.n_control() {

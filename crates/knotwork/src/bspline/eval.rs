@@ -84,7 +84,8 @@ impl BSpline {
     /// domain is an error unless `extrapolate` (the end spans' polynomials continue);
     /// a closed curve wraps any `u`. On error `out` is untouched.
     pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], extrapolate: bool) -> Result<()> {
-        self.check_parameters(us, extrapolate)?;
+        self.check_parameters(us, extrapolate)
+            .map_err(|e| e.offering_extrapolation(true))?;
         check_len("out", out.len(), us.len() * self.dim)?;
         let d = self.dim;
         if self.use_poly_form(us.len()) {
@@ -156,7 +157,8 @@ impl BSpline {
         out: &mut [f64],
         extrapolate: bool,
     ) -> Result<()> {
-        self.check_parameters(us, extrapolate)?;
+        self.check_parameters(us, extrapolate)
+            .map_err(|e| e.offering_extrapolation(true))?;
         check_len("out", out.len(), (order + 1) * us.len() * self.dim)?;
         if self.use_poly_form(us.len()) && !us.is_empty() {
             return self.poly_derivatives(us, order, out);

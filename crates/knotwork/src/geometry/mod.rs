@@ -103,7 +103,9 @@ impl ParamCurve for BSpline {
     }
 
     fn eval_derivatives(&self, us: &[f64], order: usize, out: &mut [f64]) -> Result<()> {
+        // The geometric queries take no `extrapolate`.
         self.derivatives_into(us, order, out, false)
+            .map_err(|e| e.offering_extrapolation(false))
     }
 
     /// The Bezier segments of [`BSpline::to_beziers`] (The NURBS Book, A5.6).
