@@ -32,7 +32,8 @@ pub(crate) fn ipow(x: f64, n: usize) -> f64 {
     acc
 }
 
-/// `x^n` for each lane, as [`ipow`].
+/// `x^n` for each lane, as [`ipow`]: the lanes step together, so the multiplies
+/// vectorise (mapping `ipow` over the lanes does not; cubic evaluation was 25% slower).
 #[inline(always)]
 fn ipow_lanes(x: [f64; LANES], n: usize) -> [f64; LANES] {
     let (mut base, mut e, mut acc) = (x, n, [1.0; LANES]);
