@@ -197,10 +197,23 @@ def test_derivatives_match_finite_differences() -> None:
     np.testing.assert_array_equal(d[0], c(u))
     assert np.max(np.abs(d[4])) > 1  # not zero above the degree
     assert c.derivatives(0.5, 2).shape == (3, 2)
-    # c(u, nu) is the nu-th of them (the finite differences above vouch for it).
+    # c(u, nu) is the nu-th of them (the finite differences above vouch for it), and
+    # out= receives the same values.
     for nu in range(order + 1):
         np.testing.assert_array_equal(c(u, nu), d[nu])
+        buffer = np.full((5, 2), np.nan)
+        assert c(u, nu, out=buffer) is buffer
+        np.testing.assert_array_equal(buffer, d[nu])
     assert c(0.5, 1).shape == (2,)
+    every = np.full((order + 1, 5, 2), np.nan)
+    assert c.derivatives(u, order, out=every) is every
+    np.testing.assert_array_equal(every, d)
+    # A large batch is filled in place (by the power form, another rounding): the values
+    # of a small one.
+    many = np.linspace(0.0, 3.0, 5001)
+    np.testing.assert_allclose(c(many)[::1000], c(many[::1000]), rtol=0, atol=1e-13)
+    big, small = c.derivatives(many, 2)[:, ::1000], c.derivatives(many[::1000], 2)
+    np.testing.assert_allclose(big, small, rtol=1e-13, atol=1e-12)
 
 
 def test_equal_weights_are_the_bspline() -> None:

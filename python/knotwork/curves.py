@@ -26,48 +26,13 @@ from ._arrays import (
     frozen,
 )
 from ._core import BSplineCore as _BSplineCore
+from ._evaluation import derivatives, points
 from ._geometry import GeometryMixin
 from ._toolbox import SplineToolbox
-from .errors import ControlPointError, ShapeError
+from .errors import ControlPointError
 from .knots import KnotsLike, KnotVector
 
 __all__ = ["BSpline", "Bezier", "DeBoorNet"]
-
-
-def _shape_result(values: Floats, shape: tuple[int, ...], scalar: bool) -> Floats:
-    """``(m, dim)`` results in the parameters' shape (``dim`` dropped for scalar curves)."""
-    if scalar:
-        return values.reshape(shape)
-    if len(shape) == 1:  # already (m, dim)
-        return values
-    return values.reshape((*shape, values.shape[-1]))
-
-
-# From this many parameters a result is allocated uninitialised (``np.empty``) and filled
-# in place, as an ``out=`` buffer is: the core's zeroed arrays cost one more pass over
-# the memory (about 1.3 ns a 2-D point at 1e6 points, more than the evaluation itself).
-# The core checks the parameters before it writes, and a failed call drops the array.
-_FILL_EMPTY_FROM = 4096
-
-
-def _evaluate(
-    core: _core.BezierCore | _BSplineCore,
-    u: ArrayLike,
-    scalar: bool,
-    extrapolate: bool,
-    out: Floats | None,
-) -> Floats:
-    """The points of ``core`` at ``u``, in a new array or written into ``out``."""
-    flat, shape = as_params(u)
-    dim = int(core.dim)
-    if out is None:
-        if len(flat) < _FILL_EMPTY_FROM:
-            return _shape_result(core.evaluate(flat, bool(extrapolate)), shape, scalar)
-        out = np.empty(shape if scalar else (*shape, dim))
-    else:
-        _check_out(out, shape if scalar else (*shape, dim))
-    core.evaluate_into(flat, out.reshape(len(flat), dim), bool(extrapolate))
-    return out
 
 
 _Curve = TypeVar("_Curve", "Bezier", "BSpline")
@@ -78,7 +43,7 @@ def _call(curve: _Curve, u: ArrayLike, nu: int, extrapolate: bool, out: Floats |
     (made on first use and kept in ``curve._derived``; the curve is immutable)."""
     k = as_count(nu, "nu")
     if k == 0:
-        return _evaluate(curve._core, u, curve._scalar, extrapolate, out)
+        return points(curve._core, u, curve._scalar, extrapolate, out)
     derived = curve._derived.get(k)
     if derived is None:
         derived = curve._derived[k] = curve.derivative(k)
@@ -92,8 +57,10 @@ def _fmt(x: float) -> str:
 class Bezier(GeometryMixin):
     """A Bezier curve ``P(u) = sum_i B_{n,i}(u) p_i`` on ``[0, 1]``, any degree and dimension.
 
-    Evaluated by de Casteljau's algorithm, which uses only convex combinations and so
-    stays accurate and finite at any degree (no ``n!``).
+    Evaluated by Horner's rule on the Bernstein form scaled by ``C(n, i)`` (Schumaker &
+    Volk), whose terms are all positive multiples of the control points, up to degree 200,
+    and by de Casteljau's convex combinations above: accurate and finite at any degree
+    (no ``n!``).
 
     Parameters
     ----------
@@ -491,20 +458,7 @@ class BSpline(GeometryMixin, SplineToolbox):
         >>> c.derivatives(0.0, 2).tolist()
         [[0.0, 0.0], [2.0, 4.0], [2.0, -8.0]]
         """
-        flat, shape = as_params(u)
-        k = as_count(order, "order")
-        dims = shape if self._scalar else (*shape, self.dim)
-        if out is None:
-            if len(flat) < _FILL_EMPTY_FROM:
-                values = self._core.derivatives(flat, k, bool(extrapolate))
-                return values.reshape((k + 1, *dims))
-            out = np.empty((k + 1, *dims))
-        else:
-            _check_out(out, (k + 1, *dims))
-        self._core.derivatives_into(
-            flat, k, out.reshape(k + 1, len(flat), self.dim), bool(extrapolate)
-        )
-        return out
+        return derivatives(self._core, u, order, self._scalar, extrapolate, out)
 
     def derivative(self, order: int = 1) -> BSpline:
         """The ``order``-th derivative as a B-spline of degree ``degree - order``.
@@ -637,16 +591,6 @@ class BSpline(GeometryMixin, SplineToolbox):
         from ._svg import curve_svg
 
         return curve_svg(self)
-
-
-def _check_out(out: Any, shape: tuple[int, ...]) -> None:
-    """``out`` must be a writeable C-contiguous float64 array of ``shape``."""
-    if not isinstance(out, np.ndarray) or out.dtype != np.float64:
-        raise ShapeError(f"out must be a float64 numpy array, got {type(out).__name__}")
-    if out.shape != shape:
-        raise ShapeError(f"out must have shape {shape}, got {out.shape}")
-    if not (out.flags.c_contiguous and out.flags.writeable):
-        raise ShapeError("out must be C-contiguous and writeable")
 
 
 def _rebuild_bspline(

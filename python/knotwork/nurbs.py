@@ -27,6 +27,7 @@ from ._arrays import (
     frozen,
 )
 from ._core import NURBSCore as _NURBSCore
+from ._evaluation import check_out, derivatives, points
 from ._geometry import GeometryMixin
 from ._toolbox import SplineToolbox
 from .curves import BSpline
@@ -336,12 +337,21 @@ class NURBS(GeometryMixin, SplineToolbox):
 
     # --- evaluation ---------------------------------------------------------------------
 
-    def __call__(self, u: ArrayLike, nu: int = 0, *, extrapolate: bool = False) -> Floats:
+    def __call__(
+        self,
+        u: ArrayLike,
+        nu: int = 0,
+        *,
+        extrapolate: bool = False,
+        out: Floats | None = None,
+    ) -> Floats:
         """The points at ``u`` (A4.1): ``u.shape + (dim,)``, ``(dim,)`` for a scalar ``u``;
         with ``nu > 0`` the ``nu``-th derivatives there (:meth:`derivatives`' last order).
 
         Outside the domain raises :class:`~knotwork.DomainError` unless
         ``extrapolate=True``; there the denominator may vanish, which is an error too.
+        ``out``, a C-contiguous writeable float64 array of the result's shape, receives
+        the values instead of a new array (and is returned).
 
         Examples
         --------
@@ -353,20 +363,30 @@ class NURBS(GeometryMixin, SplineToolbox):
         True
         """
         k = as_count(nu, "nu")
-        if k > 0:
-            return np.ascontiguousarray(self.derivatives(u, k, extrapolate=extrapolate)[k])
-        flat, shape = as_params(u)
-        values = self._core.evaluate(flat, bool(extrapolate))
-        if self._scalar:
-            return values.reshape(shape)
-        return values.reshape((*shape, values.shape[-1]))
+        if k == 0:
+            return points(self._core, u, self._scalar, extrapolate, out)
+        values = self.derivatives(u, k, extrapolate=extrapolate)[k]
+        if out is None:
+            return np.ascontiguousarray(values)
+        check_out(out, values.shape)
+        out[...] = values
+        return out
 
-    def derivatives(self, u: ArrayLike, order: int, *, extrapolate: bool = False) -> Floats:
+    def derivatives(
+        self,
+        u: ArrayLike,
+        order: int,
+        *,
+        extrapolate: bool = False,
+        out: Floats | None = None,
+    ) -> Floats:
         """The point and its derivatives up to ``order`` (The NURBS Book, A4.2).
 
         ``C^(k) = (A^(k) - sum_{i=1..k} C(k, i) w^(i) C^(k-i)) / w`` from the derivatives
-        of the homogeneous curve ``(A, w)``. Returns ``(order + 1,) + u.shape + (dim,)``.
-        Derivatives above the degree do not vanish for a rational curve.
+        of the homogeneous curve ``(A, w)``. Returns ``(order + 1,) + u.shape + (dim,)``;
+        ``out``, a C-contiguous writeable float64 array of that shape, receives them
+        instead of a new array (and is returned). Derivatives above the degree do not
+        vanish for a rational curve.
 
         Examples
         --------
@@ -377,12 +397,7 @@ class NURBS(GeometryMixin, SplineToolbox):
         >>> bool(abs(p @ d1) < 1e-15)
         True
         """
-        flat, shape = as_params(u)
-        k = as_count(order, "order")
-        out = self._core.derivatives(flat, k, bool(extrapolate))
-        if self._scalar:
-            return out.reshape((k + 1, *shape))
-        return out.reshape((k + 1, *shape, out.shape[-1]))
+        return derivatives(self._core, u, order, self._scalar, extrapolate, out)
 
     # --- the toolbox (the rest is SplineToolbox's) -------------------------------------
 

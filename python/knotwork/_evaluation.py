@@ -1,0 +1,92 @@
+"""Evaluation calls shared by the curve classes: parameters in, points (or derivatives)
+out, in a new array or in the caller's ``out=`` buffer."""
+
+from __future__ import annotations
+
+from typing import Any, Protocol
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ._arrays import Floats, as_count, as_params
+from .errors import ShapeError
+
+# From this many parameters a result is allocated uninitialised (``np.empty``) and filled
+# in place, as an ``out=`` buffer is: the core's zeroed arrays cost one more pass over
+# the memory (about 1.3 ns a 2-D point at 1e6 points, more than the evaluation itself).
+# The core checks the parameters before it writes, and a failed call drops the array.
+FILL_EMPTY_FROM = 4096
+
+
+class PointCore(Protocol):
+    """A core curve that evaluates points (``BezierCore``, ``BSplineCore``, ``NURBSCore``)."""
+
+    @property
+    def dim(self) -> int: ...
+    def evaluate(self, u: Floats, extrapolate: bool) -> Floats: ...
+    def evaluate_into(self, u: Floats, out: Floats, extrapolate: bool) -> None: ...
+
+
+class DerivativeCore(PointCore, Protocol):
+    """A core curve that also evaluates derivatives (``BSplineCore``, ``NURBSCore``)."""
+
+    def derivatives(self, u: Floats, order: int, extrapolate: bool) -> Floats: ...
+    def derivatives_into(self, u: Floats, order: int, out: Floats, extrapolate: bool) -> None: ...
+
+
+def check_out(out: Any, shape: tuple[int, ...]) -> None:
+    """``out`` must be a writeable C-contiguous float64 array of ``shape``."""
+    if not isinstance(out, np.ndarray) or out.dtype != np.float64:
+        raise ShapeError(f"out must be a float64 numpy array, got {type(out).__name__}")
+    if out.shape != shape:
+        raise ShapeError(f"out must have shape {shape}, got {out.shape}")
+    if not (out.flags.c_contiguous and out.flags.writeable):
+        raise ShapeError("out must be C-contiguous and writeable")
+
+
+def shape_result(values: Floats, shape: tuple[int, ...], scalar: bool) -> Floats:
+    """``(m, dim)`` results in the parameters' shape (``dim`` dropped for scalar curves)."""
+    if scalar:
+        return values.reshape(shape)
+    if len(shape) == 1:  # already (m, dim)
+        return values
+    return values.reshape((*shape, values.shape[-1]))
+
+
+def points(
+    core: PointCore, u: ArrayLike, scalar: bool, extrapolate: bool, out: Floats | None
+) -> Floats:
+    """The points of ``core`` at ``u``, in a new array or written into ``out``."""
+    flat, shape = as_params(u)
+    dim = int(core.dim)
+    if out is None:
+        if len(flat) < FILL_EMPTY_FROM:
+            return shape_result(core.evaluate(flat, bool(extrapolate)), shape, scalar)
+        out = np.empty(shape if scalar else (*shape, dim))
+    else:
+        check_out(out, shape if scalar else (*shape, dim))
+    core.evaluate_into(flat, out.reshape(len(flat), dim), bool(extrapolate))
+    return out
+
+
+def derivatives(
+    core: DerivativeCore,
+    u: ArrayLike,
+    order: int,
+    scalar: bool,
+    extrapolate: bool,
+    out: Floats | None,
+) -> Floats:
+    """Orders ``0 .. order`` of ``core`` at ``u``, ``(order + 1,) + u.shape + (dim,)``."""
+    flat, shape = as_params(u)
+    k = as_count(order, "order")
+    dim = int(core.dim)
+    dims = shape if scalar else (*shape, dim)
+    if out is None:
+        if len(flat) < FILL_EMPTY_FROM:
+            return core.derivatives(flat, k, bool(extrapolate)).reshape((k + 1, *dims))
+        out = np.empty((k + 1, *dims))
+    else:
+        check_out(out, (k + 1, *dims))
+    core.derivatives_into(flat, k, out.reshape(k + 1, len(flat), dim), bool(extrapolate))
+    return out
