@@ -8,18 +8,16 @@
 //! Each capability adds its methods in a module of its own (`#[pymethods]` blocks are
 //! merged by pyo3's `multiple-pymethods`).
 
+mod buffers;
 mod convert;
 mod fit;
 mod geometry;
 mod nurbs;
 mod ops;
 
-use convert::{array1, array2, array3, computed, core_err, fill_into, points, Floats};
+use convert::{array1, array2, array3, computed, core_err, points, Floats};
 use knotwork::{basis, BSpline, Bezier, KnotVector};
-use numpy::{
-    PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadwriteArray2,
-    PyReadwriteArray3,
-};
+use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
 /// A validated knot vector (see `knotwork.KnotVector`).
@@ -169,6 +167,8 @@ pub(crate) struct PyBSpline {
     pub(crate) inner: BSpline,
 }
 
+buffers::buffer_methods!(PyBSpline, derivatives);
+
 #[pymethods]
 impl PyBSpline {
     #[new]
@@ -269,19 +269,6 @@ impl PyBSpline {
         })
     }
 
-    /// Evaluates into the caller's `(len(u), dim)` buffer.
-    fn evaluate_into(
-        &self,
-        py: Python<'_>,
-        u: PyReadonlyArray1<'_, f64>,
-        mut out: PyReadwriteArray2<'_, f64>,
-        extrapolate: bool,
-    ) -> PyResult<()> {
-        let us = u.floats("u")?;
-        let c = &self.inner;
-        fill_into(py, &mut out, |o| c.evaluate_into(us, o, extrapolate))
-    }
-
     fn derivatives<'py>(
         &self,
         py: Python<'py>,
@@ -293,22 +280,6 @@ impl PyBSpline {
         let c = &self.inner;
         computed(py, [order + 1, us.len(), c.dim()], |out| {
             c.derivatives_into(us, order, out, extrapolate)
-        })
-    }
-
-    /// Derivatives up to `order` into the caller's `(order + 1, len(u), dim)` buffer.
-    fn derivatives_into(
-        &self,
-        py: Python<'_>,
-        u: PyReadonlyArray1<'_, f64>,
-        order: usize,
-        mut out: PyReadwriteArray3<'_, f64>,
-        extrapolate: bool,
-    ) -> PyResult<()> {
-        let us = u.floats("u")?;
-        let c = &self.inner;
-        fill_into(py, &mut out, |o| {
-            c.derivatives_into(us, order, o, extrapolate)
         })
     }
 
@@ -354,6 +325,8 @@ pub(crate) struct PyBezier {
     pub(crate) inner: Bezier,
 }
 
+buffers::buffer_methods!(PyBezier);
+
 #[pymethods]
 impl PyBezier {
     #[new]
@@ -391,19 +364,6 @@ impl PyBezier {
         computed(py, [us.len(), c.dim()], |out| {
             c.evaluate_into(us, out, extrapolate)
         })
-    }
-
-    /// Evaluates into the caller's `(len(u), dim)` buffer.
-    fn evaluate_into(
-        &self,
-        py: Python<'_>,
-        u: PyReadonlyArray1<'_, f64>,
-        mut out: PyReadwriteArray2<'_, f64>,
-        extrapolate: bool,
-    ) -> PyResult<()> {
-        let us = u.floats("u")?;
-        let c = &self.inner;
-        fill_into(py, &mut out, |o| c.evaluate_into(us, o, extrapolate))
     }
 
     fn de_casteljau<'py>(

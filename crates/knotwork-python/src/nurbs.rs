@@ -1,12 +1,11 @@
 //! Binding of rational curves (`knotwork::nurbs`).
 
-use crate::convert::{array1, array2, computed, core_err, fill_into, points, Floats};
+use crate::convert::{array1, array2, computed, core_err, points, Floats};
 use crate::{wrap_bspline, PyBSpline, PyKnotVector};
 use knotwork::nurbs::{Nurbs, RationalBezier};
 use knotwork::{Error, ErrorKind};
 use numpy::{
-    PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadwriteArray2,
-    PyReadwriteArray3, PyUntypedArrayMethods,
+    PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
 };
 use pyo3::prelude::*;
 
@@ -15,6 +14,8 @@ use pyo3::prelude::*;
 pub(crate) struct PyNurbs {
     pub(crate) inner: Nurbs,
 }
+
+crate::buffers::buffer_methods!(PyNurbs, derivatives);
 
 fn wrap(py: Python<'_>, r: knotwork::Result<Nurbs>) -> PyResult<PyNurbs> {
     r.map(|inner| PyNurbs { inner })
@@ -281,35 +282,6 @@ impl PyNurbs {
         let c = &self.inner;
         computed(py, [order + 1, us.len(), c.dim()], |out| {
             c.derivatives_into(us, order, out, extrapolate)
-        })
-    }
-
-    /// Evaluates into the caller's `(len(u), dim)` buffer.
-    fn evaluate_into(
-        &self,
-        py: Python<'_>,
-        u: PyReadonlyArray1<'_, f64>,
-        mut out: PyReadwriteArray2<'_, f64>,
-        extrapolate: bool,
-    ) -> PyResult<()> {
-        let us = u.floats("u")?;
-        let c = &self.inner;
-        fill_into(py, &mut out, |o| c.evaluate_into(us, o, extrapolate))
-    }
-
-    /// Derivatives up to `order` into the caller's `(order + 1, len(u), dim)` buffer.
-    fn derivatives_into(
-        &self,
-        py: Python<'_>,
-        u: PyReadonlyArray1<'_, f64>,
-        order: usize,
-        mut out: PyReadwriteArray3<'_, f64>,
-        extrapolate: bool,
-    ) -> PyResult<()> {
-        let us = u.floats("u")?;
-        let c = &self.inner;
-        fill_into(py, &mut out, |o| {
-            c.derivatives_into(us, order, o, extrapolate)
         })
     }
 
