@@ -10,6 +10,10 @@
 //! `sum_j |c_j|` (an expansion about the span start loses up to `2^p` more near the
 //! span's end). Used for low degrees, where this form is well conditioned (the tests hold
 //! it to the basis path).
+//!
+//! Sorted parameters walk the spans, four at a time where they share one (one AVX
+//! register, chosen at run time); others look their spans up in buckets, a block at a
+//! time. Every path computes the same bits (no fused multiply-adds).
 
 use super::BSpline;
 use crate::basis::{derivatives_into, BasisScratch};
@@ -21,6 +25,8 @@ use crate::knots::SpanCursor;
 pub(crate) const MAX_POLY_DEGREE: usize = 3;
 /// Highest dimension with a specialised kernel.
 const MAX_FIXED_DIM: usize = 4;
+/// Sorted parameters evaluated together where they share a span.
+const LANES: usize = 4;
 /// Parameters whose spans are looked up together before they are evaluated.
 const LOOKUP_BLOCK: usize = 64;
 /// Coefficients of one span in the specialised kernels.
@@ -188,6 +194,27 @@ impl PolyForm {
         out: &mut [f64],
         wrap: impl Fn(f64) -> f64,
     ) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            #[allow(unsafe_code)]
+            // SAFETY: `evaluate_avx2` requires only that the CPU supports AVX2, which
+            // was detected just above; its body is the same safe code as `by_kernel`.
+            return unsafe { self.evaluate_avx2(knots, us, out, wrap) };
+        }
+        self.by_kernel(knots, us, out, wrap);
+    }
+
+    /// [`Self::by_kernel`] compiled for AVX2: the lanes of [`horner_shared`] fill one
+    /// 256-bit register. No fused multiply-adds: the same bits as without AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn evaluate_avx2(&self, knots: &[f64], us: &[f64], out: &mut [f64], wrap: impl Fn(f64) -> f64) {
+        self.by_kernel(knots, us, out, wrap);
+    }
+
+    /// The kernel specialised for the degree and dimension, or the general one.
+    #[inline(always)]
+    fn by_kernel(&self, knots: &[f64], us: &[f64], out: &mut [f64], wrap: impl Fn(f64) -> f64) {
         macro_rules! dispatch {
             ($(($p:literal, $d:literal)),*) => {
                 match (self.degree, self.dim) {
@@ -253,7 +280,27 @@ impl PolyForm {
         // loads overlap instead of waiting on each point's Horner chain.
         if us.windows(2).fold(true, |acc, w| acc & (w[0] <= w[1])) {
             let mut last = self.lookup.first;
-            for (&u, o) in us.iter().zip(out.chunks_exact_mut(D)) {
+            let mut u_lanes = us.chunks_exact(LANES);
+            let mut o_lanes = out.chunks_exact_mut(LANES * D);
+            for (uc, oc) in (&mut u_lanes).zip(&mut o_lanes) {
+                let mut w = [0.0; LANES];
+                for (wl, &u) in w.iter_mut().zip(uc) {
+                    *wl = wrap(u);
+                }
+                let sp = &self.spans[self.locate(w[0], &mut last)];
+                let shared = w
+                    .iter()
+                    .fold(true, |ok, &x| ok & (x >= sp.start) & (x < sp.end));
+                if shared {
+                    horner_shared::<P, D>(sp, &w, oc);
+                } else {
+                    for (&u, o) in w.iter().zip(oc.chunks_exact_mut(D)) {
+                        self.horner::<P, D>(self.locate(u, &mut last), u, o);
+                    }
+                }
+            }
+            let rest = o_lanes.into_remainder();
+            for (&u, o) in u_lanes.remainder().iter().zip(rest.chunks_exact_mut(D)) {
                 let u = wrap(u);
                 self.horner::<P, D>(self.locate(u, &mut last), u, o);
             }
@@ -309,6 +356,34 @@ impl PolyForm {
     }
 }
 
+/// [`LANES`] points in span `sp` (sorted parameters mostly share a span): Horner on all
+/// lanes at once with the span's coefficients, the same operations as
+/// [`PolyForm::horner`] point by point, so the same bits.
+#[inline(always)]
+fn horner_shared<const P: usize, const D: usize>(sp: &SpanPoly, w: &[f64; LANES], out: &mut [f64]) {
+    let mut s = [0.0; LANES];
+    for (sl, &x) in s.iter_mut().zip(w) {
+        *sl = (x - sp.mid) * sp.inv_h;
+    }
+    let mut acc = [[0.0; LANES]; D];
+    for (k, a) in acc.iter_mut().enumerate() {
+        *a = [sp.c[P * D + k]; LANES];
+    }
+    for j in (0..P).rev() {
+        for (k, a) in acc.iter_mut().enumerate() {
+            let c = sp.c[j * D + k];
+            for (al, &sl) in a.iter_mut().zip(&s) {
+                *al = *al * sl + c;
+            }
+        }
+    }
+    for (l, o) in out.chunks_exact_mut(D).enumerate() {
+        for (k, ok) in o.iter_mut().enumerate() {
+            *ok = acc[k][l];
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -329,6 +404,28 @@ mod tests {
         knots[p + 2] = knots[p + 1]; // a repeated interior knot
         let control: Vec<f64> = (0..n * d).map(|_| 4.0 * lcg(seed) - 2.0).collect();
         BSpline::new(KnotVector::new(knots).unwrap(), control, d, p).unwrap()
+    }
+
+    #[test]
+    fn sorted_parameters_of_a_closed_curve_wrap_inside_a_lane_group() {
+        // Sorted raw parameters over several periods: wrapped, a group of four lanes may
+        // hold both sides of the seam, and must not share the first lane's span.
+        let mut seed = 5;
+        let points: Vec<f64> = (0..7 * 2).map(|_| lcg(&mut seed)).collect();
+        let c = BSpline::closed(points, 2, 3).unwrap();
+        let (a, b) = c.domain();
+        let us: Vec<f64> = (0..=997)
+            .map(|i| a - 2.0 * (b - a) + 5.0 * (b - a) * i as f64 / 997.0)
+            .collect();
+        let mut fast = vec![0.0; us.len() * 2];
+        c.evaluate_into(&us, &mut fast, false).unwrap();
+        for (i, &u) in us.iter().enumerate() {
+            let one = c.point(u).unwrap();
+            for k in 0..2 {
+                let (x, y) = (fast[i * 2 + k], one[k]);
+                assert!((x - y).abs() <= 1e-13, "u={u}: {x} vs {y}");
+            }
+        }
     }
 
     #[test]
