@@ -299,6 +299,12 @@ def test_notes_constructors_interpolate_and_map_affinely(data: st.DataObject) ->
         mapped = make(points, p, domain=(a, b))
         assert mapped.domain == (a, b)
         a0, b0 = default.domain
+        if p == 0:
+            # Piecewise constant: the rounding of the map may step across an interior
+            # knot, where the value jumps; compare away from them (the ends map exactly).
+            inner = default.knots[(default.knots > a0) & (default.knots < b0)]
+            gap = np.abs((a0 + (b0 - a0) * s)[:, None] - inner[None, :])
+            s = s[np.all(gap > 1e-9 * (b0 - a0), axis=1)]
         # Rounding of a + (b - a) s: one ulp of max(|a|, |b|), times |P'| <= M_1 / (b - a).
         m1 = _derivative_bound(mapped.knots, p, scale, 1)
         m1_default = _derivative_bound(default.knots, p, scale, 1)
