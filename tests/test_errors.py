@@ -334,6 +334,15 @@ CASES = [
     pytest.param(lambda: kw.NURBS.circle([0, 0], 1)([0.5, 1], 1, out=np.empty((2, 3))),
                  ShapeError, r"^out must have shape \(2, 2\), got \(2, 3\)$",
                  id="nurbs-out-shape"),
+    # --- fitting: counts ---
+    pytest.param(lambda: kw.BSpline.fit(P5, n_control=8, degree=3), ParameterError,
+                 r"^n_control must not exceed the number of points for a least-squares fit: "
+                 r"n_control = 8 > 5 points$", id="fit-too-many-controls"),
+    pytest.param(lambda: kw.BSpline.interpolate(P5, 2, end_derivatives=([[0, 1], [1, 0]], None)),
+                 ParameterError,
+                 r"^end_derivatives may number at most degree - 1 = 1 per end with automatic "
+                 r"knots, got 2 at the start and 0 at the end \(pass knots to prescribe up to "
+                 r"degree\)$", id="interpolate-too-many-end-derivatives"),
     pytest.param(lambda: kw.basis_derivatives(K9, 3, 0.5, 1.5), ParameterError,
                  _nonneg("order", r"1\.5"), id="basis-derivatives-order-float"),
     pytest.param(lambda: kw.basis_sparse(K9, 3, 0.5, order=-2), ParameterError,

@@ -162,7 +162,8 @@ pub fn interpolate(
             "end_derivatives",
             ErrorKind::Parameter,
             format!(
-                "may number at most degree - 1 = {} per end with automatic knots, got {} at the                  start and {} at the end (pass knots to prescribe up to degree)",
+                "may number at most degree - 1 = {} per end with automatic knots, got {} at the \
+                 start and {} at the end (pass knots to prescribe up to degree)",
                 p - 1,
                 kl,
                 kr

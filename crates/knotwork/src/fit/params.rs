@@ -286,7 +286,8 @@ fn check_least_squares_counts(m: usize, n_control: usize, degree: usize) -> Resu
             "n_control",
             ErrorKind::Parameter,
             format!(
-                "must not exceed the number of points for a least-squares fit: n_control =                  {n_control} > {m} points"
+                "must not exceed the number of points for a least-squares fit: \
+                 n_control = {n_control} > {m} points"
             ),
         ));
     }
