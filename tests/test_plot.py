@@ -42,7 +42,8 @@ def one(ax: Any, gid: str) -> Any:
 
 def test_importing_knotwork_does_not_import_matplotlib() -> None:
     code = (
-        "import sys, knotwork, knotwork.plot, knotwork.check; sys.exit('matplotlib' in sys.modules)"
+        "import sys, knotwork, knotwork.plot, knotwork.notes.check; "
+        "sys.exit('matplotlib' in sys.modules)"
     )
     assert subprocess.run([sys.executable, "-c", code], check=False).returncode == 0
 

@@ -13,8 +13,7 @@ Examples
 from __future__ import annotations
 
 from . import _core
-from .check import check
-from .curves import Bezier, BSpline, DeBoorNet
+from .curves import NURBS, Bezier, BSpline, DeBoorNet
 from .errors import (
     ControlPointError,
     CurveError,
@@ -37,7 +36,7 @@ from .knots import (
     basis_sparse,
     basis_triangle,
 )
-from .nurbs import NURBS
+from .notes.check import check
 
 __version__ = "0.1.0"
 
@@ -64,6 +63,25 @@ def set_num_threads(n: int) -> None:
 def get_num_threads() -> int:
     """The number of threads knotwork's parallel kernels use."""
     return int(_core.get_num_threads())
+
+
+# The courseware moved to knotwork.notes; the old module names still resolve, with a
+# warning, so that ``from knotwork import symbolic`` keeps working for a while.
+_MOVED = {"symbolic", "explain", "tour"}
+
+
+def __getattr__(name: str) -> object:
+    if name in _MOVED:
+        import importlib
+        import warnings
+
+        warnings.warn(
+            f"knotwork.{name} moved to knotwork.notes.{name}",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return importlib.import_module(f"knotwork.notes.{name}")
+    raise AttributeError(f"module 'knotwork' has no attribute {name!r}")
 
 
 __all__ = [

@@ -26,12 +26,12 @@ from typing import TYPE_CHECKING, Any, cast
 import numpy as np
 
 from . import __version__
+from .curves import NURBS
 from .errors import CurveError
 from .io import load
-from .nurbs import NURBS
 
 if TYPE_CHECKING:
-    from .symbolic import Kind
+    from .notes.symbolic import Kind
 
 _FORMATS = ("text", "markdown", "latex")
 
@@ -71,7 +71,7 @@ def _info(args: argparse.Namespace) -> int:
 
 
 def _tour(args: argparse.Namespace) -> int:
-    from .tour import write_tour
+    from .notes.tour import write_tour
 
     try:
         path, tour = write_tour(args.out)
@@ -99,7 +99,7 @@ def _render(derivation: Any, fmt: str, notation: str | None = None) -> str:
 
 def _refuse_erratum(knots: Sequence[str], degree: int) -> None:
     """The notes' misprinted knot vectors, given without ``--points``: say what is right."""
-    from . import symbolic
+    from .notes import symbolic
 
     try:
         exact = symbolic.check_knots(knots, degree)
@@ -119,7 +119,7 @@ def _refuse_erratum(knots: Sequence[str], degree: int) -> None:
 
 
 def _explain_basis(args: argparse.Namespace) -> int:
-    from . import explain, symbolic
+    from .notes import explain, symbolic
 
     kind: Kind | None
     if args.knots is None:
@@ -140,7 +140,7 @@ def _explain_basis(args: argparse.Namespace) -> int:
 
 
 def _explain_knots(args: argparse.Namespace) -> int:
-    from . import explain
+    from .notes import explain
 
     d = explain.knots(args.kind, args.points, args.degree, args.notation)
     print(_render(d, args.format))
@@ -162,7 +162,7 @@ def _parse_points(tokens: Sequence[str]) -> list[Any]:
 
 
 def _explain_de_casteljau(args: argparse.Namespace) -> int:
-    from . import explain
+    from .notes import explain
 
     points = _parse_points(args.points)
     blocks = [_render(explain.de_casteljau(points, u), args.format) for u in args.u]

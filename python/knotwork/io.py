@@ -20,9 +20,8 @@ import os
 from importlib import resources
 from typing import Any, Union
 
-from .curves import Bezier, BSpline
+from .curves import NURBS, Bezier, BSpline
 from .errors import CurveError, FormatError
-from .nurbs import NURBS
 
 __all__ = ["Curve", "dumps", "from_dict", "load", "loads", "save", "schema", "to_dict"]
 

@@ -33,7 +33,6 @@ import numpy as np
 
 import knotwork
 
-from .. import symbolic
 from .._arrays import Floats
 from ..curves import Bezier, BSpline
 from ..errors import (
@@ -48,6 +47,7 @@ from ..errors import (
 from ..io import to_dict
 from ..knots import KnotVector
 from ..knots import basis as basis_matrix
+from ..notes import symbolic
 from .models import MAX_DEGREE, CurveSpec, KnotType
 
 __all__ = [

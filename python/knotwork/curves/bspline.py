@@ -13,8 +13,8 @@ from typing import Any, NamedTuple, TypeVar
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _core
-from ._arrays import (
+from .. import _core
+from .._arrays import (
     Floats,
     as_affine,
     as_count,
@@ -25,12 +25,12 @@ from ._arrays import (
     as_scalar,
     frozen,
 )
-from ._core import BSplineCore as _BSplineCore
-from ._evaluation import derivatives, points
+from .._core import BSplineCore as _BSplineCore
+from .._evaluation import derivatives, points
+from ..errors import ControlPointError
+from ..knots import KnotsLike, KnotVector
 from ._geometry import GeometryMixin
 from ._toolbox import SplineToolbox
-from .errors import ControlPointError
-from .knots import KnotsLike, KnotVector
 
 __all__ = ["BSpline", "Bezier", "DeBoorNet"]
 
@@ -244,7 +244,7 @@ class Bezier(GeometryMixin):
         >>> np.round(b.control_points, 12).tolist()
         [[0.0, 0.0], [0.5, 0.0], [1.0, 1.0]]
         """
-        from .fit import fit_bezier
+        from ..fit import fit_bezier
 
         return fit_bezier(points, degree, **options)
 
@@ -550,7 +550,7 @@ class BSpline(GeometryMixin, SplineToolbox):
         >>> np.round(c([0, 1 / 3, 2 / 3, 1]), 12).tolist()
         [[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0]]
         """
-        from .fit import interpolate
+        from ..fit import interpolate
 
         return interpolate(points, degree, **options)
 
@@ -561,7 +561,7 @@ class BSpline(GeometryMixin, SplineToolbox):
         See :func:`knotwork.fit.fit` for the options (``parametrization``, ``weights``,
         ``fix_ends``, ``end_tangents``, ``knots``).
         """
-        from .fit import fit
+        from ..fit import fit
 
         return fit(points, n_control, degree, **options)
 
@@ -571,7 +571,7 @@ class BSpline(GeometryMixin, SplineToolbox):
 
         See :func:`knotwork.fit.fit_tolerance`.
         """
-        from .fit import fit_tolerance
+        from ..fit import fit_tolerance
 
         return fit_tolerance(points, tol, degree, **options)
 
@@ -583,7 +583,7 @@ class BSpline(GeometryMixin, SplineToolbox):
 
         See :func:`knotwork.fit.smooth`.
         """
-        from .fit import smooth
+        from ..fit import smooth
 
         return smooth(points, n_control, degree, **options)
 

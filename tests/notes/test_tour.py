@@ -21,9 +21,9 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from knotwork import explain, symbolic
 from knotwork.cli import build_parser, main
-from knotwork.tour import DEFAULT_DIR, to_html
+from knotwork.notes import explain, symbolic
+from knotwork.notes.tour import DEFAULT_DIR, to_html
 
 VOID = {"meta", "br", "hr", "img", "input", "link", "wbr", "col", "source", "area", "base"}
 

@@ -1,4 +1,4 @@
-"""knotwork.check: the notes' properties measured on curves.
+"""knotwork.notes.check: the notes' properties measured on curves.
 
 Every valid curve of the notes must pass every applicable item; curves that break a
 property on purpose (subclasses whose evaluation or derivatives are wrong) must fail
@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike
 from scipy.spatial import ConvexHull
 
 import knotwork as kw
-from knotwork.check import (
+from knotwork.notes.check import (
     BASIS_ATOL,
     CheckItem,
     Report,

@@ -34,7 +34,7 @@ from knotwork.studio.cli import add_parser
 from knotwork.studio.models import CurveSpec
 from knotwork.studio.server import MAX_BODY, create_app
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 CUBIC8: list[list[float]] = [
     [0, 0],

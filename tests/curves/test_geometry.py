@@ -21,7 +21,7 @@ from hypothesis import strategies as st
 from scipy import integrate, interpolate, optimize, spatial
 
 import knotwork as kw
-import knotwork._geometry
+import knotwork.curves._geometry
 from knotwork import Bezier, BSpline
 from knotwork.errors import CurveError, DomainError, ParameterError, ShapeError
 
@@ -71,15 +71,15 @@ def graph(coeffs: list[float], x0: float, x1: float, n: int) -> Bezier:
 
 
 def test_doctests() -> None:
-    result = doctest.testmod(knotwork._geometry, optionflags=doctest.ELLIPSIS)
+    result = doctest.testmod(knotwork.curves._geometry, optionflags=doctest.ELLIPSIS)
     assert result.failed == 0 and result.attempted > 20
 
 
 def test_every_public_method_is_documented() -> None:
-    for name in dir(knotwork._geometry.GeometryMixin):
+    for name in dir(knotwork.curves._geometry.GeometryMixin):
         if name.startswith("_"):
             continue
-        doc = getattr(knotwork._geometry.GeometryMixin, name).__doc__ or ""
+        doc = getattr(knotwork.curves._geometry.GeometryMixin, name).__doc__ or ""
         assert "Examples" in doc, name
 
 
@@ -232,7 +232,7 @@ def test_circle_closed_forms_on_nurbs() -> None:
     ``NURBS`` lists the mixin among its bases (its core has the binding either way).
     """
     nurbs: Any = kw.NURBS
-    mixin: Any = knotwork._geometry.GeometryMixin
+    mixin: Any = knotwork.curves._geometry.GeometryMixin
     w = math.sqrt(2) / 2
     quarter = nurbs([0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], [1, w, 1], 2)
     length, err = mixin.length(quarter, full_output=True)

@@ -29,7 +29,7 @@ import knotwork as kw
 
 def _load_naive() -> Any:
     """tests/ is not a package (pytest runs with --import-mode=importlib): load by path."""
-    path = Path(__file__).with_name("naive.py")
+    path = Path(__file__).resolve().parent.parent / "naive.py"
     spec = importlib.util.spec_from_file_location("knotwork_tests_naive", path)
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)

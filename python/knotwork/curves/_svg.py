@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from ._arrays import Floats
+from .._arrays import Floats
 
 WIDTH, HEIGHT, MARGIN = 320, 240, 12
 

@@ -18,10 +18,10 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-import knotwork.nurbs
+import knotwork.curves.nurbs
 from knotwork import BSpline, KnotError, ShapeError, WeightError
+from knotwork.curves.nurbs import NURBS
 from knotwork.errors import CurveError, DomainError, ParameterError
-from knotwork.nurbs import NURBS
 
 EPS = np.finfo(float).eps
 U1000 = np.linspace(0.0, 1.0, 1000)
@@ -424,5 +424,5 @@ def test_other_construction_errors() -> None:
 
 
 def test_doctests() -> None:
-    result = doctest.testmod(knotwork.nurbs, optionflags=doctest.ELLIPSIS)
+    result = doctest.testmod(knotwork.curves.nurbs, optionflags=doctest.ELLIPSIS)
     assert result.failed == 0 and result.attempted > 30

@@ -3,18 +3,18 @@
 :func:`write_tour` writes ``index.html``: a single self-contained file (figures inline
 as SVG, derivations as plain HTML with ``<sub>``/``<sup>`` and stacked fractions, no
 JavaScript, no external file, no network) that walks the notes in order. Every
-exercise is solved exactly by :mod:`knotwork.symbolic` and checked against the float
-core at sample points; every property is measured by :func:`knotwork.check.check`;
+exercise is solved exactly by :mod:`knotwork.notes.symbolic` and checked against the float
+core at sample points; every property is measured by :func:`knotwork.notes.check.check`;
 every figure is drawn by :mod:`knotwork.plot`; the notes' errata are listed with the
 values knotwork computes. ``knotwork tour`` on the command line does the same.
 
-:func:`to_html` renders any derivation or exact result of :mod:`knotwork.explain` and
-:mod:`knotwork.symbolic` as an HTML fragment.
+:func:`to_html` renders any derivation or exact result of :mod:`knotwork.notes.explain` and
+:mod:`knotwork.notes.symbolic` as an HTML fragment.
 
 Examples
 --------
->>> from knotwork import explain, symbolic
->>> from knotwork.tour import to_html
+>>> from knotwork.notes import explain, symbolic
+>>> from knotwork.notes.tour import to_html
 >>> "N<sub>1,2</sub>" in to_html(explain.basis([0, 0, 1, 2, 3, 3], 1), notation="order")
 True
 >>> print(to_html(symbolic.bezier_pieces(2)))  # doctest: +ELLIPSIS
@@ -30,17 +30,19 @@ import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
+from importlib import resources
 from pathlib import Path
 from typing import Any, Union
 
 import numpy as np
 
-from . import __version__, explain, symbolic
+from .. import __version__
+from ..curves import Bezier, BSpline
+from ..errors import CurveError
+from ..knots import KnotVector, basis, basis_function, basis_triangle
+from . import explain, symbolic
 from .check import Report, check
-from .curves import Bezier, BSpline
-from .errors import CurveError
 from .explain import Derivation
-from .knots import KnotVector, basis, basis_function, basis_triangle
 from .symbolic import (
     BasisFunction,
     BasisFunctions,
@@ -281,7 +283,7 @@ def to_html(obj: Renderable, notation: Notation | None = None) -> str:
     Parameters
     ----------
     obj : Derivation, BasisFunctions, BasisFunction, CurvePieces, BasisMatrix or Polynomial
-        What :mod:`knotwork.explain` or :mod:`knotwork.symbolic` returned.
+        What :mod:`knotwork.notes.explain` or :mod:`knotwork.notes.symbolic` returned.
     notation : {"degree", "order"}, optional
         As in their ``to_text``; by default the derivation's own (``"degree"`` for
         the others).
@@ -412,7 +414,7 @@ class _Page:
         return self.verdict(name, equal, "identical" if equal else "different", what)
 
     def report(self, report: Report, prefixes: Sequence[str] = ()) -> str:
-        """The items of a :func:`~knotwork.check.check` report as a table, recorded."""
+        """The items of a :func:`~knotwork.notes.check.check` report as a table, recorded."""
         rows = []
         for item in report.items:
             if prefixes and not any(item.name.startswith(p) for p in prefixes):
@@ -429,7 +431,7 @@ class _Page:
                 f"<td>{_text(item.explanation)}</td></tr>"
             )
         return (
-            f'<p class="reporthead">{_code("knotwork.check.check")} on '
+            f'<p class="reporthead">{_code("knotwork.notes.check.check")} on '
             f"{_code(report.curve)}:</p>"
             '<table class="report"><thead><tr><th>status</th><th>property</th>'
             "<th>measured</th><th>how</th></tr></thead><tbody>" + "".join(rows) + "</tbody></table>"
@@ -621,7 +623,8 @@ def _section_bernstein(page: _Page) -> str:
         )
         + ", "
         + _m("0 &le; u &le; 1")
-        + ". knotwork writes it out exactly (<code>knotwork.symbolic.bezier_pieces</code>):</p>"
+        + ". knotwork writes it out exactly "
+        "(<code>knotwork.notes.symbolic.bezier_pieces</code>):</p>"
     ]
     expected = {
         2: [_poly(1, -2, 1), _poly(0, 2, -2), _poly(0, 0, 1)],
@@ -661,10 +664,10 @@ def _section_bernstein(page: _Page) -> str:
             )
         )
     out.append(
-        "<p>The same in matrix form (<code>knotwork.symbolic.bezier_matrix(3)</code>):</p>"
+        "<p>The same in matrix form (<code>knotwork.notes.symbolic.bezier_matrix(3)</code>):</p>"
         f'<div class="result">{to_html(symbolic.bezier_matrix(3))}</div>'
     )
-    from . import plot
+    from .. import plot
 
     def draw(axes: Any) -> None:
         plot.bezier(Bezier(QUADRATIC), ax=axes[0])
@@ -688,7 +691,7 @@ def _section_de_casteljau(page: _Page) -> str:
         "ratio <i>u</i> : 1 &minus; <i>u</i>, then each segment of the new polygon, until "
         f"one point is left: {_m('P(u)')}. The notes draw it at "
         f"{_m('u = 0.25, 0.5, 0.75')}; here is every level, exactly, for the cubic "
-        f"{_m(_esc(CUBIC))} (<code>knotwork.explain.de_casteljau</code>).</p>"
+        f"{_m(_esc(CUBIC))} (<code>knotwork.notes.explain.de_casteljau</code>).</p>"
     ]
     curve = Bezier(CUBIC)
     worst, count = 0.0, 0
@@ -712,7 +715,7 @@ def _section_de_casteljau(page: _Page) -> str:
             "all intermediate points of the three constructions",
         )
     )
-    from . import plot
+    from .. import plot
 
     def draw(axes: Any) -> None:
         for ax, u in zip(axes, (0.25, 0.5, 0.75)):
@@ -748,7 +751,7 @@ def _section_bezier_properties(page: _Page) -> str:
     report = check(curve)
     out = [
         "<p>The notes' properties of a Bezier curve, each measured on the cubic "
-        f"{_m(_esc(CUBIC))} by <code>knotwork.check.check</code>:</p>",
+        f"{_m(_esc(CUBIC))} by <code>knotwork.notes.check.check</code>:</p>",
         page.report(report, ("end-point", "end tangents", "convex hull")),
     ]
     d0 = np.asarray(curve.derivative()(0.0))
@@ -792,7 +795,7 @@ def _section_bezier_properties(page: _Page) -> str:
             tol=1e-13,
         )
     )
-    from . import plot
+    from .. import plot
 
     def draw(axes: Any) -> None:
         plot.bezier(curve, ax=axes[0])
@@ -819,7 +822,7 @@ def _segment_gap(xy: Floats, a: Floats, b: Floats) -> float:
 
 
 def _section_why(page: _Page) -> str:
-    from . import plot
+    from .. import plot
 
     pts = np.array(NECK, dtype=float)
     bez = Bezier(pts)
@@ -1006,7 +1009,7 @@ def _section_knot_types(page: _Page) -> str:
         "<p>The notes' uniform knot vectors and knotwork's names for them: non-periodic "
         "(open) = <code>clamped</code>, periodic (non-open) = <code>unclamped</code>, "
         "closed periodic = <code>closed</code>; non-uniform = any non-decreasing vector. "
-        "Each rule, step by step (<code>knotwork.explain.knots</code>), in the notes' "
+        "Each rule, step by step (<code>knotwork.notes.explain.knots</code>), in the notes' "
         "order notation:</p>"
     ]
     cases = (
@@ -1073,7 +1076,7 @@ def _section_knot_types(page: _Page) -> str:
         "<p>Non-uniform: any non-decreasing vector. knotwork rejects the rest, and says "
         f"why: <code>KnotVector([0, 1, 0.5, 2])</code> &rarr; {_code(message)}</p>"
     )
-    from . import plot
+    from .. import plot
 
     def draw(ax: Any) -> None:
         plot.compare_kinds(pts, 3, ax=ax)
@@ -1144,7 +1147,7 @@ def _section_cox_de_boor(page: _Page) -> str:
             "every non-zero entry of the triangle at u = 1/2",
         )
     )
-    from . import plot
+    from .. import plot
 
     kv = [float(x) for x in knots]
 
@@ -1431,7 +1434,7 @@ def _section_periodic(page: _Page) -> str:
             "six points, u in [0, 6)",
         )
     )
-    from . import plot
+    from .. import plot
 
     def draw(axes: Any) -> None:
         plot.basis([float(x) for x in knots], 3, ax=axes[0])
@@ -1450,12 +1453,12 @@ def _section_periodic(page: _Page) -> str:
 
 
 def _section_bspline_properties(page: _Page) -> str:
-    from . import plot
+    from .. import plot
 
     curve = BSpline.clamped(EIGHT, 3)
     out = [
         "<p>Every property the notes list, measured on the cubic on 8 points by "
-        "<code>knotwork.check.check</code>: the continuity at each knot "
+        "<code>knotwork.notes.check.check</code>: the continuity at each knot "
         "(C<sup>p&minus;1</sup> = C<sup>2</sup> at simple knots), the local support of "
         "each control point ([u<sub>i</sub>, u<sub>i+k</sub>)), the strong convex hull of "
         "each span, partition of unity and non-negativity, variation diminishing, affine "
@@ -1670,94 +1673,8 @@ _SECTIONS: tuple[tuple[str, str, Callable[[_Page], str]], ...] = (
     ("errata", "Errata", _section_errata),
 )
 
-_STYLE = """
-:root { --ink: #1d2330; --muted: #5b6270; --rule: #d9dde3; --pass: #1a7f37;
-  --fail: #cf222e; --bg-pass: #eaf6ec; --bg-fail: #fdecee; }
-* { box-sizing: border-box; }
-body { margin: 0; color: var(--ink); background: #fff;
-  font: 16px/1.5 -apple-system, "Segoe UI", "DejaVu Sans", "Liberation Sans", Arial, sans-serif; }
-main { max-width: 1040px; margin: 0 auto; padding: 1.5rem 2rem 4rem; }
-header.top { border-bottom: 2px solid var(--ink); margin-bottom: 1rem; }
-h1 { font-size: 1.9rem; margin: .2rem 0; }
-h2 { font-size: 1.45rem; margin: 2.4rem 0 .6rem; padding-top: .6rem;
-  border-top: 1px solid var(--rule); }
-h3 { font-size: 1.15rem; margin: 1.6rem 0 .4rem; }
-h4.dh { font-size: 1.05rem; margin: .6rem 0 .3rem; }
-h5 { font-size: .95rem; margin: .8rem 0 .2rem; color: var(--muted); }
-p { margin: .45rem 0; }
-nav.toc ol { columns: 2; margin: .4rem 0; list-style: none; padding-left: 1rem; }
-nav.toc a { text-decoration: none; }
-.summary { padding: .6rem .9rem; border-radius: 6px; font-weight: 600; }
-.summary.pass { background: var(--bg-pass); color: var(--pass); }
-.summary.fail { background: var(--bg-fail); color: var(--fail); }
-.m { font-family: "STIX Two Text", "Cambria Math", Cambria, "DejaVu Serif", "Times New Roman",
-  serif; white-space: nowrap; }
-.fr { display: inline-flex; flex-direction: column; vertical-align: middle; text-align: center;
-  font-size: 85%; margin: 0 .12em; line-height: 1.15; }
-.fr > .nu { border-bottom: 1px solid currentColor; padding: 0 .15em; }
-.fr > .de { padding: 0 .15em; }
-sub, sup { font-size: 72%; line-height: 0; }
-table.eqs { border-collapse: collapse; margin: .3rem 0 .5rem 1.2rem;
-  font-family: "STIX Two Text", "Cambria Math", Cambria, "DejaVu Serif", serif; }
-table.eqs td { padding: .12rem .3rem; vertical-align: middle; white-space: nowrap; }
-table.eqs td.l { text-align: right; }
-table.eqs td.c { padding-left: 1.4rem; color: var(--muted); }
-div.cases { display: flex; align-items: center; gap: .4rem; margin: .35rem 0 .35rem 1.2rem;
-  font-family: "STIX Two Text", "Cambria Math", Cambria, "DejaVu Serif", serif; }
-table.brace { border-collapse: separate; border-left: 2px solid var(--ink); border-radius: 9px;
-  padding: 0 .2rem 0 .45rem; }
-table.brace td { padding: .05rem .5rem .05rem .2rem; white-space: nowrap; }
-table.brace td.c { color: var(--muted); }
-table.mat { display: inline-table; vertical-align: middle; border-collapse: separate;
-  border-left: 2px solid var(--ink); border-right: 2px solid var(--ink); border-radius: 5px;
-  margin: 0 .2rem; }
-table.mat td { padding: .05rem .45rem; text-align: right; }
-div.matrixeq { margin: .4rem 0 .6rem 1.2rem; }
-div.matrixeq > .m { white-space: normal; }
-.result { background: #f6f8fa; border: 1px solid var(--rule); border-radius: 6px;
-  padding: .35rem .8rem; margin: .5rem 0; overflow-x: auto; }
-details { border: 1px solid var(--rule); border-radius: 6px; margin: .5rem 0;
-  padding: .2rem .8rem; overflow-x: auto; }
-details > summary { cursor: pointer; font-weight: 600; padding: .2rem 0; }
-details[open] > summary { border-bottom: 1px solid var(--rule); margin-bottom: .3rem; }
-p.check { margin: .35rem 0; padding: .3rem .7rem; border-radius: 4px; font-size: .93rem; }
-p.check.pass { background: var(--bg-pass); border-left: 4px solid var(--pass); }
-p.check.fail { background: var(--bg-fail); border-left: 4px solid var(--fail); }
-p.check .badge { text-transform: uppercase; font-size: .78rem; letter-spacing: .04em; }
-p.check.pass .badge { color: var(--pass); }
-p.check.fail .badge { color: var(--fail); }
-p.check .why { color: var(--muted); }
-.tag { font-size: .78rem; padding: .1rem .45rem; border-radius: 9px; vertical-align: middle; }
-.tag.passed { background: var(--pass); color: #fff; }
-.tag.failed { background: var(--fail); color: #fff; }
-section.exercise { border: 1px solid var(--rule); border-radius: 8px; padding: .2rem 1rem .6rem;
-  margin: 1rem 0; }
-section.exercise.passed { border-left: 5px solid var(--pass); }
-section.exercise.failed { border-left: 5px solid var(--fail); }
-table.report { border-collapse: collapse; font-size: .85rem; margin: .4rem 0 .8rem;
-  width: 100%; }
-table.report th, table.report td { border-bottom: 1px solid var(--rule); padding: .2rem .4rem;
-  text-align: left; vertical-align: top; }
-table.report td.prop { white-space: nowrap; }
-table.report td.st { font-weight: 700; text-transform: uppercase; font-size: .75rem; }
-table.report tr.pass td.st { color: var(--pass); }
-table.report tr.fail td.st { color: var(--fail); }
-table.report tr.na td.st { color: var(--muted); }
-table.small, table.triangle { border-collapse: collapse; margin: .4rem 0; font-size: .9rem; }
-table.small td, table.triangle td, table.triangle th { border: 1px solid var(--rule);
-  padding: .15rem .5rem; text-align: center; }
-table.triangle td.nz { background: #eef3fb; font-weight: 600; }
-figure { margin: 1rem 0; text-align: center; }
-figure svg { width: 100%; height: auto; max-width: 980px; }
-figcaption { color: var(--muted); font-size: .9rem; margin-top: .2rem; }
-pre { background: #f6f8fa; border: 1px solid var(--rule); border-radius: 4px;
-  padding: .4rem .6rem; white-space: pre-wrap; font-size: .85rem; }
-code { font-size: .9em; }
-ol.errata > li { margin-bottom: 1rem; }
-b.value { background: #fff5d6; padding: 0 .25rem; border-radius: 3px; }
-footer { margin-top: 3rem; color: var(--muted); font-size: .85rem;
-  border-top: 1px solid var(--rule); padding-top: .6rem; }
-"""
+# The page's style sheet, a real file shipped beside this module (package data).
+_STYLE = resources.files("knotwork.notes").joinpath("tour.css").read_text(encoding="utf-8")
 
 
 def build_tour() -> Tour:

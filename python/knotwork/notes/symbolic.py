@@ -37,7 +37,7 @@ keeping its binary value would print fractions nobody meant. Pass ``"0.1"``.
 
 Examples
 --------
->>> from knotwork import symbolic
+>>> from knotwork.notes import symbolic
 >>> for n in symbolic.basis_pieces([0, 0, 0, 1, 1, 1], 2):
 ...     print(n.to_text(notation="order"))
 N_{0,3}(u) = (1 - u)^2   for 0 <= u <= 1

@@ -1,4 +1,4 @@
-"""Tests of knotwork.explain: step-by-step derivations as the lecture notes write them.
+"""Tests of knotwork.notes.explain: step-by-step derivations as the lecture notes write them.
 
 Expected lines are quoted from the notes (``shared/seeds``, see ``SEED-NOTES.md``),
 never from one of their errata, each with its place in a comment.
@@ -12,7 +12,6 @@ from fractions import Fraction as F
 
 import pytest
 
-from knotwork import explain, symbolic
 from knotwork.errors import (
     ControlPointError,
     DegreeError,
@@ -20,6 +19,7 @@ from knotwork.errors import (
     KnotError,
     ParameterError,
 )
+from knotwork.notes import explain, symbolic
 
 
 def flat(text):

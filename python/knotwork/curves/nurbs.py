@@ -15,8 +15,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _core
-from ._arrays import (
+from .. import _core
+from .._arrays import (
     Floats,
     as_count,
     as_degree,
@@ -26,13 +26,13 @@ from ._arrays import (
     as_scalar,
     frozen,
 )
-from ._core import NURBSCore as _NURBSCore
-from ._evaluation import check_out, derivatives, points
+from .._core import NURBSCore as _NURBSCore
+from .._evaluation import check_out, derivatives, points
+from ..errors import ControlPointError, ParameterError, ShapeError, WeightError
+from ..knots import KnotsLike, KnotVector
 from ._geometry import GeometryMixin
 from ._toolbox import SplineToolbox
-from .curves import BSpline
-from .errors import ControlPointError, ParameterError, ShapeError, WeightError
-from .knots import KnotsLike, KnotVector
+from .bspline import BSpline
 
 __all__ = ["NURBS"]
 

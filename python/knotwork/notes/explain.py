@@ -11,13 +11,13 @@ with ``notation="order"`` or in degree notation (``N_{i,p}``, the default).
   dropped, piece by piece, ending with ``P(u)`` on each span.
 - :func:`de_casteljau`: every level of de Casteljau's construction.
 
-The notes' words map onto knotwork's ``kind`` as in :mod:`knotwork.symbolic`:
+The notes' words map onto knotwork's ``kind`` as in :mod:`knotwork.notes.symbolic`:
 non-periodic / open = ``"clamped"``, periodic / non-open = ``"unclamped"``, closed
 periodic = ``"closed"``.
 
 Examples
 --------
->>> from knotwork import explain
+>>> from knotwork.notes import explain
 >>> print(explain.knots("clamped", 4, 1, notation="order"))  # doctest: +ELLIPSIS
 Clamped (open, non-periodic) uniform knot vector, equation (1.3)
 ================================================================
@@ -37,9 +37,9 @@ from decimal import Decimal
 from fractions import Fraction
 from typing import Any, Union
 
-from knotwork import symbolic
 from knotwork.errors import ControlPointError, DomainError, ParameterError
-from knotwork.symbolic import (
+from knotwork.notes import symbolic
+from knotwork.notes.symbolic import (
     _RENDERERS,
     ExactLike,
     Kind,
@@ -70,7 +70,7 @@ class Derivation:
     title : str
     result : object
         What was derived: the knots (tuple of Fraction) for :func:`knots`, the
-        :class:`~knotwork.symbolic.BasisFunctions` for :func:`basis`, the point for
+        :class:`~knotwork.notes.symbolic.BasisFunctions` for :func:`basis`, the point for
         :func:`de_casteljau`.
     data : mapping
         The intermediate values (e.g. ``"levels"`` of de Casteljau).
@@ -135,7 +135,7 @@ def knots(kind: Kind, n_control: int, degree: int, notation: Notation = "degree"
         (1.3). ``"unclamped"``: the periodic (non-open) uniform vector
         ``u_i = i - k``, which knotwork shifts to ``0, 1, .., n + k``.
         ``"closed"``: the knots of the closed periodic curve, as in
-        :func:`knotwork.symbolic.knot_vector`.
+        :func:`knotwork.notes.symbolic.knot_vector`.
     n_control : int
         The number of control points ``n + 1`` (distinct points for ``"closed"``).
     degree : int
@@ -440,19 +440,19 @@ def basis(
     Parameters
     ----------
     knots : iterable of exact numbers
-        As in :func:`knotwork.symbolic.basis_pieces`.
+        As in :func:`knotwork.notes.symbolic.basis_pieces`.
     degree : int
     notation : {"degree", "order"}
     n_control, kind
-        Optional checks, as in :func:`knotwork.symbolic.check_knots`.
+        Optional checks, as in :func:`knotwork.notes.symbolic.check_knots`.
 
     Returns
     -------
     Derivation
-        ``result`` is the :class:`~knotwork.symbolic.BasisFunctions`; ``data`` has
+        ``result`` is the :class:`~knotwork.notes.symbolic.BasisFunctions`; ``data`` has
         the whole ``"triangle"`` (``[q][i]``: span index to
-        :class:`~knotwork.symbolic.Polynomial`) and the ``"curve"``
-        (:class:`~knotwork.symbolic.CurvePieces`, or ``None`` when the knots carry
+        :class:`~knotwork.notes.symbolic.Polynomial`) and the ``"curve"``
+        (:class:`~knotwork.notes.symbolic.CurvePieces`, or ``None`` when the knots carry
         fewer than ``degree + 1`` functions).
 
     Raises

@@ -1,4 +1,4 @@
-"""Tests of knotwork.symbolic: exact piecewise polynomials of B-splines and Bezier curves.
+"""Tests of knotwork.notes.symbolic: exact piecewise polynomials of B-splines and Bezier curves.
 
 Reference values come with their source in a comment: the lecture notes
 (``shared/seeds``, see ``SEED-NOTES.md``; never one of their errata), The NURBS Book,
@@ -18,9 +18,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from knotwork import symbolic
 from knotwork.errors import CurveError, DegreeError, DomainError, KnotError
-from knotwork.symbolic import (
+from knotwork.notes import symbolic
+from knotwork.notes.symbolic import (
     Polynomial,
     basis_pieces,
     bezier_matrix,

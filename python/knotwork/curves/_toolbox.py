@@ -12,9 +12,9 @@ from typing import Any, TypeVar
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._arrays import Floats, as_affine, as_count, as_params, as_scalar
-from .errors import KnotError
-from .knots import KnotVector
+from .._arrays import Floats, as_affine, as_count, as_params, as_scalar
+from ..errors import KnotError
+from ..knots import KnotVector
 
 __all__ = ["SplineToolbox"]
 

@@ -20,8 +20,8 @@ from typing import Any, Literal, NamedTuple, cast, overload
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._arrays import Floats, as_count, as_float_array, as_params, as_scalar
-from .errors import ParameterError, ShapeError
+from .._arrays import Floats, as_count, as_float_array, as_params, as_scalar
+from ..errors import ParameterError, ShapeError
 
 __all__ = [
     "ClosestPoint",

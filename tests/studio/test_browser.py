@@ -38,7 +38,7 @@ from playwright.sync_api import Browser, Page, sync_playwright  # noqa: E402
 import knotwork as kw  # noqa: E402
 from knotwork.studio.server import create_app, listen  # noqa: E402
 
-ARTIFACTS = Path(__file__).resolve().parent / "artifacts" / "studio"
+ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "studio"
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"]
 NUMBER = re.compile(r"-?\d+(?:\.\d+)?")
 

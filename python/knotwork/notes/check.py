@@ -36,7 +36,7 @@ every span of the support must change.
 Examples
 --------
 >>> import knotwork as kw
->>> from knotwork.check import check
+>>> from knotwork.notes.check import check
 >>> report = check(kw.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0], [5, 1]], 3))
 >>> report.passed
 True
@@ -57,9 +57,9 @@ from typing import Any, Union
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._arrays import Floats
-from .curves import Bezier, BSpline
-from .knots import basis as _basis
+from .._arrays import Floats
+from ..curves import Bezier, BSpline
+from ..knots import basis as _basis
 
 __all__ = [
     "BASIS_ATOL",
@@ -104,7 +104,7 @@ def convex_hull_2d(points: ArrayLike) -> Floats:
 
     Examples
     --------
-    >>> from knotwork.check import convex_hull_2d
+    >>> from knotwork.notes.check import convex_hull_2d
     >>> convex_hull_2d([[0, 0], [2, 0], [1, 1], [2, 2], [0, 2], [1, 0]]).tolist()
     [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]
     """
@@ -146,7 +146,7 @@ def hull_distance_2d(hull: ArrayLike, points: ArrayLike) -> Floats:
 
     Examples
     --------
-    >>> from knotwork.check import hull_distance_2d
+    >>> from knotwork.notes.check import hull_distance_2d
     >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
     >>> hull_distance_2d(square, [[0.5, 0.5], [2, 0.5], [1, 1]]).tolist()
     [0.0, 1.0, 0.0]
@@ -184,7 +184,7 @@ def crossings(values: ArrayLike, *, closed: bool = False) -> int:
 
     Examples
     --------
-    >>> from knotwork.check import crossings
+    >>> from knotwork.notes.check import crossings
     >>> crossings([1, -1, 2, 0, -3, 4])
     4
     >>> crossings([1, -1, 2, -3], closed=True)
@@ -907,7 +907,7 @@ def check(
     Examples
     --------
     >>> import knotwork as kw
-    >>> from knotwork.check import check
+    >>> from knotwork.notes.check import check
     >>> r = check(kw.BSpline.unclamped([[0, 0], [1, 2], [3, 2], [4, 0], [5, 1]], 3))
     >>> r.passed, r.item("end-point interpolation").status
     (True, 'n/a')
