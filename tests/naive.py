@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from fractions import Fraction
 
 Point = list[float]
 
@@ -145,4 +146,99 @@ def bernstein_point(control: Sequence[Sequence[float]], u: float) -> Point:
         b = bernstein(n, i, u)
         for d in range(dim):
             out[d] += b * float(point[d])
+    return out
+
+
+# Exact rational arithmetic (fractions.Fraction): the judge of the kernels' accuracy.
+# Every float converts to a Fraction exactly, so these are the true values of the curve
+# the floats define, inside the domain and outside it (extrapolation continues the end
+# spans' polynomials), with no rounding anywhere.
+
+
+def exact_span(knots: Sequence[Fraction], p: int, u: Fraction) -> int:
+    """The span of ``u`` as the library defines it (The NURBS Book, A2.1, by a scan):
+    the largest ``k`` in ``p .. n - 1`` with ``t_k <= u < t_{k+1}``; at or past
+    ``t_n`` the last non-empty span, before ``t_p`` the first non-empty one."""
+    n = len(knots) - p - 1
+    spans = [k for k in range(p, n) if knots[k] < knots[k + 1]]
+    if u >= knots[n]:
+        return spans[-1]
+    if u < knots[p]:
+        return spans[0]
+    return next(k for k in spans if knots[k] <= u < knots[k + 1])
+
+
+def exact_de_boor(
+    knots: Sequence[Fraction], control: Sequence[Sequence[Fraction]], p: int, u: Fraction
+) -> list[Fraction]:
+    """De Boor's algorithm (The NURBS Book, eq. (5.8) / A3.1 by knot insertion), literally
+    and exactly: ``d_i <- (1 - a) d_{i-1} + a d_i``, ``a = (u - t_i) / (t_{i+p+1-r} - t_i)``."""
+    k = exact_span(knots, p, u)
+    d = [list(control[j]) for j in range(k - p, k + 1)]
+    for r in range(1, p + 1):
+        for j in range(p, r - 1, -1):
+            i = j + k - p
+            a = (u - knots[i]) / (knots[i + p + 1 - r] - knots[i])
+            d[j] = [(1 - a) * x + a * y for x, y in zip(d[j - 1], d[j])]
+    return d[p]
+
+
+def exact_derivative_curve(
+    knots: Sequence[Fraction], control: Sequence[Sequence[Fraction]], p: int
+) -> tuple[list[Fraction], list[list[Fraction]], int]:
+    """The derivative curve, eq. (3.8): ``Q_i = p (P_{i+1} - P_i) / (t_{i+p+1} - t_{i+1})``
+    on ``t_1 .. t_{m-1}``, a function of empty support (``0/0``) kept with ``Q_i = 0``."""
+    if p == 0:
+        return list(knots), [[Fraction(0)] * len(control[0]) for _ in control], 0
+    q = []
+    for i in range(len(control) - 1):
+        h = knots[i + p + 1] - knots[i + 1]
+        q.append(
+            [p * (b - a) / h if h else Fraction(0) for a, b in zip(control[i], control[i + 1])]
+        )
+    return list(knots[1:-1]), q, p - 1
+
+
+def exact_bspline(
+    knots: Sequence[float],
+    control: Sequence[Sequence[float]],
+    p: int,
+    u: float,
+    order: int = 0,
+) -> list[Fraction]:
+    """The ``order``-th derivative of the B-spline at ``u``, exactly (any ``u``: the end
+    spans' polynomials continue outside the domain)."""
+    t = [Fraction(x) for x in knots]
+    c = [[Fraction(x) for x in row] for row in control]
+    for _ in range(order):
+        t, c, p = exact_derivative_curve(t, c, p)
+    # The derivative curve keeps the domain [t_p, t_n] of the curve, so the spans agree.
+    return exact_de_boor(t, c, p, Fraction(u))
+
+
+def exact_bezier(control: Sequence[Sequence[float]], u: float) -> list[Fraction]:
+    """``sum_i C(n, i) u^i (1 - u)^(n - i) P_i`` exactly."""
+    n = len(control) - 1
+    x = Fraction(u)
+    out = [Fraction(0)] * len(control[0])
+    for i, row in enumerate(control):
+        b = math.comb(n, i) * x**i * (1 - x) ** (n - i)
+        out = [o + b * Fraction(v) for o, v in zip(out, row)]
+    return out
+
+
+def exact_abs_sum(
+    knots: Sequence[float], control: Sequence[Sequence[float]], p: int, u: float
+) -> list[Fraction]:
+    """``sum_i |N_i(u) P_i|`` per coordinate, exactly: the scale of the accuracy bounds
+    (``N_i`` the basis functions of the span of ``u``, continued outside the domain)."""
+    t = [Fraction(x) for x in knots]
+    x = Fraction(u)
+    k = exact_span(t, p, x)
+    dim = len(control[0])
+    out = [Fraction(0)] * dim
+    for j in range(k - p, k + 1):
+        unit = [[Fraction(int(i == j))] for i in range(len(control))]
+        nj = exact_de_boor(t, unit, p, x)[0]
+        out = [o + abs(nj * Fraction(control[j][d])) for d, o in enumerate(out)]
     return out

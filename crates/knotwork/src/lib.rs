@@ -31,6 +31,7 @@ pub mod geometry;
 pub mod knots;
 pub mod nurbs;
 mod points;
+mod span_lookup;
 pub mod threads;
 
 pub use bezier::Bezier;

@@ -18,6 +18,7 @@
 use super::BSpline;
 use crate::basis::{derivatives_into, BasisScratch};
 use crate::knots::SpanCursor;
+use crate::span_lookup::SpanLookup;
 
 /// Highest degree evaluated through the power form. Above it the power form's rounding,
 /// `sum_j |c_j| 2^-j`, can exceed de Boor's `sum_i |N_i P_i|` by more than the 1e-13
@@ -52,68 +53,7 @@ pub(crate) struct PolyForm {
     inv_h: Vec<f64>,
     coeffs: Vec<f64>,
     spans: Vec<SpanPoly>,
-    lookup: Lookup,
-}
-
-/// Constant-time span search for parameters in any order: the domain is cut into equal
-/// buckets, each remembering the span at its start; a parameter's span is its bucket's
-/// or one of the few after it. Before and after the domain (extrapolation) the first and
-/// last non-empty spans are used, as [`crate::knots::find_span`] does.
-#[derive(Debug, Clone)]
-pub(crate) struct Lookup {
-    start: f64,
-    end: f64,
-    scale: f64,
-    bucket: Vec<u32>,
-    first: usize,
-    last: usize,
-}
-
-impl Lookup {
-    pub(crate) fn new(starts: &[f64], ends: &[f64], start: f64, end: f64) -> Lookup {
-        let nonempty: Vec<usize> = (0..starts.len()).filter(|&i| ends[i] > starts[i]).collect();
-        let (first, last) = (nonempty[0], nonempty[nonempty.len() - 1]);
-        // Fine buckets: a parameter's span is then almost always its bucket's or the next.
-        let count = 4 * nonempty.len();
-        let scale = count as f64 / (end - start);
-        let mut bucket = Vec::with_capacity(count);
-        let mut idx = first;
-        for b in 0..count {
-            let x = start + b as f64 / scale;
-            while idx < last && ends[idx] <= x {
-                idx += 1;
-            }
-            bucket.push(idx as u32);
-        }
-        Lookup {
-            start,
-            end,
-            scale,
-            bucket,
-            first,
-            last,
-        }
-    }
-
-    /// The power-form index of the span of `u`.
-    #[inline(always)]
-    pub(crate) fn find(&self, ends: &[f64], u: f64) -> usize {
-        if u < self.start {
-            return self.first;
-        }
-        if u >= self.end {
-            return self.last;
-        }
-        let b = (((u - self.start) * self.scale) as usize).min(self.bucket.len() - 1);
-        let mut idx = self.bucket[b] as usize;
-        // One branch-free step covers nearly every case (`ends[last] > u` here, so it never
-        // passes the last span); the loop only runs where a bucket holds several spans.
-        idx += usize::from(ends[idx] <= u);
-        while idx < self.last && ends[idx] <= u {
-            idx += 1;
-        }
-        idx
-    }
+    lookup: SpanLookup,
 }
 
 impl PolyForm {
@@ -156,7 +96,7 @@ impl PolyForm {
                 }
             }
         }
-        let lookup = Lookup::new(&starts, &ends, t[p], t[n]);
+        let lookup = SpanLookup::new(&starts, &ends, t[p], t[n]);
         let spans = if d <= MAX_FIXED_DIM {
             (0..n - p)
                 .map(|idx| {
@@ -262,7 +202,7 @@ impl PolyForm {
         if sp.start <= u && u < sp.end {
             return i;
         }
-        *last = self.lookup.find(&self.ends, u);
+        *last = self.lookup.find(u);
         *last
     }
 
@@ -279,7 +219,7 @@ impl PolyForm {
         // of lookups first and then their evaluations, so that the lookups' dependent
         // loads overlap instead of waiting on each point's Horner chain.
         if us.windows(2).fold(true, |acc, w| acc & (w[0] <= w[1])) {
-            let mut last = self.lookup.first;
+            let mut last = self.lookup.first();
             let mut u_lanes = us.chunks_exact(LANES);
             let mut o_lanes = out.chunks_exact_mut(LANES * D);
             for (uc, oc) in (&mut u_lanes).zip(&mut o_lanes) {
@@ -314,7 +254,7 @@ impl PolyForm {
         {
             for ((i, wu), &u) in idx.iter_mut().zip(w.iter_mut()).zip(ub) {
                 *wu = wrap(u);
-                *i = self.lookup.find(&self.ends, *wu) as u32;
+                *i = self.lookup.find(*wu) as u32;
             }
             for ((&i, &u), o) in idx.iter().zip(&w).zip(ob.chunks_exact_mut(D)) {
                 self.horner::<P, D>(i as usize, u, o);

@@ -7,10 +7,10 @@
 //! positive multiple of a control point, so the rounding stays `O(p)` ulps of
 //! `sum_i B_i |Q_i|`, as de Boor's does.
 
-use super::fast::Lookup;
 use super::BSpline;
 use crate::bezier::ipow;
 use crate::error::Result;
+use crate::span_lookup::SpanLookup;
 
 /// Highest degree evaluated this way (de Boor above it: the binomials of the scaled
 /// form stay small and exact).
@@ -21,10 +21,9 @@ pub(crate) struct SegmentForm {
     degree: usize,
     dim: usize,
     starts: Vec<f64>,
-    ends: Vec<f64>,
     inv_h: Vec<f64>,
     scaled: Vec<f64>,
-    lookup: Lookup,
+    lookup: SpanLookup,
 }
 
 impl SegmentForm {
@@ -74,12 +73,11 @@ impl SegmentForm {
                 }
             }
         }
-        let lookup = Lookup::new(&starts, &ends, t[p], t[n]);
+        let lookup = SpanLookup::new(&starts, &ends, t[p], t[n]);
         Ok(SegmentForm {
             degree: p,
             dim: d,
             starts,
-            ends,
             inv_h,
             scaled,
             lookup,
@@ -100,7 +98,7 @@ impl SegmentForm {
     /// The local parameter of `u` in its span and where that span's rows start.
     #[inline(always)]
     fn locate(&self, u: f64) -> (f64, usize) {
-        let idx = self.lookup.find(&self.ends, u);
+        let idx = self.lookup.find(u);
         (
             (u - self.starts[idx]) * self.inv_h[idx],
             idx * (self.degree + 1) * self.dim,
