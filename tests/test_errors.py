@@ -234,12 +234,13 @@ CASES = [
     # Period n - p = 4 points for 7 points of degree 3: point 0 must equal point 4.
     pytest.param(lambda: kw.BSpline(CLOSED.knots, [*CLOSED.control_points[:-1], [5, 5]], 3,
                                     periodic=True), KnotError,
-                 r"^a closed curve must wrap: control point 2 must equal control point 6 "
+                 r"^control_points of a closed curve must wrap: control point 2 must equal "
+                 r"control point 6 "
                  r"\(period 4 points for degree 3\), got \[0\.0, 1\.0\] and \[5\.0, 5\.0\]$",
                  id="periodic-points-do-not-wrap"),
     pytest.param(lambda: kw.BSpline(CLOSED.knots + np.r_[0, 0, 0, 0, 0.5, [0] * 6],
                                     CLOSED.control_points, 3, periodic=True), KnotError,
-                 r"^a closed curve must wrap: knots\[4\] - knots\[0\] must equal the period "
+                 r"^knots of a closed curve must wrap: knots\[4\] - knots\[0\] must equal the period "
                  r"knots\[7\] - knots\[3\] = 4, got 4\.5$", id="periodic-knots-do-not-wrap"),
     # --- u: outside the domain on both sides, non-finite, wrong type or rank ---
     pytest.param(lambda: CURVE(-0.5), DomainError, _u_outside(r"-0\.5", "0", "2"),
@@ -459,6 +460,12 @@ def test_bad_input_raises_its_class_with_a_clear_message(
     text = str(info.value)
     assert re.search(message, text), f"{text!r} does not match {message!r}"
     assert "panic" not in text.lower()
+    # The message's argument and rule are also data on the exception (the studio marks
+    # the field at fault from them alone).
+    if error is not FormatError:  # a file's fields are not arguments
+        assert isinstance(info.value.argument, str), "no .argument"
+        assert info.value.argument in text
+        assert isinstance(info.value.rule, str) and info.value.rule, "no .rule"
     # A failed call leaves the objects it was called on as they were.
     _assert_unchanged()
 

@@ -13,7 +13,15 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .errors import ControlPointError, DegreeError, KnotError, ParameterError, ShapeError
+from . import _core
+from .errors import (
+    ControlPointError,
+    CurveError,
+    DegreeError,
+    KnotError,
+    ParameterError,
+    ShapeError,
+)
 
 Floats = NDArray[np.float64]
 
@@ -21,7 +29,7 @@ Floats = NDArray[np.float64]
 _F64 = np.dtype(np.float64)
 
 
-def as_float_array(value: ArrayLike, argument: str, error: type[Exception]) -> Floats:
+def as_float_array(value: ArrayLike, argument: str, error: type[CurveError]) -> Floats:
     """``value`` as a C-contiguous float64 array, or ``error`` naming ``argument``."""
     # The common case first, in a few attribute reads (a call on a few points is
     # otherwise dominated by these checks).
@@ -31,12 +39,24 @@ def as_float_array(value: ArrayLike, argument: str, error: type[Exception]) -> F
         array = np.asarray(value)
     except ValueError as exc:  # numpy refuses ragged nested sequences
         raise error(
-            f"{argument} must be a rectangular array of numbers: rows have different lengths"
+            f"{argument} must be a rectangular array of numbers: rows have different lengths",
+            argument=argument,
+            rule="rectangular",
         ) from exc
     if array.dtype.kind == "O":
-        raise error(f"{argument} must be a rectangular array of numbers, got {value!r}")
+        raise error(
+            f"{argument} must be a rectangular array of numbers, got {value!r}",
+            argument=argument,
+            rule="rectangular",
+            value=value,
+        )
     if array.dtype.kind not in "iuf":
-        raise error(f"{argument} must hold real numbers, got dtype {array.dtype}")
+        raise error(
+            f"{argument} must hold real numbers, got dtype {array.dtype}",
+            argument=argument,
+            rule="real_numbers",
+            value=str(array.dtype),
+        )
     # asarray with order="C" keeps 0-d arrays 0-d (ascontiguousarray would make them 1-d).
     return np.asarray(array, dtype=np.float64, order="C")
 
@@ -49,7 +69,10 @@ def as_points(value: ArrayLike, argument: str = "control_points") -> tuple[Float
     if array.ndim != 2:
         raise ShapeError(
             f"{argument} must be (n_points, dim) or (n_points,), got an array of shape "
-            f"{array.shape}"
+            f"{array.shape}",
+            argument=argument,
+            rule="shape",
+            value=array.shape,
         )
     return array, False
 
@@ -58,7 +81,12 @@ def as_knots(value: ArrayLike) -> Floats:
     """Knot values as a 1-d float64 array."""
     array = as_float_array(value, "knots", KnotError)
     if array.ndim != 1:
-        raise ShapeError(f"knots must be one-dimensional, got an array of shape {array.shape}")
+        raise ShapeError(
+            f"knots must be one-dimensional, got an array of shape {array.shape}",
+            argument="knots",
+            rule="shape",
+            value=array.shape,
+        )
     return array
 
 
@@ -72,37 +100,76 @@ def as_params(value: ArrayLike, argument: str = "u") -> tuple[Floats, tuple[int,
     return array.reshape(-1), array.shape
 
 
-def as_degree(value: Any, argument: str = "degree") -> int:
-    """A non-negative integer degree (or order), else :class:`DegreeError`."""
-    if isinstance(value, bool):
-        raise DegreeError(f"{argument} must be a non-negative integer, got {value!r}")
-    try:
-        degree = operator.index(value)
-    except TypeError as exc:
-        raise DegreeError(f"{argument} must be a non-negative integer, got {value!r}") from exc
-    if degree < 0:
-        raise DegreeError(f"{argument} must be a non-negative integer, got {degree}")
-    return degree
+# The largest count the core takes (a Rust usize); the largest degree any curve may have.
+_USIZE_MAX = 2**64 - 1
 
 
-def as_count(value: Any, argument: str) -> int:
-    """A non-negative integer count (``order``, ``times``, ``n_control``...)."""
-    if isinstance(value, bool):
-        raise ParameterError(f"{argument} must be a non-negative integer, got {value!r}")
-    try:
-        count = operator.index(value)
-    except TypeError as exc:
-        raise ParameterError(f"{argument} must be a non-negative integer, got {value!r}") from exc
-    if count < 0:
-        raise ParameterError(f"{argument} must be a non-negative integer, got {count}")
+def _non_negative_integer(value: Any, argument: str, error: type[CurveError], limit: int) -> int:
+    """``value`` as an int in ``0 ..= limit``, else ``error`` naming the rule broken."""
+    # A bool is an int to Python, never a count to a person; strings and floats
+    # (even 3.0) are refused, not coerced (validation rejects, never repairs).
+    count = None if isinstance(value, bool) else _index(value)
+    if count is None or count < 0:
+        shown = repr(value) if count is None else str(count)
+        raise error(
+            f"{argument} must be a non-negative integer, got {shown}",
+            argument=argument,
+            rule="non_negative_integer",
+            value=value,
+        )
+    if count > limit:
+        raise error(
+            f"{argument} must be at most {limit}, got {count}",
+            argument=argument,
+            rule="size_limit",
+            value=count,
+        )
     return count
+
+
+def _index(value: Any) -> int | None:
+    try:
+        return operator.index(value)
+    except TypeError:
+        return None
+
+
+def as_degree(value: Any, argument: str = "degree") -> int:
+    """A non-negative integer degree up to ``MAX_DEGREE``, else :class:`DegreeError`."""
+    return _non_negative_integer(value, argument, DegreeError, _core.MAX_DEGREE)
+
+
+def as_count(value: Any, argument: str, limit: int = _USIZE_MAX) -> int:
+    """A non-negative integer count (``order``, ``times``, ``n_control``...) up to
+    ``limit`` (by default the largest the core can count), else :class:`ParameterError`.
+    """
+    return _non_negative_integer(value, argument, ParameterError, limit)
+
+
+def as_flag(value: Any, argument: str) -> bool:
+    """A bool flag (``periodic``, ``closed``, ``extrapolate``...): ``True``, ``False`` or
+    a numpy bool, else :class:`ParameterError` (a string such as ``"no"`` is truthy, so
+    coercing it would silently do the opposite of what was meant)."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    raise ParameterError(
+        f"{argument} must be True or False, got {value!r}",
+        argument=argument,
+        rule="bool",
+        value=value,
+    )
 
 
 def as_scalar(value: Any, argument: str) -> float:
     """A real scalar, else :class:`ParameterError`."""
     array = as_float_array(value, argument, ParameterError)
     if array.ndim != 0:
-        raise ShapeError(f"{argument} must be a scalar, got an array of shape {array.shape}")
+        raise ShapeError(
+            f"{argument} must be a scalar, got an array of shape {array.shape}",
+            argument=argument,
+            rule="scalar",
+            value=array.shape,
+        )
     return float(array)
 
 
@@ -110,7 +177,12 @@ def as_finite_scalar(value: Any, argument: str) -> float:
     """A finite real scalar, else :class:`ParameterError`."""
     x = as_scalar(value, argument)
     if not np.isfinite(x):
-        raise ParameterError(f"{argument} must be finite, got {argument} = {x}")
+        raise ParameterError(
+            f"{argument} must be finite, got {argument} = {x}",
+            argument=argument,
+            rule="finite",
+            value=x,
+        )
     return x
 
 
@@ -120,7 +192,12 @@ def as_domain(value: Any) -> tuple[float, float] | None:
         return None
     array = as_float_array(value, "domain", ParameterError)
     if array.shape != (2,):
-        raise ShapeError(f"domain must be a pair (start, end), got {value!r}")
+        raise ShapeError(
+            f"domain must be a pair (start, end), got {value!r}",
+            argument="domain",
+            rule="pair",
+            value=value,
+        )
     return float(array[0]), float(array[1])
 
 
@@ -128,10 +205,20 @@ def as_affine(matrix: ArrayLike, offset: ArrayLike | None, dim: int) -> tuple[Fl
     """An affine map's ``(out_dim, dim)`` matrix and ``(out_dim,)`` offset, checked."""
     m = as_float_array(matrix, "matrix", ParameterError)
     if m.ndim != 2 or m.shape[1] != dim:
-        raise ShapeError(f"matrix must have shape (out_dim, {dim}), got {m.shape}")
+        raise ShapeError(
+            f"matrix must have shape (out_dim, {dim}), got {m.shape}",
+            argument="matrix",
+            rule="shape",
+            value=m.shape,
+        )
     o = np.zeros(m.shape[0]) if offset is None else as_float_array(offset, "offset", ParameterError)
     if o.shape != (m.shape[0],):
-        raise ShapeError(f"offset must have shape ({m.shape[0]},), got {o.shape}")
+        raise ShapeError(
+            f"offset must have shape ({m.shape[0]},), got {o.shape}",
+            argument="offset",
+            rule="shape",
+            value=o.shape,
+        )
     return m, o
 
 

@@ -1,10 +1,16 @@
 # Type stubs of the compiled core (crates/knotwork-python), checked by mypy.stubtest.
+#
+# Every function and method raises the knotwork.errors class of the core error's kind
+# (a CurveError, so a ValueError) for invalid input, with `.argument`, `.rule` and
+# `.value` set from the error (see knotwork.errors.CurveError); never a panic.
 from typing import TypeAlias, final
 
 import numpy as np
 from numpy.typing import NDArray
 
 __all__ = [
+    "MAX_DEGREE",
+    "MAX_VALUES",
     "PARALLEL_MIN",
     "BSplineCore",
     "BezierCore",
@@ -24,6 +30,8 @@ _Floats = NDArray[np.float64]
 _AnyCore: TypeAlias = "BSplineCore | BezierCore | NURBSCore"
 
 PARALLEL_MIN: int
+MAX_DEGREE: int
+MAX_VALUES: int
 
 def set_num_threads(n: int) -> None: ...
 def get_num_threads() -> int: ...

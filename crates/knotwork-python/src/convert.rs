@@ -1,34 +1,66 @@
 //! Conversions between numpy arrays and the core's flat buffers, and error mapping.
 
+use knotwork::Value;
 use numpy::{
     PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
     PyUntypedArrayMethods,
 };
 use pyo3::prelude::*;
-use pyo3::types::PyAnyMethods;
+use pyo3::types::{PyAnyMethods, PyDict, PyFloat, PyInt, PyTuple};
 
-/// Maps a core error onto the `knotwork.errors` class named by its kind.
+/// Maps a core error onto the `knotwork.errors` class of its kind, with the argument,
+/// the rule and the offending value as the exception's `.argument`, `.rule`, `.value`.
 pub(crate) fn core_err(py: Python<'_>, e: knotwork::Error) -> PyErr {
-    let message = e.to_string();
-    let class = py
-        .import("knotwork.errors")
-        .and_then(|m| m.getattr(e.kind().class_name()));
-    match class.and_then(|c| c.call1((message.clone(),))) {
-        Ok(instance) => PyErr::from_value(instance),
-        Err(_) => pyo3::exceptions::PyValueError::new_err(message),
-    }
+    let value: PyResult<Py<PyAny>> = match e.value() {
+        Value::Float(x) => Ok(PyFloat::new(py, x).into_any().unbind()),
+        Value::Count(n) => Ok(PyInt::new(py, n).into_any().unbind()),
+        Value::Pair(a, b) => PyTuple::new(py, [a, b]).map(|t| t.into_any().unbind()),
+        Value::Floats(v) => PyTuple::new(py, v).map(|t| t.into_any().unbind()),
+        _ => Ok(py.None()),
+    };
+    let value = value.unwrap_or_else(|_| py.None());
+    typed_err(
+        py,
+        e.kind().class_name(),
+        e.to_string(),
+        e.argument(),
+        e.rule(),
+        value,
+    )
+}
+
+/// An exception of class `class` of `knotwork.errors` (a `ValueError` if that module
+/// cannot be imported) with `message` and the attributes `argument`, `rule`, `value`.
+pub(crate) fn typed_err(
+    py: Python<'_>,
+    class: &str,
+    message: String,
+    argument: &str,
+    rule: &str,
+    value: Py<PyAny>,
+) -> PyErr {
+    let made = (|| -> PyResult<PyErr> {
+        let cls = py.import("knotwork.errors")?.getattr(class)?;
+        let kwargs = PyDict::new(py);
+        kwargs.set_item("argument", argument)?;
+        kwargs.set_item("rule", rule)?;
+        kwargs.set_item("value", value)?;
+        Ok(PyErr::from_value(
+            cls.call((message.clone(),), Some(&kwargs))?,
+        ))
+    })();
+    made.unwrap_or_else(|_| pyo3::exceptions::PyValueError::new_err(message))
 }
 
 pub(crate) fn shape_err(py: Python<'_>, argument: &str) -> PyErr {
-    let message = format!("{argument} must be a C-contiguous float64 array");
-    match py
-        .import("knotwork.errors")
-        .and_then(|m| m.getattr("ShapeError"))
-        .and_then(|c| c.call1((message.clone(),)))
-    {
-        Ok(instance) => PyErr::from_value(instance),
-        Err(_) => pyo3::exceptions::PyValueError::new_err(message),
-    }
+    typed_err(
+        py,
+        "ShapeError",
+        format!("{argument} must be a C-contiguous float64 array"),
+        argument,
+        "layout",
+        py.None(),
+    )
 }
 
 /// Borrowing a one-dimensional float array as a slice.

@@ -429,6 +429,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     nurbs::register(m)?;
     fit::register(m)?;
     m.add("PARALLEL_MIN", knotwork::bspline::PARALLEL_MIN)?;
+    m.add("MAX_DEGREE", knotwork::validate::MAX_DEGREE)?;
+    m.add("MAX_VALUES", knotwork::validate::MAX_VALUES)?;
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
     Ok(())

@@ -8,7 +8,7 @@
 //! 2nd ed., ch. 2: A2.2 (non-zero values), A2.3 (derivatives), A2.4 (one function),
 //! plus the whole triangle of intermediate degrees that the notes compute by hand.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ErrorKind, Result};
 use crate::knots::{find_span, KnotVector};
 
 /// Reusable work space for [`nonzero_into`] and [`derivatives_into`], so that a loop
@@ -368,6 +368,7 @@ pub(crate) fn check_params(us: &[f64], a: f64, b: f64) -> Result<()> {
                 argument: "u",
                 index,
                 value: u,
+                kind: ErrorKind::Parameter,
             });
         }
         if u < a || u > b {
@@ -393,6 +394,7 @@ pub(crate) fn check_finite(us: &[f64]) -> Result<()> {
             argument: "u",
             index,
             value: us[index],
+            kind: ErrorKind::Parameter,
         }),
         None => Ok(()),
     }

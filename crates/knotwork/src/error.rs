@@ -1,9 +1,12 @@
 //! The one error type of knotwork.
 //!
-//! Every variant carries the values that broke the rule, so that its message can
-//! name the argument, the rule and the values (see `DESIGN.md`). The Python binding
-//! maps [`Error::kind`] onto the exception class of the same name in
-//! `knotwork.errors`.
+//! Every variant names the argument it is about ([`Error::argument`]), the rule it
+//! breaks ([`Error::rule`], a stable identifier such as `"non_decreasing"`) and the
+//! offending value ([`Error::value`]), and its message says all three in words (see
+//! `DESIGN.md`). Each variant belongs to one [`ErrorKind`] ([`Error::kind`]); the
+//! Python binding raises the exception class of that kind and copies the argument,
+//! the rule and the value onto it. The checks that build these errors live in
+//! [`crate::validate`], each rule once.
 
 use std::fmt;
 
@@ -45,7 +48,26 @@ impl ErrorKind {
     }
 }
 
+/// The offending value of an error, as the binding hands it on (`.value` in Python).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Value {
+    /// No single value is at fault (e.g. an empty array).
+    None,
+    /// A real number.
+    Float(f64),
+    /// A count, size, index or degree.
+    Count(usize),
+    /// A pair, e.g. a domain `(start, end)`.
+    Pair(f64, f64),
+    /// Several numbers, e.g. a point.
+    Floats(Vec<f64>),
+}
+
 /// Everything that can be wrong with the input of a knotwork operation.
+///
+/// Rules that apply to arguments of several classes (finite values, sorted values)
+/// carry the class of the argument they checked, stated where the check is made.
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
@@ -57,15 +79,23 @@ pub enum Error {
         index: usize,
         /// The offending value.
         value: f64,
+        /// The class of the argument.
+        kind: ErrorKind,
     },
-    /// `knots[index] < knots[index - 1]`.
-    KnotsDecreasing {
-        /// Index of the smaller knot.
+    /// `argument[index] < argument[index - 1]` (or `<=` where `strict`).
+    Unsorted {
+        /// The argument's name, e.g. `"knots"`.
+        argument: &'static str,
+        /// Index of the smaller value.
         index: usize,
-        /// `knots[index]`.
+        /// `argument[index]`.
         value: f64,
-        /// `knots[index - 1]`.
+        /// `argument[index - 1]`.
         previous: f64,
+        /// Whether the values must be strictly increasing.
+        strict: bool,
+        /// The class of the argument.
+        kind: ErrorKind,
     },
     /// A knot vector needs at least two distinct values.
     TooFewDistinctKnots {
@@ -103,12 +133,36 @@ pub enum Error {
         /// Number of control points.
         n_control: usize,
     },
+    /// A degree needs more knots than given (`degree + 2` at least).
+    TooFewKnots {
+        /// Degree asked for.
+        degree: usize,
+        /// Number of knots given.
+        len: usize,
+    },
     /// The degree needs more control points than given.
     DegreeTooHigh {
         /// Degree asked for.
         degree: usize,
         /// Number of control points given.
         n_control: usize,
+    },
+    /// A count, size or degree above the limit the library states
+    /// ([`crate::validate::MAX_DEGREE`], [`crate::validate::MAX_VALUES`]): a request
+    /// that would need more memory or time than any machine has fails at once.
+    TooLarge {
+        /// The argument's name, e.g. `"n_control"`.
+        argument: &'static str,
+        /// The value given (saturated at `usize::MAX`).
+        value: usize,
+        /// What the value would make the library build, e.g. `"knots"`.
+        what: &'static str,
+        /// How many of `what` it would take (saturated at `usize::MAX`).
+        needed: usize,
+        /// The limit.
+        limit: usize,
+        /// The class of the argument.
+        kind: ErrorKind,
     },
     /// No control points at all.
     EmptyControlPoints,
@@ -154,10 +208,89 @@ pub enum Error {
         /// The number of valid indices.
         len: usize,
     },
-    /// A closed (periodic) curve whose knots or control points do not wrap.
-    NotPeriodic {
-        /// What does not wrap.
-        detail: String,
+    /// A closed curve whose control points do not wrap: `p_j != p_{j + period}`.
+    PointsDoNotWrap {
+        /// The first of the two points.
+        index: usize,
+        /// The period in points.
+        period: usize,
+        /// The degree.
+        degree: usize,
+        /// `p_j`.
+        first: Vec<f64>,
+        /// `p_{j + period}`.
+        second: Vec<f64>,
+    },
+    /// A closed curve whose knot spacing does not repeat with the period.
+    KnotsDoNotWrap {
+        /// The first index of the pair `knots[index + period_points] - knots[index]`.
+        index: usize,
+        /// The period in points.
+        period_points: usize,
+        /// The degree.
+        degree: usize,
+        /// The number of control points.
+        n_control: usize,
+        /// The period in parameter, `knots[n_control] - knots[degree]`.
+        period: f64,
+        /// The shift found.
+        shift: f64,
+    },
+    /// A closed rational curve whose weights do not wrap: `w_j != w_{j + period}`.
+    WeightsDoNotWrap {
+        /// The first of the two weights' index.
+        index: usize,
+        /// The period in points.
+        period: usize,
+        /// The degree.
+        degree: usize,
+        /// `w_j`.
+        first: f64,
+        /// `w_{j + period}`.
+        second: f64,
+    },
+    /// Not one weight per control point.
+    WeightCount {
+        /// Number of control points.
+        n_control: usize,
+        /// Number of weights given.
+        got: usize,
+    },
+    /// A weight that is zero or negative.
+    WeightNotPositive {
+        /// Its index.
+        index: usize,
+        /// The weight.
+        value: f64,
+    },
+    /// Weights that must all be equal (a NURBS curve that is to be a B-spline) differ.
+    WeightsUnequal {
+        /// The index of the first weight that differs from `weights[0]`.
+        index: usize,
+        /// `weights[index]`.
+        value: f64,
+        /// `weights[0]`.
+        first: f64,
+    },
+    /// A domain `(start, end)` that is not a finite, non-empty interval.
+    InvalidDomain {
+        /// The start given.
+        start: f64,
+        /// The end given.
+        end: f64,
+    },
+    /// Points of too low a dimension for an operation.
+    Dimension {
+        /// The argument's name.
+        argument: &'static str,
+        /// The lowest dimension the operation takes.
+        min: usize,
+        /// The dimension given.
+        got: usize,
+        /// What needs it, e.g. `"for a conic"`.
+        purpose: &'static str,
+        /// The class of the argument.
+        kind: ErrorKind,
     },
     /// Any other violated rule: `argument` must satisfy `rule`.
     Invalid {
@@ -196,39 +329,118 @@ impl Error {
     /// The class of this error (the Python exception it becomes).
     pub fn kind(&self) -> ErrorKind {
         match self {
-            Error::NonFinite { argument, .. } => kind_of_argument(argument),
-            Error::KnotsDecreasing { .. }
-            | Error::TooFewDistinctKnots { .. }
+            Error::NonFinite { kind, .. }
+            | Error::Unsorted { kind, .. }
+            | Error::TooLarge { kind, .. }
+            | Error::Dimension { kind, .. }
+            | Error::Invalid { kind, .. } => *kind,
+            Error::TooFewDistinctKnots { .. }
             | Error::KnotCount { .. }
             | Error::Multiplicity { .. }
             | Error::EmptyDomain { .. }
-            | Error::NotPeriodic { .. } => ErrorKind::Knot,
-            Error::DegreeTooHigh { .. } => ErrorKind::Degree,
+            | Error::PointsDoNotWrap { .. }
+            | Error::KnotsDoNotWrap { .. }
+            | Error::WeightsDoNotWrap { .. } => ErrorKind::Knot,
+            Error::WeightCount { .. }
+            | Error::WeightNotPositive { .. }
+            | Error::WeightsUnequal { .. } => ErrorKind::Weight,
+            Error::InvalidDomain { .. } => ErrorKind::Parameter,
+            Error::DegreeTooHigh { .. } | Error::TooFewKnots { .. } => ErrorKind::Degree,
             Error::EmptyControlPoints | Error::ZeroDimension => ErrorKind::ControlPoint,
             Error::Ragged { .. } | Error::LengthMismatch { .. } => ErrorKind::Shape,
             Error::OutOfDomain { .. } => ErrorKind::Domain,
             Error::IndexOutOfRange { .. } => ErrorKind::Parameter,
-            Error::Invalid { kind, .. } => *kind,
         }
     }
 
-    /// Shorthand for [`Error::Invalid`].
-    pub fn invalid(argument: &'static str, kind: ErrorKind, rule: impl Into<String>) -> Self {
-        Error::Invalid {
-            argument,
-            rule: rule.into(),
-            kind,
+    /// The name of the argument the error is about, as the caller spelled it.
+    pub fn argument(&self) -> &'static str {
+        match self {
+            Error::NonFinite { argument, .. }
+            | Error::Unsorted { argument, .. }
+            | Error::TooLarge { argument, .. }
+            | Error::Dimension { argument, .. }
+            | Error::Ragged { argument, .. }
+            | Error::LengthMismatch { argument, .. }
+            | Error::OutOfDomain { argument, .. }
+            | Error::IndexOutOfRange { argument, .. }
+            | Error::Invalid { argument, .. } => argument,
+            Error::TooFewDistinctKnots { .. }
+            | Error::KnotCount { .. }
+            | Error::Multiplicity { .. }
+            | Error::EmptyDomain { .. }
+            | Error::KnotsDoNotWrap { .. } => "knots",
+            Error::DegreeTooHigh { .. } | Error::TooFewKnots { .. } => "degree",
+            Error::WeightsDoNotWrap { .. }
+            | Error::WeightCount { .. }
+            | Error::WeightNotPositive { .. }
+            | Error::WeightsUnequal { .. } => "weights",
+            Error::InvalidDomain { .. } => "domain",
+            Error::EmptyControlPoints | Error::ZeroDimension | Error::PointsDoNotWrap { .. } => {
+                "control_points"
+            }
         }
     }
-}
 
-fn kind_of_argument(argument: &str) -> ErrorKind {
-    match argument {
-        "knots" => ErrorKind::Knot,
-        "control_points" => ErrorKind::ControlPoint,
-        "weights" => ErrorKind::Weight,
-        "u" => ErrorKind::Parameter,
-        _ => ErrorKind::Parameter,
+    /// A stable identifier of the rule the input breaks, e.g. `"finite"`,
+    /// `"non_decreasing"`, `"knot_count"` (`.rule` in Python).
+    pub fn rule(&self) -> &'static str {
+        match self {
+            Error::NonFinite { .. } => "finite",
+            Error::Unsorted { strict: false, .. } => "non_decreasing",
+            Error::Unsorted { strict: true, .. } => "increasing",
+            Error::TooFewDistinctKnots { .. } => "distinct_values",
+            Error::KnotCount { .. } => "knot_count",
+            Error::Multiplicity { .. } => "multiplicity",
+            Error::EmptyDomain { .. } => "non_empty_domain",
+            Error::TooFewKnots { .. } => "enough_knots",
+            Error::DegreeTooHigh { .. } => "enough_control_points",
+            Error::TooLarge { .. } => "size_limit",
+            Error::EmptyControlPoints => "non_empty",
+            Error::ZeroDimension | Error::Dimension { .. } => "dimension",
+            Error::Ragged { .. } => "whole_points",
+            Error::LengthMismatch { .. } => "length",
+            Error::OutOfDomain { .. } => "in_domain",
+            Error::IndexOutOfRange { .. } => "index_range",
+            Error::PointsDoNotWrap { .. }
+            | Error::KnotsDoNotWrap { .. }
+            | Error::WeightsDoNotWrap { .. } => "periodic",
+            Error::WeightCount { .. } => "one_per_control_point",
+            Error::WeightNotPositive { .. } => "positive",
+            Error::WeightsUnequal { .. } => "all_equal",
+            Error::InvalidDomain { .. } => "finite_increasing_pair",
+            Error::Invalid { .. } => "invalid",
+        }
+    }
+
+    /// The offending value (`.value` in Python).
+    pub fn value(&self) -> Value {
+        match self {
+            Error::NonFinite { value, .. }
+            | Error::Unsorted { value, .. }
+            | Error::Multiplicity { value, .. } => Value::Float(*value),
+            Error::OutOfDomain { u, .. } => Value::Float(*u),
+            Error::KnotsDoNotWrap { shift, .. } => Value::Float(*shift),
+            Error::TooFewDistinctKnots { len } => Value::Count(*len),
+            Error::KnotCount { got, .. } | Error::LengthMismatch { got, .. } => Value::Count(*got),
+            Error::EmptyDomain { start, end, .. } => Value::Pair(*start, *end),
+            Error::TooFewKnots { degree, .. } | Error::DegreeTooHigh { degree, .. } => {
+                Value::Count(*degree)
+            }
+            Error::TooLarge { value, .. } => Value::Count(*value),
+            Error::EmptyControlPoints | Error::ZeroDimension => Value::Count(0),
+            Error::Ragged { len, .. } => Value::Count(*len),
+            Error::Dimension { got, .. } => Value::Count(*got),
+            Error::IndexOutOfRange { index, .. } => Value::Count(*index),
+            Error::PointsDoNotWrap { second, .. } => Value::Floats(second.clone()),
+            Error::WeightsDoNotWrap { second, .. } => Value::Float(*second),
+            Error::WeightCount { got, .. } => Value::Count(*got),
+            Error::WeightNotPositive { value, .. } | Error::WeightsUnequal { value, .. } => {
+                Value::Float(*value)
+            }
+            Error::InvalidDomain { start, end } => Value::Pair(*start, *end),
+            Error::Invalid { .. } => Value::None,
+        }
     }
 }
 
@@ -239,19 +451,30 @@ impl fmt::Display for Error {
                 argument,
                 index,
                 value,
+                ..
             } => write!(
                 f,
                 "{argument} must be finite: {argument}[{index}] = {value}"
             ),
-            Error::KnotsDecreasing {
+            Error::Unsorted {
+                argument,
                 index,
                 value,
                 previous,
-            } => write!(
-                f,
-                "knots must be non-decreasing: knots[{index}] = {value} < knots[{}] = {previous}",
-                index - 1
-            ),
+                strict,
+                ..
+            } => {
+                let (rule, op) = if *strict {
+                    ("strictly increasing", if value == previous { "=" } else { "<" })
+                } else {
+                    ("non-decreasing", "<")
+                };
+                write!(
+                    f,
+                    "{argument} must be {rule}: {argument}[{index}] = {value} {op} {argument}[{}] = {previous}",
+                    index - 1
+                )
+            }
             Error::TooFewDistinctKnots { len: 0 } => {
                 write!(f, "knots must hold at least two distinct values, got no knots")
             }
@@ -292,11 +515,32 @@ impl fmt::Display for Error {
                 f,
                 "knots must give a non-empty domain [knots[{degree}], knots[{n_control}]], got [{start}, {end}]"
             ),
+            Error::TooFewKnots { degree, len } => write!(
+                f,
+                "degree {degree} needs at least degree + 2 = {} knots, got {len}",
+                degree.saturating_add(2)
+            ),
             Error::DegreeTooHigh { degree, n_control } => write!(
                 f,
                 "degree {degree} needs at least {} control points, got {n_control}",
-                degree + 1
+                degree.saturating_add(1)
             ),
+            Error::TooLarge {
+                argument,
+                value,
+                what,
+                needed,
+                limit,
+                ..
+            } => {
+                write!(f, "{argument} = {value} is too large: ")?;
+                if *needed == usize::MAX {
+                    write!(f, "it needs more {what} than can be counted")?;
+                } else {
+                    write!(f, "it needs {needed} {what}")?;
+                }
+                write!(f, ", above the limit of {limit}")
+            }
             Error::EmptyControlPoints => {
                 write!(f, "control_points must hold at least one point, got none")
             }
@@ -338,7 +582,76 @@ impl fmt::Display for Error {
                 "{argument} must lie in 0 .. {}, got {index}",
                 len.saturating_sub(1)
             ),
-            Error::NotPeriodic { detail } => write!(f, "a closed curve must wrap: {detail}"),
+            Error::PointsDoNotWrap {
+                index,
+                period,
+                degree,
+                first,
+                second,
+            } => write!(
+                f,
+                "control_points of a closed curve must wrap: control point {index} must equal control point {} \
+                 (period {period} points for degree {degree}), got {first:?} and {second:?}",
+                index + period
+            ),
+            Error::KnotsDoNotWrap {
+                index,
+                period_points,
+                degree,
+                n_control,
+                period,
+                shift,
+            } => write!(
+                f,
+                "knots of a closed curve must wrap: knots[{}] - knots[{index}] must equal the period \
+                 knots[{n_control}] - knots[{degree}] = {period}, got {shift}",
+                index + period_points
+            ),
+            Error::WeightsDoNotWrap {
+                index,
+                period,
+                degree,
+                first,
+                second,
+            } => write!(
+                f,
+                "weights of a closed curve must wrap: weights[{index}] must equal weights[{}] (period \
+                 {period} points for degree {degree}), got {first} and {second}",
+                index + period
+            ),
+            Error::WeightCount { n_control, got } => write!(
+                f,
+                "weights must hold one weight per control point: n_control = {n_control}, got \
+                 {got} weights"
+            ),
+            Error::WeightNotPositive { index, value } => write!(
+                f,
+                "weights must be positive: weights[{index}] = {value} (a zero weight drops the \
+                 point, a negative one can put a pole on the curve)"
+            ),
+            Error::WeightsUnequal {
+                index,
+                value,
+                first,
+            } => write!(
+                f,
+                "weights must all be equal for the curve to be a B-spline: weights[{index}] = \
+                 {value} != weights[0] = {first}"
+            ),
+            Error::InvalidDomain { start, end } => write!(
+                f,
+                "domain must be (start, end) with finite start < end, got ({start}, {end})"
+            ),
+            Error::Dimension {
+                argument,
+                min,
+                got,
+                purpose,
+                ..
+            } => write!(
+                f,
+                "{argument} must have dimension at least {min} {purpose}, got dimension {got}"
+            ),
             Error::Invalid { argument, rule, .. } => write!(f, "{argument} {rule}"),
         }
     }
@@ -346,14 +659,13 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
-/// Checks that every value of `values` is finite.
-pub(crate) fn check_finite(argument: &'static str, values: &[f64]) -> Result<()> {
-    match values.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(Error::NonFinite {
+impl Error {
+    /// Shorthand for [`Error::Invalid`].
+    pub fn invalid(argument: &'static str, kind: ErrorKind, rule: impl Into<String>) -> Self {
+        Error::Invalid {
             argument,
-            index,
-            value: values[index],
-        }),
-        None => Ok(()),
+            rule: rule.into(),
+            kind,
+        }
     }
 }

@@ -8,7 +8,8 @@
 //! right so that the end of the domain evaluates (the notes' closed interval in (1.2)
 //! is an erratum: it counts a knot in two spans).
 
-use crate::error::{check_finite, Error, ErrorKind, Result};
+use crate::error::{Error, ErrorKind, Result};
+use crate::validate;
 
 /// A validated, non-decreasing sequence of finite knots with at least two distinct values.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,14 +27,8 @@ impl KnotVector {
     /// assert!(KnotVector::new(vec![0.0, 2.0, 1.0]).is_err());
     /// ```
     pub fn new(values: Vec<f64>) -> Result<Self> {
-        check_finite("knots", &values)?;
-        if let Some(i) = (1..values.len()).find(|&i| values[i] < values[i - 1]) {
-            return Err(Error::KnotsDecreasing {
-                index: i,
-                value: values[i],
-                previous: values[i - 1],
-            });
-        }
+        validate::finite("knots", ErrorKind::Knot, &values)?;
+        validate::sorted("knots", ErrorKind::Knot, &values, false)?;
         if values.is_empty() || values[0] == values[values.len() - 1] {
             return Err(Error::TooFewDistinctKnots { len: values.len() });
         }
@@ -45,9 +40,9 @@ impl KnotVector {
     ///
     /// `clamped(5, 3)` is `0,0,0,0,1,2,2,2,2`; `clamped(4, 1)` is `0,0,1,2,3,3`.
     pub fn clamped(n_control: usize, degree: usize) -> Result<Self> {
-        check_degree(degree, n_control)?;
+        let len = knot_count(n_control, degree)?;
         let last = (n_control - degree) as f64;
-        let values = (0..n_control + degree + 1)
+        let values = (0..len)
             .map(|i| {
                 // (1.3) with k = degree + 1 and n = n_control - 1.
                 if i <= degree {
@@ -65,34 +60,24 @@ impl KnotVector {
     /// The notes' periodic ("non-open") uniform knots `0, 1, ..., n_control + degree`.
     /// The notes write `u_i = i - k`; any shift gives the same curve.
     pub fn unclamped(n_control: usize, degree: usize) -> Result<Self> {
-        check_degree(degree, n_control)?;
-        KnotVector::new((0..n_control + degree + 1).map(|i| i as f64).collect())
+        let len = knot_count(n_control, degree)?;
+        KnotVector::new((0..len).map(|i| i as f64).collect())
     }
 
     /// Knots of the notes' closed periodic curve on `n_points` distinct points:
     /// the integers `-degree ..= n_points + degree`, so that the domain is
     /// `[0, n_points]` (see [`crate::BSpline::closed`]).
     pub fn closed(n_points: usize, degree: usize) -> Result<Self> {
-        check_degree(degree, n_points)?;
+        let len = knot_count(n_points, degree)? + degree;
         let p = degree as f64;
-        KnotVector::new(
-            (0..n_points + 2 * degree + 1)
-                .map(|i| i as f64 - p)
-                .collect(),
-        )
+        KnotVector::new((0..len).map(|i| i as f64 - p).collect())
     }
 
     /// Maps the knots affinely so that the domain of a degree-`degree` curve,
     /// `[knots[degree], knots[len - degree - 1]]`, becomes `[start, end]` (the notes'
     /// normalisation to `[0, 1]` is `start = 0, end = 1`).
     pub fn mapped_to(&self, degree: usize, start: f64, end: f64) -> Result<Self> {
-        if !(start.is_finite() && end.is_finite() && start < end) {
-            return Err(Error::invalid(
-                "domain",
-                ErrorKind::Parameter,
-                format!("must be (start, end) with finite start < end, got ({start}, {end})"),
-            ));
-        }
+        validate::domain(start, end)?;
         let (a, b) = self.domain(degree)?;
         let scale = (end - start) / (b - a);
         let mut values: Vec<f64> = self
@@ -141,16 +126,11 @@ impl KnotVector {
 
     /// The number of basis functions (control points) of degree `degree` on these knots.
     pub fn n_basis(&self, degree: usize) -> Result<usize> {
-        if self.values.len() < degree + 2 {
-            return Err(Error::invalid(
-                "degree",
-                ErrorKind::Degree,
-                format!(
-                    "{degree} needs at least degree + 2 = {} knots, got {}",
-                    degree + 2,
-                    self.values.len()
-                ),
-            ));
+        if self.values.len() < degree.saturating_add(2) {
+            return Err(Error::TooFewKnots {
+                degree,
+                len: self.values.len(),
+            });
         }
         Ok(self.values.len() - degree - 1)
     }
@@ -240,33 +220,21 @@ impl KnotVector {
     }
 }
 
-/// Checks `degree + 1 <= n_control` (the notes' `k <= n + 1`).
-pub(crate) fn check_degree(degree: usize, n_control: usize) -> Result<()> {
-    if n_control < degree + 1 {
-        return Err(Error::DegreeTooHigh { degree, n_control });
-    }
-    Ok(())
-}
+pub(crate) use validate::degree as check_degree;
+pub(crate) use validate::in_domain as check_in;
 
-/// Checks `u` is finite and in `[a, b]`.
-pub(crate) fn check_in(argument: &'static str, u: f64, a: f64, b: f64) -> Result<()> {
-    if !u.is_finite() {
-        return Err(Error::NonFinite {
-            argument,
-            index: 0,
-            value: u,
-        });
-    }
-    if u < a || u > b {
-        return Err(Error::OutOfDomain {
-            argument,
-            u,
-            start: a,
-            end: b,
-            extrapolable: false,
-        });
-    }
-    Ok(())
+/// The knot count `n_control + degree + 1` of a curve that is to be built, checked:
+/// the degree fits the points and the knots fit in memory.
+fn knot_count(n_control: usize, degree: usize) -> Result<usize> {
+    validate::degree(degree, n_control)?;
+    // A closed curve adds `degree` more knots: leave room for them.
+    validate::sum(
+        "n_control",
+        n_control,
+        "knots",
+        &[n_control, degree, degree, 1],
+    )?;
+    Ok(n_control + degree + 1)
 }
 
 /// Binary search for the span of `u` among candidate spans `lo ..= hi`

@@ -33,10 +33,11 @@ pub mod nurbs;
 mod points;
 mod span_lookup;
 pub mod threads;
+pub mod validate;
 
 pub use bezier::Bezier;
 pub use bspline::{BSpline, DeBoorNet};
-pub use error::{Error, ErrorKind, Result};
+pub use error::{Error, ErrorKind, Result, Value};
 pub use knots::KnotVector;
 
 /// One import for the common types: `use knotwork::prelude::*;`.

@@ -1,25 +1,7 @@
-//! Flat, row-major point buffers: validation shared by every curve type.
-
-use crate::error::{check_finite, Error, Result};
+//! Flat, row-major point buffers (their validation is [`crate::validate::points`]).
 
 /// Checks a flat buffer of `dim`-dimensional points and returns the number of points.
-pub(crate) fn check_points(argument: &'static str, values: &[f64], dim: usize) -> Result<usize> {
-    if dim == 0 {
-        return Err(Error::ZeroDimension);
-    }
-    if values.is_empty() {
-        return Err(Error::EmptyControlPoints);
-    }
-    if values.len() % dim != 0 {
-        return Err(Error::Ragged {
-            argument,
-            len: values.len(),
-            dim,
-        });
-    }
-    check_finite(argument, values)?;
-    Ok(values.len() / dim)
-}
+pub(crate) use crate::validate::points as check_points;
 
 /// `a + t (b - a)` per coordinate into `out`: the division of a segment in the
 /// ratio `t : 1 - t` of de Casteljau's construction.

@@ -795,7 +795,7 @@ fn errors_not_periodic() {
         .unwrap_err(),
         ErrorKind::Knot,
         "KnotError",
-        "a closed curve must wrap: control point 0 must equal control point 3 (period 3 points \
+        "control_points of a closed curve must wrap: control point 0 must equal control point 3 (period 3 points \
          for degree 2), got [0.0] and [3.0]",
     );
     // Knots whose spacing does not repeat (like the notes' misprinted 0,1,...,6,8).
@@ -809,7 +809,7 @@ fn errors_not_periodic() {
         .unwrap_err(),
         ErrorKind::Knot,
         "KnotError",
-        "a closed curve must wrap: knots[7] - knots[4] must equal the period knots[5] - knots[2] \
+        "knots of a closed curve must wrap: knots[7] - knots[4] must equal the period knots[5] - knots[2] \
          = 3, got 4",
     );
 }

@@ -83,7 +83,7 @@ impl BSpline {
                 got: breaks.len(),
             });
         }
-        crate::error::check_finite("breaks", breaks)?;
+        crate::validate::finite("breaks", crate::ErrorKind::Knot, breaks)?;
         if let Some(i) = (1..breaks.len()).find(|&i| breaks[i] <= breaks[i - 1]) {
             return Err(Error::invalid(
                 "breaks",

@@ -142,8 +142,8 @@ pub(crate) fn affine_points(
     }
     crate::basis::check_len("matrix", matrix.len(), out_dim * dim)?;
     crate::basis::check_len("offset", offset.len(), out_dim)?;
-    crate::error::check_finite("matrix", matrix)?;
-    crate::error::check_finite("offset", offset)?;
+    crate::validate::finite("matrix", crate::ErrorKind::Parameter, matrix)?;
+    crate::validate::finite("offset", crate::ErrorKind::Parameter, offset)?;
     let mut out = Vec::with_capacity(points.len() / dim * out_dim);
     for x in points.chunks_exact(dim) {
         for r in 0..out_dim {

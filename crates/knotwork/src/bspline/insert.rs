@@ -107,7 +107,7 @@ impl BSpline {
     }
 
     fn check_refinement(&self, x: &[f64]) -> Result<()> {
-        crate::error::check_finite("new_knots", x)?;
+        crate::validate::finite("new_knots", crate::ErrorKind::Knot, x)?;
         if let Some(i) = (1..x.len()).find(|&i| x[i] < x[i - 1]) {
             return Err(Error::invalid(
                 "new_knots",

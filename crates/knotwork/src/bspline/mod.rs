@@ -91,12 +91,12 @@ impl BSpline {
                 &self.control[(j + period_points) * d..][..d],
             );
             if a != b {
-                return Err(Error::NotPeriodic {
-                    detail: format!(
-                        "control point {j} must equal control point {} (period {period_points} points \
-                         for degree {p}), got {a:?} and {b:?}",
-                        j + period_points
-                    ),
+                return Err(Error::PointsDoNotWrap {
+                    index: j,
+                    period: period_points,
+                    degree: p,
+                    first: a.to_vec(),
+                    second: b.to_vec(),
                 });
             }
         }
@@ -107,11 +107,13 @@ impl BSpline {
         for i in 0..t.len() - period_points {
             let shift = t[i + period_points] - t[i];
             if (shift - period).abs() > tol {
-                return Err(Error::NotPeriodic {
-                    detail: format!(
-                        "knots[{}] - knots[{i}] must equal the period knots[{n}] - knots[{p}] = {period}, got {shift}",
-                        i + period_points
-                    ),
+                return Err(Error::KnotsDoNotWrap {
+                    index: i,
+                    period_points,
+                    degree: p,
+                    n_control: n,
+                    period,
+                    shift,
                 });
             }
         }

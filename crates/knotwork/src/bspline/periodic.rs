@@ -10,7 +10,7 @@
 //! points wrap up to rounding; the wrap is then made exact.
 
 use super::BSpline;
-use crate::error::{Error, Result};
+use crate::error::{Error, ErrorKind, Result};
 use crate::knots::KnotVector;
 
 impl BSpline {
@@ -27,6 +27,7 @@ impl BSpline {
                 argument: "u",
                 index: 0,
                 value: u,
+                kind: ErrorKind::Parameter,
             });
         }
         let (a, b) = self.domain();

@@ -62,6 +62,7 @@ impl BSpline {
                 argument: "u",
                 index: 0,
                 value: u,
+                kind: ErrorKind::Parameter,
             });
         }
         let (a, b) = self.domain();

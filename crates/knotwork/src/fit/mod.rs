@@ -119,14 +119,7 @@ pub(crate) fn check_data(points: &[f64], dim: usize) -> Result<usize> {
 
 /// Checks finite values of a named argument.
 pub(crate) fn check_finite_values(argument: &'static str, values: &[f64]) -> Result<()> {
-    if let Some(i) = values.iter().position(|v| !v.is_finite()) {
-        return Err(Error::invalid(
-            argument,
-            ErrorKind::Parameter,
-            format!("must be finite: {argument}[{i}] = {}", values[i]),
-        ));
-    }
-    Ok(())
+    crate::validate::finite(argument, ErrorKind::Parameter, values)
 }
 
 /// The parameters of an open fit: computed, or given and checked (length, finite,
@@ -195,7 +188,7 @@ pub(crate) fn check_weights(weights: &[f64], n: usize) -> Result<()> {
             got: weights.len(),
         });
     }
-    check_finite_values("weights", weights)?;
+    crate::validate::finite("weights", ErrorKind::Weight, weights)?;
     if let Some(i) = weights.iter().position(|&w| w < 0.0) {
         return Err(Error::invalid(
             "weights",

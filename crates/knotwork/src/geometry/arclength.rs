@@ -262,7 +262,7 @@ pub(crate) fn param_at_length<C: ParamCurve + ?Sized>(
     tol: f64,
 ) -> Result<Vec<f64>> {
     check_tol("tol", tol)?;
-    crate::error::check_finite("s", s)?;
+    crate::validate::finite("s", crate::ErrorKind::Parameter, s)?;
     let table = Table::new(curve, 0.5 * tol)?;
     let slack = tol + 8.0 * f64::EPSILON * table.total;
     if let Some(i) = s

@@ -58,7 +58,7 @@ pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
             dim: d,
         });
     }
-    crate::error::check_finite("points", points)?;
+    crate::validate::finite("points", crate::ErrorKind::Parameter, points)?;
     let mut work = Work::default();
     let sampled: Vec<Sampled> = curve
         .pieces()?

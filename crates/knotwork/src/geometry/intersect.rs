@@ -147,7 +147,7 @@ fn check_vector(argument: &'static str, v: &[f64], dim: usize) -> Result<()> {
             got: v.len(),
         });
     }
-    crate::error::check_finite(argument, v)
+    crate::validate::finite(argument, crate::ErrorKind::Parameter, v)
 }
 
 /// The parameters and points where `f(u) = n . (C(u) - q)` (unit `n`) vanishes or

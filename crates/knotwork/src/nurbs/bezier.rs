@@ -2,7 +2,7 @@
 
 use super::{check_weights, homogenize, Nurbs};
 use crate::bezier::Bezier;
-use crate::error::{check_finite, Result};
+use crate::error::Result;
 use crate::knots::KnotVector;
 use crate::points::check_points;
 
@@ -52,7 +52,7 @@ impl RationalBezier {
             .chunks_exact(hd)
             .flat_map(|p| p[..d].iter().map(move |&x| x / p[d]))
             .collect();
-        check_finite("control_points", &control)?;
+        crate::validate::finite("control_points", crate::ErrorKind::ControlPoint, &control)?;
         RationalBezier::new(control, d, weights)
     }
 

@@ -11,7 +11,7 @@
 use std::f64::consts::{FRAC_PI_2, TAU};
 
 use super::Nurbs;
-use crate::error::{check_finite, Error, ErrorKind, Result};
+use crate::error::{Error, ErrorKind, Result};
 use crate::knots::KnotVector;
 
 impl Nurbs {
@@ -34,9 +34,9 @@ impl Nurbs {
         end: f64,
     ) -> Result<Nurbs> {
         let d = center.len();
-        check_finite("center", center)?;
-        check_finite("x_axis", x_axis)?;
-        check_finite("y_axis", y_axis)?;
+        crate::validate::finite("center", crate::ErrorKind::Parameter, center)?;
+        crate::validate::finite("x_axis", crate::ErrorKind::Parameter, x_axis)?;
+        crate::validate::finite("y_axis", crate::ErrorKind::Parameter, y_axis)?;
         for (argument, v) in [("x_axis", x_axis), ("y_axis", y_axis)] {
             if v.len() != d {
                 return Err(Error::LengthMismatch {
@@ -69,8 +69,8 @@ impl Nurbs {
                 ),
             ));
         }
-        check_finite("start", &[start])?;
-        check_finite("end", &[end])?;
+        crate::validate::finite("start", crate::ErrorKind::Parameter, &[start])?;
+        crate::validate::finite("end", crate::ErrorKind::Parameter, &[end])?;
         let sweep = end - start;
         let full = (sweep.abs() - TAU).abs() <= 4.0 * f64::EPSILON * TAU;
         if sweep == 0.0 || (sweep.abs() > TAU && !full) {
@@ -139,7 +139,7 @@ impl Nurbs {
     /// semi-minor radius `minor_radius > 0` (the minor axis is the major one turned by
     /// +90°): `C(theta) = O + cos(theta) A + sin(theta) B`, theta from 0 to 2 pi on `[0, 1]`.
     pub fn ellipse(center: [f64; 2], major_axis: [f64; 2], minor_radius: f64) -> Result<Nurbs> {
-        check_finite("major_axis", &major_axis)?;
+        crate::validate::finite("major_axis", crate::ErrorKind::Parameter, &major_axis)?;
         let a = major_axis[0].hypot(major_axis[1]);
         check_radius("|major_axis|", a)?;
         check_radius("minor_radius", minor_radius)?;
@@ -243,8 +243,8 @@ fn check_radius(argument: &'static str, r: f64) -> Result<()> {
 /// The unit directions of two perpendicular, non-zero vectors (perpendicular to
 /// `1e-12` in the cosine of their angle), else an error.
 fn orthonormal(x: &[f64], y: &[f64]) -> Result<(Vec<f64>, Vec<f64>)> {
-    check_finite("x_axis", x)?;
-    check_finite("y_axis", y)?;
+    crate::validate::finite("x_axis", crate::ErrorKind::Parameter, x)?;
+    crate::validate::finite("y_axis", crate::ErrorKind::Parameter, y)?;
     if x.len() != y.len() {
         return Err(Error::LengthMismatch {
             argument: "y_axis",

@@ -29,9 +29,10 @@ pub use bezier::{RationalBezier, RationalBezierSegment};
 pub use ops::NurbsRemoval;
 
 use crate::bspline::BSpline;
-use crate::error::{check_finite, Error, ErrorKind, Result};
+use crate::error::{Error, ErrorKind, Result};
 use crate::knots::KnotVector;
 use crate::points::check_points;
+use crate::validate;
 
 /// A NURBS curve of degree `degree` in dimension `dim`: knots, control points (flat,
 /// row-major), positive weights, and for closed curves a periodic flag.
@@ -93,14 +94,12 @@ impl Nurbs {
         let period = n - degree;
         for j in 0..degree {
             if weights[j] != weights[j + period] {
-                return Err(Error::NotPeriodic {
-                    detail: format!(
-                        "weights[{j}] must equal weights[{}] (period {period} points for degree \
-                         {degree}), got {} and {}",
-                        j + period,
-                        weights[j],
-                        weights[j + period]
-                    ),
+                return Err(Error::WeightsDoNotWrap {
+                    index: j,
+                    period,
+                    degree,
+                    first: weights[j],
+                    second: weights[j + period],
                 });
             }
         }
@@ -148,11 +147,13 @@ impl Nurbs {
     pub fn from_homogeneous(homog: BSpline) -> Result<Self> {
         let hd = homog.dim();
         if hd < 2 {
-            return Err(Error::invalid(
-                "homogeneous",
-                ErrorKind::ControlPoint,
-                format!("must have dimension at least 2 (points and a weight), got {hd}"),
-            ));
+            return Err(Error::Dimension {
+                argument: "homogeneous",
+                min: 2,
+                got: hd,
+                purpose: "(points and a weight)",
+                kind: ErrorKind::ControlPoint,
+            });
         }
         let d = hd - 1;
         let h = homog.control_points();
@@ -162,7 +163,7 @@ impl Nurbs {
             .chunks_exact(hd)
             .flat_map(|p| p[..d].iter().map(move |&x| x / p[d]))
             .collect();
-        check_finite("control_points", &control)?;
+        validate::finite("control_points", ErrorKind::ControlPoint, &control)?;
         let ctor = if homog.is_periodic() {
             Nurbs::new_periodic
         } else {
@@ -236,15 +237,11 @@ impl Nurbs {
                 .iter()
                 .position(|&w| (w - w0).abs() > 8.0 * f64::EPSILON * w0)
                 .expect("some weight differs");
-            return Err(Error::invalid(
-                "weights",
-                ErrorKind::Weight,
-                format!(
-                    "must all be equal for the curve to be a B-spline: weights[{i}] = {} != \
-                     weights[0] = {w0}",
-                    self.weights[i]
-                ),
-            ));
+            return Err(Error::WeightsUnequal {
+                index: i,
+                value: self.weights[i],
+                first: w0,
+            });
         }
         let ctor = if self.is_periodic() {
             BSpline::new_periodic
@@ -274,31 +271,7 @@ impl Nurbs {
 }
 
 /// Checks one finite, positive weight per control point.
-pub(crate) fn check_weights(weights: &[f64], n_control: usize) -> Result<()> {
-    if weights.len() != n_control {
-        return Err(Error::invalid(
-            "weights",
-            ErrorKind::Weight,
-            format!(
-                "must hold one weight per control point: n_control = {n_control}, got {} weights",
-                weights.len()
-            ),
-        ));
-    }
-    check_finite("weights", weights)?;
-    if let Some(i) = weights.iter().position(|&w| w <= 0.0) {
-        return Err(Error::invalid(
-            "weights",
-            ErrorKind::Weight,
-            format!(
-                "must be positive: weights[{i}] = {} (a zero weight drops the point, a \
-                 negative one can put a pole on the curve)",
-                weights[i]
-            ),
-        ));
-    }
-    Ok(())
-}
+pub(crate) use crate::validate::weights as check_weights;
 
 /// The homogeneous points `(w_i P_i, w_i)`, flat, `dim + 1` per point.
 pub(crate) fn homogenize(control: &[f64], dim: usize, weights: &[f64]) -> Vec<f64> {
