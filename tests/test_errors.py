@@ -240,7 +240,8 @@ CASES = [
                  id="periodic-points-do-not-wrap"),
     pytest.param(lambda: kw.BSpline(CLOSED.knots + np.r_[0, 0, 0, 0, 0.5, [0] * 6],
                                     CLOSED.control_points, 3, periodic=True), KnotError,
-                 r"^knots of a closed curve must wrap: knots\[4\] - knots\[0\] must equal the period "
+                 r"^knots of a closed curve must wrap: knots\[4\] - knots\[0\] must equal the "
+                 r"period "
                  r"knots\[7\] - knots\[3\] = 4, got 4\.5$", id="periodic-knots-do-not-wrap"),
     # --- u: outside the domain on both sides, non-finite, wrong type or rank ---
     pytest.param(lambda: CURVE(-0.5), DomainError, _u_outside(r"-0\.5", "0", "2"),

@@ -38,11 +38,16 @@ def check_out(out: Any, shape: tuple[int, ...]) -> None:
     """``out`` must be a writeable C-contiguous float64 array of ``shape``."""
     if not isinstance(out, np.ndarray) or out.dtype != np.float64:
         raise ShapeError(
-            f"out must be a float64 numpy array, got {type(out).__name__}", argument="out", rule="dtype"
+            f"out must be a float64 numpy array, got {type(out).__name__}",
+            argument="out",
+            rule="dtype",
         )
     if out.shape != shape:
         raise ShapeError(
-            f"out must have shape {shape}, got {out.shape}", argument="out", rule="shape", value=out.shape
+            f"out must have shape {shape}, got {out.shape}",
+            argument="out",
+            rule="shape",
+            value=out.shape,
         )
     if not (out.flags.c_contiguous and out.flags.writeable):
         raise ShapeError("out must be C-contiguous and writeable", argument="out", rule="layout")

@@ -157,7 +157,7 @@ pub fn weights(weights: &[f64], n_control: usize) -> Result<()> {
 
 /// Every weight is positive (finite ones; see [`weights`]).
 pub fn positive_weights(weights: &[f64]) -> Result<()> {
-    match weights.iter().position(|&w| !(w > 0.0)) {
+    match weights.iter().position(|&w| w <= 0.0 || w.is_nan()) {
         Some(index) => Err(Error::WeightNotPositive {
             index,
             value: weights[index],

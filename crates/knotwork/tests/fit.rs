@@ -666,7 +666,7 @@ fn least_squares_errors_name_the_cause() {
     };
     expect_kind(
         least_squares(&pts, 2, 8, 3, &opts),
-        ErrorKind::Parameter,
+        ErrorKind::Weight,
         "weights[4] = inf",
     );
     w[4] = -1.0;
