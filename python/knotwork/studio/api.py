@@ -60,6 +60,7 @@ __all__ = [
     "has_span_hull",
     "load_text",
     "nurbs_class",
+    "overflow_error",
     "save_document",
     "spec_from_curve",
     "symbolic_view",
@@ -231,6 +232,39 @@ def build(spec: CurveSpec) -> Built:
             periodic=spline.periodic,
         )
     return Built(spec, points, bezier, spline, stored, weights, homogeneous, rational)
+
+
+#: Coordinates or weights beyond this size overflow float64 in products of two of them
+#: (hull orientation, homogeneous coordinates), the studio's intermediate steps.
+_LARGE = 2.0**500
+
+
+def overflow_error(spec: CurveSpec) -> CurveError:
+    """The error for a result float64 cannot hold (a number came out inf or NaN).
+
+    The inputs are finite (the request models refuse others), so the arithmetic left
+    float64's range: products of huge coordinates or weights overflow, and powers of
+    tiny knot spans underflow to 0 / 0. The argument named is the one that did it.
+    """
+    points = np.abs(np.asarray(spec.control_points, dtype=np.float64))
+    biggest = float(points.max())
+    weights = np.asarray(spec.weights if spec.weights is not None else [1.0], dtype=np.float64)
+    w_range = float(weights.max() / weights.min()) if np.all(weights > 0) else float("inf")
+    rule = "the curve's points, hull and construction must stay within float64's range"
+    if biggest > _LARGE or spec.knots is None:
+        return ControlPointError(
+            f"control_points: {rule}; got a coordinate of magnitude {biggest:.6g} "
+            "(the result overflows: draw the curve at a smaller scale)"
+        )
+    if w_range > _LARGE:
+        return WeightError(f"weights: {rule}; got weights spanning a ratio of {w_range:.6g}")
+    knots = np.asarray(spec.knots, dtype=np.float64)
+    gaps = np.diff(knots)
+    gap = float(gaps[gaps > 0].min()) if np.any(gaps > 0) else 0.0
+    return KnotError(
+        f"knots: {rule}; got a knot span of {gap:.6g} (its powers underflow: "
+        "spread the knots further apart)"
+    )
 
 
 # --------------------------------------------------------------------------------------
@@ -720,8 +754,14 @@ def load_text(text: str) -> CurveSpec:
     """The spec of a saved curve's JSON text (knotwork.io.loads)."""
     from ..io import loads
 
-    curve = loads(text)
-    data = json.loads(text)
+    try:
+        curve = loads(text)
+        data = json.loads(text)
+    except RecursionError as exc:  # Python's json recurses once per level
+        raise FormatError(
+            "text: a saved curve's JSON must be nested at most a few hundred levels deep; "
+            f"got one nested deeper than Python's json reads ({exc})"
+        ) from None
     name = data.get("name") if isinstance(data, dict) else None
     return spec_from_curve(curve, name=name if isinstance(name, str) else None)
 

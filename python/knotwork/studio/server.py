@@ -19,6 +19,7 @@ endpoint annotations at run time.
 
 import json
 import os
+import re
 import socket
 import threading
 import webbrowser
@@ -90,18 +91,53 @@ def _error_body(
 
 
 async def _send_json(send: Send, status: int, body: dict[str, Any]) -> None:
+    """The guard's own answers, with the same security headers as every other response."""
     data = json.dumps(body).encode()
-    await send(
-        {
-            "type": "http.response.start",
-            "status": status,
-            "headers": [
-                (b"content-type", b"application/json"),
-                (b"content-length", str(len(data)).encode()),
-            ],
-        }
-    )
+    headers = [
+        (b"content-type", b"application/json"),
+        (b"content-length", str(len(data)).encode()),
+    ]
+    await send({"type": "http.response.start", "status": status, "headers": headers + _SECURITY_HEADERS})
     await send({"type": "http.response.body", "body": data})
+
+
+#: A URL authority without its user part (RFC 3986, 3.2): ``host[:port]``, the host a
+#: name, an IPv4 address or a bracketed IPv6 address.
+_AUTHORITY = re.compile(r"(\[[0-9A-Fa-f:.]+\]|[^\[\]@/?#:\s]+)(?::([0-9]{0,5}))?")
+
+
+def authority_host(value: str) -> Optional[str]:
+    """The host of a ``Host`` header read as a URL authority, in lower case.
+
+    ``None`` where the header is not a plain ``host[:port]``: a user part
+    (``127.0.0.1:8000@evil.com`` is the host ``evil.com`` to a URL parser, and browsers
+    never send one), a path, query or fragment, or a port that is not a number up to
+    65535. Reading the host as "everything before the last colon" would take
+    ``127.0.0.1:8000@evil.com`` for ``127.0.0.1:8000@evil.com`` and ``[::1]evil.com``
+    for ``[::1]``.
+
+    >>> authority_host("127.0.0.1:8000"), authority_host("127.0.0.1:8000@evil.com")
+    ('127.0.0.1', None)
+    """
+    match = _AUTHORITY.fullmatch(value)
+    if match is None or (match.group(2) and int(match.group(2)) > 65535):
+        return None
+    return match.group(1).lower()
+
+
+def _duplicate_keys_refused(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """``json.loads``'s object hook: a key given twice is an error, not its last value."""
+    out: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in out:
+            raise ValueError(f"duplicate key {key!r} in a JSON object (each key once)")
+        out[key] = value
+    return out
+
+
+def parse_json(body: bytes) -> Any:
+    """The request body as Python's ``json`` reads it, refusing duplicate keys."""
+    return json.loads(body, object_pairs_hook=_duplicate_keys_refused)
 
 
 class Guard:
@@ -120,15 +156,10 @@ class Guard:
     def _host_ok(self, scope: Scope) -> bool:
         if "*" in self.allowed_hosts:
             return True
-        for key, value in scope.get("headers", []):
-            if key == b"host":
-                host = value.decode("latin-1").lower()
-                if host.startswith("["):
-                    host = host.split("]")[0] + "]"
-                else:
-                    host = host.rsplit(":", 1)[0]
-                return host in self.allowed_hosts
-        return False
+        hosts = [v for k, v in scope.get("headers", []) if k == b"host"]
+        if len(hosts) != 1:  # none, or two that could be read either way
+            return False
+        return authority_host(hosts[0].decode("latin-1")) in self.allowed_hosts
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
@@ -191,7 +222,7 @@ class Guard:
             )
             return
         try:
-            json.loads(body)
+            parse_json(body)
         except RecursionError:
             await _send_json(send, 400, _error_body("the JSON is nested too deeply", "JSONError"))
             return
@@ -247,9 +278,19 @@ def _curve_error(exc: CurveError) -> JSONResponse:
     )
 
 
-def _json(body: dict[str, Any], server_ms: Optional[float] = None) -> JSONResponse:
+def _json(
+    body: dict[str, Any], spec: CurveSpec, server_ms: Optional[float] = None
+) -> JSONResponse:
+    """``body`` as JSON; a number float64 could not hold (inf, NaN) is the curve's error.
+
+    Rendering refuses non-finite numbers (``allow_nan=False``), so the check costs
+    nothing when all is well; only then is the culprit looked for.
+    """
     headers = {} if server_ms is None else {"Server-Timing": f"compute;dur={server_ms:.3f}"}
-    return JSONResponse(body, headers=headers)
+    try:
+        return JSONResponse(body, headers=headers)
+    except ValueError:
+        return _curve_error(api.overflow_error(spec))
 
 
 def create_app(
@@ -340,17 +381,17 @@ def create_app(
             body = api.curve_view(spec)
         else:
             body = await run_in_threadpool(api.curve_view, spec)
-        return _json(body, body["server_ms"])
+        return _json(body, spec, body["server_ms"])
 
     @app.post("/api/symbolic", response_model=SymbolicResponse, responses=_ERRORS, tags=["curve"])
-    def symbolic(spec: CurveSpec) -> dict[str, Any]:
+    def symbolic(spec: CurveSpec) -> Response:
         """The exact polynomial of the span holding u (knotwork.symbolic), text and LaTeX."""
-        return api.symbolic_view(spec)
+        return _json(api.symbolic_view(spec), spec)
 
     @app.post("/api/save", response_model=SaveResponse, responses=_ERRORS, tags=["files"])
-    def save(spec: CurveSpec) -> dict[str, Any]:
+    def save(spec: CurveSpec) -> Response:
         """The curve in the knotwork JSON save format."""
-        return api.save_document(spec)
+        return _json(api.save_document(spec), spec)
 
     @app.post("/api/load", response_model=CurveSpec, responses=_ERRORS, tags=["files"])
     def load_curve(request: LoadRequest) -> dict[str, Any]:
@@ -358,9 +399,16 @@ def create_app(
         return api.load_text(request.text).model_dump()
 
     @app.post("/api/edit", response_model=CurveSpec, responses=_ERRORS, tags=["curve"])
-    def edit(request: EditRequest) -> dict[str, Any]:
+    def edit(request: EditRequest) -> Response:
         """The same curve in a new form: its degree elevated, or a knot inserted at u."""
-        return api.edit(request.op, request.curve).model_dump()
+        try:
+            result = api.edit(request.op, request.curve)
+        except ValidationError as exc:
+            if not any(e["type"] == "finite_number" for e in exc.errors()):
+                raise
+            # the new form's numbers left float64's range
+            return _curve_error(api.overflow_error(request.curve))
+        return _json(result.model_dump(), request.curve)
 
     @app.get("/", include_in_schema=False)
     def index() -> FileResponse:
