@@ -90,16 +90,55 @@ def _require(condition: bool, message: str) -> None:
         raise FormatError(message)
 
 
+#: The largest file :func:`load` reads (a curve of a million 3-D points is about 60 MB).
+MAX_FILE_BYTES = 256 * 2**20
+#: How deep lists may nest inside a field (control points are lists of lists).
+_MAX_DEPTH = 2
+
+
 def _check_numbers(name: str, value: Any) -> None:
-    """Lists of real numbers only (JSON has no NaN, but Python's json accepts it)."""
-    items = value if isinstance(value, list) else [value]
-    for item in items:
-        if isinstance(item, list):
-            _check_numbers(name, item)
-        elif isinstance(item, bool) or not isinstance(item, (int, float)):
-            raise FormatError(f"{name} must hold numbers, got {item!r}")
-        elif not math.isfinite(item):
-            raise FormatError(f"{name} must be finite, got {item!r}")
+    """Lists of real numbers only, nested at most two deep (JSON has no NaN, but
+    Python's json accepts it; an integer too large for a float is refused too)."""
+    stack = [(value if isinstance(value, list) else [value], 1)]
+    while stack:
+        items, depth = stack.pop()
+        for item in items:
+            if isinstance(item, list):
+                _require(
+                    depth < _MAX_DEPTH,
+                    f"{name} must be nested at most {_MAX_DEPTH} lists deep, got deeper",
+                )
+                stack.append((item, depth + 1))
+            elif isinstance(item, bool) or not isinstance(item, (int, float)):
+                raise FormatError(f"{name} must hold numbers, got {_short(item)}")
+            elif not math.isfinite(item if isinstance(item, float) else _as_float(name, item)):
+                raise FormatError(f"{name} must be finite, got {item!r}")
+
+
+def _as_float(name: str, item: int) -> float:
+    try:
+        return float(item)
+    except OverflowError:
+        raise FormatError(
+            f"{name} must hold numbers within float64's range, got an integer of "
+            f"{item.bit_length()} bits"
+        ) from None
+
+
+def _short(item: Any) -> str:
+    text = repr(item) if not isinstance(item, (list, dict)) else type(item).__name__
+    return text if len(text) <= 60 else text[:50] + "..."
+
+
+def _refuse_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """``json.loads``'s object hook: a key given twice is an error, not its last value."""
+    out: dict[str, Any] = {}
+    for key, value in pairs:
+        _require(
+            key not in out, f"each field must appear once (no duplicate keys), got {key!r} twice"
+        )
+        out[key] = value
+    return out
 
 
 def from_dict(data: Any) -> Curve:
@@ -156,11 +195,29 @@ def from_dict(data: Any) -> Curve:
 
 
 def loads(text: str) -> Curve:
-    """The curve saved in the JSON ``text``."""
+    """The curve saved in the JSON ``text``.
+
+    Raises
+    ------
+    FormatError
+        For text that is not JSON, repeats a field, nests deeper than Python's
+        ``json`` reads, or does not follow the format (see :func:`from_dict`).
+    """
+    if not isinstance(text, str):
+        raise FormatError(f"text must be a str of JSON, got {type(text).__name__}")
     try:
-        data = json.loads(text)
+        data = json.loads(text, object_pairs_hook=_refuse_duplicates)
     except json.JSONDecodeError as exc:
         raise FormatError(f"not valid JSON: {exc}") from exc
+    except FormatError:
+        raise
+    except RecursionError:
+        raise FormatError(
+            "text must be JSON nested a few hundred levels deep at most, got deeper "
+            "(Python's json reads each level by recursion)"
+        ) from None
+    except ValueError as exc:  # e.g. an integer of more than 4300 digits
+        raise FormatError(f"not a number JSON can hold here: {exc}") from None
     return from_dict(data)
 
 
@@ -170,13 +227,35 @@ def dumps(curve: Curve, *, indent: int | None = 2) -> str:
 
 
 def load(path: str | os.PathLike[str]) -> Curve:
-    """The curve saved in the file at ``path``."""
-    with open(path, encoding="utf-8") as f:
-        text = f.read()
+    """The curve saved in the file at ``path``.
+
+    Raises
+    ------
+    FormatError
+        For a file that is not UTF-8 text, is larger than ``MAX_FILE_BYTES``, or does
+        not hold a saved curve (see :func:`loads`); the message starts with the path.
+    CurveError
+        (a subclass) for a curve that breaks a rule, after the path.
+    OSError
+        For a file that cannot be read (missing, a directory, no permission); its
+        message names the path.
+    """
+    name = os.fspath(path)
+    with open(path, "rb") as f:
+        raw = f.read(MAX_FILE_BYTES + 1)
+    if len(raw) > MAX_FILE_BYTES:
+        raise FormatError(f"{name}: a saved curve must be at most {MAX_FILE_BYTES} bytes")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise FormatError(
+            f"{name}: a saved curve must be UTF-8 text, got byte {raw[exc.start]:#04x} "
+            f"at offset {exc.start}"
+        ) from None
     try:
         return loads(text)
     except CurveError as exc:
-        raise type(exc)(f"{os.fspath(path)}: {exc}") from exc
+        raise type(exc)(f"{name}: {exc}") from exc
 
 
 def save(curve: Curve, path: str | os.PathLike[str]) -> None:

@@ -48,7 +48,6 @@ CUBIC8: list[list[float]] = [
 SECURITY_HEADERS = ("x-content-type-options", "referrer-policy", "content-security-policy")
 
 
-
 def _subclasses(cls: type) -> set[str]:
     return {cls.__name__}.union(*(_subclasses(sub) for sub in cls.__subclasses__()))
 
@@ -271,9 +270,7 @@ def test_no_foreign_origin_is_answered(client: TestClient) -> None:
     for r in (
         client.get("/api/health", headers=evil),
         client.post("/api/curve", json=_spec(), headers=evil),
-        client.options(
-            "/api/curve", headers={**evil, "access-control-request-method": "POST"}
-        ),
+        client.options("/api/curve", headers={**evil, "access-control-request-method": "POST"}),
     ):
         assert "access-control-allow-origin" not in r.headers
         assert "access-control-allow-credentials" not in r.headers

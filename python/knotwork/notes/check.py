@@ -59,6 +59,7 @@ from numpy.typing import ArrayLike
 
 from .._arrays import Floats
 from ..curves import Bezier, BSpline
+from ..errors import ParameterError
 from ..knots import basis as _basis
 
 __all__ = [
@@ -875,6 +876,33 @@ def _affine(curve: Curve, spline: BSpline, u: Floats, tol: float) -> CheckItem:
     )
 
 
+#: The most samples per span (each costs an evaluation and a hull test per item).
+MAX_SAMPLES_PER_SPAN = 100_000
+
+
+def _check_samples(value: object) -> int:
+    """``samples_per_span`` as given: an integer in 2 .. MAX_SAMPLES_PER_SPAN, never
+    coerced (``"5"`` or ``2.7`` is refused, not read as 5 or 2)."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise ParameterError(
+            f"samples_per_span must be an integer, got {type(value).__name__} {value!r}"
+        )
+    if not 2 <= int(value) <= MAX_SAMPLES_PER_SPAN:
+        raise ParameterError(
+            f"samples_per_span must be in 2 .. {MAX_SAMPLES_PER_SPAN}, got {int(value)}"
+        )
+    return int(value)
+
+
+def _check_tolerance(name: str, value: object) -> None:
+    """A tolerance is a finite number >= 0: NaN compares false with every error, so it
+    made a valid curve fail; a negative one fails every item."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise ParameterError(f"{name} must be a number, got {type(value).__name__} {value!r}")
+    if not (math.isfinite(value) and value >= 0):
+        raise ParameterError(f"{name} must be finite and >= 0, got {float(value)!r}")
+
+
 def check(
     curve: Curve,
     *,
@@ -916,9 +944,13 @@ def check(
     """
     if not isinstance(curve, (Bezier, BSpline)):
         raise TypeError(f"curve must be a Bezier or a BSpline, got {type(curve).__name__}")
-    if int(samples_per_span) < 2:
-        raise ValueError(f"samples_per_span must be at least 2, got {samples_per_span}")
-    per_span = int(samples_per_span)
+    per_span = _check_samples(samples_per_span)
+    for name, value in (
+        ("position_rtol", position_rtol),
+        ("basis_atol", basis_atol),
+        ("derivative_rtol", derivative_rtol),
+    ):
+        _check_tolerance(name, value)
     spline = _as_open_bspline(curve)
     p = spline.degree
     knots = spline.knots

@@ -55,9 +55,12 @@ P(u) = (3 - u) p_2 + (u - 2) p_3   for 2 <= u <= 3
 
 from __future__ import annotations
 
+import bisect
+import itertools
 import math
 import numbers
-from collections.abc import Iterable, Iterator, Sequence
+import re
+from collections.abc import Iterable, Iterator, Sequence, Sized
 from dataclasses import dataclass
 from decimal import Decimal
 from fractions import Fraction
@@ -88,6 +91,26 @@ ExactLike = Union[int, Fraction, Decimal, str, float]
 Notation = Literal["degree", "order"]
 #: The notes' uniform knot vector types, in knotwork's words.
 Kind = Literal["clamped", "unclamped", "closed"]
+
+#: Size limits: exact arithmetic grows without bound, so each function states how far it
+#: goes and refuses more at once (a typed error naming the argument) instead of hanging.
+#: The most knots of one vector.
+MAX_KNOTS = 1000
+#: The most ``knots * (degree + 1)^2`` of exact pieces: the Cox-de Boor triangle costs
+#: that many polynomial steps of ``degree`` Fractions each (1000 cubic knots, 16,000,
+#: take about 2 s to compute and print).
+MAX_PIECES_COST = 20_000
+#: The highest degree of :func:`uniform_matrix`: its derivation costs O(p^4) exact
+#: steps (degree 20 takes about 1.5 s, 30 about 12 s).
+MAX_UNIFORM_MATRIX_DEGREE = 20
+#: The highest degree of :func:`bezier_matrix` and :func:`bezier_pieces`: (p + 1)^2
+#: binomial products of up to 2p bits (degree 200 takes about 0.2 s).
+MAX_BEZIER_DEGREE = 200
+#: The most bits of exact coefficients: ``2 (degree + 1)`` times the longest knot's bits
+#: (numerator and denominator) bounds the coefficients of the pieces, and 12,000 bits
+#: (about 3,600 digits) keeps every printed number under Python's 4,300-digit limit
+#: for integer to text conversion.
+MAX_EXACT_BITS = 12_000
 
 _KINDS = ("clamped", "unclamped", "closed")
 _NOTES_WORDS = {
@@ -131,6 +154,17 @@ def _vec(values: Iterable[Fraction]) -> str:
     return "(" + ", ".join(_plain(v) for v in values) + ")"
 
 
+#: Exact text and Decimal inputs: a longer number, or a decimal exponent beyond this, would
+#: take seconds or gigabytes to turn into a Fraction ("1e-999999999" is 10^999999999).
+_MAX_TEXT = 1000
+_MAX_EXPONENT = 1000
+_EXPONENT = re.compile(r"[eE]\s*([+-]?\d+)")
+
+
+def _short(text: str) -> str:
+    return repr(text) if len(text) <= 40 else f"{text[:30]!r}... ({len(text)} characters)"
+
+
 def _exact(value: object, name: str = "value", error: type[CurveError] = CurveError) -> Fraction:
     """``value`` as an exact Fraction, or ``error`` naming ``name`` and the rule."""
     if isinstance(value, bool):
@@ -140,6 +174,12 @@ def _exact(value: object, name: str = "value", error: type[CurveError] = CurveEr
     if isinstance(value, numbers.Integral):
         return Fraction(int(value))
     if isinstance(value, str):
+        exponent = _EXPONENT.search(value)
+        if len(value) > _MAX_TEXT or (exponent and abs(int(exponent.group(1))) > _MAX_EXPONENT):
+            raise error(
+                f"{name} must be a number of at most {_MAX_TEXT} characters with a decimal "
+                f"exponent of at most {_MAX_EXPONENT}, got {_short(value)}"
+            )
         try:
             return Fraction(value.strip())
         except (ValueError, ZeroDivisionError):
@@ -147,6 +187,10 @@ def _exact(value: object, name: str = "value", error: type[CurveError] = CurveEr
     if isinstance(value, Decimal):
         if not value.is_finite():
             raise error(f"{name} must be finite, got {value}")
+        if abs(value.adjusted()) > _MAX_EXPONENT:
+            raise error(
+                f"{name} must have a decimal exponent of at most {_MAX_EXPONENT}, got {value:.6e}"
+            )
         return Fraction(value)
     if isinstance(value, numbers.Rational):
         return Fraction(int(value.numerator), int(value.denominator))
@@ -167,12 +211,35 @@ def _exact(value: object, name: str = "value", error: type[CurveError] = CurveEr
     raise error(f"{name} must be a number, got {type(value).__name__} {value!r}")
 
 
-def _check_degree(degree: object) -> int:
+def _check_degree(degree: object, limit: int | None = None, why: str = "") -> int:
     if isinstance(degree, bool) or not isinstance(degree, numbers.Integral):
         raise DegreeError(f"degree must be a non-negative integer, got {degree!r}")
     if int(degree) < 0:
         raise DegreeError(f"degree must be a non-negative integer, got {int(degree)}")
+    if limit is not None and int(degree) > limit:
+        raise DegreeError(f"degree must be at most {limit} ({why}), got {int(degree)}")
     return int(degree)
+
+
+def _check_knot_count(count: int) -> None:
+    if count > MAX_KNOTS:
+        raise KnotError(f"knots must number at most {MAX_KNOTS} for exact arithmetic, got {count}")
+
+
+def _check_exact_size(kv: Sequence[Fraction], degree: int) -> None:
+    """Refuses knots whose exact pieces would have coefficients too long to print."""
+    if not kv:
+        return
+    bits = [q.numerator.bit_length() + q.denominator.bit_length() for q in kv]
+    i = max(range(len(kv)), key=bits.__getitem__)
+    if 2 * (degree + 1) * bits[i] > MAX_EXACT_BITS:
+        shown = f"{float(kv[i]):.6g}"
+        raise KnotError(
+            f"knots must be short enough exact numbers for degree {degree}: 2 (degree + 1) "
+            f"x the bits of the longest knot must be at most {MAX_EXACT_BITS} (the exact "
+            f"coefficients would pass Python's 4300-digit limit), got knots[{i}] = {shown} "
+            f"of {bits[i]} bits: 2 x {degree + 1} x {bits[i]} = {2 * (degree + 1) * bits[i]}"
+        )
 
 
 def _check_count(n_control: object, degree: int) -> int:
@@ -690,6 +757,18 @@ def _expanded(poly: Polynomial, r: _Renderer) -> tuple[str, bool]:
     return "".join(out), len(terms) == 1
 
 
+def _near(
+    roots: Sequence[Fraction], interval: tuple[Fraction, Fraction], degree: int
+) -> Sequence[Fraction]:
+    """The candidate roots of a piece on ``interval``: the distinct knots (sorted
+    ``roots``) up to ``degree + 1`` away on either side, which hold the support of
+    every function acting there. Trying every knot of the vector made printing a
+    curve quadratic in its knots (400 knots: 12 s)."""
+    lo = bisect.bisect_left(roots, interval[0])
+    hi = bisect.bisect_right(roots, interval[1])
+    return roots[max(lo - degree - 1, 0) : hi + degree + 1]
+
+
 def _render_poly(
     poly: Polynomial,
     r: _Renderer,
@@ -835,7 +914,7 @@ class BasisFunction(_Renderable):
         roots = sorted(set(self.knots))
         rows = [
             (
-                _render_poly(pc.polynomial, r, roots, pc.interval),
+                _render_poly(pc.polynomial, r, _near(roots, pc.interval, self.degree), pc.interval),
                 r.for_cond(r.cond(pc.interval[0], pc.interval[1], pc.closed)),
             )
             for pc in self.pieces
@@ -1001,7 +1080,8 @@ class CurvePieces(_Renderable):
         for pc in self.pieces:
             terms = []
             for i in pc.active:
-                w = _render_poly(pc.weights[i], r, roots, pc.interval, standalone=False)
+                near = _near(roots, pc.interval, self.degree)
+                w = _render_poly(pc.weights[i], r, near, pc.interval, standalone=False)
                 p = r.sub("p", i)
                 sep = "" if w in ("", "-") else (" " if r.fmt == "text" else r"\,")
                 terms.append(w + sep + p)
@@ -1059,6 +1139,7 @@ def knot_vector(kind: Kind, n_control: int, degree: int) -> tuple[Fraction, ...]
     kind = _check_kind(kind)
     p = _check_degree(degree)
     n1 = _check_count(n_control, p)
+    _check_knot_count(n1 + (2 * p + 1 if kind == "closed" else p + 1))
     if kind == "clamped":
         n, k = n1 - 1, p + 1
         return tuple(
@@ -1186,7 +1267,12 @@ values ...(0, 0, 0, 0, 1, 2, 2, 2, 2)...
     p = _check_degree(degree)
     if isinstance(knots, (str, bytes)) or not isinstance(knots, Iterable):
         raise KnotError(f"knots must be a sequence of numbers, got {knots!r}")
-    kv = tuple(_exact(v, f"knots[{i}]", KnotError) for i, v in enumerate(knots))
+    if isinstance(knots, Sized):
+        _check_knot_count(len(knots))
+    taken = list(itertools.islice(knots, MAX_KNOTS + 1))
+    _check_knot_count(len(taken))
+    kv = tuple(_exact(v, f"knots[{i}]", KnotError) for i, v in enumerate(taken))
+    _check_exact_size(kv, p)
     for i in range(1, len(kv)):
         if kv[i] < kv[i - 1]:
             raise KnotError(
@@ -1310,6 +1396,13 @@ def _triangle(knots: tuple[Fraction, ...], degree: int) -> list[list[dict[int, P
     term whose denominator is zero is ``0/0 = 0`` and is dropped, because its lower
     function vanishes identically (its support is an empty set of spans).
     """
+    cost = len(knots) * (degree + 1) ** 2
+    if cost > MAX_PIECES_COST:
+        raise KnotError(
+            f"knots * (degree + 1)^2 must be at most {MAX_PIECES_COST} for exact pieces "
+            f"(the cost of the Cox-de Boor triangle), got {len(knots)} knots of degree "
+            f"{degree}: {cost}"
+        )
     m = len(knots) - 1
     u = Polynomial((0, 1))
     level0: list[dict[int, Polynomial]] = [
@@ -1509,7 +1602,7 @@ def bezier_pieces(degree: int) -> CurvePieces:
     Bezier curve of degree n = 3 in Bernstein form
     P(u) = (1 - u)^3 p_0 + 3u(1 - u)^2 p_1 + 3u^2(1 - u) p_2 + u^3 p_3   for 0 <= u <= 1
     """
-    p = _check_degree(degree)
+    p = _check_degree(degree, MAX_BEZIER_DEGREE, "the Bernstein form has (p + 1)^2 terms")
     knots = (Fraction(0),) * (p + 1) + (Fraction(1),) * (p + 1)
     weights = tuple(_bernstein(p, i) for i in range(p + 1))
     piece = CurvePiece((Fraction(0), Fraction(1)), p, weights, True)
@@ -1614,7 +1707,9 @@ def uniform_matrix(degree: int) -> BasisMatrix:
               [ -3  0  3  0 ]
               [  1  4  1  0 ]
     """
-    p = _check_degree(degree)
+    p = _check_degree(
+        degree, MAX_UNIFORM_MATRIX_DEGREE, "its exact derivation costs O(degree^4) steps"
+    )
     knots = tuple(Fraction(i) for i in range(2 * p + 2))
     tri = _triangle(knots, p)[p]
     local = [tri[j][p].shifted(p).coefficients for j in range(p + 1)]
@@ -1643,7 +1738,7 @@ def bezier_matrix(degree: int) -> BasisMatrix:
     >>> bezier_matrix(2).integer_entries
     ((1, -2, 1), (-2, 2, 0), (1, 0, 0))
     """
-    p = _check_degree(degree)
+    p = _check_degree(degree, MAX_BEZIER_DEGREE, "the matrix has (degree + 1)^2 entries")
     cols = [_bernstein(p, j).coefficients for j in range(p + 1)]
     entries = tuple(
         tuple(cols[j][p - r] if p - r < len(cols[j]) else Fraction(0) for j in range(p + 1))

@@ -754,14 +754,8 @@ def load_text(text: str) -> CurveSpec:
     """The spec of a saved curve's JSON text (knotwork.io.loads)."""
     from ..io import loads
 
-    try:
-        curve = loads(text)
-        data = json.loads(text)
-    except RecursionError as exc:  # Python's json recurses once per level
-        raise FormatError(
-            "text: a saved curve's JSON must be nested at most a few hundred levels deep; "
-            f"got one nested deeper than Python's json reads ({exc})"
-        ) from None
+    curve = loads(text)
+    data = json.loads(text)
     name = data.get("name") if isinstance(data, dict) else None
     return spec_from_curve(curve, name=name if isinstance(name, str) else None)
 

@@ -97,7 +97,9 @@ async def _send_json(send: Send, status: int, body: dict[str, Any]) -> None:
         (b"content-type", b"application/json"),
         (b"content-length", str(len(data)).encode()),
     ]
-    await send({"type": "http.response.start", "status": status, "headers": headers + _SECURITY_HEADERS})
+    await send(
+        {"type": "http.response.start", "status": status, "headers": headers + _SECURITY_HEADERS}
+    )
     await send({"type": "http.response.body", "body": data})
 
 
@@ -278,9 +280,7 @@ def _curve_error(exc: CurveError) -> JSONResponse:
     )
 
 
-def _json(
-    body: dict[str, Any], spec: CurveSpec, server_ms: Optional[float] = None
-) -> JSONResponse:
+def _json(body: dict[str, Any], spec: CurveSpec, server_ms: Optional[float] = None) -> JSONResponse:
     """``body`` as JSON; a number float64 could not hold (inf, NaN) is the curve's error.
 
     Rendering refuses non-finite numbers (``allow_nan=False``), so the check costs
