@@ -188,7 +188,11 @@ def from_dict(data: Any) -> Curve:
         _require(isinstance(data["weights"], list), "weights must be a list of numbers")
         _check_numbers("weights", data["weights"])
         return NURBS(
-            data["knots"], data["control_points"], data["weights"], degree, periodic=periodic
+            data["knots"],
+            data["control_points"],
+            degree,
+            weights=data["weights"],
+            periodic=periodic,
         )
     _require("weights" not in data, "weights belong to kind 'nurbs', not to a B-spline")
     return BSpline(data["knots"], data["control_points"], degree, periodic=periodic)

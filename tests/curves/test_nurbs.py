@@ -32,11 +32,11 @@ def cubic() -> NURBS:
     """A rational cubic with a double knot and uneven weights."""
     knots = [0, 0, 0, 0, 0.5, 1, 1, 2, 3, 3, 3, 3]
     pts = [[0, 0], [1, 2], [2, 3], [3, 1], [4, 0], [5, 2], [6, 3], [7, 1]]
-    return NURBS(knots, pts, [1.0, 0.5, 2.0, 1.5, 0.7, 3.0, 1.2, 1.0], 3)
+    return NURBS(knots, pts, 3, weights=[1.0, 0.5, 2.0, 1.5, 0.7, 3.0, 1.2, 1.0])
 
 
 def closed() -> NURBS:
-    return NURBS.closed([[0, 0], [1, 0], [2, 1], [1, 2], [0, 1]], [1, 2, 0.5, 1.5, 1], 3)
+    return NURBS.closed([[0, 0], [1, 0], [2, 1], [1, 2], [0, 1]], 3, weights=[1, 2, 0.5, 1.5, 1])
 
 
 def dense(c: NURBS, n: int = 1001) -> np.ndarray:
@@ -53,7 +53,7 @@ def radius_error(pts: np.ndarray, center: np.ndarray, r: float) -> float:
 
 def test_quarter_circle_weights_one_sqrt2_over_2_one() -> None:
     # The NURBS Book, sec. 7.5: the 90-degree arc is the quadratic with weights (1, cos 45, 1).
-    q = NURBS([0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], [1, S2, 1], 2)
+    q = NURBS([0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], 2, weights=[1, S2, 1])
     assert radius_error(q(U1000), np.zeros(2), 1.0) <= 1e-15
     np.testing.assert_allclose(q(0.5), [S2, S2], rtol=0, atol=EPS / 2)
     # Eq. (4.9): C'(0) = 2 (w1 / w0) (P1 - P0) = (0, sqrt 2).
@@ -304,7 +304,7 @@ def test_removal_reports_its_bound() -> None:
     ins = c.insert_knot(1.5)
     pts = ins.control_points.copy()
     pts[5, 0] += 1e-3
-    nudged = NURBS(ins.knots, pts, ins.weights, 3)
+    nudged = NURBS(ins.knots, pts, 3, weights=ins.weights)
     curve, removed, bound = nudged.remove_knot(1.5, tol=0.1, full_output=True)
     u = dense(c, 4001)
     dev = np.max(np.abs(curve(u) - nudged(u)))
@@ -349,7 +349,7 @@ def test_operation_errors_are_typed() -> None:
 
 def test_extrapolation_refuses_a_vanishing_denominator() -> None:
     # w(u) = (1-u)^2 + 20 u (1-u) + u^2: w(1.02) = 0.6328 > 0, w(-1) = -35.
-    c = NURBS([0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]], [1, 10, 1], 2)
+    c = NURBS([0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]], 2, weights=[1, 10, 1])
     assert c(1.02, extrapolate=True).shape == (2,)
     with pytest.raises(DomainError, match="positive weight"):
         c(-1.0, extrapolate=True)
@@ -380,7 +380,7 @@ def test_value_semantics() -> None:
     assert c(0.5).shape == (2,) and c(U1000).shape == (1000, 2)
     assert c(np.zeros((2, 3))).shape == (2, 3, 2)
     # A scalar rational function.
-    s = NURBS([0, 0, 1, 1], [0.0, 1.0], [1, 3], 1)
+    s = NURBS([0, 0, 1, 1], [0.0, 1.0], 1, weights=[1, 3])
     assert s(0.5).shape == () and abs(float(s(0.5)) - 0.75) < 1e-16
     assert s.control_points.shape == (2,)
 
@@ -405,7 +405,7 @@ KN, PTS = [0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]]
 )
 def test_weight_errors_name_the_weight(weights: object, pattern: str) -> None:
     with pytest.raises(WeightError, match=pattern):
-        NURBS(KN, PTS, weights, 2)  # type: ignore[arg-type]
+        NURBS(KN, PTS, 2, weights=weights)  # type: ignore[arg-type]
 
 
 def test_other_construction_errors() -> None:
@@ -415,12 +415,27 @@ def test_other_construction_errors() -> None:
         NURBS(
             [-2, -1, 0, 1, 2, 3, 4, 5],
             [[2, 0], [0, 0], [1, 0], [2, 0], [0, 0]],
-            [1, 2, 3, 1, 3],
             2,
+            weights=[1, 2, 3, 1, 3],
             periodic=True,
         )
     with pytest.raises(KnotError, match="knots must number"):
-        NURBS([0, 0, 1, 1], PTS, [1, 1, 1], 2)
+        NURBS([0, 0, 1, 1], PTS, 2, weights=[1, 1, 1])
+
+
+def test_the_old_call_form_weights_before_degree_still_builds_the_same_curve() -> None:
+    new = NURBS(KN, PTS, 2, weights=[1, 2, 1])
+    assert NURBS(KN, PTS, [1, 2, 1], 2) == new  # type: ignore[arg-type]
+    assert NURBS.closed(PTS, [1, 2, 1], 2) == NURBS.closed(PTS, 2, weights=[1, 2, 1])  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match="weights once, by name"):
+        NURBS(KN, PTS, [1, 2, 1], 2, weights=[1, 2, 1])  # type: ignore[arg-type]
+
+
+def test_weights_left_out_are_all_one() -> None:
+    c = NURBS(KN, PTS, 2)
+    assert c.weights.tolist() == [1.0, 1.0, 1.0]
+    # Equal to the B-spline up to the rounding of the division by sum N_i w_i = 1 (ulps).
+    np.testing.assert_allclose(c([0.2, 0.7]), BSpline(KN, PTS, 2)([0.2, 0.7]), rtol=1e-15)
 
 
 def test_doctests() -> None:

@@ -1,7 +1,7 @@
 """Geometric queries shared by every curve class (tangent, curvature, arc length, ...).
 
-:class:`GeometryMixin` is a base of :class:`~knotwork.Bezier` and
-:class:`~knotwork.BSpline`; every method calls the Rust core (``knotwork::geometry``),
+:class:`GeometryMixin` is a base of :class:`~knotwork.curves.Curve`, so of every curve
+class; every method calls the Rust core (``knotwork::geometry``),
 where each kernel cites its source. Conventions:
 
 - parameters ``u`` of any shape give results of that shape (``+ (dim,)`` for vectors;

@@ -1,4 +1,4 @@
-"""The toolbox methods that B-splines and NURBS curves share.
+"""The toolbox methods that B-splines and NURBS curves share: :class:`SplineToolbox`.
 
 Both classes hold a compiled core with the same operations (the NURBS core runs them
 on the homogeneous curve ``(w P, w)``), so the Python side of each operation is written
@@ -7,7 +7,7 @@ once here: check the arguments, call the core, wrap the result in the caller's c
 
 from __future__ import annotations
 
-from typing import Any, TypeVar
+from typing import Any, Literal, NamedTuple, TypeVar, overload
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -15,23 +15,45 @@ from numpy.typing import ArrayLike
 from .._arrays import Floats, as_affine, as_count, as_params, as_scalar
 from ..errors import KnotError
 from ..knots import KnotVector
+from .base import Curve
 
-__all__ = ["SplineToolbox"]
+__all__ = ["Reduction", "SplineToolbox"]
 
 S = TypeVar("S", bound="SplineToolbox")
 
 
-class SplineToolbox:
+class Reduction(NamedTuple):
+    """What ``remove_knot``, ``simplify`` and ``reduce`` return with ``full_output=True``."""
+
+    #: The new curve, of the caller's class.
+    curve: SplineToolbox
+    #: How many knots went (``reduce``: knots removed after lowering the degree).
+    removed: int
+    #: A bound on ``max |C(u) - C_new(u)|``.
+    bound: float
+
+
+def _fmt(x: float) -> str:
+    return f"{x:g}"
+
+
+class SplineToolbox(Curve):
     """Knot, degree, cut-and-join and affine operations; each returns a new curve."""
 
-    __slots__ = ()
-
-    # Provided by the class: its core object, whether it is scalar-valued, its knots and
-    # control points (read-only arrays), and how to wrap a core object of the same kind.
-    _core: Any
-    _scalar: bool
+    __slots__ = ("_knots",)
     _knots: KnotVector
-    _control: Floats
+
+    def _init(self, core: Any, scalar: bool) -> None:
+        super()._init(core, scalar)
+        self._knots = KnotVector._wrap(core.knots)
+
+    def _describe(self) -> str:
+        a, b = self.domain
+        closed = " periodic" if self.periodic else ""
+        return (
+            f"degree={self.degree} dim={self.dim} n_control={self.n_control} "
+            f"domain=[{_fmt(a)}, {_fmt(b)}]{closed}"
+        )
 
     @property
     def knots(self) -> Floats:
@@ -42,16 +64,6 @@ class SplineToolbox:
     def knot_vector(self) -> KnotVector:
         """The knots as a :class:`~knotwork.KnotVector`."""
         return self._knots
-
-    @property
-    def degree(self) -> int:
-        """The degree ``p`` (the notes' order is ``k = p + 1``)."""
-        return int(self._core.degree)
-
-    @property
-    def dim(self) -> int:
-        """The dimension of the points (1 for a scalar-valued curve)."""
-        return int(self._core.dim)
 
     @property
     def n_control(self) -> int:
@@ -68,13 +80,6 @@ class SplineToolbox:
     def periodic(self) -> bool:
         """Whether the curve is closed (evaluation wraps ``u``)."""
         return bool(self._core.periodic)
-
-    @classmethod
-    def _wrap(cls: type[S], core: Any, scalar: bool) -> S:
-        raise NotImplementedError
-
-    def _same(self: S, core: Any) -> S:
-        return type(self)._wrap(core, self._scalar)
 
     # --- knots -------------------------------------------------------------------------
 
@@ -103,16 +108,24 @@ class SplineToolbox:
         flat, _ = as_params(knots, "knots")
         return self._same(self._core.refine(flat))
 
+    @overload
+    def remove_knot(
+        self: S, u: float, times: int = ..., *, tol: float = ..., full_output: Literal[False] = ...
+    ) -> S: ...
+    @overload
+    def remove_knot(
+        self: S, u: float, times: int = ..., *, tol: float = ..., full_output: Literal[True]
+    ) -> Reduction: ...
     def remove_knot(
         self: S, u: float, times: int = 1, *, tol: float = 1e-12, full_output: bool = False
-    ) -> Any:
+    ) -> S | Reduction:
         """The curve with the interior knot ``u`` removed ``times`` times (The NURBS Book, A5.8).
 
         Each removal happens only if the curve moves by at most ``tol`` in all (for a
         NURBS curve the homogeneous test runs with the book's ``tol * w_min / (1 + |P|_max)``,
         remark on eq. (5.30)). Raises :class:`~knotwork.KnotError` when fewer than
-        ``times`` copies can go; with ``full_output=True`` returns ``(curve, removed,
-        bound)`` instead, ``bound`` being a bound on ``max |C(u) - C_new(u)|``.
+        ``times`` copies can go; with ``full_output=True`` returns a :class:`Reduction`
+        ``(curve, removed, bound)`` instead, ``bound`` being a bound on ``max |C(u) - C_new(u)|``.
 
         Examples
         --------
@@ -125,7 +138,7 @@ class SplineToolbox:
         core, removed, bound = self._core.remove_knot(x, k, t)
         curve = self._same(core)
         if full_output:
-            return curve, int(removed), float(bound)
+            return Reduction(curve, int(removed), float(bound))
         if removed < k:
             raise KnotError(
                 f"u = {x} can be removed only {removed} of {k} time(s) within tol = {t:g}; "
@@ -133,14 +146,18 @@ class SplineToolbox:
             )
         return curve
 
-    def simplify(self: S, tol: float, *, full_output: bool = False) -> Any:
+    @overload
+    def simplify(self: S, tol: float, *, full_output: Literal[False] = ...) -> S: ...
+    @overload
+    def simplify(self: S, tol: float, *, full_output: Literal[True]) -> Reduction: ...
+    def simplify(self: S, tol: float, *, full_output: bool = False) -> S | Reduction:
         """The curve with every knot removed that can go while it moves by at most ``tol``.
 
-        With ``full_output=True`` returns ``(curve, removed, bound)``.
+        With ``full_output=True`` returns a :class:`Reduction` ``(curve, removed, bound)``.
         """
         core, removed, bound = self._core.simplify(as_scalar(tol, "tol"))
         curve = self._same(core)
-        return (curve, int(removed), float(bound)) if full_output else curve
+        return Reduction(curve, int(removed), float(bound)) if full_output else curve
 
     @property
     def breakpoints(self) -> Floats:
@@ -159,15 +176,20 @@ class SplineToolbox:
         """
         return self._same(self._core.elevate(as_count(times, "times")))
 
-    def reduce(self: S, *, tol: float, full_output: bool = False) -> Any:
+    @overload
+    def reduce(self: S, *, tol: float, full_output: Literal[False] = ...) -> S: ...
+    @overload
+    def reduce(self: S, *, tol: float, full_output: Literal[True]) -> Reduction: ...
+    def reduce(self: S, *, tol: float, full_output: bool = False) -> S | Reduction:
         """The curve with its degree lowered by one, within ``tol`` (cf. A5.11).
 
         Raises :class:`~knotwork.DegreeError` with the bound reached when a segment cannot
-        be reduced within ``tol``. With ``full_output=True`` returns ``(curve, removed, bound)``.
+        be reduced within ``tol``. With ``full_output=True`` returns a :class:`Reduction`
+        ``(curve, removed, bound)``.
         """
         core, removed, bound = self._core.reduce(as_scalar(tol, "tol"))
         curve = self._same(core)
-        return (curve, int(removed), float(bound)) if full_output else curve
+        return Reduction(curve, int(removed), float(bound)) if full_output else curve
 
     # --- cut, join, map ----------------------------------------------------------------
 

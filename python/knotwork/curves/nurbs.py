@@ -16,29 +16,34 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _core
-from .._arrays import (
-    Floats,
-    as_count,
-    as_degree,
-    as_float_array,
-    as_params,
-    as_points,
-    as_scalar,
-    frozen,
-)
+from .._arrays import Floats, as_degree, as_float_array, as_params, as_points, as_scalar, frozen
 from .._core import NURBSCore as _NURBSCore
-from .._evaluation import check_out, derivatives, points
 from ..errors import ControlPointError, ParameterError, ShapeError, WeightError
 from ..knots import KnotsLike, KnotVector
-from ._geometry import GeometryMixin
 from ._toolbox import SplineToolbox
+from .base import Curve
 from .bspline import BSpline
 
 __all__ = ["NURBS"]
 
 
-def _as_weights(value: ArrayLike, n_control: int) -> Floats:
-    """Weights as a 1-d float64 array of length ``n_control`` (the core checks the values)."""
+def _old_form(
+    degree: Any, old_form: tuple[Any, ...], weights: ArrayLike | None, call: str
+) -> tuple[Any, ArrayLike | None]:
+    """``(degree, weights)`` of a call in the new form (``..., degree, weights=w``) or in
+    the old one (``..., w, degree``: weights before the degree, both positional)."""
+    if not old_form:
+        return degree, weights
+    if len(old_form) > 1 or weights is not None:
+        raise TypeError(f"{call}, degree, *, weights=None, ...) takes weights once, by name")
+    return old_form[0], degree
+
+
+def _as_weights(value: ArrayLike | None, n_control: int) -> Floats:
+    """Weights as a 1-d float64 array of length ``n_control`` (the core checks the values);
+    all 1 when ``value`` is None."""
+    if value is None:
+        return np.ones(n_control)
     w = as_float_array(value, "weights", WeightError)
     if w.ndim != 1:
         raise WeightError(f"weights must be one-dimensional, got an array of shape {w.shape}")
@@ -70,11 +75,7 @@ def _as_plane(plane: Any) -> tuple[Floats, Floats] | None:
     return _as_vector(x, "x_axis"), _as_vector(y, "y_axis")
 
 
-def _fmt(x: float) -> str:
-    return f"{x:g}"
-
-
-class NURBS(GeometryMixin, SplineToolbox):
+class NURBS(SplineToolbox):
     """A NURBS curve: ``C(u) = sum_i N_{i,p}(u) w_i P_i / sum_i N_{i,p}(u) w_i``.
 
     Parameters
@@ -84,11 +85,13 @@ class NURBS(GeometryMixin, SplineToolbox):
         ``degree + 1`` times. The domain is ``[knots[degree], knots[n_control]]``.
     control_points : array_like, shape (n_control, dim) or (n_control,)
         The points ``P_i`` (Cartesian, not weighted). A 1-d array makes a scalar curve.
-    weights : array_like, shape (n_control,)
-        Finite, positive weights ``w_i``. Equal weights give the B-spline on the same
-        knots and points.
     degree : int
         The degree ``p``.
+    weights : array_like, shape (n_control,), keyword-only
+        Finite, positive weights ``w_i`` (all 1 if left out). Equal weights give the
+        B-spline on the same knots and points. (The old call ``NURBS(knots,
+        control_points, weights, degree)``, weights before the degree, is still
+        accepted.)
     periodic : bool, optional
         A closed curve: the first ``degree`` control points and weights must equal the
         last ``degree`` ones and the knot spacing must repeat (see :meth:`closed`).
@@ -100,7 +103,7 @@ class NURBS(GeometryMixin, SplineToolbox):
     >>> import math
     >>> from knotwork import NURBS
     >>> w = math.sqrt(2) / 2
-    >>> q = NURBS([0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], [1, w, 1], 2)
+    >>> q = NURBS([0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], 2, weights=[1, w, 1])
     >>> q
     <NURBS degree=2 dim=2 n_control=3 domain=[0, 1]>
     >>> x, y = q(0.5)
@@ -108,18 +111,19 @@ class NURBS(GeometryMixin, SplineToolbox):
     True
     """
 
-    __slots__ = ("_control", "_core", "_knots", "_scalar", "_weights")
+    __slots__ = ("_weights",)
     _core: _NURBSCore
 
     def __init__(
         self,
         knots: KnotsLike,
         control_points: ArrayLike,
-        weights: ArrayLike,
         degree: int,
-        *,
+        *old_form: Any,
+        weights: ArrayLike | None = None,
         periodic: bool = False,
     ) -> None:
+        degree, weights = _old_form(degree, old_form, weights, "NURBS(knots, control_points")
         kv = knots if isinstance(knots, KnotVector) else KnotVector(knots)
         points, scalar = as_points(control_points)
         w = _as_weights(weights, len(points))
@@ -127,37 +131,46 @@ class NURBS(GeometryMixin, SplineToolbox):
         self._init(core, scalar)
 
     def _init(self, core: _NURBSCore, scalar: bool) -> None:
-        self._core = core
-        self._scalar = scalar
-        self._knots = KnotVector._wrap(core.knots)
-        self._control = frozen(core.control_points)
+        super()._init(core, scalar)
         self._weights = frozen(core.weights)
 
-    @classmethod
-    def _wrap(cls, core: _NURBSCore, scalar: bool = False) -> NURBS:
-        curve = cls.__new__(cls)
-        curve._init(core, scalar)
-        return curve
+    def _state(self) -> dict[str, Any]:
+        return {
+            "knots": self.knots.tolist(),
+            "control_points": self.control_points.tolist(),
+            "degree": self.degree,
+            "weights": self.weights.tolist(),
+            "periodic": self.periodic,
+        }
 
-    def _same(self, core: _NURBSCore) -> NURBS:
-        return NURBS._wrap(core, self._scalar)
+    # A rational curve's derivative is no NURBS curve: curve(u, nu) is the last order of
+    # the quotient rule's recursion (A4.2), as derivatives() computes it.
+    _nu_values = Curve._last_derivative
 
     # --- construction -------------------------------------------------------------------
 
     @classmethod
-    def closed(cls, control_points: ArrayLike, weights: ArrayLike, degree: int) -> NURBS:
+    def closed(
+        cls,
+        control_points: ArrayLike,
+        degree: int,
+        *old_form: Any,
+        weights: ArrayLike | None = None,
+    ) -> NURBS:
         """The closed curve on ``n`` distinct points and their weights, domain ``[0, n]``.
 
         As :meth:`BSpline.closed <knotwork.BSpline.closed>`: stored on the integer knots
         ``-degree .. n + degree`` with the last ``degree`` points (and weights) repeated in
-        front; evaluation wraps any ``u``.
+        front; evaluation wraps any ``u``. ``weights`` are all 1 if left out (the old
+        call ``closed(control_points, weights, degree)`` is still accepted).
 
         Examples
         --------
-        >>> c = NURBS.closed([[0, 0], [1, 0], [1, 1], [0, 1]], [1, 2, 1, 2], 2)
+        >>> c = NURBS.closed([[0, 0], [1, 0], [1, 1], [0, 1]], 2, weights=[1, 2, 1, 2])
         >>> c.domain, c.periodic, bool(np.allclose(c(0.5), c(4.5), atol=1e-15))
         ((0.0, 4.0), True, True)
         """
+        degree, weights = _old_form(degree, old_form, weights, "NURBS.closed(control_points")
         points, scalar = as_points(control_points)
         w = _as_weights(weights, len(points))
         return cls._wrap(_core.NURBSCore.closed(points, w, as_degree(degree)), scalar)
@@ -315,12 +328,6 @@ class NURBS(GeometryMixin, SplineToolbox):
     # --- properties ---------------------------------------------------------------------
 
     @property
-    def control_points(self) -> Floats:
-        """The control points ``P_i``, read-only, ``(n_control, dim)`` (``(n_control,)``
-        for a scalar curve)."""
-        return self._control[:, 0] if self._scalar else self._control
-
-    @property
     def weights(self) -> Floats:
         """The weights ``w_i``, read-only, ``(n_control,)``."""
         return self._weights
@@ -334,70 +341,6 @@ class NURBS(GeometryMixin, SplineToolbox):
     def homogeneous(self) -> BSpline:
         """The B-spline of dimension ``dim + 1`` on the points ``(w_i P_i, w_i)``."""
         return BSpline._wrap(self._core.homogeneous(), False)
-
-    # --- evaluation ---------------------------------------------------------------------
-
-    def __call__(
-        self,
-        u: ArrayLike,
-        nu: int = 0,
-        *,
-        extrapolate: bool = False,
-        out: Floats | None = None,
-    ) -> Floats:
-        """The points at ``u`` (A4.1): ``u.shape + (dim,)``, ``(dim,)`` for a scalar ``u``;
-        with ``nu > 0`` the ``nu``-th derivatives there (:meth:`derivatives`' last order).
-
-        Outside the domain raises :class:`~knotwork.DomainError` unless
-        ``extrapolate=True``; there the denominator may vanish, which is an error too.
-        ``out``, a C-contiguous writeable float64 array of the result's shape, receives
-        the values instead of a new array (and is returned).
-
-        Examples
-        --------
-        The velocity of a circle about the origin is perpendicular to the position:
-
-        >>> c = NURBS.circle([0, 0], 2)
-        >>> u = np.linspace(0, 1, 7)
-        >>> bool(np.all(abs(np.sum(c(u) * c(u, 1), axis=-1)) < 1e-14))
-        True
-        """
-        k = as_count(nu, "nu")
-        if k == 0:
-            return points(self._core, u, self._scalar, extrapolate, out)
-        values = self.derivatives(u, k, extrapolate=extrapolate)[k]
-        if out is None:
-            return np.ascontiguousarray(values)
-        check_out(out, values.shape)
-        out[...] = values
-        return out
-
-    def derivatives(
-        self,
-        u: ArrayLike,
-        order: int,
-        *,
-        extrapolate: bool = False,
-        out: Floats | None = None,
-    ) -> Floats:
-        """The point and its derivatives up to ``order`` (The NURBS Book, A4.2).
-
-        ``C^(k) = (A^(k) - sum_{i=1..k} C(k, i) w^(i) C^(k-i)) / w`` from the derivatives
-        of the homogeneous curve ``(A, w)``. Returns ``(order + 1,) + u.shape + (dim,)``;
-        ``out``, a C-contiguous writeable float64 array of that shape, receives them
-        instead of a new array (and is returned). Derivatives above the degree do not
-        vanish for a rational curve.
-
-        Examples
-        --------
-        The tangent of a circle is perpendicular to its radius:
-
-        >>> c = NURBS.circle([0, 0], 1)
-        >>> p, d1 = c.derivatives(0.1, 1)
-        >>> bool(abs(p @ d1) < 1e-15)
-        True
-        """
-        return derivatives(self._core, u, order, self._scalar, extrapolate, out)
 
     # --- the toolbox (the rest is SplineToolbox's) -------------------------------------
 
@@ -446,63 +389,7 @@ class NURBS(GeometryMixin, SplineToolbox):
 
         Examples
         --------
-        >>> NURBS([0, 0, 1, 1], [[0, 0], [1, 1]], [2, 2], 1).to_bspline()
+        >>> NURBS([0, 0, 1, 1], [[0, 0], [1, 1]], 1, weights=[2, 2]).to_bspline()
         <BSpline degree=1 dim=2 n_control=2 domain=[0, 1]>
         """
         return BSpline._wrap(self._core.to_bspline(), self._scalar)
-
-    # --- value semantics ----------------------------------------------------------------
-
-    def __eq__(self, other: object) -> bool:
-        if not isinstance(other, NURBS):
-            return NotImplemented
-        return (
-            self.degree == other.degree
-            and self.periodic == other.periodic
-            and self._scalar == other._scalar
-            and bool(np.array_equal(self.knots, other.knots))
-            and bool(np.array_equal(self._control, other._control))
-            and bool(np.array_equal(self._weights, other._weights))
-        )
-
-    def __hash__(self) -> int:
-        return hash(
-            (
-                self.degree,
-                self.periodic,
-                self.knots.tobytes(),
-                self._control.tobytes(),
-                self._weights.tobytes(),
-            )
-        )
-
-    def __repr__(self) -> str:
-        a, b = self.domain
-        closed = " periodic" if self.periodic else ""
-        return (
-            f"<NURBS degree={self.degree} dim={self.dim} n_control={self.n_control} "
-            f"domain=[{_fmt(a)}, {_fmt(b)}]{closed}>"
-        )
-
-    def __reduce__(self) -> tuple[Any, ...]:
-        return (
-            _rebuild_nurbs,
-            (
-                self.knots.tolist(),
-                self.control_points.tolist(),
-                self.weights.tolist(),
-                self.degree,
-                self.periodic,
-            ),
-        )
-
-    def _repr_svg_(self) -> str:
-        from ._svg import curve_svg
-
-        return curve_svg(self)
-
-
-def _rebuild_nurbs(
-    knots: list[float], control_points: Any, weights: list[float], degree: int, periodic: bool
-) -> NURBS:
-    return NURBS(knots, control_points, weights, degree, periodic=periodic)

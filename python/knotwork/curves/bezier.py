@@ -1,0 +1,207 @@
+"""Bezier curves: :class:`Bezier`, one polynomial piece on ``[0, 1]``."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Literal, NamedTuple, cast, overload
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .. import _core
+from .._arrays import Floats, as_affine, as_count, as_points, as_scalar
+from .._evaluation import check_out
+from .base import Curve
+
+if TYPE_CHECKING:
+    from .bspline import BSpline
+
+__all__ = ["Bezier", "BezierReduction"]
+
+
+class BezierReduction(NamedTuple):
+    """:meth:`Bezier.reduce` with ``full_output=True``: the curve of one degree less and
+    a bound on its distance from the original."""
+
+    curve: Bezier
+    bound: float
+
+
+class Bezier(Curve):
+    """A Bezier curve ``P(u) = sum_i B_{n,i}(u) p_i`` on ``[0, 1]``, any degree and dimension.
+
+    Evaluated by Horner's rule on the Bernstein form scaled by ``C(n, i)`` (Schumaker &
+    Volk), whose terms are all positive multiples of the control points, up to degree 200,
+    and by de Casteljau's convex combinations above: accurate and finite at any degree
+    (no ``n!``).
+
+    Parameters
+    ----------
+    control_points : array_like, shape (n + 1, dim) or (n + 1,)
+
+    Examples
+    --------
+    >>> from knotwork import Bezier
+    >>> b = Bezier([[0, 0], [1, 2], [3, 0]])
+    >>> b.degree, b(0.5).tolist()
+    (2, [1.25, 1.0])
+    >>> b([0, 1]).tolist()
+    [[0.0, 0.0], [3.0, 0.0]]
+    """
+
+    __slots__ = ()
+    _core: _core.BezierCore
+
+    def __init__(self, control_points: ArrayLike) -> None:
+        points, scalar = as_points(control_points)
+        self._init(_core.BezierCore(points), scalar)
+
+    def _state(self) -> dict[str, Any]:
+        return {"control_points": self.control_points.tolist()}
+
+    def derivatives(
+        self,
+        u: ArrayLike,
+        order: int,
+        *,
+        extrapolate: bool = False,
+        out: Floats | None = None,
+    ) -> Floats:
+        """The point and its derivatives up to ``order``: ``(order + 1,) + u.shape + (dim,)``.
+
+        Order ``k`` is ``curve(u, k)`` (the hodographs, bit for bit), into ``out`` if given.
+
+        Examples
+        --------
+        >>> Bezier([[0, 0], [1, 2], [3, 0]]).derivatives(0.0, 2).tolist()
+        [[0.0, 0.0], [2.0, 4.0], [2.0, -8.0]]
+        """
+        k = as_count(order, "order")
+        first = self(u, extrapolate=extrapolate)
+        if out is None:
+            out = np.empty((k + 1, *first.shape))
+        else:
+            check_out(out, (k + 1, *first.shape))
+        out[0] = first
+        for j in range(1, k + 1):
+            self(u, j, extrapolate=extrapolate, out=out[j])
+        return out
+
+    @property
+    def domain(self) -> tuple[float, float]:
+        """Always ``(0.0, 1.0)``."""
+        return (0.0, 1.0)
+
+    def de_casteljau(self, u: float, *, extrapolate: bool = False) -> list[Floats]:
+        """Every level of de Casteljau's construction at ``u``.
+
+        Level 0 is the control polygon; each next level divides every segment of the one
+        before in the ratio ``u : 1 - u``; the last level is the single point ``P(u)``.
+        ``u`` must lie in ``[0, 1]`` unless ``extrapolate=True`` (the same construction,
+        with ratios outside ``[0, 1]``).
+
+        Examples
+        --------
+        >>> levels = Bezier([[0, 0], [1, 2], [3, 0]]).de_casteljau(0.25)
+        >>> [level.tolist() for level in levels]
+        [[[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]], [[0.25, 0.5], [1.5, 1.5]], [[0.5625, 0.75]]]
+        """
+        levels = self._core.de_casteljau(as_scalar(u, "u"), bool(extrapolate))
+        return [np.asarray(level) for level in levels]
+
+    def split(self, u: float) -> tuple[Bezier, Bezier]:
+        """The pieces on ``[0, u]`` and ``[u, 1]``, each as a Bezier curve on ``[0, 1]``.
+
+        Examples
+        --------
+        >>> left, right = Bezier([0, 1, 0]).split(0.5)
+        >>> left.control_points.tolist(), right.control_points.tolist()
+        ([0.0, 0.5, 0.5], [0.5, 0.5, 0.0])
+        """
+        a, b = self._core.split(as_scalar(u, "u"))
+        return self._same(a), self._same(b)
+
+    def derivative(self, order: int = 1) -> Bezier:
+        """The ``order``-th derivative (the hodograph), a Bezier curve of degree ``n - order``.
+
+        The end tangent is ``n (p_1 - p_0)`` (the notes print ``p_1 - p_0``: the direction
+        is right, the length is not).
+
+        Examples
+        --------
+        >>> Bezier([[0, 0], [1, 1], [2, 1], [3, 0]]).derivative()(0).tolist()
+        [3.0, 3.0]
+        """
+        return self._same(self._core.derivative(as_count(order, "order")))
+
+    def reversed(self) -> Bezier:
+        """The same curve traversed backwards: ``Q(u) = P(1 - u)``."""
+        return self._same(self._core.reversed())
+
+    def to_bspline(self) -> BSpline:
+        """The same curve as a clamped B-spline on knots ``0 (n+1 times), 1 (n+1 times)``."""
+        return cast("BSpline", Curve._wrap_as("BSpline", self._core.to_bspline(), self._scalar))
+
+    def elevate(self, times: int = 1) -> Bezier:
+        """The same curve as a Bezier curve of degree ``n + times`` (The NURBS Book, eq. 5.36).
+
+        Examples
+        --------
+        >>> Bezier([[0, 0], [3, 3], [6, 0]]).elevate().control_points.tolist()
+        [[0.0, 0.0], [2.0, 2.0], [4.0, 2.0], [6.0, 0.0]]
+        """
+        return self._same(self._core.elevate(as_count(times, "times")))
+
+    @overload
+    def reduce(self, *, tol: float, full_output: Literal[False] = ...) -> Bezier: ...
+    @overload
+    def reduce(self, *, tol: float, full_output: Literal[True]) -> BezierReduction: ...
+    def reduce(self, *, tol: float, full_output: bool = False) -> Bezier | BezierReduction:
+        """A Bezier curve of degree ``n - 1`` within ``tol`` of this one.
+
+        The bound is computed, not estimated: the reduced curve elevated back differs
+        from this one by a Bezier curve whose control points are the differences, and a
+        Bezier curve lies in their convex hull. Raises :class:`~knotwork.DegreeError`
+        (with the bound) when it exceeds ``tol``. With ``full_output=True`` returns
+        a :class:`BezierReduction` ``(curve, bound)``.
+
+        Examples
+        --------
+        >>> b = Bezier([[0, 0], [1, 2], [2, 0]]).elevate(2)
+        >>> r, bound = b.reduce(tol=1e-12, full_output=True)
+        >>> r.degree, bound < 1e-14
+        (3, True)
+        """
+        core, bound = self._core.reduce(as_scalar(tol, "tol"))
+        curve = self._same(core)
+        return BezierReduction(curve, float(bound)) if full_output else curve
+
+    def transform(self, matrix: ArrayLike, offset: ArrayLike | None = None) -> Bezier:
+        """The curve under ``x -> matrix @ x + offset`` (affine invariance: on the control points).
+
+        ``matrix`` is ``(out_dim, dim)``; the result has dimension ``out_dim``.
+
+        Examples
+        --------
+        >>> Bezier([[1, 0], [0, 1]]).transform([[0, -1], [1, 0]], [1, 1]).control_points.tolist()
+        [[1.0, 2.0], [0.0, 1.0]]
+        """
+        m, o = as_affine(matrix, offset, self.dim)
+        return Bezier._wrap(self._core.transformed(m, o), self._scalar and m.shape[0] == 1)
+
+    @classmethod
+    def fit(cls, points: ArrayLike, degree: int, **options: Any) -> Bezier:
+        """The least-squares Bezier curve of ``degree`` to ``points``.
+
+        See :func:`knotwork.fit.fit_bezier` for the options (``parametrization``,
+        ``weights``, ``fix_ends``).
+
+        Examples
+        --------
+        >>> t = np.linspace(0, 1, 9)
+        >>> b = Bezier.fit(np.column_stack([t, t**2]), 2, parametrization="uniform")
+        >>> np.round(b.control_points, 12).tolist()
+        [[0.0, 0.0], [0.5, 0.0], [1.0, 1.0]]
+        """
+        from ..fit import fit_bezier
+
+        return fit_bezier(points, degree, **options)
