@@ -63,3 +63,11 @@ def test_full_output_results_are_named() -> None:
     assert removal.curve == c and removal.bound <= 1e-12
     reduced = kw.Bezier([[0, 0], [1, 2], [2, 0]]).elevate().reduce(tol=1e-12, full_output=True)
     assert isinstance(reduced, BezierReduction) and reduced.curve.degree == 2
+
+
+def test_the_fitting_methods_are_the_module_functions() -> None:
+    import knotwork.fit as fit
+
+    assert kw.BSpline.interpolate is fit.interpolate and kw.BSpline.fit is fit.fit
+    assert kw.BSpline.fit_tolerance is fit.fit_tolerance and kw.BSpline.smooth is fit.smooth
+    assert kw.Bezier.fit is fit.fit_bezier

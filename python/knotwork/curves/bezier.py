@@ -10,6 +10,7 @@ from numpy.typing import ArrayLike
 from .. import _core
 from .._arrays import Floats, as_affine, as_count, as_points, as_scalar
 from .._evaluation import check_out
+from . import fitting
 from .base import Curve
 
 if TYPE_CHECKING:
@@ -188,20 +189,5 @@ class Bezier(Curve):
         m, o = as_affine(matrix, offset, self.dim)
         return Bezier._wrap(self._core.transformed(m, o), self._scalar and m.shape[0] == 1)
 
-    @classmethod
-    def fit(cls, points: ArrayLike, degree: int, **options: Any) -> Bezier:
-        """The least-squares Bezier curve of ``degree`` to ``points``.
-
-        See :func:`knotwork.fit.fit_bezier` for the options (``parametrization``,
-        ``weights``, ``fix_ends``).
-
-        Examples
-        --------
-        >>> t = np.linspace(0, 1, 9)
-        >>> b = Bezier.fit(np.column_stack([t, t**2]), 2, parametrization="uniform")
-        >>> np.round(b.control_points, 12).tolist()
-        [[0.0, 0.0], [0.5, 0.0], [1.0, 1.0]]
-        """
-        from ..fit import fit_bezier
-
-        return fit_bezier(points, degree, **options)
+    # The least-squares Bezier curve: knotwork.fit.fit_bezier itself (written once).
+    fit = staticmethod(fitting.fit_bezier)

@@ -7,7 +7,7 @@ scalar-valued curve); a parameter array of shape ``s`` evaluates to ``s + (dim,)
 
 from __future__ import annotations
 
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -17,6 +17,7 @@ from .._arrays import Floats, as_count, as_degree, as_domain, as_params, as_poin
 from .._core import BSplineCore as _BSplineCore
 from ..errors import ControlPointError
 from ..knots import KnotsLike, KnotVector
+from . import fitting
 from ._toolbox import SplineToolbox
 from .bezier import Bezier
 
@@ -200,54 +201,17 @@ class BSpline(SplineToolbox):
         return cls._wrap(core, curves[0]._scalar)
 
     # --- fitting: curves through and near data (knotwork.fit) ---------------------------
+    # The module's functions themselves, so that each is written (and documented) once.
+    # (mypy's staticmethod keeps only the first of a function's overloads; read from the
+    # class, the plain functions have exactly their own signatures.)
 
-    @classmethod
-    def interpolate(cls, points: ArrayLike, degree: int = 3, **options: Any) -> BSpline:
-        """The B-spline through every point (The NURBS Book, A9.1; banded solve).
-
-        See :func:`knotwork.fit.interpolate` for the options (``parametrization``,
-        ``knots``, ``end_derivatives``, ``bc_type``, ``closed``).
-
-        Examples
-        --------
-        >>> pts = [[0, 0], [1, 2], [3, 3], [4, 0]]
-        >>> c = BSpline.interpolate(pts, 3, parametrization="uniform")
-        >>> np.round(c([0, 1 / 3, 2 / 3, 1]), 12).tolist()
-        [[0.0, 0.0], [1.0, 2.0], [3.0, 3.0], [4.0, 0.0]]
-        """
-        from ..fit import interpolate
-
-        return interpolate(points, degree, **options)
-
-    @classmethod
-    def fit(cls, points: ArrayLike, n_control: int, degree: int = 3, **options: Any) -> BSpline:
-        """The least-squares B-spline with ``n_control`` control points (sec. 9.4.1).
-
-        See :func:`knotwork.fit.fit` for the options (``parametrization``, ``weights``,
-        ``fix_ends``, ``end_tangents``, ``knots``).
-        """
-        from ..fit import fit
-
-        return fit(points, n_control, degree, **options)
-
-    @classmethod
-    def fit_tolerance(cls, points: ArrayLike, tol: float, degree: int = 3, **options: Any) -> Any:
-        """Adds control points until the curve is within ``tol`` of every point.
-
-        See :func:`knotwork.fit.fit_tolerance`.
-        """
-        from ..fit import fit_tolerance
-
-        return fit_tolerance(points, tol, degree, **options)
-
-    @classmethod
-    def smooth(
-        cls, points: ArrayLike, n_control: int | None = None, degree: int = 3, **options: Any
-    ) -> Any:
-        """A smoothing spline with a roughness penalty, ``lam`` given or chosen by GCV.
-
-        See :func:`knotwork.fit.smooth`.
-        """
-        from ..fit import smooth
-
-        return smooth(points, n_control, degree, **options)
+    if TYPE_CHECKING:
+        interpolate = fitting.interpolate
+        fit = fitting.fit
+        fit_tolerance = fitting.fit_tolerance
+        smooth = fitting.smooth
+    else:
+        interpolate = staticmethod(fitting.interpolate)
+        fit = staticmethod(fitting.fit)
+        fit_tolerance = staticmethod(fitting.fit_tolerance)
+        smooth = staticmethod(fitting.smooth)

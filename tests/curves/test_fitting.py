@@ -25,7 +25,7 @@ from hypothesis import strategies as st
 from scipy.interpolate import BSpline as ScipyBSpline
 from scipy.interpolate import make_interp_spline, make_lsq_spline, make_smoothing_spline
 
-import knotwork.fit
+import knotwork.curves.fitting
 from knotwork import Bezier, BSpline, DegreeError, KnotError
 from knotwork.errors import CurveError, ParameterError, ShapeError, WeightError
 from knotwork.fit import fit, fit_bezier, fit_tolerance, interpolate, parameters, smooth
@@ -56,7 +56,7 @@ def rel(a: np.ndarray, b: np.ndarray) -> float:
 
 
 def test_doctests() -> None:
-    result = doctest.testmod(knotwork.fit, optionflags=doctest.ELLIPSIS)
+    result = doctest.testmod(knotwork.curves.fitting, optionflags=doctest.ELLIPSIS)
     assert result.failed == 0 and result.attempted > 10
 
 

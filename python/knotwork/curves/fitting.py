@@ -1,0 +1,594 @@
+"""Curves through and near data points: interpolation, least squares, smoothing.
+
+Every function takes data points ``(n_points, dim)`` (or ``(n_points,)`` for a scalar
+curve), assigns them parameters and solves a banded system in the Rust core
+(``knotwork::fit``): ``O(n p^2)`` for ``n`` points of degree ``p``, without the GIL. A
+singular or ill-conditioned system raises a :class:`~knotwork.CurveError` that names
+the cause (duplicate parameters, the Schoenberg-Whitney condition, too few points for
+the degree) with the condition estimate; it never returns a silently wrong curve.
+
+Examples
+--------
+>>> import numpy as np
+>>> from knotwork.fit import interpolate, parameters
+>>> points = [[0, 0], [1, 2], [3, 3], [4, 0], [6, 1]]
+>>> curve = interpolate(points)
+>>> bool(np.allclose(curve(parameters(points)), points, atol=1e-12))
+True
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Literal, NamedTuple, Union, cast, overload
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .. import _core
+from .._arrays import Floats, as_count, as_degree, as_finite_scalar, as_float_array
+from ..errors import DegreeError, ParameterError, ShapeError
+from .base import Curve
+
+if TYPE_CHECKING:
+    # Only for the annotations: the curve modules import this one (their fitting
+    # methods are these functions), so the results are made through Curve._wrap_as.
+    from .bezier import Bezier
+    from .bspline import BSpline
+
+__all__ = [
+    "SmoothingFit",
+    "ToleranceFit",
+    "fit",
+    "fit_bezier",
+    "fit_tolerance",
+    "interpolate",
+    "parameters",
+    "smooth",
+]
+
+ParametrizationLike = Union[Literal["chord", "centripetal", "uniform"], ArrayLike]
+"""``"chord"``, ``"centripetal"``, ``"uniform"`` or one parameter per point."""
+
+_METHODS = ("chord", "centripetal", "uniform")
+
+
+def _bspline(core: _core.BSplineCore, scalar: bool) -> BSpline:
+    return cast("BSpline", Curve._wrap_as("BSpline", core, scalar))
+
+
+class ToleranceFit(NamedTuple):
+    """The result of :func:`fit_tolerance` with ``full_output=True``."""
+
+    curve: BSpline
+    """The curve."""
+    max_error: float
+    """The largest distance ``|C(u_k) - Q_k|`` reached, at most ``tol``."""
+
+
+class SmoothingFit(NamedTuple):
+    """The result of :func:`smooth` with ``full_output=True``."""
+
+    curve: BSpline
+    """The curve."""
+    lam: float
+    """The smoothing parameter used (given, or chosen by GCV)."""
+    gcv: float
+    """The generalised cross-validation score ``n RSS / (dim (n - dof)^2)``."""
+    dof: float
+    """The effective degrees of freedom: the trace of the hat matrix."""
+    rss: float
+    """The weighted residual sum of squares ``sum_k w_k |Q_k - C(u_k)|^2``."""
+
+
+def _data(points: ArrayLike) -> tuple[Floats, bool]:
+    """Data points as ``(n, dim)`` float64, and whether they were scalars ``(n,)``."""
+    array = as_float_array(points, "points", ParameterError)
+    if array.ndim == 1:
+        return np.ascontiguousarray(array.reshape(-1, 1)), True
+    if array.ndim != 2:
+        raise ShapeError(
+            f"points must be (n_points, dim) or (n_points,), got an array of shape {array.shape}"
+        )
+    return array, False
+
+
+def _parametrization(value: ParametrizationLike) -> tuple[str, Floats | None]:
+    """The core's method name and, for given parameters, the array."""
+    if isinstance(value, str):
+        if value not in _METHODS:
+            raise ParameterError(
+                'parametrization must be "chord", "centripetal", "uniform" or an array of '
+                f"parameters, got {value!r}"
+            )
+        return value, None
+    u = as_float_array(value, "parametrization", ParameterError)
+    if u.ndim != 1:
+        raise ShapeError(
+            f"parametrization must be one-dimensional (one parameter per point), got an "
+            f"array of shape {u.shape}"
+        )
+    return "given", np.ascontiguousarray(u)
+
+
+def _vector(value: ArrayLike, dim: int, scalar: bool, argument: str) -> Floats:
+    """One derivative vector of dimension ``dim`` (a number for a scalar curve)."""
+    v = as_float_array(value, argument, ParameterError)
+    want = 0 if scalar else 1
+    if v.ndim != want or (not scalar and v.shape[0] != dim):
+        shape = "a number" if scalar else f"shape ({dim},)"
+        raise ShapeError(f"{argument} must be {shape} like the points, got shape {v.shape}")
+    return np.ascontiguousarray(v.reshape(dim))
+
+
+def _pair(value: Any, argument: str) -> tuple[Any, Any]:
+    """``(start, end)``."""
+    if not isinstance(value, (tuple, list)) or len(value) != 2:
+        raise ParameterError(f"{argument} must be a pair (start, end), got {value!r}")
+    return value[0], value[1]
+
+
+def _end_conditions(value: Any, dim: int, scalar: bool) -> tuple[list[Any], list[Any]]:
+    """``(start, end)`` derivatives as the core's ``[(order, value), ...]`` lists."""
+    out: list[list[Any]] = []
+    for side in _pair(value, "end_derivatives"):
+        if side is None:
+            out.append([])
+            continue
+        d = as_float_array(side, "end_derivatives", ParameterError)
+        single = d.ndim == (0 if scalar else 1)
+        if single:
+            out.append([(1, _vector(d, dim, scalar, "end_derivatives"))])
+            continue
+        if d.ndim != (1 if scalar else 2) or (not scalar and d.shape[1] != dim):
+            raise ShapeError(
+                "end_derivatives must give each end as None, the first derivative "
+                f"{'(a number)' if scalar else f'({dim},)'} or the derivatives of orders 1..k "
+                f"{'(k,)' if scalar else f'(k, {dim})'}, got shape {d.shape}"
+            )
+        rows = d.reshape(-1, dim)
+        out.append([(k + 1, np.ascontiguousarray(rows[k])) for k in range(len(rows))])
+    return out[0], out[1]
+
+
+def parameters(
+    points: ArrayLike,
+    parametrization: Literal["chord", "centripetal", "uniform"] = "chord",
+    *,
+    closed: bool = False,
+) -> Floats:
+    """The parameters ``0 = u_0 <= ... <= u_m = 1`` that the fits assign to ``points``.
+
+    The NURBS Book, section 9.2.1: ``"uniform"`` (eq. 9.3), ``"chord"`` length
+    (eqs. 9.4-9.5, the default) or ``"centripetal"`` (eq. 9.6, better at sharp turns).
+    With ``closed=True`` one more value, ``1``, where the closed curve returns to the
+    first point (the closing chord counts).
+
+    Parameters
+    ----------
+    points : array_like, shape (n_points, dim) or (n_points,)
+    parametrization : {"chord", "centripetal", "uniform"}
+    closed : bool
+
+    Returns
+    -------
+    ndarray, shape (n_points,) or (n_points + 1,)
+
+    Examples
+    --------
+    >>> parameters([[0, 0], [3, 4], [3, 5]]).tolist()
+    [0.0, 0.8333333333333334, 1.0]
+    >>> parameters([[0, 0], [1, 0], [1, 1], [0, 1]], closed=True).tolist()
+    [0.0, 0.25, 0.5, 0.75, 1.0]
+    """
+    q, _ = _data(points)
+    method, u = _parametrization(parametrization)
+    if u is not None:
+        raise ParameterError('parametrization must be "chord", "centripetal" or "uniform" here')
+    return _core.fit_parameters(q, method, bool(closed))
+
+
+def interpolate(
+    points: ArrayLike,
+    degree: int = 3,
+    *,
+    parametrization: ParametrizationLike = "chord",
+    knots: Literal["average", "not-a-knot"] | ArrayLike | None = None,
+    end_derivatives: tuple[ArrayLike | None, ArrayLike | None] | None = None,
+    bc_type: Literal["natural", "clamped"] | None = None,
+    closed: bool = False,
+) -> BSpline:
+    """The B-spline of degree ``degree`` through every point: ``C(u_k) = Q_k``.
+
+    The NURBS Book's A9.1 with a banded LU solve: parameters ``u_k``, knots, then the
+    collocation system ``sum_j N_{j,p}(u_k) P_j = Q_k`` (plus the end-derivative rows).
+    The curve is clamped on ``[u_0, u_m]`` (``[0, 1]`` for computed parameters).
+
+    Parameters
+    ----------
+    points : array_like, shape (n_points, dim) or (n_points,)
+        The data. Consecutive equal points are an error with ``"chord"`` and
+        ``"centripetal"`` parameters (they would get the same parameter).
+    degree : int
+        Any degree ``>= 1``; ``n_points + n_end_derivatives >= degree + 1``.
+    parametrization : {"chord", "centripetal", "uniform"} or array_like
+        How parameters are assigned, or the parameters themselves (strictly
+        increasing; for a closed curve one more, where it returns to the first point).
+    knots : None, "average", "not-a-knot" or array_like
+        ``None``: averaging (eq. 9.8), except that the classic spline with knots at the
+        data is used when ``bc_type`` is given or when an odd degree gets
+        ``(degree - 1) / 2`` derivatives at each end (the complete cubic of A9.2).
+        ``"average"``: eq. 9.8 always (with end derivatives over the parameters with
+        each end repeated once per derivative, section 9.2.2). ``"not-a-knot"``: de
+        Boor's not-a-knot knots (scipy's default). An array: these knots, which must
+        satisfy the Schoenberg-Whitney condition for the parameters.
+    end_derivatives : (start, end), optional
+        Each ``None``, the first derivative ``(dim,)`` (a number for a scalar curve), or
+        the derivatives of orders ``1 .. k`` as ``(k, dim)`` (``(k,)``), with respect to
+        the curve's parameter. With automatic knots at most ``degree - 1`` per end.
+    bc_type : {"natural", "clamped"}, optional
+        For cubics: zero second derivatives (``"natural"``) or zero first derivatives
+        (``"clamped"``) at both ends, as in scipy.
+    closed : bool
+        A closed (periodic) curve through the points and back to the first, ``C^(p-1)``
+        everywhere; its knots follow the cyclic parameters, so a cyclic shift of the
+        points gives the same curve, shifted in parameter. Pass each point once.
+
+    Returns
+    -------
+    BSpline
+
+    Raises
+    ------
+    DegreeError
+        Too few points for the degree.
+    KnotError
+        Knots that violate the Schoenberg-Whitney condition.
+    ParameterError
+        Non-finite data, duplicate parameters, an ill-conditioned system (with its
+        condition estimate).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> q = np.array([[0, 0], [1, 1], [2, 0], [3, 1], [4, 0]], dtype=float)
+    >>> c = interpolate(q, 3)
+    >>> bool(np.allclose(c(parameters(q)), q, atol=1e-12))
+    True
+    >>> c.knots.round(4).tolist()
+    [0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 1.0]
+    >>> nat = interpolate(q, bc_type="natural")
+    >>> bool(abs(nat.derivatives(0.0, 2)[2]).max() < 1e-10)
+    True
+    >>> ring = interpolate([[1, 0], [0, 1], [-1, 0], [0, -1]], closed=True)
+    >>> ring.periodic, bool(np.allclose(ring(0.25), [0, 1]))
+    (True, True)
+    """
+    q, scalar = _data(points)
+    p = as_degree(degree)
+    dim = q.shape[1]
+    method, u = _parametrization(parametrization)
+    kind, t = _knots(knots)
+    start: list[Any] = []
+    end: list[Any] = []
+    if bc_type is not None:
+        if end_derivatives is not None:
+            raise ParameterError("pass either bc_type or end_derivatives, not both")
+        if bc_type not in ("natural", "clamped"):
+            raise ParameterError(f'bc_type must be "natural", "clamped" or None, got {bc_type!r}')
+        if p != 3:
+            raise DegreeError(
+                f"bc_type={bc_type!r} is for cubics (degree 3), got degree {p}; pass "
+                "end_derivatives for other degrees"
+            )
+        order = 2 if bc_type == "natural" else 1
+        start = [(order, np.zeros(dim))]
+        end = [(order, np.zeros(dim))]
+    elif end_derivatives is not None:
+        start, end = _end_conditions(end_derivatives, dim, scalar)
+    core = _core.fit_interpolate(q, p, method, u, kind, t, start, end, bool(closed))
+    return _bspline(core, scalar)
+
+
+def _knots(value: Any) -> tuple[str, Floats | None]:
+    if value is None:
+        return "auto", None
+    if isinstance(value, str):
+        if value not in ("average", "not-a-knot"):
+            raise ParameterError(
+                f'knots must be None, "average", "not-a-knot" or an array, got {value!r}'
+            )
+        return value, None
+    t = as_float_array(value, "knots", ParameterError)
+    if t.ndim != 1:
+        raise ShapeError(f"knots must be one-dimensional, got an array of shape {t.shape}")
+    return "given", np.ascontiguousarray(t)
+
+
+def _weights(value: ArrayLike | None) -> Floats | None:
+    if value is None:
+        return None
+    w = as_float_array(value, "weights", ParameterError)
+    if w.ndim != 1:
+        raise ShapeError(f"weights must be one-dimensional, got an array of shape {w.shape}")
+    return np.ascontiguousarray(w)
+
+
+def fit(
+    points: ArrayLike,
+    n_control: int,
+    degree: int = 3,
+    *,
+    parametrization: ParametrizationLike = "chord",
+    weights: ArrayLike | None = None,
+    fix_ends: bool = True,
+    end_tangents: tuple[ArrayLike | None, ArrayLike | None] | None = None,
+    knots: ArrayLike | None = None,
+) -> BSpline:
+    """The least-squares B-spline with ``n_control`` control points.
+
+    Minimises ``sum_k w_k |Q_k - C(u_k)|^2`` (The NURBS Book, section 9.4.1, weighted
+    and constrained as in A9.6) by Givens QR of the banded design matrix, ``O(n p^2)``.
+    The default knots average resampled parameters, which keeps the Schoenberg-Whitney
+    condition (a well-posed system) for any ``n_control <= n_points``.
+
+    Parameters
+    ----------
+    points : array_like, shape (n_points, dim) or (n_points,)
+    n_control : int
+        ``degree + 1 <= n_control <= n_points``.
+    degree : int
+    parametrization : {"chord", "centripetal", "uniform"} or array_like
+        As for :func:`interpolate` (given parameters need only be non-decreasing).
+    weights : array_like, shape (n_points,), optional
+        Non-negative weights ``w_k`` (scipy's ``make_lsq_spline`` takes ``sqrt(w)``).
+    fix_ends : bool
+        Interpolate the first and the last point exactly.
+    end_tangents : (start, end), optional
+        Each ``None`` or the derivative ``C'`` at that end ``(dim,)`` (with respect to
+        the parameter; a unit tangent times the polygon's length is natural for chord
+        parameters). Needs ``fix_ends``.
+    knots : array_like, optional
+        ``n_control + degree + 1`` knots instead of the default.
+
+    Returns
+    -------
+    BSpline
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.linspace(0, 1, 50)
+    >>> c = fit(np.c_[x, x**2], 6)
+    >>> c.n_control, c(0.0).tolist(), c(1.0).tolist()
+    (6, [0.0, 0.0], [1.0, 1.0])
+    >>> c = fit(np.c_[x, x**2], 6, end_tangents=([1.0, 0.0], None))
+    >>> c.derivatives(0.0, 1)[1].round(12).tolist()
+    [1.0, 0.0]
+    """
+    q, scalar = _data(points)
+    dim = q.shape[1]
+    method, u = _parametrization(parametrization)
+    start = end = None
+    if end_tangents is not None:
+        a, b = _pair(end_tangents, "end_tangents")
+        start = None if a is None else _vector(a, dim, scalar, "end_tangents")
+        end = None if b is None else _vector(b, dim, scalar, "end_tangents")
+    t = None
+    if knots is not None:
+        kind, t = _knots(knots)
+        if kind != "given":
+            raise ParameterError("knots of a least-squares fit must be None or an array")
+    core = _core.fit_least_squares(
+        q,
+        as_count(n_control, "n_control"),
+        as_degree(degree),
+        method,
+        u,
+        _weights(weights),
+        bool(fix_ends),
+        start,
+        end,
+        t,
+    )
+    return _bspline(core, scalar)
+
+
+@overload
+def fit_tolerance(
+    points: ArrayLike,
+    tol: float,
+    degree: int = ...,
+    *,
+    parametrization: ParametrizationLike = ...,
+    full_output: Literal[False] = ...,
+) -> BSpline: ...
+@overload
+def fit_tolerance(
+    points: ArrayLike,
+    tol: float,
+    degree: int = ...,
+    *,
+    parametrization: ParametrizationLike = ...,
+    full_output: Literal[True],
+) -> ToleranceFit: ...
+def fit_tolerance(
+    points: ArrayLike,
+    tol: float,
+    degree: int = 3,
+    *,
+    parametrization: ParametrizationLike = "chord",
+    full_output: bool = False,
+) -> BSpline | ToleranceFit:
+    """A least-squares B-spline within ``tol`` of every point, with few control points.
+
+    Starting from one Bezier segment, every knot span whose largest error exceeds
+    ``tol`` is split at the median of its parameters and the least-squares fit (ends
+    fixed) repeated, until ``max_k |C(u_k) - Q_k| <= tol`` (distances at the points'
+    parameters: an upper bound on the distance to the curve). Each round is one banded
+    fit; the number of spans can double per round.
+
+    Parameters
+    ----------
+    points : array_like, shape (n_points, dim) or (n_points,)
+    tol : float
+        Positive.
+    degree : int
+    parametrization : {"chord", "centripetal", "uniform"} or array_like
+    full_output : bool
+        Return a :class:`ToleranceFit` ``(curve, max_error)``.
+
+    Returns
+    -------
+    BSpline or ToleranceFit
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.linspace(0, 6, 300)
+    >>> curve, err = fit_tolerance(np.c_[x, np.sin(x)], 1e-4, full_output=True)
+    >>> err <= 1e-4, curve.n_control < 40
+    (True, True)
+    """
+    q, scalar = _data(points)
+    method, u = _parametrization(parametrization)
+    core, err = _core.fit_tolerance(q, as_finite_scalar(tol, "tol"), as_degree(degree), method, u)
+    curve = _bspline(core, scalar)
+    return ToleranceFit(curve, float(err)) if full_output else curve
+
+
+@overload
+def smooth(
+    points: ArrayLike,
+    n_control: int | None = ...,
+    degree: int = ...,
+    *,
+    parametrization: ParametrizationLike = ...,
+    weights: ArrayLike | None = ...,
+    lam: float | None = ...,
+    penalty: Literal["difference", "second-derivative"] = ...,
+    full_output: Literal[False] = ...,
+) -> BSpline: ...
+@overload
+def smooth(
+    points: ArrayLike,
+    n_control: int | None = ...,
+    degree: int = ...,
+    *,
+    parametrization: ParametrizationLike = ...,
+    weights: ArrayLike | None = ...,
+    lam: float | None = ...,
+    penalty: Literal["difference", "second-derivative"] = ...,
+    full_output: Literal[True],
+) -> SmoothingFit: ...
+def smooth(
+    points: ArrayLike,
+    n_control: int | None = None,
+    degree: int = 3,
+    *,
+    parametrization: ParametrizationLike = "chord",
+    weights: ArrayLike | None = None,
+    lam: float | None = None,
+    penalty: Literal["difference", "second-derivative"] = "difference",
+    full_output: bool = False,
+) -> BSpline | SmoothingFit:
+    """A smoothing B-spline: least squares plus ``lam`` times a roughness penalty.
+
+    Minimises ``sum_k w_k |Q_k - C(u_k)|^2 + lam * R(C)`` with ``R`` the squared second
+    differences of the control points (``"difference"``: P-splines, Eilers & Marx 1996;
+    divided differences at the clamped ends, so that straight lines traversed uniformly
+    cost nothing) or ``integral |C''(u)|^2 du`` (``"second-derivative"``: the smoothing
+    spline). ``lam=None`` chooses ``lam`` by generalised cross-validation, one value
+    for all coordinates. Everything is banded QR, ``O(n p^2)`` per ``lam``.
+
+    Parameters
+    ----------
+    points : array_like, shape (n_points, dim) or (n_points,)
+    n_control : int, optional
+        Default: ``"second-derivative"`` puts a knot at every distinct parameter (the
+        classic smoothing spline: with ``weights`` and ``lam`` it is scipy's
+        ``make_smoothing_spline``), ``"difference"`` uses ``min(n_points // 4, 100)``
+        control points on uniform knots. Given, the knots are uniform.
+    degree : int
+        ``>= 1`` (``>= 2`` for ``"second-derivative"``).
+    parametrization : {"chord", "centripetal", "uniform"} or array_like
+    weights : array_like, shape (n_points,), optional
+    lam : float, optional
+        ``>= 0``, in the units of the parametrisation (``[0, 1]`` by default).
+    penalty : {"difference", "second-derivative"}
+    full_output : bool
+        Return a :class:`SmoothingFit` ``(curve, lam, gcv, dof, rss)``.
+
+    Returns
+    -------
+    BSpline or SmoothingFit
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> rng = np.random.default_rng(0)
+    >>> x = np.linspace(0, 1, 200)
+    >>> y = np.sin(6 * x) + rng.normal(scale=0.1, size=200)
+    >>> s = smooth(y, parametrization=x, full_output=True)
+    >>> bool(s.lam > 0), bool(4 < s.dof < 20)
+    (True, True)
+    >>> bool(np.abs(s.curve(x) - np.sin(6 * x)).max() < 0.1)
+    True
+    """
+    q, scalar = _data(points)
+    method, u = _parametrization(parametrization)
+    if penalty not in ("difference", "second-derivative"):
+        raise ParameterError(
+            f'penalty must be "difference" or "second-derivative", got {penalty!r}'
+        )
+    n = None if n_control is None else as_count(n_control, "n_control")
+    lam_value = None if lam is None else as_finite_scalar(lam, "lam")
+    core, lam_used, gcv, dof, rss = _core.fit_smooth(
+        q, as_degree(degree), n, method, u, _weights(weights), lam_value, penalty
+    )
+    curve = _bspline(core, scalar)
+    if full_output:
+        return SmoothingFit(curve, float(lam_used), float(gcv), float(dof), float(rss))
+    return curve
+
+
+def fit_bezier(
+    points: ArrayLike,
+    degree: int,
+    *,
+    parametrization: ParametrizationLike = "chord",
+    weights: ArrayLike | None = None,
+    fix_ends: bool = True,
+) -> Bezier:
+    """The least-squares Bezier curve of degree ``degree``.
+
+    A Bezier curve is a B-spline with a single span, so this is :func:`fit` with
+    ``degree + 1`` control points: Givens QR of the Bernstein design matrix (never its
+    ill-conditioned normal equations). Given parameters are mapped onto ``[0, 1]``.
+
+    Parameters
+    ----------
+    points : array_like, shape (n_points, dim) or (n_points,)
+        At least ``degree + 1`` points.
+    degree : int
+    parametrization : {"chord", "centripetal", "uniform"} or array_like
+    weights : array_like, shape (n_points,), optional
+    fix_ends : bool
+        Interpolate the first and the last point.
+
+    Returns
+    -------
+    Bezier
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from knotwork import Bezier
+    >>> u = np.linspace(0, 1, 20)
+    >>> points = Bezier([[0, 0], [1, 2], [3, 0]])(u)
+    >>> fit_bezier(points, 2, parametrization=u).control_points.round(12).tolist()
+    [[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]]
+    """
+    q, scalar = _data(points)
+    method, u = _parametrization(parametrization)
+    core = _core.fit_bezier(q, as_degree(degree), method, u, _weights(weights), bool(fix_ends))
+    return cast("Bezier", Curve._wrap_as("Bezier", core, scalar))
