@@ -107,9 +107,11 @@ impl KnotVector {
         self.values.len()
     }
 
-    /// How many knots equal `u` exactly.
+    /// How many knots equal `u` exactly: two binary searches, `O(log len)` (the knots
+    /// are sorted), so that operations counting multiplicities knot by knot stay linear.
     pub fn multiplicity(&self, u: f64) -> usize {
-        self.values.iter().filter(|&&t| t == u).count()
+        let below = self.values.partition_point(|&t| t < u);
+        self.values[below..].partition_point(|&t| t <= u)
     }
 
     /// The distinct knot values with their multiplicities, in increasing order.
