@@ -4,7 +4,9 @@
 //! Global step: the pieces are visited in increasing order of the distance from the
 //! query to the bounding box of their control points (a lower bound of the distance to
 //! the piece, by the convex hull property), and a piece is skipped once that bound
-//! exceeds the best distance found. In each visited piece the curve is sampled at
+//! exceeds the best distance found; a box tree hands the pieces out in that order
+//! lazily, so that a query on a long curve visits `O(log n)` nodes, not all pieces.
+//! In each visited piece the curve is sampled at
 //! `4 (p + 1) + 1` parameters (the book's "evaluate at n equally spaced values" step,
 //! per piece), and every discrete local minimum of the distance is refined.
 //!
@@ -18,6 +20,7 @@
 
 use rayon::prelude::*;
 
+use super::boxtree::BoxTree;
 use super::piece::{Piece, Work};
 use super::{check_tol, ParamCurve};
 use crate::error::{Error, Result};
@@ -36,12 +39,10 @@ pub struct ClosestPoint {
 /// Queries per parallel task.
 const CHUNK: usize = 256;
 
-struct Sampled {
-    piece: Piece,
-    lo: Vec<f64>,
-    hi: Vec<f64>,
-    /// `(u, point)` of the samples, `dim + 1` per sample.
-    samples: Vec<f64>,
+/// A piece and its samples `(u, point)`, `dim + 1` per sample.
+struct Sampled<'a> {
+    piece: &'a Piece,
+    samples: &'a [f64],
 }
 
 pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
@@ -59,30 +60,8 @@ pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
         });
     }
     crate::validate::finite("points", crate::ErrorKind::Parameter, points)?;
-    let mut work = Work::default();
-    let sampled: Vec<Sampled> = curve
-        .pieces()?
-        .into_iter()
-        .map(|piece| {
-            let m = 4 * (piece.degree() + 1);
-            let mut samples = Vec::with_capacity((m + 1) * (d + 1));
-            let mut pt = vec![0.0; d];
-            for k in 0..=m {
-                let t = k as f64 / m as f64;
-                piece.point(t, &mut work, &mut pt);
-                samples.push(piece.global(t));
-                samples.extend_from_slice(&pt);
-            }
-            let (mut lo, mut hi) = (vec![0.0; d], vec![0.0; d]);
-            piece.ctrl_box(&mut lo, &mut hi);
-            Sampled {
-                piece,
-                lo,
-                hi,
-                samples,
-            }
-        })
-        .collect();
+    let pieces = curve.pieces()?;
+    let tree = BoxTree::new(&pieces, d);
     let n = points.len() / d;
     let mut out = ClosestPoint {
         u: vec![0.0; n],
@@ -90,7 +69,7 @@ pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
         distance: vec![0.0; n],
     };
     let run = |q: &[f64], u: &mut [f64], p: &mut [f64], dist: &mut [f64]| {
-        let mut finder = Finder::new(&sampled, d, tol);
+        let mut finder = Finder::new(&pieces, &tree, d, tol);
         for (i, qi) in q.chunks_exact(d).enumerate() {
             let (ui, di) = finder.query(qi, &mut p[i * d..(i + 1) * d]);
             u[i] = ui;
@@ -110,49 +89,63 @@ pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
     Ok(out)
 }
 
+/// The `4 (p + 1) + 1` samples of a piece, `(u, point)` each, into `samples`.
+fn sample(piece: &Piece, work: &mut Work, pt: &mut [f64], samples: &mut Vec<f64>) {
+    let m = 4 * (piece.degree() + 1);
+    samples.clear();
+    for k in 0..=m {
+        let t = k as f64 / m as f64;
+        piece.point(t, work, pt);
+        samples.push(piece.global(t));
+        samples.extend_from_slice(pt);
+    }
+}
+
 struct Finder<'a> {
-    sampled: &'a [Sampled],
+    pieces: &'a [Piece],
+    tree: &'a BoxTree,
     d: usize,
     tol: f64,
     work: Work,
     ders: Vec<f64>,
-    order: Vec<(f64, usize)>,
+    samples: Vec<f64>,
+    pt: Vec<f64>,
     d2: Vec<f64>,
 }
 
 impl<'a> Finder<'a> {
-    fn new(sampled: &'a [Sampled], d: usize, tol: f64) -> Self {
+    fn new(pieces: &'a [Piece], tree: &'a BoxTree, d: usize, tol: f64) -> Self {
         Finder {
-            sampled,
+            pieces,
+            tree,
             d,
             tol,
             work: Work::default(),
             ders: vec![0.0; 3 * d],
-            order: Vec::with_capacity(sampled.len()),
+            samples: Vec::new(),
+            pt: vec![0.0; d],
             d2: Vec::new(),
         }
     }
 
     /// The closest parameter and distance to `q`; the point goes to `best_point`.
+    /// Pieces come in increasing order of their box's distance (ties by index) from
+    /// the box tree, and the search stops at the first whose box is farther than the
+    /// best point found: the order and the stop of a sort of every piece's bound.
     fn query(&mut self, q: &[f64], best_point: &mut [f64]) -> (f64, f64) {
         let d = self.d;
-        self.order.clear();
-        for (i, s) in self.sampled.iter().enumerate() {
-            let mut lb = 0.0;
-            for ((&x, &lo), &hi) in q.iter().zip(&s.lo).zip(&s.hi) {
-                let e = (lo - x).max(x - hi).max(0.0);
-                lb += e * e;
-            }
-            self.order.push((lb, i));
-        }
-        self.order.sort_by(|a, b| a.0.total_cmp(&b.0));
         let (mut best_u, mut best_d2) = (f64::NAN, f64::INFINITY);
-        for oi in 0..self.order.len() {
-            let (lb, i) = self.order[oi];
+        let mut samples = std::mem::take(&mut self.samples);
+        for (lb, i) in self.tree.nearest_first(q) {
             if lb > best_d2 {
                 break;
             }
-            let s = &self.sampled[i];
+            let piece = &self.pieces[i];
+            sample(piece, &mut self.work, &mut self.pt, &mut samples);
+            let s = Sampled {
+                piece,
+                samples: &samples,
+            };
             let stride = d + 1;
             let m = s.samples.len() / stride;
             self.d2.clear();
@@ -171,7 +164,7 @@ impl<'a> Finder<'a> {
                 if here > left || here > right {
                     continue;
                 }
-                let (u, d2) = self.refine(s, k, q);
+                let (u, d2) = self.refine(&s, k, q);
                 if d2 < best_d2 {
                     best_d2 = d2;
                     best_u = u;
@@ -179,6 +172,7 @@ impl<'a> Finder<'a> {
                 }
             }
         }
+        self.samples = samples;
         (best_u, best_d2.sqrt())
     }
 
@@ -199,11 +193,11 @@ impl<'a> Finder<'a> {
 
     /// Refines the local minimum at sample `k`; returns `(u, distance^2)` with the point
     /// in `ders[..d]`.
-    fn refine(&mut self, s: &Sampled, k: usize, q: &[f64]) -> (f64, f64) {
+    fn refine(&mut self, s: &Sampled<'_>, k: usize, q: &[f64]) -> (f64, f64) {
         let stride = self.d + 1;
         let m = s.samples.len() / stride;
         let uk = s.samples[k * stride];
-        let (gk, _, _) = self.g(&s.piece, uk, q);
+        let (gk, _, _) = self.g(s.piece, uk, q);
         let bracket = if gk > 0.0 && k > 0 {
             Some((s.samples[(k - 1) * stride], uk))
         } else if gk < 0.0 && k + 1 < m {
@@ -215,16 +209,16 @@ impl<'a> Finder<'a> {
             let d2 = dist2(&self.ders[..self.d], q);
             return (uk, d2);
         };
-        let (glo, _, _) = self.g(&s.piece, lo, q);
-        let (ghi, _, _) = self.g(&s.piece, hi, q);
+        let (glo, _, _) = self.g(s.piece, lo, q);
+        let (ghi, _, _) = self.g(s.piece, hi, q);
         if glo > 0.0 || ghi < 0.0 {
             // No sign change: the minimum of the bracket is at the sample.
-            self.g(&s.piece, uk, q);
+            self.g(s.piece, uk, q);
             return (uk, dist2(&self.ders[..self.d], q));
         }
         let mut u = uk;
         for _ in 0..100 {
-            let (g, gp, speed) = self.g(&s.piece, u, q);
+            let (g, gp, speed) = self.g(s.piece, u, q);
             if g == 0.0 {
                 break;
             }
@@ -243,7 +237,7 @@ impl<'a> Finder<'a> {
                 break;
             }
         }
-        self.g(&s.piece, u, q);
+        self.g(s.piece, u, q);
         (u, dist2(&self.ders[..self.d], q))
     }
 }

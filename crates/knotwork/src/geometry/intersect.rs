@@ -36,6 +36,7 @@
 //! with `|f| <= tol` are the tangential touches (roots of `f'`); they are merged as
 //! above.
 
+use super::boxtree::BoxTree;
 use super::piece::{bernstein_mul, Piece, PieceEval};
 use super::roots::{derivative, eval, sign_change_roots};
 use super::{check_dim, check_tol, dot, norm, ParamCurve};
@@ -278,9 +279,10 @@ where
     let pa = a.pieces()?;
     let pb = b.pieces()?;
     let mut search = Search::new(d, tol);
+    let mut near = Near::new(&pb, d);
     for x in &pa {
-        for y in &pb {
-            search.push(x.clone(), y.clone());
+        for &j in near.of(x, tol) {
+            search.push(x.clone(), pb[j].clone());
         }
     }
     search.run()?;
@@ -303,9 +305,10 @@ pub(crate) fn self_intersections<C: ParamCurve + ?Sized>(
     check_tol("tol", tol)?;
     let pieces = curve.pieces()?;
     let mut search = Search::new(2, tol);
+    let mut near = Near::new(&pieces, 2);
     for (i, x) in pieces.iter().enumerate() {
-        for y in &pieces[i + 1..] {
-            search.push(x.clone(), y.clone());
+        for &j in near.of(x, tol).iter().filter(|&&j| j > i) {
+            search.push(x.clone(), pieces[j].clone());
         }
         let mut stack = vec![(x.clone(), 0usize)];
         while let Some((p, depth)) = stack.pop() {
@@ -334,6 +337,39 @@ pub(crate) fn self_intersections<C: ParamCurve + ?Sized>(
         None
     };
     Ok(solver.solve(&search.leaves, Some(period)))
+}
+
+/// The pieces of a curve whose boxes come near a given piece's box.
+///
+/// A pair of pieces whose control-point boxes are more than `tol` apart is dropped by
+/// the search's first test; asking a box tree for the others (in increasing index, the
+/// order of a scan) keeps the search's pairs and their order while costing
+/// `O(log n)` per piece instead of `O(n)`.
+struct Near {
+    tree: BoxTree,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    hits: Vec<usize>,
+}
+
+impl Near {
+    fn new(pieces: &[Piece], d: usize) -> Self {
+        Near {
+            tree: BoxTree::new(pieces, d),
+            lo: vec![0.0; d],
+            hi: vec![0.0; d],
+            hits: Vec::new(),
+        }
+    }
+
+    /// The indices of the pieces whose boxes come within `tol` of `x`'s, increasing.
+    fn of(&mut self, x: &Piece, tol: f64) -> &[usize] {
+        x.ctrl_box(&mut self.lo, &mut self.hi);
+        self.hits.clear();
+        self.tree
+            .overlapping(&self.lo, &self.hi, tol, &mut self.hits);
+        &self.hits
+    }
 }
 
 /// Whether every direction `p_j - p_i`, `j > i`, of a 2-D piece lies in one open

@@ -36,6 +36,7 @@
 
 mod arclength;
 mod bounds;
+mod boxtree;
 mod closest;
 mod flatten;
 mod frame;
