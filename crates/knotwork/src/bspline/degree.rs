@@ -6,6 +6,7 @@
 //! curve had (a knot of multiplicity `r` keeps multiplicity `r + t` after elevating by
 //! `t`, so the curve keeps its continuity `C^(p-r)`).
 
+use super::sweep::Sweep;
 use super::{BSpline, Removal};
 use crate::bezier::Bezier;
 use crate::error::{Error, ErrorKind, Result};
@@ -80,25 +81,31 @@ impl BSpline {
             .map(|s| s.start)
             .chain(old.last().map(|s| s.end))
             .collect();
-        let mut curve = BSpline::from_beziers(new, Some(&breaks), f64::INFINITY)?;
+        let curve = BSpline::from_beziers(new, Some(&breaks), f64::INFINITY)?;
         let q = curve.degree as isize;
+        let slack = exact_slack(&curve);
+        // The removals run left to right on one sweep (each is local: see `sweep`), so
+        // that rejoining costs O(n) and not a copy of the curve per knot.
+        let mut sweep = Sweep::new(&curve);
         let mut bound = 0.0;
         let mut removed = 0;
-        for &u in &breaks[1..breaks.len() - 1] {
+        // Joint j's last copy sits at index q j + q in the joined curve, less the copies
+        // removed before it.
+        for (j, &u) in breaks[1..breaks.len() - 1].iter().enumerate() {
             let r = self.knots.multiplicity(u) as isize;
             let target = (r + delta).clamp(0, q);
             let excess = (q - target).max(0) as usize;
             if excess == 0 {
                 continue;
             }
-            let step =
-                curve.remove_knot(u, excess, (budget - bound).max(0.0) + exact_slack(&curve))?;
-            bound += step.bound;
-            removed += step.removed;
-            curve = step.curve;
+            let last = (q as usize) * (j + 1) + q as usize - removed;
+            debug_assert_eq!(sweep.knot(last), u);
+            let (gone, step) = sweep.remove(last, excess, (budget - bound).max(0.0) + slack)?;
+            bound += step;
+            removed += gone;
         }
         Ok(Removal {
-            curve,
+            curve: sweep.finish()?,
             removed,
             bound,
         })

@@ -17,6 +17,7 @@ mod insert;
 mod periodic;
 mod remove;
 mod segments;
+mod sweep;
 
 use crate::error::{Error, Result};
 use crate::knots::KnotVector;

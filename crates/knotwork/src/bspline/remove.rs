@@ -1,6 +1,7 @@
 //! Knot removal (The NURBS Book, A5.8, p. 185).
 
 use super::decompose::distance;
+use super::sweep::Sweep;
 use super::BSpline;
 use crate::error::{Error, ErrorKind, Result};
 use crate::knots::KnotVector;
@@ -19,17 +20,23 @@ pub struct Removal {
     pub bound: f64,
 }
 
+/// Checks a removal tolerance: finite and `>= 0`.
+fn check_removal_tol(tol: f64) -> Result<()> {
+    if tol >= 0.0 && tol.is_finite() {
+        return Ok(());
+    }
+    Err(Error::invalid(
+        "tol",
+        ErrorKind::Parameter,
+        format!("must be finite and >= 0, got {tol}"),
+    ))
+}
+
 impl BSpline {
     /// Removes the interior knot `u` up to `times` times, each removal only if the curve
     /// moves by at most `tol` (Piegl & Tiller's A5.8 test). Returns how many copies went.
     pub fn remove_knot(&self, u: f64, times: usize, tol: f64) -> Result<Removal> {
-        if !(tol >= 0.0 && tol.is_finite()) {
-            return Err(Error::invalid(
-                "tol",
-                ErrorKind::Parameter,
-                format!("must be finite and >= 0, got {tol}"),
-            ));
-        }
+        check_removal_tol(tol)?;
         if self.periodic {
             let u = self.wrap_checked(u)?;
             self.check_removable(u)?;
@@ -87,7 +94,7 @@ impl BSpline {
     }
 
     /// A5.8 on a non-periodic curve.
-    fn remove_open(&self, u: f64, num: usize, tol: f64) -> Result<Removal> {
+    pub(super) fn remove_open(&self, u: f64, num: usize, tol: f64) -> Result<Removal> {
         let (p, d) = (self.degree, self.dim);
         let t = self.knots.values();
         let s = self.knots.multiplicity(u);
@@ -189,8 +196,49 @@ impl BSpline {
     }
 
     /// Removes every knot that can go while the curve moves by at most `tol` in all,
-    /// interior knots in turn, each as often as it can (the bounds add up).
+    /// interior knots in turn, each as often as it can (the bounds add up): after each
+    /// success the knots are tried again from the first.
+    ///
+    /// Only knots near a removal see a changed curve (A5.8 is local), and the others
+    /// failed before with a larger share of `tol`, so an open curve retries only from
+    /// `3p + 5` knots before the last removal, on a [`Sweep`]: the same removals in
+    /// `O(n p^2)` instead of `O(n^2)`.
     pub fn simplify(&self, tol: f64) -> Result<Removal> {
+        check_removal_tol(tol)?;
+        if self.periodic {
+            return self.simplify_periodic(tol);
+        }
+        let (a, b) = self.domain();
+        let p = self.degree;
+        let mut sweep = Sweep::new(self);
+        let (mut removed, mut bound) = (0, 0.0);
+        let mut i = 0;
+        while i < sweep.n_knots() {
+            let u = sweep.knot(i);
+            let r = sweep.last_copy(i);
+            if u <= a || u >= b {
+                i = r + 1;
+                continue;
+            }
+            let (gone, step) = sweep.remove(r, usize::MAX, tol - bound)?;
+            if gone == 0 {
+                i = r + 1;
+                continue;
+            }
+            removed += gone;
+            bound += step;
+            // Retry every knot whose removal test reads what this one changed.
+            i = sweep.first_copy(r.saturating_sub(gone + 3 * p + 5));
+        }
+        Ok(Removal {
+            curve: sweep.finish()?,
+            removed,
+            bound,
+        })
+    }
+
+    /// [`Self::simplify`] of a closed curve: each removal through the periodic extension.
+    fn simplify_periodic(&self, tol: f64) -> Result<Removal> {
         let mut curve = self.clone();
         let mut removed = 0;
         let mut bound = 0.0;
@@ -198,10 +246,7 @@ impl BSpline {
             let (a, b) = curve.domain();
             let mut progress = false;
             for (u, _) in curve.knots.distinct() {
-                if !curve.periodic && (u <= a || u >= b) {
-                    continue;
-                }
-                if curve.periodic && !(a..b).contains(&u) {
+                if !(a..b).contains(&u) {
                     continue;
                 }
                 let r = curve.remove_knot(u, usize::MAX, tol - bound)?;
