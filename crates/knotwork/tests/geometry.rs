@@ -998,3 +998,58 @@ fn intersection_errors_are_typed() {
     assert_eq!(e.kind(), ErrorKind::Parameter);
     assert!(e.to_string().contains("coincide"), "{e}");
 }
+
+/// A long wiggly clamped cubic, `(i, sin(i / 3))`, for the box-tree paths.
+fn long_wiggle(n: usize) -> BSpline {
+    let pts: Vec<f64> = (0..n)
+        .flat_map(|i| [i as f64, (i as f64 / 3.0).sin()])
+        .collect();
+    BSpline::clamped(pts, 2, 3, None).unwrap()
+}
+
+#[test]
+fn closest_point_on_a_long_curve_vs_brute_force() {
+    let c = long_wiggle(500);
+    let (a, b) = c.domain();
+    let queries: Vec<f64> = (0..40)
+        .flat_map(|i| [(i * 13 % 500) as f64 + 0.37, 1.5 * ((i as f64) * 0.7).sin()])
+        .collect();
+    let r = c.closest_points(&queries, 1e-13).unwrap();
+    // Brute force: the best of 40 samples per unit of parameter, then golden section
+    // around it (the curve is a graph over x, so the closest point is near the best
+    // sample).
+    let m = 40 * 500;
+    for (i, q) in queries.chunks(2).enumerate() {
+        let d = |u: f64| dist(&point(&c, u), q);
+        let k = (0..=m)
+            .map(|k| a + (b - a) * k as f64 / m as f64)
+            .min_by(|x, y| d(*x).total_cmp(&d(*y)))
+            .unwrap();
+        let h = (b - a) / m as f64;
+        let u = golden((k - h).max(a), (k + h).min(b), d);
+        assert!(
+            (r.distance[i] - d(u)).abs() <= 1e-12,
+            "query {i}: {} vs brute force {}",
+            r.distance[i],
+            d(u)
+        );
+    }
+}
+
+#[test]
+fn intersections_of_a_long_curve_with_its_mirror_are_its_zeros() {
+    // C(u) = (x(u), y(u)) and its mirror (x(u), -y(u)) with x increasing meet exactly
+    // where y(u) = 0: the intersections with the line y = 0, found by another kernel.
+    let c = long_wiggle(300);
+    let mirror = c
+        .transformed(&[1.0, 0.0, 0.0, -1.0], 2, &[0.0, 0.0])
+        .unwrap();
+    let hits = c.intersect(&mirror, 1e-10).unwrap();
+    let zeros = c.intersect_line(&[0.0, 0.0], &[1.0, 0.0], 1e-10).unwrap();
+    assert!(zeros.len() > 20);
+    assert_eq!(hits.len(), zeros.len());
+    for (h, z) in hits.iter().zip(&zeros) {
+        assert!((h.u - z.u).abs() <= 1e-8, "{} vs {}", h.u, z.u);
+        assert!((h.v - z.u).abs() <= 1e-8, "{} vs {}", h.v, z.u);
+    }
+}

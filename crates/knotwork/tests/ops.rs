@@ -211,3 +211,133 @@ fn bspline_reduction_of_elevated_curve() {
     assert_same(&c, &r.curve, 1e-9);
     assert!(r.bound < 1e-9);
 }
+
+/// A clamped cubic of `n` points on non-uniform knots with a few double knots: the
+/// long curves the linear-time paths (issue 10) are checked on.
+fn long_cubic(n: usize) -> BSpline {
+    let mut knots = vec![0.0; 4];
+    let mut x = 0.0;
+    for i in 0..n - 4 {
+        x += 1.0 + 0.5 * ((i * 37 % 11) as f64 / 11.0);
+        knots.push(x);
+        if i % 17 == 5 && knots.len() < n {
+            knots.push(x); // a double knot
+        }
+    }
+    knots.truncate(n);
+    let end = x + 1.0;
+    knots.extend([end; 4]);
+    let pts: Vec<f64> = (0..n)
+        .flat_map(|i| {
+            let t = i as f64;
+            [t, (t / 5.0).sin() + 0.01 * ((i * 7919) % 13) as f64]
+        })
+        .collect();
+    BSpline::new(KnotVector::new(knots).unwrap(), pts, 2, 3).unwrap()
+}
+
+/// The old `simplify`, one public removal at a time from the first knot again after
+/// each success: the reference the one-pass sweep must reproduce bit for bit.
+fn simplify_reference(c: &BSpline, tol: f64) -> (BSpline, usize, f64) {
+    let (mut curve, mut removed, mut bound) = (c.clone(), 0, 0.0);
+    'outer: loop {
+        let (a, b) = curve.domain();
+        for (u, _) in curve.knots().distinct() {
+            if u <= a || u >= b {
+                continue;
+            }
+            let r = curve.remove_knot(u, usize::MAX, tol - bound).unwrap();
+            if r.removed > 0 {
+                removed += r.removed;
+                bound += r.bound;
+                curve = r.curve;
+                continue 'outer;
+            }
+        }
+        return (curve, removed, bound);
+    }
+}
+
+#[test]
+fn simplify_equals_removal_one_knot_at_a_time() {
+    // Knots inserted into a smooth curve come out again; the tolerances span none
+    // removed to most removed.
+    let base = long_cubic(60);
+    let (a, b) = base.domain();
+    let extra: Vec<f64> = (1..40).map(|i| a + (b - a) * i as f64 / 40.0).collect();
+    let refined = base.refine(&extra).unwrap();
+    for c in [base, refined, cubic()] {
+        for tol in [0.0, 1e-12, 1e-3, 0.05, 0.5, 5.0] {
+            let fast = c.simplify(tol).unwrap();
+            let (curve, removed, bound) = simplify_reference(&c, tol);
+            assert_eq!(fast.removed, removed, "tol {tol}");
+            assert_eq!(fast.bound, bound, "tol {tol}");
+            assert_eq!(fast.curve, curve, "tol {tol}");
+        }
+    }
+}
+
+#[test]
+fn simplify_refuses_a_nan_tolerance_even_without_interior_knots() {
+    let c = BSpline::clamped(vec![0., 0., 1., 1., 2., 0., 3., 1.], 2, 3, None).unwrap();
+    assert!(c.simplify(f64::NAN).is_err());
+    assert!(c.simplify(-1.0).is_err());
+}
+
+#[test]
+fn long_curve_elevation_keeps_the_curve_and_multiplicities() {
+    let c = long_cubic(400);
+    let e = c.elevate(1).unwrap();
+    assert_eq!(e.degree(), 4);
+    assert_same(&c, &e, 1e-11);
+    // Every knot keeps its multiplicity plus one (continuity C^(p - r) kept).
+    let (ca, ea) = (c.knots().distinct(), e.knots().distinct());
+    assert_eq!(ca.len(), ea.len());
+    for ((u, r), (v, s)) in ca.iter().zip(&ea) {
+        assert_eq!(u, v);
+        assert_eq!(*s, r + 1, "knot {u}");
+    }
+}
+
+#[test]
+fn decomposition_matches_de_boor_at_dense_parameters() {
+    let c = long_cubic(300);
+    let segs = c.to_beziers().unwrap();
+    // One segment per non-empty span, in order, end to start.
+    let spans = c.knots().distinct().len() - 1;
+    assert_eq!(segs.len(), spans);
+    for w in segs.windows(2) {
+        assert_eq!(w[0].end, w[1].start);
+    }
+    let mut worst: f64 = 0.0;
+    for s in &segs {
+        for k in 0..=16 {
+            let t = k as f64 / 16.0;
+            let u = if k == 16 {
+                s.end
+            } else {
+                s.start + t * (s.end - s.start)
+            };
+            let bez = s.curve.point(t).unwrap();
+            let deboor = c.point(u).unwrap();
+            for (x, y) in bez.iter().zip(&deboor) {
+                worst = worst.max((x - y).abs() / (1.0 + y.abs()));
+            }
+        }
+    }
+    // Coordinates up to ~300: a few hundred ulps of them.
+    assert!(
+        worst <= 1e-12,
+        "decomposition differs from de Boor by {worst:e}"
+    );
+}
+
+#[test]
+fn refinement_of_a_long_curve_keeps_it() {
+    let c = long_cubic(2000);
+    let (a, b) = c.domain();
+    let x: Vec<f64> = (1..700).map(|i| a + (b - a) * (i as f64 / 700.0)).collect();
+    let r = c.refine(&x).unwrap();
+    assert_eq!(r.n_control(), c.n_control() + x.len());
+    assert_same(&c, &r, 1e-10);
+}
