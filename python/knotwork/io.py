@@ -85,9 +85,10 @@ def to_dict(curve: Curve) -> dict[str, Any]:
     raise TypeError(f"curve must be a Bezier, BSpline or NURBS, got {type(curve).__name__}")
 
 
-def _require(condition: bool, message: str) -> None:
+def _require(condition: bool, message: str, argument: str, rule: str, value: Any = None) -> None:
+    """A FormatError naming the save format's field (``argument``) and its ``rule``."""
     if not condition:
-        raise FormatError(message)
+        raise FormatError(message, argument=argument, rule=rule, value=value)
 
 
 #: The largest file :func:`load` reads (a curve of a million 3-D points is about 60 MB).
@@ -107,12 +108,22 @@ def _check_numbers(name: str, value: Any) -> None:
                 _require(
                     depth < _MAX_DEPTH,
                     f"{name} must be nested at most {_MAX_DEPTH} lists deep, got deeper",
+                    name,
+                    "nesting",
+                    depth + 1,
                 )
                 stack.append((item, depth + 1))
             elif isinstance(item, bool) or not isinstance(item, (int, float)):
-                raise FormatError(f"{name} must hold numbers, got {_short(item)}")
+                raise FormatError(
+                    f"{name} must hold numbers, got {_short(item)}",
+                    argument=name,
+                    rule="numbers",
+                    value=_short(item),
+                )
             elif not math.isfinite(item if isinstance(item, float) else _as_float(name, item)):
-                raise FormatError(f"{name} must be finite, got {item!r}")
+                raise FormatError(
+                    f"{name} must be finite, got {item!r}", argument=name, rule="finite", value=item
+                )
 
 
 def _as_float(name: str, item: int) -> float:
@@ -121,7 +132,10 @@ def _as_float(name: str, item: int) -> float:
     except OverflowError:
         raise FormatError(
             f"{name} must hold numbers within float64's range, got an integer of "
-            f"{item.bit_length()} bits"
+            f"{item.bit_length()} bits",
+            argument=name,
+            rule="float_range",
+            value=f"an integer of {item.bit_length()} bits",
         ) from None
 
 
@@ -135,7 +149,11 @@ def _refuse_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for key, value in pairs:
         _require(
-            key not in out, f"each field must appear once (no duplicate keys), got {key!r} twice"
+            key not in out,
+            f"each field must appear once (no duplicate keys), got {key!r} twice",
+            "text",
+            "unique_keys",
+            key,
         )
         out[key] = value
     return out
@@ -151,41 +169,75 @@ def from_dict(data: Any) -> Curve:
     CurveError
         (a subclass) for a curve that breaks a rule, e.g. the wrong number of knots.
     """
-    _require(isinstance(data, dict), f"a curve must be a JSON object, got {type(data).__name__}")
-    unknown = sorted(set(data) - _FIELDS)
-    _require(not unknown, f"unknown field(s) {unknown}; allowed: {sorted(_FIELDS)}")
     _require(
-        data.get("format", "knotwork") == "knotwork",
-        f"format must be 'knotwork', got {data.get('format')!r}",
+        isinstance(data, dict),
+        f"a curve must be a JSON object, got {type(data).__name__}",
+        "text",
+        "json_object",
+        type(data).__name__,
     )
-    _require(data.get("version", 1) == 1, f"version must be 1, got {data.get('version')!r}")
+    unknown = sorted(set(data) - _FIELDS)
+    _require(
+        not unknown,
+        f"unknown field(s) {unknown}; allowed: {sorted(_FIELDS)}",
+        unknown[0] if unknown else "text",
+        "known_field",
+        unknown[0] if unknown else None,
+    )
+    fmt = data.get("format", "knotwork")
+    _require(fmt == "knotwork", f"format must be 'knotwork', got {fmt!r}", "format", "one_of", fmt)
+    version = data.get("version", 1)
+    _require(version == 1, f"version must be 1, got {version!r}", "version", "one_of", version)
     name = data.get("name", "")
-    _require(isinstance(name, str), f"name must be a string, got {name!r}")
+    _require(isinstance(name, str), f"name must be a string, got {name!r}", "name", "type", name)
     kind = data.get("kind", "bspline")
     _require(
         kind in ("bspline", "bezier", "nurbs"),
         f"kind must be 'bspline', 'bezier' or 'nurbs', got {kind!r}",
+        "kind",
+        "one_of",
+        kind,
     )
-    _require("control_points" in data, "control_points is required")
+    _require("control_points" in data, "control_points is required", "control_points", "required")
     _check_numbers("control_points", data["control_points"])
     if kind == "bezier":
         extra = sorted({"degree", "knots", "periodic", "weights"} & set(data))
-        _require(not extra, f"a Bezier curve takes no {extra}: its knots are implied")
+        _require(
+            not extra,
+            f"a Bezier curve takes no {extra}: its knots are implied",
+            extra[0] if extra else "kind",
+            "bezier_fields",
+            extra[0] if extra else None,
+        )
         return Bezier(data["control_points"])
     for field in ("degree", "knots"):
-        _require(field in data, f"{field} is required for a B-spline")
+        _require(field in data, f"{field} is required for a B-spline", field, "required")
     degree = data["degree"]
     _require(
         isinstance(degree, int) and not isinstance(degree, bool),
         f"degree must be an integer, got {degree!r}",
+        "degree",
+        "type",
+        degree if isinstance(degree, (int, float, str)) else type(degree).__name__,
     )
-    _require(isinstance(data["knots"], list), "knots must be a list of numbers")
+    _require(isinstance(data["knots"], list), "knots must be a list of numbers", "knots", "type")
     _check_numbers("knots", data["knots"])
     periodic = data.get("periodic", False)
-    _require(isinstance(periodic, bool), f"periodic must be true or false, got {periodic!r}")
+    _require(
+        isinstance(periodic, bool),
+        f"periodic must be true or false, got {periodic!r}",
+        "periodic",
+        "type",
+        periodic if isinstance(periodic, (int, float, str)) else type(periodic).__name__,
+    )
     if kind == "nurbs":
-        _require("weights" in data, "weights is required for a NURBS curve")
-        _require(isinstance(data["weights"], list), "weights must be a list of numbers")
+        _require("weights" in data, "weights is required for a NURBS curve", "weights", "required")
+        _require(
+            isinstance(data["weights"], list),
+            "weights must be a list of numbers",
+            "weights",
+            "type",
+        )
         _check_numbers("weights", data["weights"])
         return NURBS(
             data["knots"],
@@ -194,7 +246,12 @@ def from_dict(data: Any) -> Curve:
             weights=data["weights"],
             periodic=periodic,
         )
-    _require("weights" not in data, "weights belong to kind 'nurbs', not to a B-spline")
+    _require(
+        "weights" not in data,
+        "weights belong to kind 'nurbs', not to a B-spline",
+        "weights",
+        "nurbs_only",
+    )
     return BSpline(data["knots"], data["control_points"], degree, periodic=periodic)
 
 
@@ -208,20 +265,31 @@ def loads(text: str) -> Curve:
         ``json`` reads, or does not follow the format (see :func:`from_dict`).
     """
     if not isinstance(text, str):
-        raise FormatError(f"text must be a str of JSON, got {type(text).__name__}")
+        raise FormatError(
+            f"text must be a str of JSON, got {type(text).__name__}",
+            argument="text",
+            rule="type",
+            value=type(text).__name__,
+        )
     try:
         data = json.loads(text, object_pairs_hook=_refuse_duplicates)
     except json.JSONDecodeError as exc:
-        raise FormatError(f"not valid JSON: {exc}") from exc
+        raise FormatError(
+            f"not valid JSON: {exc}", argument="text", rule="json_syntax", value=exc.pos
+        ) from exc
     except FormatError:
         raise
     except RecursionError:
         raise FormatError(
             "text must be JSON nested a few hundred levels deep at most, got deeper "
-            "(Python's json reads each level by recursion)"
+            "(Python's json reads each level by recursion)",
+            argument="text",
+            rule="json_depth",
         ) from None
     except ValueError as exc:  # e.g. an integer of more than 4300 digits
-        raise FormatError(f"not a number JSON can hold here: {exc}") from None
+        raise FormatError(
+            f"not a number JSON can hold here: {exc}", argument="text", rule="json_number"
+        ) from None
     return from_dict(data)
 
 
@@ -248,18 +316,28 @@ def load(path: str | os.PathLike[str]) -> Curve:
     with open(path, "rb") as f:
         raw = f.read(MAX_FILE_BYTES + 1)
     if len(raw) > MAX_FILE_BYTES:
-        raise FormatError(f"{name}: a saved curve must be at most {MAX_FILE_BYTES} bytes")
+        raise FormatError(
+            f"{name}: a saved curve must be at most {MAX_FILE_BYTES} bytes",
+            argument="path",
+            rule="size_limit",
+            value=name,
+        )
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise FormatError(
             f"{name}: a saved curve must be UTF-8 text, got byte {raw[exc.start]:#04x} "
-            f"at offset {exc.start}"
+            f"at offset {exc.start}",
+            argument="path",
+            rule="utf8",
+            value=exc.start,
         ) from None
     try:
         return loads(text)
     except CurveError as exc:
-        raise type(exc)(f"{name}: {exc}") from exc
+        raise type(exc)(
+            f"{name}: {exc}", argument=exc.argument, rule=exc.rule, value=exc.value
+        ) from exc
 
 
 def save(curve: Curve, path: str | os.PathLike[str]) -> None:

@@ -109,7 +109,7 @@ def _alive(client: TestClient) -> None:
 def _error(response: Any, status: int, kind: str | None = None) -> dict[str, Any]:
     assert response.status_code == status, response.text
     body: dict[str, Any] = response.json()
-    assert set(body) == {"error", "type", "field", "detail"}
+    assert set(body) == {"error", "type", "field", "rule", "value", "detail"}
     assert isinstance(body["error"], str) and body["error"]
     if kind is not None:
         assert body["type"] == kind, body
@@ -408,51 +408,22 @@ def test_initial_comes_from_the_file(tmp_path: Path) -> None:
 
 
 # --------------------------------------------------------------------------------------
-# Weights: knotwork.NURBS when it exists
+# Weights: knotwork.NURBS
 # --------------------------------------------------------------------------------------
 
 
-class _FakeNURBS:
-    """Stands in for knotwork.NURBS (issue 3) where it has not landed: the rational
-    curve as the projection of the homogeneous B-spline."""
-
-    def __init__(self, knots: Any, control_points: Any, weights: Any, degree: int) -> None:
-        w = np.asarray(weights, dtype=float)
-        if len(w) != len(control_points):
-            raise kw.WeightError(f"n_control = {len(control_points)}, got {len(w)} weights")
-        if not np.all(w > 0):
-            raise kw.WeightError("weights must be positive")
-        self.weights = w
-        self.control_points = np.asarray(control_points, dtype=float)
-        self.knots = np.asarray(knots, dtype=float)
-        self.degree = degree
-        self._h = kw.BSpline(knots, np.column_stack([self.control_points * w[:, None], w]), degree)
-
-    def __call__(self, u: Any) -> Any:
-        h = self._h(u)
-        return h[..., :2] / h[..., 2:]
-
-
-def test_weights_are_refused_without_nurbs(client: TestClient, monkeypatch: Any) -> None:
-    monkeypatch.delattr(kw, "NURBS", raising=False)
-    body = _error(client.post("/api/curve", json=_spec(weights=[1.0] * 8)), 422, "WeightError")
-    assert body["field"] == "weights" and "knotwork.NURBS" in body["error"]
-    assert client.get("/api/health").json()["nurbs"] is False
-    assert client.post("/api/curve", json=_spec()).json()["nurbs_available"] is False
-
-
-def test_weights_with_nurbs(client: TestClient, monkeypatch: Any) -> None:
-    if not hasattr(kw, "NURBS"):
-        monkeypatch.setattr(kw, "NURBS", _FakeNURBS, raising=False)
+def test_weights_with_nurbs(client: TestClient) -> None:
     weights: list[float] = [1, 1, 4, 1, 1, 0.5, 1, 1]
     r = client.post("/api/curve", json=_spec(weights=weights, t=0.3, selected=2))
     assert r.status_code == 200, r.text
     body = r.json()
-    assert body["nurbs_available"] and body["weights"] == weights
+    assert body["weights"] == weights
     plain = client.post("/api/curve", json=_spec(t=0.3)).json()
     k = body["construction"]
     np.testing.assert_allclose(
-        k["point"], kw.NURBS(plain["knots"]["values"], CUBIC8, weights, 3)(k["u"]), rtol=1e-12
+        k["point"],
+        kw.NURBS(plain["knots"]["values"], CUBIC8, weights=weights, degree=3)(k["u"]),
+        rtol=1e-12,
     )
     # the heavy weight pulls the curve towards p_2
     p2 = np.array(CUBIC8[2])
@@ -474,7 +445,6 @@ def test_weights_with_nurbs(client: TestClient, monkeypatch: Any) -> None:
     assert "weights" in sym["note"]
 
 
-@pytest.mark.skipif(not hasattr(kw, "NURBS"), reason="knotwork.NURBS has not landed")
 @pytest.mark.parametrize("knot_type", ["clamped", "unclamped", "closed"])
 def test_weights_save_load_and_edit(client: TestClient, knot_type: str) -> None:
     weights: list[float] = [1, 2, 1, 3, 1, 0.5]

@@ -516,3 +516,25 @@ def test_mutated_requests_never_answer_5xx(client: TestClient) -> None:
 
     one()
     assert 422 in seen and 200 in seen
+
+
+@pytest.mark.parametrize(
+    ("change", "field", "rule", "value"),
+    [
+        (
+            {"knot_type": "custom", "knots": [0, 0, 0, 0, 1, 0.5, 3, 4, 5, 5, 5, 5]},
+            "knots",
+            "non_decreasing",
+            0.5,
+        ),
+        ({"degree": 9}, "degree", "enough_control_points", 9),
+        ({"selected": 8}, "selected", "index_in_range", 8),
+        ({"weights": [1, 1, -2, 1, 1, 1, 1, 1]}, "weights", "positive", -2.0),
+    ],
+)
+def test_refusals_carry_the_errors_argument_rule_and_value(
+    client: TestClient, change: dict[str, Any], field: str, rule: str, value: Any
+) -> None:
+    body = _refused(client.post("/api/curve", json=_spec(**change)), 422, field)
+    assert (body["rule"], body["value"]) == (rule, value), body
+    assert body["type"] in CURVE_ERRORS

@@ -373,15 +373,12 @@ def test_closed_curve_and_weights_note(page: Page) -> None:
     page.locator('circle.cp[data-index="7"]').click()
     _settle(page)
     assert len(_state(page, "S.resp.influence.intervals")) == 2  # wraps around
-    if not _state(page, "S.resp.nurbs_available"):
-        assert page.is_disabled("#pw")
-        assert "no knotwork.NURBS" in page.inner_text("#weight-note")
+    assert not page.is_disabled("#pw")
+    assert "knotwork.NURBS" in page.inner_text("#weight-note")
     _shot(page, "closed")
 
 
 def test_weights_make_a_nurbs(page: Page) -> None:
-    if not _state(page, "S.resp.nurbs_available"):
-        pytest.skip("this build of knotwork has no knotwork.NURBS: weights are disabled")
     before = _path_points(page)
     page.locator('circle.cp[data-index="2"]').click()
     _settle(page)
@@ -394,7 +391,10 @@ def test_weights_make_a_nurbs(page: Page) -> None:
     assert after != before
     spec = _state(page, "S.model")
     curve = kw.NURBS(
-        _state(page, "S.resp.knots.values"), spec["control_points"], spec["weights"], 3
+        _state(page, "S.resp.knots.values"),
+        spec["control_points"],
+        weights=spec["weights"],
+        degree=3,
     )
     np.testing.assert_allclose(
         _state(page, "S.resp.curve.points"), curve(_state(page, "S.resp.curve.u")), atol=1e-13

@@ -885,11 +885,17 @@ def _check_samples(value: object) -> int:
     coerced (``"5"`` or ``2.7`` is refused, not read as 5 or 2)."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
         raise ParameterError(
-            f"samples_per_span must be an integer, got {type(value).__name__} {value!r}"
+            f"samples_per_span must be an integer, got {type(value).__name__} {value!r}",
+            argument="samples_per_span",
+            rule="type",
+            value=repr(value),
         )
     if not 2 <= int(value) <= MAX_SAMPLES_PER_SPAN:
         raise ParameterError(
-            f"samples_per_span must be in 2 .. {MAX_SAMPLES_PER_SPAN}, got {int(value)}"
+            f"samples_per_span must be in 2 .. {MAX_SAMPLES_PER_SPAN}, got {int(value)}",
+            argument="samples_per_span",
+            rule="in_range",
+            value=int(value),
         )
     return int(value)
 
@@ -898,9 +904,19 @@ def _check_tolerance(name: str, value: object) -> None:
     """A tolerance is a finite number >= 0: NaN compares false with every error, so it
     made a valid curve fail; a negative one fails every item."""
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ParameterError(f"{name} must be a number, got {type(value).__name__} {value!r}")
+        raise ParameterError(
+            f"{name} must be a number, got {type(value).__name__} {value!r}",
+            argument=name,
+            rule="type",
+            value=repr(value),
+        )
     if not (math.isfinite(value) and value >= 0):
-        raise ParameterError(f"{name} must be finite and >= 0, got {float(value)!r}")
+        raise ParameterError(
+            f"{name} must be finite and >= 0, got {float(value)!r}",
+            argument=name,
+            rule="finite_non_negative",
+            value=float(value),
+        )
 
 
 def check(

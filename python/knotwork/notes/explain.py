@@ -56,7 +56,10 @@ from knotwork.notes.symbolic import (
     _Renderer,
 )
 
-__all__ = ["Derivation", "basis", "de_casteljau", "knots"]
+__all__ = ["MAX_POINTS", "Derivation", "basis", "de_casteljau", "knots"]
+
+#: The most control points of :func:`de_casteljau` (its triangle holds n (n + 1) / 2 points).
+MAX_POINTS = 200
 
 Number = Union[Fraction, float]
 
@@ -731,33 +734,61 @@ def _is_exact(x: object) -> bool:
 def _as_points(points: object) -> tuple[list[list[object]], bool]:
     """``(points as lists of coordinates, whether 1-D scalars were given)``."""
     if isinstance(points, (str, bytes)) or not isinstance(points, Iterable):
-        raise ControlPointError(f"points must be a sequence of points, got {points!r}")
+        raise ControlPointError(
+            f"points must be a sequence of points, got {points!r}",
+            argument="points",
+            rule="type",
+            value=type(points).__name__,
+        )
     rows: list[list[object]] = []
     scalar = None
     for i, pt in enumerate(points):
+        if i == MAX_POINTS:
+            raise ControlPointError(
+                f"points must number at most {MAX_POINTS} (the construction prints every "
+                "one of its n (n + 1) / 2 points), got more",
+                argument="points",
+                rule="size_limit",
+                value=i + 1,
+            )
         is_scalar = isinstance(pt, (numbers.Real, str, Decimal)) and not isinstance(pt, bool)
         if scalar is None:
             scalar = is_scalar
         if is_scalar != scalar:
             raise ControlPointError(
                 f"points must all be numbers or all be coordinate sequences: "
-                f"points[{i}] = {pt!r} differs from points[0]"
+                f"points[{i}] = {pt!r} differs from points[0]",
+                argument="points",
+                rule="same_kind",
+                value=i,
             )
         if is_scalar:
             rows.append([pt])
         elif isinstance(pt, Iterable) and not isinstance(pt, bytes):
             rows.append(list(pt))
         else:
-            raise ControlPointError(f"points[{i}] must be a point, got {pt!r}")
+            raise ControlPointError(
+                f"points[{i}] must be a point, got {pt!r}", argument="points", rule="type", value=i
+            )
         if not rows[-1]:
-            raise ControlPointError(f"points[{i}] has no coordinates")
+            raise ControlPointError(
+                f"points[{i}] has no coordinates", argument="points", rule="non_empty", value=i
+            )
         if len(rows[-1]) != len(rows[0]):
             raise ControlPointError(
                 f"points must all have the same dimension: points[{i}] has "
-                f"{len(rows[-1])} coordinates, points[0] has {len(rows[0])}"
+                f"{len(rows[-1])} coordinates, points[0] has {len(rows[0])}",
+                argument="points",
+                rule="same_dimension",
+                value=i,
             )
     if not rows:
-        raise ControlPointError("points must contain at least one point, got none")
+        raise ControlPointError(
+            "points must contain at least one point, got none",
+            argument="points",
+            rule="non_empty",
+            value=0,
+        )
     return rows, bool(scalar)
 
 
@@ -830,7 +861,10 @@ def de_casteljau(points: Sequence[Any], u: ExactLike) -> Derivation:
     if not 0 <= t <= 1:
         raise DomainError(
             f"u must lie in the Bezier domain [0, 1], got {u!r}; de Casteljau's "
-            "construction outside it is extrapolation"
+            "construction outside it is extrapolation",
+            argument="u",
+            rule="in_domain",
+            value=t,
         )
     s = 1 - t
     levels: list[list[tuple[Number, ...]]] = [pts]

@@ -168,7 +168,12 @@ def _short(text: str) -> str:
 def _exact(value: object, name: str = "value", error: type[CurveError] = CurveError) -> Fraction:
     """``value`` as an exact Fraction, or ``error`` naming ``name`` and the rule."""
     if isinstance(value, bool):
-        raise error(f"{name} must be a number, got the bool {value!r}")
+        raise error(
+            f"{name} must be a number, got the bool {value!r}",
+            argument=name,
+            rule="type",
+            value=value,
+        )
     if isinstance(value, Fraction):
         return value
     if isinstance(value, numbers.Integral):
@@ -178,18 +183,34 @@ def _exact(value: object, name: str = "value", error: type[CurveError] = CurveEr
         if len(value) > _MAX_TEXT or (exponent and abs(int(exponent.group(1))) > _MAX_EXPONENT):
             raise error(
                 f"{name} must be a number of at most {_MAX_TEXT} characters with a decimal "
-                f"exponent of at most {_MAX_EXPONENT}, got {_short(value)}"
+                f"exponent of at most {_MAX_EXPONENT}, got {_short(value)}",
+                argument=name,
+                rule="size_limit",
+                value=_short(value),
             )
         try:
             return Fraction(value.strip())
         except (ValueError, ZeroDivisionError):
-            raise error(f"{name} must be a number such as '0.25' or '1/3', got {value!r}") from None
+            raise error(
+                f"{name} must be a number such as '0.25' or '1/3', got {value!r}",
+                argument=name,
+                rule="exact_number",
+                value=value,
+            ) from None
     if isinstance(value, Decimal):
         if not value.is_finite():
-            raise error(f"{name} must be finite, got {value}")
+            raise error(
+                f"{name} must be finite, got {value}",
+                argument=name,
+                rule="finite",
+                value=str(value),
+            )
         if abs(value.adjusted()) > _MAX_EXPONENT:
             raise error(
-                f"{name} must have a decimal exponent of at most {_MAX_EXPONENT}, got {value:.6e}"
+                f"{name} must have a decimal exponent of at most {_MAX_EXPONENT}, got {value:.6e}",
+                argument=name,
+                rule="size_limit",
+                value=str(value),
             )
         return Fraction(value)
     if isinstance(value, numbers.Rational):
@@ -197,7 +218,7 @@ def _exact(value: object, name: str = "value", error: type[CurveError] = CurveEr
     if isinstance(value, numbers.Real):
         f = float(value)
         if not math.isfinite(f):
-            raise error(f"{name} must be finite, got {f!r}")
+            raise error(f"{name} must be finite, got {f!r}", argument=name, rule="finite", value=f)
         binary = Fraction(f)
         decimal = Fraction(repr(f))
         if binary != decimal:
@@ -205,25 +226,61 @@ def _exact(value: object, name: str = "value", error: type[CurveError] = CurveEr
                 f"{name} = {f!r} is a float whose exact value is {binary}, not "
                 f"{_plain(decimal)}; pass the string '{f!r}' (or "
                 f"Fraction({decimal.numerator}, {decimal.denominator})) for exact "
-                "arithmetic"
+                "arithmetic",
+                argument=name,
+                rule="exact_float",
+                value=f,
             )
         return binary
-    raise error(f"{name} must be a number, got {type(value).__name__} {value!r}")
+    raise error(
+        f"{name} must be a number, got {type(value).__name__} {value!r}",
+        argument=name,
+        rule="type",
+        value=type(value).__name__,
+    )
 
 
 def _check_degree(degree: object, limit: int | None = None, why: str = "") -> int:
     if isinstance(degree, bool) or not isinstance(degree, numbers.Integral):
-        raise DegreeError(f"degree must be a non-negative integer, got {degree!r}")
+        raise DegreeError(
+            f"degree must be a non-negative integer, got {degree!r}",
+            argument="degree",
+            rule="type",
+            value=repr(degree),
+        )
     if int(degree) < 0:
-        raise DegreeError(f"degree must be a non-negative integer, got {int(degree)}")
+        raise DegreeError(
+            f"degree must be a non-negative integer, got {int(degree)}",
+            argument="degree",
+            rule="non_negative",
+            value=int(degree),
+        )
     if limit is not None and int(degree) > limit:
-        raise DegreeError(f"degree must be at most {limit} ({why}), got {int(degree)}")
+        raise DegreeError(
+            f"degree must be at most {limit} ({why}), got {int(degree)}",
+            argument="degree",
+            rule="size_limit",
+            value=int(degree),
+        )
     return int(degree)
+
+
+def _approx(q: Fraction) -> float:
+    """``q`` as the nearest float, infinite where it is beyond float64's range."""
+    try:
+        return float(q)
+    except OverflowError:
+        return math.copysign(math.inf, q)
 
 
 def _check_knot_count(count: int) -> None:
     if count > MAX_KNOTS:
-        raise KnotError(f"knots must number at most {MAX_KNOTS} for exact arithmetic, got {count}")
+        raise KnotError(
+            f"knots must number at most {MAX_KNOTS} for exact arithmetic, got {count}",
+            argument="knots",
+            rule="size_limit",
+            value=count,
+        )
 
 
 def _check_exact_size(kv: Sequence[Fraction], degree: int) -> None:
@@ -233,24 +290,35 @@ def _check_exact_size(kv: Sequence[Fraction], degree: int) -> None:
     bits = [q.numerator.bit_length() + q.denominator.bit_length() for q in kv]
     i = max(range(len(kv)), key=bits.__getitem__)
     if 2 * (degree + 1) * bits[i] > MAX_EXACT_BITS:
-        shown = f"{float(kv[i]):.6g}"
+        shown = f"{_approx(kv[i]):.6g}"
         raise KnotError(
             f"knots must be short enough exact numbers for degree {degree}: 2 (degree + 1) "
             f"x the bits of the longest knot must be at most {MAX_EXACT_BITS} (the exact "
             f"coefficients would pass Python's 4300-digit limit), got knots[{i}] = {shown} "
-            f"of {bits[i]} bits: 2 x {degree + 1} x {bits[i]} = {2 * (degree + 1) * bits[i]}"
+            f"of {bits[i]} bits: 2 x {degree + 1} x {bits[i]} = {2 * (degree + 1) * bits[i]}",
+            argument="knots",
+            rule="size_limit",
+            value=_approx(kv[i]),
         )
 
 
 def _check_count(n_control: object, degree: int) -> int:
     if isinstance(n_control, bool) or not isinstance(n_control, numbers.Integral):
-        raise DegreeError(f"n_control must be a positive integer, got {n_control!r}")
+        raise DegreeError(
+            f"n_control must be a positive integer, got {n_control!r}",
+            argument="n_control",
+            rule="type",
+            value=repr(n_control),
+        )
     n = int(n_control)
     if n < degree + 1:
         raise DegreeError(
             f"degree {degree} needs at least degree + 1 = {degree + 1} control "
             f"points (the notes: the order k = {degree + 1} cannot exceed the "
-            f"number of control points n + 1), got n_control = {n}"
+            f"number of control points n + 1), got n_control = {n}",
+            argument="n_control",
+            rule="enough_control_points",
+            value=n,
         )
     return n
 
@@ -260,7 +328,12 @@ def _check_notation(notation: object) -> Notation:
         return "degree"
     if notation == "order":
         return "order"
-    raise CurveError(f"notation must be 'degree' or 'order', got {notation!r}")
+    raise CurveError(
+        f"notation must be 'degree' or 'order', got {notation!r}",
+        argument="notation",
+        rule="one_of",
+        value=repr(notation),
+    )
 
 
 def _check_kind(kind: object) -> Kind:
@@ -274,9 +347,17 @@ def _check_kind(kind: object) -> Kind:
         word = _NOTES_WORDS[kind.strip().lower()]
         raise KnotError(
             f"kind must be one of 'clamped', 'unclamped', 'closed': {kind!r} is the "
-            f"notes' word for kind={word!r}"
+            f"notes' word for kind={word!r}",
+            argument="kind",
+            rule="one_of",
+            value=kind,
         )
-    raise KnotError(f"kind must be one of 'clamped', 'unclamped', 'closed', got {kind!r}")
+    raise KnotError(
+        f"kind must be one of 'clamped', 'unclamped', 'closed', got {kind!r}",
+        argument="kind",
+        rule="one_of",
+        value=repr(kind),
+    )
 
 
 # --------------------------------------------------------------------------------------
@@ -903,7 +984,10 @@ class BasisFunction(_Renderable):
         if not self.knots[0] <= x <= self.knots[-1]:
             raise DomainError(
                 f"u must lie in the knot range [{_plain(self.knots[0])}, "
-                f"{_plain(self.knots[-1])}], got {_plain(x)}"
+                f"{_plain(self.knots[-1])}], got {_plain(x)}",
+                argument="u",
+                rule="in_domain",
+                value=_approx(x),
             )
         for piece in self.pieces:
             if piece.contains(x):
@@ -1057,7 +1141,10 @@ class CurvePieces(_Renderable):
         a, b = self.domain
         if not a <= x <= b:
             raise DomainError(
-                f"u must lie in the domain [{_plain(a)}, {_plain(b)}], got {_plain(x)}"
+                f"u must lie in the domain [{_plain(a)}, {_plain(b)}], got {_plain(x)}",
+                argument="u",
+                rule="in_domain",
+                value=_approx(x),
             )
         for pc in self.pieces:
             lo, hi = pc.interval
@@ -1266,7 +1353,12 @@ values ...(0, 0, 0, 0, 1, 2, 2, 2, 2)...
     """
     p = _check_degree(degree)
     if isinstance(knots, (str, bytes)) or not isinstance(knots, Iterable):
-        raise KnotError(f"knots must be a sequence of numbers, got {knots!r}")
+        raise KnotError(
+            f"knots must be a sequence of numbers, got {knots!r}",
+            argument="knots",
+            rule="type",
+            value=type(knots).__name__,
+        )
     if isinstance(knots, Sized):
         _check_knot_count(len(knots))
     taken = list(itertools.islice(knots, MAX_KNOTS + 1))
@@ -1277,7 +1369,10 @@ values ...(0, 0, 0, 0, 1, 2, 2, 2, 2)...
         if kv[i] < kv[i - 1]:
             raise KnotError(
                 f"knots must be non-decreasing: knots[{i}] = {_plain(kv[i])} < "
-                f"knots[{i - 1}] = {_plain(kv[i - 1])}"
+                f"knots[{i - 1}] = {_plain(kv[i - 1])}",
+                argument="knots",
+                rule="non_decreasing",
+                value=_approx(kv[i]),
             )
     kd: Kind | None = None if kind is None else _check_kind(kind)
     runs = _runs(kv)
@@ -1291,7 +1386,10 @@ values ...(0, 0, 0, 0, 1, 2, 2, 2, 2)...
                     f"n_control + 2 degree + 1 = {need} values (the {n1} points and "
                     f"the {p} wrapped around make {n1 + p} control points, and "
                     f"{n1 + p} + {p} + 1 = {need}), got {len(kv)}: {_vec(kv)}; "
-                    + _suggest("closed", n1, p)
+                    + _suggest("closed", n1, p),
+                    argument="knots",
+                    rule="knot_count",
+                    value=len(kv),
                 )
         elif len(kv) != n1 + p + 1:
             if kd is None:
@@ -1305,21 +1403,35 @@ values ...(0, 0, 0, 0, 1, 2, 2, 2, 2)...
                 f"knots must have n_control + degree + 1 = {n1} + {p} + 1 = "
                 f"{n1 + p + 1} values (the notes' n + k + 1 with n + 1 = {n1} control "
                 f"points, n = {n1 - 1}, and order k = degree + 1 = {p + 1}), got "
-                f"{len(kv)}: {_vec(kv)}; {advice}{note}"
+                f"{len(kv)}: {_vec(kv)}; {advice}{note}",
+                argument="knots",
+                rule="knot_count",
+                value=len(kv),
             )
     if len(kv) < p + 2:
         raise KnotError(
             f"knots must have at least degree + 2 = {p + 2} values for one basis "
-            f"function of degree {p}, got {len(kv)}: {_vec(kv)}"
+            f"function of degree {p}, got {len(kv)}: {_vec(kv)}",
+            argument="knots",
+            rule="knot_count",
+            value=len(kv),
         )
     if len(runs) < 2:
-        raise KnotError(f"knots must contain at least two distinct values, got {_vec(kv)}")
+        raise KnotError(
+            f"knots must contain at least two distinct values, got {_vec(kv)}",
+            argument="knots",
+            rule="distinct_values",
+            value=len(runs),
+        )
     for value, first, mult in runs:
         if mult > p + 1:
             raise KnotError(
                 f"a knot may appear at most degree + 1 = {p + 1} times (or a basis "
                 f"function is identically zero): knot {_plain(value)} appears {mult} "
-                f"times, knots[{first}] .. knots[{first + mult - 1}]"
+                f"times, knots[{first}] .. knots[{first + mult - 1}]",
+                argument="knots",
+                rule="multiplicity",
+                value=mult,
             )
     if kd is not None:
         n1 = len(kv) - p - 1 if kd != "closed" else len(kv) - 2 * p - 1
@@ -1401,7 +1513,10 @@ def _triangle(knots: tuple[Fraction, ...], degree: int) -> list[list[dict[int, P
         raise KnotError(
             f"knots * (degree + 1)^2 must be at most {MAX_PIECES_COST} for exact pieces "
             f"(the cost of the Cox-de Boor triangle), got {len(knots)} knots of degree "
-            f"{degree}: {cost}"
+            f"{degree}: {cost}",
+            argument="knots",
+            rule="size_limit",
+            value=cost,
         )
     m = len(knots) - 1
     u = Polynomial((0, 1))
@@ -1547,14 +1662,20 @@ def curve_pieces(
         raise DegreeError(
             f"degree {p} needs at least k = degree + 1 = {p + 1} control points (the "
             f"notes: the order k cannot exceed n + 1), but {len(kv)} knots give "
-            f"n + 1 = len(knots) - degree - 1 = {n_basis}: {_vec(kv)}"
+            f"n + 1 = len(knots) - degree - 1 = {n_basis}: {_vec(kv)}",
+            argument="degree",
+            rule="enough_control_points",
+            value=p,
         )
     a, b = kv[p], kv[n_basis]
     if not a < b:
         raise KnotError(
             f"the domain [knots[degree], knots[n_control]] = [knots[{p}], "
             f"knots[{n_basis}]] = [{_plain(a)}, {_plain(b)}] must not be empty: "
-            f"{_vec(kv)}"
+            f"{_vec(kv)}",
+            argument="knots",
+            rule="non_empty_domain",
+            value=(_approx(a), _approx(b)),
         )
     tri = _triangle(kv, p)[p]
     spans = [j for j in range(p, n_basis) if kv[j] < kv[j + 1]]

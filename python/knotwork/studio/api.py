@@ -4,7 +4,9 @@ dicts out, every number from knotwork.
 Nothing here knows about HTTP: :mod:`knotwork.studio.server` wraps these functions.
 Every invalid input raises a :class:`~knotwork.CurveError` whose message comes from
 knotwork (or names the rule and the values, in its style); :func:`error_field` says
-which control of the page it belongs next to.
+which control of the page it belongs next to, from the error's ``argument`` alone.
+Every number is knotwork's: the curve, its knots, the de Boor / de Casteljau net, the
+span's hull (``span_hull``), the Bezier segments (``to_beziers``), the basis, the edits.
 
 Sampling: the curve is evaluated on a grid with the same number of parameters in
 every non-empty knot span, the knots themselves included, so that a Bezier segment
@@ -31,24 +33,20 @@ from typing import Any, Callable
 
 import numpy as np
 
-import knotwork
-
 from .._arrays import Floats
-from ..curves import Bezier, BSpline
+from ..curves import NURBS, Bezier, BSpline
 from ..errors import (
     ControlPointError,
     CurveError,
     DegreeError,
-    FormatError,
     KnotError,
-    ParameterError,
     WeightError,
 )
 from ..io import to_dict
 from ..knots import KnotVector
 from ..knots import basis as basis_matrix
 from ..notes import symbolic
-from .models import MAX_DEGREE, CurveSpec, KnotType
+from .models import MAX_DEGREE, CurveSpec, KnotType, LoadRequest
 
 __all__ = [
     "DEFAULT_SPEC",
@@ -57,9 +55,7 @@ __all__ = [
     "curve_view",
     "edit",
     "error_field",
-    "has_span_hull",
     "load_text",
-    "nurbs_class",
     "overflow_error",
     "save_document",
     "spec_from_curve",
@@ -89,35 +85,20 @@ SYMBOLIC_MAX_DEGREE = 12
 #: The most basis samples returned (they cost n_basis * (degree + 1) numbers per span).
 BASIS_SAMPLES = 1200
 
-_FIELDS: list[tuple[type[CurveError], str]] = [
-    (KnotError, "knots"),
-    (DegreeError, "degree"),
-    (WeightError, "weights"),
-    (ControlPointError, "control_points"),
-    (FormatError, "text"),
-    (ParameterError, "t"),
-]
+#: knotwork's argument names that are not the request's: the page's ``t`` sets ``u``;
+#: a count of control points is the control points' field.
+_ARGUMENT_FIELDS = {"u": "t", "n_control": "control_points", "points": "control_points"}
 
 
 def error_field(exc: CurveError) -> str | None:
-    """The request field a knotwork error belongs to (shown next to that control)."""
-    field = getattr(exc, "studio_field", None)
-    if isinstance(field, str):
-        return field
-    for cls, name in _FIELDS:
-        if isinstance(exc, cls):
-            return name
-    return None
-
-
-def _with_field(exc: CurveError, field: str) -> CurveError:
-    exc.studio_field = field  # type: ignore[attr-defined]
-    return exc
-
-
-def nurbs_class() -> Any | None:
-    """``knotwork.NURBS`` when this build has it (weights are enabled only then)."""
-    return getattr(knotwork, "NURBS", None)
+    """The request field a knotwork error belongs to (shown next to that control),
+    from the error's ``argument`` alone (``knots[3]`` is the field ``knots``)."""
+    argument = exc.argument
+    if not isinstance(argument, str):
+        return None
+    name = re.split(r"[\[.]", argument, maxsplit=1)[0]
+    name = _ARGUMENT_FIELDS.get(name, name)
+    return name if name in CurveSpec.model_fields or name in LoadRequest.model_fields else None
 
 
 @dataclass(frozen=True)
@@ -139,7 +120,7 @@ class Built:
     stored_to_point: np.ndarray[Any, np.dtype[np.int64]]
     weights: Floats | None
     homogeneous: BSpline | None
-    rational: Any | None
+    rational: NURBS | None
 
     @property
     def degree(self) -> int:
@@ -154,7 +135,9 @@ class Built:
 
 
 def _project(h: Floats) -> Floats:
-    """Homogeneous ``(w x, w y, w)`` rows to ``(x, y)``."""
+    """Homogeneous ``(w x, w y, w)`` rows to ``(x, y)``: the rational construction is
+    the homogeneous curve's de Boor / de Casteljau net seen in the plane (knotwork.NURBS
+    gives no net of its own)."""
     result: Floats = h[:, :2] / h[:, 2:3]
     return result
 
@@ -168,7 +151,10 @@ def build(spec: CurveSpec) -> Built:
         if n - 1 > MAX_DEGREE:
             raise DegreeError(
                 f"the studio draws Bezier curves up to degree {MAX_DEGREE} "
-                f"({MAX_DEGREE + 1} points), got {n} points: use a B-spline"
+                f"({MAX_DEGREE + 1} points), got {n} points: use a B-spline",
+                argument="degree",
+                rule="size_limit",
+                value=n - 1,
             )
         bezier = Bezier(points)
         spline = bezier.to_bspline()
@@ -185,7 +171,10 @@ def build(spec: CurveSpec) -> Built:
             if spec.knots is None:
                 raise KnotError(
                     f"knot_type 'custom' needs knots: {n} control points of degree {p} "
-                    f"take n_control + degree + 1 = {n + p + 1} knots"
+                    f"take n_control + degree + 1 = {n + p + 1} knots",
+                    argument="knots",
+                    rule="required",
+                    value=None,
                 )
             spline = BSpline(spec.knots, points, p, periodic=spec.periodic)
         if spec.knot_type == "closed":
@@ -193,45 +182,28 @@ def build(spec: CurveSpec) -> Built:
         else:
             stored = np.arange(n, dtype=np.int64)
     if spec.selected is not None and spec.selected >= n:
-        raise _with_field(
-            ControlPointError(
-                f"selected = {spec.selected} is not a control point: there are {n}, "
-                f"numbered 0 .. {n - 1}"
-            ),
-            "selected",
+        raise ControlPointError(
+            f"selected = {spec.selected} is not a control point: there are {n}, "
+            f"numbered 0 .. {n - 1}",
+            argument="selected",
+            rule="index_in_range",
+            value=spec.selected,
         )
     if spec.weights is None:
         return Built(spec, points, bezier, spline, stored, None, None, None)
-    nurbs = nurbs_class()
-    if nurbs is None:
-        raise WeightError(
-            "weights need knotwork.NURBS, which this build of knotwork does not have yet; "
-            "remove the weights to draw the (non-rational) curve"
-        )
     weights = np.asarray(spec.weights, dtype=np.float64)
     # knotwork checks the weights (count, positive) and says what is wrong
-    try:
-        if spec.knot_type == "closed" and bezier is None and hasattr(nurbs, "closed"):
-            rational = nurbs.closed(points, weights, spline.degree)
-        elif spline.periodic:
-            rational = nurbs(
-                spline.knots, spline.control_points, weights, spline.degree, periodic=True
-            )
-        else:
-            rational = nurbs(spline.knots, spline.control_points, weights, spline.degree)
-    except TypeError as exc:
-        raise WeightError(f"knotwork.NURBS does not take this curve: {exc}") from exc
-    homogeneous = getattr(rational, "homogeneous", None)
-    if not isinstance(homogeneous, BSpline):
-        w = weights[stored]
-        cps = spline.control_points
-        homogeneous = BSpline(
+    if spec.knot_type == "closed" and bezier is None:
+        rational = NURBS.closed(points, weights=weights, degree=spline.degree)
+    else:
+        rational = NURBS(
             spline.knots,
-            np.column_stack([cps * w[:, None], w]),
-            spline.degree,
+            spline.control_points,
+            weights=weights,
+            degree=spline.degree,
             periodic=spline.periodic,
         )
-    return Built(spec, points, bezier, spline, stored, weights, homogeneous, rational)
+    return Built(spec, points, bezier, spline, stored, weights, rational.homogeneous, rational)
 
 
 #: Coordinates or weights beyond this size overflow float64 in products of two of them
@@ -254,16 +226,27 @@ def overflow_error(spec: CurveSpec) -> CurveError:
     if biggest > _LARGE or spec.knots is None:
         return ControlPointError(
             f"control_points: {rule}; got a coordinate of magnitude {biggest:.6g} "
-            "(the result overflows: draw the curve at a smaller scale)"
+            "(the result overflows: draw the curve at a smaller scale)",
+            argument="control_points",
+            rule="result_in_range",
+            value=biggest,
         )
     if w_range > _LARGE:
-        return WeightError(f"weights: {rule}; got weights spanning a ratio of {w_range:.6g}")
+        return WeightError(
+            f"weights: {rule}; got weights spanning a ratio of {w_range:.6g}",
+            argument="weights",
+            rule="result_in_range",
+            value=w_range,
+        )
     knots = np.asarray(spec.knots, dtype=np.float64)
     gaps = np.diff(knots)
     gap = float(gaps[gaps > 0].min()) if np.any(gaps > 0) else 0.0
     return KnotError(
         f"knots: {rule}; got a knot span of {gap:.6g} (its powers underflow: "
-        "spread the knots further apart)"
+        "spread the knots further apart)",
+        argument="knots",
+        rule="result_in_range",
+        value=gap,
     )
 
 
@@ -296,45 +279,12 @@ def _ranges(u: Floats, intervals: Sequence[tuple[float, float]]) -> list[list[in
     return out
 
 
-def _hull(points: Floats) -> Floats:
-    """The convex hull, counter-clockwise, by Andrew's monotone chain (at most p + 1 points)."""
-    pts = sorted({(float(x), float(y)) for x, y in points})
-    if len(pts) <= 2:
-        return np.array(pts, dtype=np.float64).reshape(-1, 2)
-
-    def cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    lower: list[tuple[float, float]] = []
-    for q in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], q) <= 0:
-            lower.pop()
-        lower.append(q)
-    upper: list[tuple[float, float]] = []
-    for q in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], q) <= 0:
-            upper.pop()
-        upper.append(q)
-    return np.array(lower[:-1] + upper[:-1], dtype=np.float64)
-
-
-def _span_hull(curve: Any, u: float, span_points: Floats, points: Floats) -> Floats:
-    """The hull of the span's control points, counter-clockwise.
-
-    From the curve's own ``span_hull`` (indices into ``points``, its control points)
-    where this build has it; otherwise computed here from the span's points.
-    """
-    method = getattr(curve, "span_hull", None)
-    if callable(method):
-        try:
-            index = np.asarray(method(u))
-        except (CurveError, AttributeError, NotImplementedError, TypeError, ValueError):
-            index = np.empty(0)
-        if index.ndim == 1 and len(index) and index.dtype.kind in "iu":
-            if index.min() >= 0 and index.max() < len(points):
-                result: Floats = points[index]
-                return result
-    return _hull(span_points)
+def _span_hull(built: Built, u: float) -> Floats:
+    """The hull of the span's control points, counter-clockwise (knotwork's ``span_hull``:
+    indices into the curve's stored control points)."""
+    curve: Bezier | BSpline = built.bezier if built.bezier is not None else built.spline
+    hull: Floats = curve.control_points[curve.span_hull(u)]
+    return hull
 
 
 def _merge(intervals: list[tuple[float, float]]) -> list[tuple[float, float]]:
@@ -364,8 +314,6 @@ def _construction(built: Built, u: float) -> dict[str, Any]:
         else:
             levels = built.bezier.de_casteljau(u)
         span, uu, algorithm = p, u, "de_casteljau"
-        curve: Any = built.bezier
-        cps = built.points
     else:
         if built.homogeneous is not None:
             net = built.homogeneous.de_boor(u)
@@ -374,8 +322,6 @@ def _construction(built: Built, u: float) -> dict[str, Any]:
             net = built.spline.de_boor(u)
             levels = net.levels
         span, uu, algorithm = net.span, net.u, "de_boor"
-        curve = built.spline if built.rational is None else built.rational
-        cps = built.spline.control_points
     functions = list(range(span - p, span + 1))
     active = list(dict.fromkeys(int(built.stored_to_point[s]) for s in functions))
     return {
@@ -388,7 +334,7 @@ def _construction(built: Built, u: float) -> dict[str, Any]:
         "point": np.asarray(levels[-1]).reshape(-1).tolist(),
         "active": active,
         "active_functions": functions,
-        "hull": _span_hull(curve, float(uu), np.asarray(levels[0]), cps).tolist(),
+        "hull": _span_hull(built, float(uu)).tolist(),
     }
 
 
@@ -450,10 +396,8 @@ def _segments(built: Built, breaks: Floats, per: int, n_u: int) -> list[dict[str
     if built.bezier is not None:
         cps = built.points.tolist()
         return [{"interval": [0.0, 1.0], "range": [0, n_u], "control_points": cps}]
-    if built.homogeneous is not None:
-        pieces = [_project(b.control_points) for b in built.homogeneous.to_beziers()]
-    else:
-        pieces = [b.control_points for b in built.spline.to_beziers()]
+    curve: BSpline | NURBS = built.rational if built.rational is not None else built.spline
+    pieces = [b.control_points for b in curve.to_beziers()]
     return [
         {
             "interval": [float(breaks[k]), float(breaks[k + 1])],
@@ -486,7 +430,6 @@ def curve_view(spec: CurveSpec) -> dict[str, Any]:
         "periodic": spline.periodic,
         "control_points": built.points.tolist(),
         "weights": None if built.weights is None else built.weights.tolist(),
-        "nurbs_available": nurbs_class() is not None,
         "curve": {"u": u.tolist(), "points": points.tolist()},
         "knots": {
             "values": spline.knots.tolist(),
@@ -671,12 +614,7 @@ def _curve_object(built: Built) -> Any:
 def save_document(spec: CurveSpec) -> dict[str, Any]:
     """The save-format document of ``spec`` (knotwork.io.to_dict) and a file name."""
     built = build(spec)
-    try:
-        document = to_dict(_curve_object(built))
-    except TypeError as exc:
-        raise WeightError(
-            f"the save format cannot hold this curve yet ({exc}); remove the weights to save"
-        ) from exc
+    document = to_dict(_curve_object(built))
     if spec.name:
         document["name"] = spec.name
     stem = re.sub(r"[^A-Za-z0-9_.-]+", "-", spec.name or "curve").strip("-.") or "curve"
@@ -696,23 +634,28 @@ def spec_from_curve(
     *,
     name: str | None = None,
     keep: CurveSpec | None = None,
-    weights: Floats | None = None,
+    bezier: bool = False,
 ) -> CurveSpec:
     """The studio spec of a knotwork curve: the knot type recognised where it is one of
-    the notes' uniform kinds, ``custom`` otherwise."""
-    if weights is None and hasattr(curve, "weights"):
-        weights = np.asarray(curve.weights, dtype=np.float64)
+    the notes' uniform kinds, ``custom`` otherwise; ``bezier``: a NURBS on a Bezier
+    curve's knots is the rational Bezier curve of its points."""
+    weights = np.asarray(curve.weights, dtype=np.float64) if isinstance(curve, NURBS) else None
     points = np.asarray(curve.control_points, dtype=np.float64)
     if points.ndim != 2 or points.shape[1] != 2:
         dim = 1 if points.ndim == 1 else points.shape[1]
-        raise ControlPointError(f"the studio draws plane curves (dim 2); this curve has dim {dim}")
+        raise ControlPointError(
+            f"the studio draws plane curves (dim 2); this curve has dim {dim}",
+            argument="control_points",
+            rule="dimension",
+            value=dim,
+        )
     rest: dict[str, Any] = {}
     if keep is not None:
         rest = {"t": keep.t, "samples": keep.samples, "name": keep.name}
     if name is not None:
         rest["name"] = name
     w = None if weights is None else weights.tolist()
-    if isinstance(curve, Bezier) or not hasattr(curve, "knots"):
+    if isinstance(curve, Bezier) or bezier:
         n = len(points)
         degree = min(n - 1, MAX_DEGREE)
         return CurveSpec(
@@ -768,30 +711,7 @@ def edit(op: str, spec: CurveSpec) -> CurveSpec:
         "elevate": lambda c: c.elevate(),
         "insert_knot": lambda c: (c.to_bspline() if isinstance(c, Bezier) else c).insert_knot(u),
     }
-    apply = ops[op]
-    if built.homogeneous is not None:
-        h = built.homogeneous
-        base: Any = Bezier(h.control_points) if built.bezier is not None else h
-        result = apply(base)
-        hp = np.asarray(result.control_points)
-        weights = hp[:, 2].copy()
-        projected = _project(hp)
-        if isinstance(result, Bezier):
-            curve: Any = Bezier(projected)
-        else:
-            curve = BSpline(result.knots, projected, result.degree, periodic=result.periodic)
-        return spec_from_curve(curve, keep=spec, weights=weights)
-    return spec_from_curve(apply(_curve_object(built)), keep=spec)
-
-
-def has_span_hull() -> bool:
-    """Whether this build's curves give the span's convex hull themselves."""
-    probe = build(DEFAULT_SPEC).spline
-    method = getattr(probe, "span_hull", None)
-    if not callable(method):
-        return False
-    try:
-        method(1.0)
-    except Exception:
-        return False
-    return True
+    result = ops[op](_curve_object(built))
+    # a rational Bezier curve elevated is still one (knotwork keeps it a NURBS)
+    still_bezier = built.bezier is not None and op == "elevate"
+    return spec_from_curve(result, keep=spec, bezier=still_bezier)

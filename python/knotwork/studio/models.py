@@ -81,7 +81,7 @@ class CurveSpec(BaseModel):
     weights: Optional[list[Finite]] = Field(
         default=None,
         max_length=MAX_POINTS,
-        description="NURBS weights, one per control point (needs knotwork.NURBS)",
+        description="NURBS weights, one per control point (a knotwork.NURBS)",
     )
     t: Finite = Field(
         default=0.5,
@@ -105,6 +105,10 @@ class ErrorResponse(BaseModel):
     error: str = Field(..., description="what is wrong, with the values")
     type: str = Field(..., description="e.g. KnotError, DegreeError, ValidationError")
     field: Optional[str] = Field(default=None, description="the request field at fault, if known")
+    rule: Optional[str] = Field(
+        default=None, description="knotwork's name of the rule broken, e.g. non_decreasing"
+    )
+    value: Any = Field(default=None, description="the offending value, where one is at fault")
     detail: Optional[list[dict[str, Any]]] = Field(default=None, description="validation details")
 
 
@@ -113,8 +117,6 @@ class Health(BaseModel):
 
     status: Literal["ok"]
     version: str
-    nurbs: bool = Field(..., description="whether knotwork.NURBS exists (weights enabled)")
-    geometry: bool = Field(..., description="whether curves have span_hull")
 
 
 class Polyline(BaseModel):
@@ -204,7 +206,6 @@ class CurveResponse(BaseModel):
     periodic: bool
     control_points: list[list[float]] = Field(..., description="as edited (closed: distinct)")
     weights: Optional[list[float]]
-    nurbs_available: bool
     curve: Polyline
     knots: KnotInfo
     segments: list[Segment]

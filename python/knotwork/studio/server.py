@@ -18,6 +18,7 @@ endpoint annotations at run time.
 """
 
 import json
+import math
 import os
 import re
 import socket
@@ -85,9 +86,37 @@ _SECURITY_HEADERS = [
 
 
 def _error_body(
-    message: str, kind: str, field: Optional[str] = None, detail: Optional[list[Any]] = None
+    message: str,
+    kind: str,
+    field: Optional[str] = None,
+    detail: Optional[list[Any]] = None,
+    rule: Optional[str] = None,
+    value: Any = None,
 ) -> dict[str, Any]:
-    return {"error": message, "type": kind, "field": field, "detail": detail}
+    return {
+        "error": message,
+        "type": kind,
+        "field": field,
+        "rule": rule,
+        "value": value,
+        "detail": detail,
+    }
+
+
+def _json_value(value: Any) -> Any:
+    """An error's ``value`` as JSON: numbers and strings as they are, tuples as lists,
+    non-finite floats and anything else as its text."""
+    if isinstance(value, (bool, int, str)) or value is None:
+        return value
+    if isinstance(value, float):
+        return value if math.isfinite(value) else repr(value)
+    if isinstance(value, (tuple, list)) and len(value) <= 16:
+        return [_json_value(v) for v in value]
+    try:
+        number = float(value)
+    except (TypeError, ValueError, OverflowError):
+        return repr(value)[:200]
+    return number if math.isfinite(number) else repr(number)
 
 
 async def _send_json(send: Send, status: int, body: dict[str, Any]) -> None:
@@ -275,9 +304,16 @@ def _jsonable(errors: Sequence[Any]) -> list[dict[str, Any]]:
 
 
 def _curve_error(exc: CurveError) -> JSONResponse:
-    return JSONResponse(
-        _error_body(str(exc), type(exc).__name__, api.error_field(exc)), status_code=422
+    """knotwork's error as a 422: its message, class, rule and value, and the request
+    field its argument names."""
+    body = _error_body(
+        str(exc),
+        type(exc).__name__,
+        api.error_field(exc),
+        rule=exc.rule,
+        value=_json_value(exc.value),
     )
+    return JSONResponse(body, status_code=422)
 
 
 def _json(body: dict[str, Any], spec: CurveSpec, server_ms: Optional[float] = None) -> JSONResponse:
@@ -357,12 +393,7 @@ def create_app(
     @app.get("/api/health", response_model=Health, tags=["studio"])
     def health() -> dict[str, Any]:
         """Whether the server runs, and which optional parts of knotwork it found."""
-        return {
-            "status": "ok",
-            "version": __version__,
-            "nurbs": api.nurbs_class() is not None,
-            "geometry": api.has_span_hull(),
-        }
+        return {"status": "ok", "version": __version__}
 
     @app.get("/api/initial", response_model=InitialResponse, tags=["studio"])
     def initial_curve() -> dict[str, Any]:
@@ -394,9 +425,9 @@ def create_app(
         return _json(api.save_document(spec), spec)
 
     @app.post("/api/load", response_model=CurveSpec, responses=_ERRORS, tags=["files"])
-    def load_curve(request: LoadRequest) -> dict[str, Any]:
+    def load_curve(request: LoadRequest) -> Response:
         """The studio's spec of a saved curve (the text of a knotwork JSON file)."""
-        return api.load_text(request.text).model_dump()
+        return JSONResponse(api.load_text(request.text).model_dump())
 
     @app.post("/api/edit", response_model=CurveSpec, responses=_ERRORS, tags=["curve"])
     def edit(request: EditRequest) -> Response:

@@ -471,8 +471,7 @@
       if (document.activeElement !== $("px")) $("px").value = fmt(m.control_points[i][0]);
       if (document.activeElement !== $("py")) $("py").value = fmt(m.control_points[i][1]);
       if (!keep("weights") && document.activeElement !== $("pw")) $("pw").value = m.weights ? fmt(m.weights[i]) : "1";
-      $("pw").disabled = !r.nurbs_available;
-      $("weight-note").textContent = r.nurbs_available ? "weights make the curve a NURBS (knotwork.NURBS)" : "weights are disabled: this build of knotwork has no knotwork.NURBS yet";
+      $("weight-note").textContent = "weights make the curve a NURBS (knotwork.NURBS)";
       $("influence-info").textContent = r.influence ? `moving p${i} changes the curve on ${r.influence.intervals.map(([lo, hi]) => `[${fmt(lo)}, ${fmt(hi)})`).join(" ∪ ")}` : "";
       $("delete-point").disabled = n <= 1;
     }
