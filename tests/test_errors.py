@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 
 import knotwork as kw
+import knotwork.fit as kw_fit
 from knotwork import (
     ControlPointError,
     CurveError,
@@ -580,3 +581,226 @@ def test_de_casteljau_outside_0_1_is_a_domain_error(u: float) -> None:
 def test_multiplicity_of_non_finite_u_is_a_parameter_error(u: float) -> None:
     with pytest.raises(ParameterError, match=r"^u must be finite"):
         KV.multiplicity(u)
+
+
+# --- Issue 10: bad input that reached Rust panics, aborts, hangs or untyped errors ---
+# Each case names the defect it pins. The limits are the core's stated ones
+# (knotwork._core.MAX_VALUES, MAX_DEGREE): a request above them fails at once.
+MAXV, MAXD, USIZE = kw._core.MAX_VALUES, kw._core.MAX_DEGREE, 2**64 - 1
+NURBS5 = kw.NURBS.from_bspline(CURVE)
+DATA = np.column_stack([np.linspace(0, 1, 20), np.sin(np.linspace(0, 3, 20))])
+
+
+def _too_large(argument: str, value: int, what: str, needed: int | None, limit: int) -> str:
+    would = f"more than {USIZE}" if needed is None else str(needed)
+    return (
+        rf"^{argument} = {value} is too large: {what} would be {would}, above the limit of "
+        rf"{limit}$"
+    )
+
+
+def _times(value: int, degree: int) -> str:
+    return _too_large("times", value, "the degree", degree + value, MAXD)
+
+
+def _at_most(argument: str, limit: int, value: int) -> str:
+    return rf"^{argument} must be at most {limit}, got {value}$"
+
+
+def _flag(argument: str) -> str:
+    return rf"^{argument} must be True or False, got 'no'$"
+
+
+# (call, class, .argument, .rule, .value, message)
+# fmt: off
+DEFECTS = [
+    # Rust panics ("PyObject pointer is null", "index out of bounds", "capacity overflow").
+    pytest.param(lambda: kw.basis_derivatives(K9, 3, 0.5, 10**12), ParameterError, "order",
+                 "size_limit", 10**12,
+                 _too_large("order", 10**12, "the number of values", (10**12 + 1) * 5, MAXV),
+                 id="panic-basis-derivatives-order-1e12"),
+    pytest.param(lambda: CURVE.derivatives(0.5, 10**12), ParameterError, "order", "size_limit",
+                 10**12,
+                 _too_large("order", 10**12, "the number of values", (10**12 + 1) * 2, MAXV),
+                 id="panic-derivatives-order-1e12"),
+    pytest.param(lambda: CURVE.derivatives(0.5, USIZE), ParameterError, "order", "size_limit",
+                 USIZE, _too_large("order", USIZE, "the number of values", None, MAXV),
+                 id="panic-derivatives-order-2-64"),
+    pytest.param(lambda: kw.basis_derivatives(K9, 3, [0.5, 1.0], USIZE), ParameterError, "order",
+                 "size_limit", USIZE,
+                 _too_large("order", USIZE, "the number of values", None, MAXV),
+                 id="panic-basis-derivatives-order-2-64"),
+    pytest.param(lambda: kw.basis_sparse(K9, 2**63, [0.5]), DegreeError, "degree", "size_limit",
+                 2**63, _at_most("degree", MAXD, 2**63), id="panic-basis-sparse-degree-2-63"),
+    pytest.param(lambda: CURVE.sample_equal_length(USIZE), ParameterError, "n", "size_limit",
+                 USIZE, _too_large("n", USIZE, "the number of parameters", None, MAXV),
+                 id="panic-sample-equal-length-2-64"),
+    # Interpreter crashes (aborts on allocation).
+    pytest.param(lambda: kw.KnotVector.clamped(10**12, 3), ParameterError, "n_control",
+                 "size_limit", 10**12,
+                 _too_large("n_control", 10**12, "the number of knots", 10**12 + 4, MAXV),
+                 id="abort-knotvector-clamped-1e12"),
+    pytest.param(lambda: kw.KnotVector.unclamped(10**12, 3), ParameterError, "n_control",
+                 "size_limit", 10**12,
+                 _too_large("n_control", 10**12, "the number of knots", 10**12 + 4, MAXV),
+                 id="abort-knotvector-unclamped-1e12"),
+    pytest.param(lambda: kw.KnotVector.closed(10**12, 3), ParameterError, "n_control",
+                 "size_limit", 10**12,
+                 _too_large("n_control", 10**12, "the number of knots", 10**12 + 7, MAXV),
+                 id="abort-knotvector-closed-1e12"),
+    pytest.param(lambda: kw.basis_sparse([0, 0, 1, 1], 10**10, [0.5]), DegreeError, "degree",
+                 "size_limit", 10**10, _at_most("degree", MAXD, 10**10),
+                 id="abort-basis-sparse-degree-1e10"),
+    pytest.param(lambda: kw.basis_sparse(K9, 3, [0.5], order=10**10), ParameterError, "order",
+                 "size_limit", 10**10,
+                 _too_large("order", 10**10, "the number of values", (10**10 + 1) * 4, MAXV),
+                 id="abort-basis-sparse-order-1e10"),
+    # A cubic with two coordinates: a banded system of n (2p + 2 + dim) = 10 n values.
+    pytest.param(lambda: kw_fit.smooth(DATA, n_control=10**9), ParameterError, "n_control",
+                 "size_limit", 10**9,
+                 _too_large("n_control", 10**9, "the number of values", 10 * 10**9, MAXV),
+                 id="abort-smooth-n-control-1e9"),
+    pytest.param(lambda: CURVE.sample_equal_length(10**12), ParameterError, "n", "size_limit",
+                 10**12, _too_large("n", 10**12, "the number of parameters", 10**12, MAXV),
+                 id="abort-sample-equal-length-1e12"),
+    # Hangs: degree elevation by 1e5 and 1e9 on every class, a Bezier of degree 1e6.
+    pytest.param(lambda: CURVE.elevate(10**5), DegreeError, "times", "size_limit", 10**5,
+                 _times(10**5, 3), id="hang-bspline-elevate-1e5"),
+    pytest.param(lambda: CURVE.elevate(10**9), DegreeError, "times", "size_limit", 10**9,
+                 _times(10**9, 3), id="hang-bspline-elevate-1e9"),
+    pytest.param(lambda: CLOSED.elevate(10**9), DegreeError, "times", "size_limit", 10**9,
+                 _times(10**9, 3), id="hang-closed-elevate-1e9"),
+    pytest.param(lambda: BEZ.elevate(10**5), DegreeError, "times", "size_limit", 10**5,
+                 _times(10**5, 4), id="hang-bezier-elevate-1e5"),
+    pytest.param(lambda: BEZ.elevate(10**9), DegreeError, "times", "size_limit", 10**9,
+                 _times(10**9, 4), id="hang-bezier-elevate-1e9"),
+    pytest.param(lambda: NURBS5.elevate(10**5), DegreeError, "times", "size_limit", 10**5,
+                 _times(10**5, 3), id="hang-nurbs-elevate-1e5"),
+    pytest.param(lambda: NURBS5.elevate(10**9), DegreeError, "times", "size_limit", 10**9,
+                 _times(10**9, 3), id="hang-nurbs-elevate-1e9"),
+    pytest.param(lambda: kw.Bezier(np.zeros((10**6 + 1, 1))), DegreeError, "control_points",
+                 "size_limit", 10**6 + 1,
+                 _too_large("control_points", 10**6 + 1, "the degree", 10**6, MAXD),
+                 id="hang-bezier-degree-1e6"),
+    pytest.param(lambda: CURVE.insert_knot(1.0, USIZE), KnotError, "times", "multiplicity", USIZE,
+                 r"^times must keep the multiplicity of u = 1 at most degree = 3: it is 1, so at "
+                 rf"most 2 more insertion\(s\), got times = {USIZE}$", id="hang-insert-knot-2-64"),
+    # The n-th derivative of a rational curve is not zero: all orders up to 1e9 cannot fit.
+    pytest.param(lambda: NURBS5(0.5, nu=10**9), ParameterError, "order", "size_limit", 10**9,
+                 _too_large("order", 10**9, "the number of values", (10**9 + 1) * 2, MAXV),
+                 id="abort-nurbs-nu-1e9"),
+    # OverflowError for integers above 2**64 (degree, times, n_control).
+    pytest.param(lambda: kw.BSpline.clamped(P5, 2**70), DegreeError, "degree", "size_limit",
+                 2**70, _at_most("degree", MAXD, 2**70), id="overflow-degree-2-70"),
+    pytest.param(lambda: CURVE.elevate(2**70), ParameterError, "times", "size_limit", 2**70,
+                 _at_most("times", USIZE, 2**70), id="overflow-elevate-times-2-70"),
+    pytest.param(lambda: CURVE.insert_knot(1.0, 2**64), ParameterError, "times", "size_limit",
+                 2**64, _at_most("times", USIZE, 2**64), id="overflow-insert-times-2-64"),
+    pytest.param(lambda: kw.KnotVector.clamped(2**64, 3), ParameterError, "n_control",
+                 "size_limit", 2**64, _at_most("n_control", USIZE, 2**64),
+                 id="overflow-knotvector-n-control-2-64"),
+    pytest.param(lambda: kw_fit.smooth(DATA, n_control=2**70), ParameterError, "n_control",
+                 "size_limit", 2**70, _at_most("n_control", USIZE, 2**70),
+                 id="overflow-smooth-n-control-2-70"),
+    # Silent repairs: a truthy string is not True, a float or a string is not a count.
+    pytest.param(lambda: kw.BSpline(CLOSED.knots, CLOSED.control_points, 3, periodic="no"),
+                 ParameterError, "periodic", "bool", "no", _flag("periodic"),
+                 id="repair-periodic-no"),
+    pytest.param(lambda: kw_fit.interpolate(P5, 3, closed="no"), ParameterError, "closed", "bool",
+                 "no", _flag("closed"), id="repair-closed-no"),
+    pytest.param(lambda: CURVE(2.5, extrapolate="no"), ParameterError, "extrapolate", "bool",
+                 "no", _flag("extrapolate"), id="repair-extrapolate-no"),
+    pytest.param(lambda: BEZ([0.5, 1.5], extrapolate="no"), ParameterError, "extrapolate", "bool",
+                 "no", _flag("extrapolate"), id="repair-bezier-extrapolate-no"),
+    pytest.param(lambda: NURBS5.derivatives(0.5, 1, extrapolate="no"), ParameterError,
+                 "extrapolate", "bool", "no", _flag("extrapolate"),
+                 id="repair-nurbs-derivatives-extrapolate-no"),
+    pytest.param(lambda: kw.check(CURVE, samples_per_span="5"), ParameterError,
+                 "samples_per_span", "non_negative_integer", "5",
+                 _nonneg("samples_per_span", "'5'"), id="repair-check-samples-string"),
+    pytest.param(lambda: kw.check(CURVE, samples_per_span=2.7), ParameterError,
+                 "samples_per_span", "non_negative_integer", 2.7,
+                 _nonneg("samples_per_span", r"2\.7"), id="repair-check-samples-float"),
+    # One rule, one class: new knots are knots whether NaN or unsorted (issue 11).
+    pytest.param(lambda: CURVE.refine([0.5, NAN]), KnotError, "new_knots", "finite", NAN,
+                 r"^new_knots must be finite: new_knots\[1\] = NaN$",
+                 id="refine-nan-is-a-knot-error"),
+    pytest.param(lambda: CURVE.refine([1.5, 0.5]), KnotError, "new_knots", "non_decreasing", 0.5,
+                 r"^new_knots must be non-decreasing: new_knots\[1\] = 0\.5 < "
+                 r"new_knots\[0\] = 1\.5$",
+                 id="refine-unsorted-is-a-knot-error"),
+]
+# fmt: on
+
+
+@pytest.mark.parametrize(("call", "error", "argument", "rule", "value", "message"), DEFECTS)
+def test_issue_10_bad_sizes_and_flags_fail_at_once_with_their_attributes(
+    call: Callable[[], Any],
+    error: type[CurveError],
+    argument: str,
+    rule: str,
+    value: Any,
+    message: str,
+) -> None:
+    with pytest.raises(error) as info:
+        call()
+    assert type(info.value) is error
+    text = str(info.value)
+    assert re.search(message, text), f"{text!r} does not match {message!r}"
+    assert (info.value.argument, info.value.rule) == (argument, rule)
+    got = info.value.value
+    assert got == value or (got != got and value != value), f"value {got!r} != {value!r}"
+    _assert_unchanged()
+
+
+def test_derivatives_above_the_degree_are_the_zero_curve_at_once() -> None:
+    # Past degree + 1 differentiations a polynomial curve is zero (no loop per order:
+    # derivative(10**12) and curve(u, nu=10**9) hung before).
+    for curve in (CURVE, BEZ, CLOSED):
+        zero = curve.derivative(curve.degree + 1)
+        assert curve.derivative(10**12) == zero
+        assert curve.derivative(USIZE) == zero
+        np.testing.assert_array_equal(zero.control_points, 0.0)
+        np.testing.assert_array_equal(curve(U / 2, nu=10**9), np.zeros((len(U), 2)))
+    _assert_unchanged()
+
+
+def test_the_attributes_survive_pickling() -> None:
+    import pickle
+
+    with pytest.raises(KnotError) as info:
+        kw.KnotVector([0, 0.1, 0.2, 0.5, 0.3])
+    copy = pickle.loads(pickle.dumps(info.value))
+    assert type(copy) is KnotError
+    assert (copy.argument, copy.rule, copy.value) == ("knots", "non_decreasing", 0.3)
+    assert str(copy) == str(info.value)
+
+
+def test_the_calls_that_hung_or_aborted_answer_in_a_child_process() -> None:
+    # The same calls as above in a fresh interpreter with a time limit, so that an abort
+    # or a hang (which cannot be interrupted inside Rust) fails this test instead of
+    # killing or stalling the test run.
+    import subprocess
+    import sys
+
+    script = "\n".join(
+        [
+            "import numpy as np, knotwork as kw",
+            "b = kw.BSpline.clamped([[0, 0], [1, 2], [2, 2], [3, 0], [4, 1]], 3)",
+            "calls = [lambda: b.elevate(10**9), lambda: b.derivative(10**12),",
+            "    lambda: b(0.5, nu=10**9), lambda: b.insert_knot(1.0, 2**64 - 1),",
+            "    lambda: kw.Bezier(np.zeros((10**6 + 1, 1))),",
+            "    lambda: b.sample_equal_length(10**12),",
+            "    lambda: kw.KnotVector.clamped(10**12, 3), lambda: b.derivatives(0.5, 10**12)]",
+            "for call in calls:",
+            "    try:",
+            "        call()",
+            "    except kw.CurveError:",
+            "        pass",
+            "print('done')",
+        ]
+    )
+    run = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, timeout=120, check=False
+    )
+    assert (run.returncode, run.stdout.strip()) == (0, "done"), run.stderr[-2000:]

@@ -8,7 +8,7 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._arrays import Floats, as_count, as_params
+from ._arrays import Floats, as_count, as_flag, as_params
 from .errors import ShapeError
 
 # From this many parameters a result is allocated uninitialised (``np.empty``) and filled
@@ -70,11 +70,13 @@ def points(
     dim = int(core.dim)
     if out is None:
         if len(flat) < FILL_EMPTY_FROM:
-            return shape_result(core.evaluate(flat, bool(extrapolate)), shape, scalar)
+            return shape_result(
+                core.evaluate(flat, as_flag(extrapolate, "extrapolate")), shape, scalar
+            )
         out = np.empty(shape if scalar else (*shape, dim))
     else:
         check_out(out, shape if scalar else (*shape, dim))
-    core.evaluate_into(flat, out.reshape(len(flat), dim), bool(extrapolate))
+    core.evaluate_into(flat, out.reshape(len(flat), dim), as_flag(extrapolate, "extrapolate"))
     return out
 
 
@@ -93,9 +95,13 @@ def derivatives(
     dims = shape if scalar else (*shape, dim)
     if out is None:
         if len(flat) < FILL_EMPTY_FROM:
-            return core.derivatives(flat, k, bool(extrapolate)).reshape((k + 1, *dims))
+            return core.derivatives(flat, k, as_flag(extrapolate, "extrapolate")).reshape(
+                (k + 1, *dims)
+            )
         out = np.empty((k + 1, *dims))
     else:
         check_out(out, (k + 1, *dims))
-    core.derivatives_into(flat, k, out.reshape(k + 1, len(flat), dim), bool(extrapolate))
+    core.derivatives_into(
+        flat, k, out.reshape(k + 1, len(flat), dim), as_flag(extrapolate, "extrapolate")
+    )
     return out

@@ -15,7 +15,7 @@ mod geometry;
 mod nurbs;
 mod ops;
 
-use convert::{array1, array2, array3, computed, core_err, points, Floats};
+use convert::{array1, array2, array3, computed, core_err, orders_shape, points, Floats};
 use knotwork::{basis, BSpline, Bezier, KnotVector};
 use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
@@ -99,7 +99,7 @@ impl PyKnotVector {
         let us = u.floats("u")?;
         let n = self.inner.n_basis(degree).map_err(|e| core_err(py, e))?;
         let kv = &self.inner;
-        computed(py, [order + 1, us.len(), n], |out| {
+        computed(py, orders_shape(py, order, us.len(), n)?, |out| {
             basis::dense_derivatives_into(kv, degree, us, order, out)
         })
     }
@@ -114,15 +114,15 @@ impl PyKnotVector {
         order: usize,
     ) -> PyResult<(Bound<'py, PyArray1<usize>>, Bound<'py, PyArray3<f64>>)> {
         let us = u.floats("u")?;
+        // The degree first (it bounds the row length), then the result's size.
+        self.inner.n_basis(degree).map_err(|e| core_err(py, e))?;
+        let shape = orders_shape(py, order, us.len(), degree + 1)?;
         let mut first = vec![0usize; us.len()];
-        let mut values = vec![0.0; (order + 1) * us.len() * (degree + 1)];
+        let mut values = vec![0.0; shape.iter().product()];
         let kv = &self.inner;
         py.detach(|| basis::sparse_into(kv, degree, us, order, &mut first, &mut values))
             .map_err(|e| core_err(py, e))?;
-        Ok((
-            PyArray1::from_vec(py, first),
-            array3(py, values, [order + 1, us.len(), degree + 1])?,
-        ))
+        Ok((PyArray1::from_vec(py, first), array3(py, values, shape)?))
     }
 
     /// `N_{index,degree}(u)` for every `u` (A2.4).
@@ -278,7 +278,7 @@ impl PyBSpline {
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let us = u.floats("u")?;
         let c = &self.inner;
-        computed(py, [order + 1, us.len(), c.dim()], |out| {
+        computed(py, orders_shape(py, order, us.len(), c.dim())?, |out| {
             c.derivatives_into(us, order, out, extrapolate)
         })
     }

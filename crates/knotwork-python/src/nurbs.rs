@@ -280,9 +280,11 @@ impl PyNurbs {
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let us = u.floats("u")?;
         let c = &self.inner;
-        computed(py, [order + 1, us.len(), c.dim()], |out| {
-            c.derivatives_into(us, order, out, extrapolate)
-        })
+        computed(
+            py,
+            crate::convert::orders_shape(py, order, us.len(), c.dim())?,
+            |out| c.derivatives_into(us, order, out, extrapolate),
+        )
     }
 
     fn insert_knot(&self, py: Python<'_>, u: f64, times: usize) -> PyResult<Self> {

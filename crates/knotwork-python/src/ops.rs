@@ -116,10 +116,11 @@ impl PyBSpline {
 
 #[pymethods]
 impl PyBezier {
-    fn elevate(&self, times: usize) -> Self {
-        PyBezier {
-            inner: self.inner.elevate(times),
-        }
+    fn elevate(&self, py: Python<'_>, times: usize) -> PyResult<Self> {
+        self.inner
+            .elevate(times)
+            .map(|inner| PyBezier { inner })
+            .map_err(|e| core_err(py, e))
     }
 
     fn reduce(&self, py: Python<'_>, tol: f64) -> PyResult<(Self, f64)> {

@@ -155,9 +155,9 @@ pub enum Error {
         argument: &'static str,
         /// The value given (saturated at `usize::MAX`).
         value: usize,
-        /// What the value would make the library build, e.g. `"knots"`.
+        /// What the value sets, e.g. `"the number of knots"`, `"the degree"`.
         what: &'static str,
-        /// How many of `what` it would take (saturated at `usize::MAX`).
+        /// What `what` would be (`usize::MAX`: more than can be counted).
         needed: usize,
         /// The limit.
         limit: usize,
@@ -292,6 +292,17 @@ pub enum Error {
         /// The class of the argument.
         kind: ErrorKind,
     },
+    /// A knot insertion that would raise a knot's multiplicity above the degree.
+    TooManyInsertions {
+        /// The knot.
+        u: f64,
+        /// The degree (the highest multiplicity an inserted knot may reach).
+        degree: usize,
+        /// The multiplicity of `u` now.
+        multiplicity: usize,
+        /// The insertions asked for.
+        times: usize,
+    },
     /// Any other violated rule: `argument` must satisfy `rule`.
     Invalid {
         /// The argument's name.
@@ -340,7 +351,8 @@ impl Error {
             | Error::EmptyDomain { .. }
             | Error::PointsDoNotWrap { .. }
             | Error::KnotsDoNotWrap { .. }
-            | Error::WeightsDoNotWrap { .. } => ErrorKind::Knot,
+            | Error::WeightsDoNotWrap { .. }
+            | Error::TooManyInsertions { .. } => ErrorKind::Knot,
             Error::WeightCount { .. }
             | Error::WeightNotPositive { .. }
             | Error::WeightsUnequal { .. } => ErrorKind::Weight,
@@ -376,6 +388,7 @@ impl Error {
             | Error::WeightNotPositive { .. }
             | Error::WeightsUnequal { .. } => "weights",
             Error::InvalidDomain { .. } => "domain",
+            Error::TooManyInsertions { .. } => "times",
             Error::EmptyControlPoints | Error::ZeroDimension | Error::PointsDoNotWrap { .. } => {
                 "control_points"
             }
@@ -409,6 +422,7 @@ impl Error {
             Error::WeightNotPositive { .. } => "positive",
             Error::WeightsUnequal { .. } => "all_equal",
             Error::InvalidDomain { .. } => "finite_increasing_pair",
+            Error::TooManyInsertions { .. } => "multiplicity",
             Error::Invalid { .. } => "invalid",
         }
     }
@@ -439,6 +453,7 @@ impl Error {
                 Value::Float(*value)
             }
             Error::InvalidDomain { start, end } => Value::Pair(*start, *end),
+            Error::TooManyInsertions { times, .. } => Value::Count(*times),
             Error::Invalid { .. } => Value::None,
         }
     }
@@ -533,11 +548,11 @@ impl fmt::Display for Error {
                 limit,
                 ..
             } => {
-                write!(f, "{argument} = {value} is too large: ")?;
+                write!(f, "{argument} = {value} is too large: {what} would be ")?;
                 if *needed == usize::MAX {
-                    write!(f, "it needs more {what} than can be counted")?;
+                    write!(f, "more than {}", usize::MAX)?;
                 } else {
-                    write!(f, "it needs {needed} {what}")?;
+                    write!(f, "{needed}")?;
                 }
                 write!(f, ", above the limit of {limit}")
             }
@@ -651,6 +666,17 @@ impl fmt::Display for Error {
             } => write!(
                 f,
                 "{argument} must have dimension at least {min} {purpose}, got dimension {got}"
+            ),
+            Error::TooManyInsertions {
+                u,
+                degree,
+                multiplicity,
+                times,
+            } => write!(
+                f,
+                "times must keep the multiplicity of u = {u} at most degree = {degree}: it is \
+                 {multiplicity}, so at most {} more insertion(s), got times = {times}",
+                degree.saturating_sub(*multiplicity)
             ),
             Error::Invalid { argument, rule, .. } => write!(f, "{argument} {rule}"),
         }

@@ -40,7 +40,7 @@ impl KnotVector {
     ///
     /// `clamped(5, 3)` is `0,0,0,0,1,2,2,2,2`; `clamped(4, 1)` is `0,0,1,2,3,3`.
     pub fn clamped(n_control: usize, degree: usize) -> Result<Self> {
-        let len = knot_count(n_control, degree)?;
+        let len = knot_count(n_control, degree, 0)?;
         let last = (n_control - degree) as f64;
         let values = (0..len)
             .map(|i| {
@@ -60,7 +60,7 @@ impl KnotVector {
     /// The notes' periodic ("non-open") uniform knots `0, 1, ..., n_control + degree`.
     /// The notes write `u_i = i - k`; any shift gives the same curve.
     pub fn unclamped(n_control: usize, degree: usize) -> Result<Self> {
-        let len = knot_count(n_control, degree)?;
+        let len = knot_count(n_control, degree, 0)?;
         KnotVector::new((0..len).map(|i| i as f64).collect())
     }
 
@@ -68,7 +68,7 @@ impl KnotVector {
     /// the integers `-degree ..= n_points + degree`, so that the domain is
     /// `[0, n_points]` (see [`crate::BSpline::closed`]).
     pub fn closed(n_points: usize, degree: usize) -> Result<Self> {
-        let len = knot_count(n_points, degree)? + degree;
+        let len = knot_count(n_points, degree, degree)?;
         let p = degree as f64;
         KnotVector::new((0..len).map(|i| i as f64 - p).collect())
     }
@@ -225,18 +225,12 @@ impl KnotVector {
 pub(crate) use validate::degree as check_degree;
 pub(crate) use validate::in_domain as check_in;
 
-/// The knot count `n_control + degree + 1` of a curve that is to be built, checked:
-/// the degree fits the points and the knots fit in memory.
-fn knot_count(n_control: usize, degree: usize) -> Result<usize> {
+/// The knot count `n_control + degree + 1 + extra` of a curve that is to be built,
+/// checked: the degree fits the points and the knots fit in memory.
+fn knot_count(n_control: usize, degree: usize, extra: usize) -> Result<usize> {
     validate::degree(degree, n_control)?;
-    // A closed curve adds `degree` more knots: leave room for them.
-    validate::sum(
-        "n_control",
-        n_control,
-        "knots",
-        &[n_control, degree, degree, 1],
-    )?;
-    Ok(n_control + degree + 1)
+    let terms = [n_control, degree, 1, extra];
+    validate::sum("n_control", n_control, "the number of knots", &terms)
 }
 
 /// Binary search for the span of `u` among candidate spans `lo ..= hi`

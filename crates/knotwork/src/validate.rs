@@ -62,20 +62,20 @@ pub fn sorted(argument: &'static str, kind: ErrorKind, values: &[f64], strict: b
 
 /// `degree + 1 <= n_control` (the notes' `k <= n + 1`) and `degree <= MAX_DEGREE`.
 pub fn degree(degree: usize, n_control: usize) -> Result<()> {
-    max_degree("degree", degree)?;
+    max_degree("degree", degree, degree)?;
     if n_control < degree + 1 {
         return Err(Error::DegreeTooHigh { degree, n_control });
     }
     Ok(())
 }
 
-/// `degree <= MAX_DEGREE` for the degree that an operation would produce.
-pub fn max_degree(argument: &'static str, degree: usize) -> Result<()> {
+/// `degree <= MAX_DEGREE` for the degree that `argument = value` would produce.
+pub fn max_degree(argument: &'static str, value: usize, degree: usize) -> Result<()> {
     if degree > MAX_DEGREE {
         return Err(Error::TooLarge {
             argument,
-            value: degree,
-            what: "degrees",
+            value,
+            what: "the degree",
             needed: degree,
             limit: MAX_DEGREE,
             kind: ErrorKind::Degree,
@@ -224,14 +224,17 @@ mod tests {
 
     #[test]
     fn sizes_are_checked_without_wrapping() {
-        assert_eq!(values_for("n", 3, "values", &[3, 4]).unwrap(), 12);
-        let e = values_for("n", usize::MAX, "values", &[usize::MAX, 2]).unwrap_err();
+        assert_eq!(
+            values_for("n", 3, "the number of values", &[3, 4]).unwrap(),
+            12
+        );
+        let e = values_for("n", usize::MAX, "the number of values", &[usize::MAX, 2]).unwrap_err();
         assert_eq!(e.rule(), "size_limit");
         assert!(e
             .to_string()
             .starts_with(&format!("n = {} is too large", usize::MAX)));
-        assert!(sum("n", 1, "knots", &[usize::MAX, 1]).is_err());
-        assert!(zeros("n", MAX_VALUES + 1, "values", MAX_VALUES + 1).is_err());
+        assert!(sum("n", 1, "the number of knots", &[usize::MAX, 1]).is_err());
+        assert!(zeros("n", MAX_VALUES + 1, "the number of values", MAX_VALUES + 1).is_err());
     }
 
     #[test]

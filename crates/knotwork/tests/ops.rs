@@ -184,7 +184,7 @@ fn split_and_subcurve() {
 #[test]
 fn bezier_elevation_and_reduction() {
     let b = Bezier::new(vec![0., 0., 1., 2., 3., 2., 4., 0.], 2).unwrap();
-    let e = b.elevate(3);
+    let e = b.elevate(3).unwrap();
     assert_eq!(e.degree(), 6);
     for k in 0..=20 {
         let t = k as f64 / 20.0;

@@ -8,7 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _core
-from .._arrays import Floats, as_affine, as_count, as_points, as_scalar
+from .._arrays import Floats, as_affine, as_count, as_flag, as_points, as_scalar
 from .._evaluation import check_out
 from . import fitting
 from .base import Curve
@@ -106,7 +106,7 @@ class Bezier(Curve):
         >>> [level.tolist() for level in levels]
         [[[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]], [[0.25, 0.5], [1.5, 1.5]], [[0.5625, 0.75]]]
         """
-        levels = self._core.de_casteljau(as_scalar(u, "u"), bool(extrapolate))
+        levels = self._core.de_casteljau(as_scalar(u, "u"), as_flag(extrapolate, "extrapolate"))
         return [np.asarray(level) for level in levels]
 
     def split(self, u: float) -> tuple[Bezier, Bezier]:

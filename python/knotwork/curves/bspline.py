@@ -13,7 +13,16 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _core
-from .._arrays import Floats, as_count, as_degree, as_domain, as_params, as_points, as_scalar
+from .._arrays import (
+    Floats,
+    as_count,
+    as_degree,
+    as_domain,
+    as_flag,
+    as_params,
+    as_points,
+    as_scalar,
+)
 from .._core import BSplineCore as _BSplineCore
 from ..errors import ControlPointError
 from ..knots import KnotsLike, KnotVector
@@ -76,7 +85,7 @@ class BSpline(SplineToolbox):
     ) -> None:
         kv = knots if isinstance(knots, KnotVector) else KnotVector(knots)
         points, scalar = as_points(control_points)
-        core = _core.BSplineCore(kv._core, points, as_degree(degree), bool(periodic))
+        core = _core.BSplineCore(kv._core, points, as_degree(degree), as_flag(periodic, "periodic"))
         self._init(core, scalar)
 
     def _state(self) -> dict[str, Any]:

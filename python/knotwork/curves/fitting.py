@@ -25,7 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _core
-from .._arrays import Floats, as_count, as_degree, as_finite_scalar, as_float_array
+from .._arrays import Floats, as_count, as_degree, as_finite_scalar, as_flag, as_float_array
 from ..errors import DegreeError, ParameterError, ShapeError
 from .base import Curve
 
@@ -184,7 +184,7 @@ def parameters(
     method, u = _parametrization(parametrization)
     if u is not None:
         raise ParameterError('parametrization must be "chord", "centripetal" or "uniform" here')
-    return _core.fit_parameters(q, method, bool(closed))
+    return _core.fit_parameters(q, method, as_flag(closed, "closed"))
 
 
 def interpolate(
@@ -285,7 +285,7 @@ def interpolate(
         end = [(order, np.zeros(dim))]
     elif end_derivatives is not None:
         start, end = _end_conditions(end_derivatives, dim, scalar)
-    core = _core.fit_interpolate(q, p, method, u, kind, t, start, end, bool(closed))
+    core = _core.fit_interpolate(q, p, method, u, kind, t, start, end, as_flag(closed, "closed"))
     return _bspline(core, scalar)
 
 
@@ -385,7 +385,7 @@ def fit(
         method,
         u,
         _weights(weights),
-        bool(fix_ends),
+        as_flag(fix_ends, "fix_ends"),
         start,
         end,
         t,
@@ -590,5 +590,7 @@ def fit_bezier(
     """
     q, scalar = _data(points)
     method, u = _parametrization(parametrization)
-    core = _core.fit_bezier(q, as_degree(degree), method, u, _weights(weights), bool(fix_ends))
+    core = _core.fit_bezier(
+        q, as_degree(degree), method, u, _weights(weights), as_flag(fix_ends, "fix_ends")
+    )
     return cast("Bezier", Curve._wrap_as("Bezier", core, scalar))

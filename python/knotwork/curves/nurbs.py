@@ -16,7 +16,16 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _core
-from .._arrays import Floats, as_degree, as_float_array, as_params, as_points, as_scalar, frozen
+from .._arrays import (
+    Floats,
+    as_degree,
+    as_flag,
+    as_float_array,
+    as_params,
+    as_points,
+    as_scalar,
+    frozen,
+)
 from .._core import NURBSCore as _NURBSCore
 from ..errors import ControlPointError, ParameterError, ShapeError, WeightError
 from ..knots import KnotsLike, KnotVector
@@ -127,7 +136,9 @@ class NURBS(SplineToolbox):
         kv = knots if isinstance(knots, KnotVector) else KnotVector(knots)
         points, scalar = as_points(control_points)
         w = _as_weights(weights, len(points))
-        core = _core.NURBSCore(kv._core, points, w, as_degree(degree), bool(periodic))
+        core = _core.NURBSCore(
+            kv._core, points, w, as_degree(degree), as_flag(periodic, "periodic")
+        )
         self._init(core, scalar)
 
     def _init(self, core: _NURBSCore, scalar: bool) -> None:

@@ -6,12 +6,15 @@ use crate::error::{Error, ErrorKind, Result};
 impl Bezier {
     /// The same curve as a Bezier curve of degree `n + times` (The NURBS Book, eq. (5.36)):
     /// `Q_i = (i / (n+1)) P_{i-1} + (1 - i / (n+1)) P_i`, applied `times` times.
-    pub fn elevate(&self, times: usize) -> Bezier {
+    ///
+    /// A degree above [`crate::validate::MAX_DEGREE`] is refused before any work.
+    pub fn elevate(&self, times: usize) -> Result<Bezier> {
+        crate::validate::max_degree("times", times, self.degree().saturating_add(times))?;
         let mut c = self.clone();
         for _ in 0..times {
             c = c.elevate_once();
         }
-        c
+        Ok(c)
     }
 
     fn elevate_once(&self) -> Bezier {
@@ -79,7 +82,7 @@ impl Bezier {
             }
         }
         let reduced = Bezier { control: q, dim: d };
-        let back = reduced.elevate(1);
+        let back = reduced.elevate(1)?;
         let bound = pts
             .chunks_exact(d)
             .zip(back.control.chunks_exact(d))

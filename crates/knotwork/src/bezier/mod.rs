@@ -33,7 +33,8 @@ impl Bezier {
     /// assert_eq!(b.point(0.5).unwrap(), vec![1.0, 1.0]);
     /// ```
     pub fn new(control: Vec<f64>, dim: usize) -> Result<Self> {
-        check_points("control_points", &control, dim)?;
+        let n = check_points("control_points", &control, dim)?;
+        crate::validate::max_degree("control_points", n, n - 1)?;
         Ok(Bezier { control, dim })
     }
 
@@ -154,7 +155,8 @@ impl Bezier {
     /// curve of degree 0). `order` applies it repeatedly.
     pub fn derivative(&self, order: usize) -> Bezier {
         let mut curve = self.clone();
-        for _ in 0..order {
+        // Past degree + 1 steps the curve is the zero point of degree 0, which stays itself.
+        for _ in 0..order.min(self.degree() + 1) {
             curve = curve.hodograph();
         }
         curve

@@ -16,6 +16,7 @@ impl BSpline {
     /// an unclamped one comes back clamped on the same domain (the same curve, with end
     /// knots of full multiplicity); a closed one stays closed.
     pub fn elevate(&self, times: usize) -> Result<BSpline> {
+        crate::validate::max_degree("times", times, self.degree.saturating_add(times))?;
         if times == 0 {
             return Ok(self.clone());
         }
@@ -27,7 +28,8 @@ impl BSpline {
 
     fn elevate_open(&self, times: usize) -> Result<BSpline> {
         let segments = self.to_beziers()?;
-        let elevated: Vec<Bezier> = segments.iter().map(|s| s.curve.elevate(times)).collect();
+        let elevated =
+            (segments.iter().map(|s| s.curve.elevate(times))).collect::<Result<Vec<Bezier>>>()?;
         self.rejoin(&segments, &elevated, times as isize, 0.0)
             .map(|r| r.curve)
     }

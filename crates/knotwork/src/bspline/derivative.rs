@@ -15,7 +15,8 @@ impl BSpline {
     /// (multiplicity at most the new degree + 1).
     pub fn derivative(&self, order: usize) -> Result<BSpline> {
         let mut curve = self.clone();
-        for _ in 0..order {
+        // Past degree + 1 steps the curve is the zero curve of degree 0, which stays itself.
+        for _ in 0..order.min(self.degree + 1) {
             curve = curve.first_derivative()?;
         }
         Ok(curve)

@@ -37,17 +37,13 @@ impl BSpline {
         let (a, b) = self.domain();
         crate::knots::check_in("u", u, a, b)?;
         let s = self.knots.multiplicity(u);
-        if s + times > self.degree {
-            return Err(Error::invalid(
-                "times",
-                ErrorKind::Knot,
-                format!(
-                    "must keep the multiplicity of u = {u} at most degree = {}: it is {s}, so at most {} \
-                     more insertion(s), got times = {times}",
-                    self.degree,
-                    self.degree.saturating_sub(s)
-                ),
-            ));
+        if s.saturating_add(times) > self.degree {
+            return Err(Error::TooManyInsertions {
+                u,
+                degree: self.degree,
+                multiplicity: s,
+                times,
+            });
         }
         Ok(())
     }
@@ -108,18 +104,7 @@ impl BSpline {
 
     fn check_refinement(&self, x: &[f64]) -> Result<()> {
         crate::validate::finite("new_knots", crate::ErrorKind::Knot, x)?;
-        if let Some(i) = (1..x.len()).find(|&i| x[i] < x[i - 1]) {
-            return Err(Error::invalid(
-                "new_knots",
-                ErrorKind::Knot,
-                format!(
-                    "must be non-decreasing: new_knots[{i}] = {} < new_knots[{}] = {}",
-                    x[i],
-                    i - 1,
-                    x[i - 1]
-                ),
-            ));
-        }
+        crate::validate::sorted("new_knots", ErrorKind::Knot, x, false)?;
         let (a, b) = self.domain();
         for &u in x {
             crate::knots::check_in("new_knots", u, a, b)?;

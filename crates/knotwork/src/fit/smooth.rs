@@ -167,6 +167,13 @@ pub fn smooth(points: &[f64], dim: usize, degree: usize, options: &Smoothing) ->
                     ),
                 ));
             }
+            // The banded system holds about n (2p + 2 + dim) values: refuse what cannot fit.
+            crate::validate::values_for(
+                "n_control",
+                n,
+                "the number of values",
+                &[n, 2 * p + 2 + dim],
+            )?;
             uniform_knots(a, b, n, p)
         }
         (None, Penalty::SecondDerivative) => {

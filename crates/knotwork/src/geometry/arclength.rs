@@ -294,6 +294,7 @@ pub(crate) fn sample_equal_length<C: ParamCurve + ?Sized>(
             format!("must be at least 2 (both ends are samples), got n = {n}"),
         ));
     }
+    crate::validate::values_for("n", n, "the number of parameters", &[n])?;
     let table = Table::new(curve, 0.5 * tol)?;
     let mut out: Vec<f64> = (0..n)
         .map(|k| table.param(table.total * k as f64 / (n - 1) as f64, 0.5 * tol))
