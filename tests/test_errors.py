@@ -806,3 +806,120 @@ def test_the_calls_that_hung_or_aborted_answer_in_a_child_process() -> None:
         [sys.executable, "-c", script], capture_output=True, text=True, timeout=120, check=False
     )
     assert (run.returncode, run.stdout.strip()) == (0, "done"), run.stderr[-2000:]
+
+
+# --- Issue 10: every array numpy accepts is accepted, copied where the core needs it ---
+def _unaligned(a: np.ndarray) -> np.ndarray:
+    """``a`` as a C-contiguous float64 array one byte off 8-byte alignment."""
+    raw = bytearray(a.size * 8 + 1)
+    x = np.frombuffer(raw, dtype=np.float64, count=a.size, offset=1).reshape(a.shape)
+    x[...] = a
+    assert x.flags.c_contiguous and not x.flags.aligned
+    return x
+
+
+def _readonly(a: np.ndarray) -> np.ndarray:
+    b = a.copy()
+    b.flags.writeable = False
+    return b
+
+
+# Each variant holds the same values as the plain float64 array it is made from.
+LAYOUTS: list[Any] = [
+    pytest.param(_unaligned, id="unaligned"),
+    pytest.param(lambda a: np.repeat(a, 2, axis=0)[::2], id="strided"),
+    pytest.param(_readonly, id="read-only"),
+    pytest.param(lambda a: a.astype(">f8"), id="big-endian"),
+    pytest.param(lambda a: np.asfortranarray(a), id="fortran"),
+    pytest.param(lambda a: a.tolist(), id="list"),
+    pytest.param(
+        lambda a: a.astype(np.float32) if np.all(a == a.astype(np.float32)) else a, id="float32"
+    ),
+    pytest.param(lambda a: a.astype(np.int64) if np.all(a == np.round(a)) else a, id="integer"),
+]
+UQ = np.array([0.0, 0.25, 0.5, 1.0, 1.5, 2.0])  # exact in float32 and on the knots
+
+
+@pytest.mark.parametrize("layout", LAYOUTS)
+def test_every_numpy_layout_of_u_gives_the_same_bits(layout: Callable[[Any], Any]) -> None:
+    nurbs = kw.NURBS.from_bspline(CURVE)
+    for call in (CURVE, nurbs, lambda u: BEZ(np.asarray(u) / 2), lambda u: kw.basis(K9, 3, u)):
+        np.testing.assert_array_equal(call(layout(UQ)), call(UQ))
+    np.testing.assert_array_equal(CURVE.derivatives(layout(UQ), 2), CURVE.derivatives(UQ, 2))
+    grid = UQ.reshape(2, 3)
+    np.testing.assert_array_equal(CURVE(layout(grid)), CURVE(grid))
+
+
+@pytest.mark.parametrize("layout", LAYOUTS)
+def test_every_numpy_layout_of_points_knots_and_weights_is_accepted(
+    layout: Callable[[Any], Any],
+) -> None:
+    points, knots, weights = np.array(P5, float), np.array(K9, float), np.full(5, 2.0)
+    assert kw.BSpline(layout(knots), layout(points), 3) == CURVE
+    assert kw.Bezier(layout(points)) == BEZ
+    assert kw.KnotVector(layout(knots)) == KV
+    rational = kw.NURBS(layout(knots), layout(points), layout(weights), 3)
+    assert rational == kw.NURBS(K9, P5, weights, 3)
+
+
+def test_zero_d_and_scalar_parameters_keep_their_shape() -> None:
+    for u in (np.array(0.5), np.float64(0.5), np.float32(0.5), 0.5, 1, np.int64(1)):
+        value = CURVE(u)
+        assert value.shape == (2,)
+        np.testing.assert_array_equal(value, CURVE(float(u)))
+
+
+# fmt: off
+WRONG_ARRAYS = [
+    pytest.param(lambda: CURVE(np.array([0.5, None], dtype=object)), ParameterError, "u",
+                 "real_numbers", None, r"^u must hold real numbers: u\[1\] = None is not one$",
+                 id="u-object-none"),
+    pytest.param(lambda: CURVE([[0.5, "a"]]), ParameterError, "u", "real_numbers", "<U32",
+                 r"^u must hold real numbers, got dtype <U32$", id="u-string-in-list"),
+    pytest.param(lambda: CURVE(np.array([0.5, 1j])), ParameterError, "u", "real_numbers",
+                 "complex128", r"^u must hold real numbers, got dtype complex128$",
+                 id="u-complex-array"),
+    pytest.param(lambda: kw.Bezier(np.array([[0, 0], [1, {}]], dtype=object)), ControlPointError,
+                 "control_points", "real_numbers", {},
+                 r"^control_points must hold real numbers: control_points\[3\] = \{\} is not one$",
+                 id="points-object-dict"),
+    pytest.param(lambda: CURVE(_unaligned(np.array([0.5, NAN]))), ParameterError, "u",
+                 "finite", NAN, r"^u must be finite: u\[1\] = NaN$", id="u-unaligned-nan"),
+    pytest.param(lambda: kw.BSpline(K9, np.zeros((5, 2, 1)), 3), ShapeError, "control_points",
+                 "shape", (5, 2, 1),
+                 r"^control_points must be \(n_points, dim\) or \(n_points,\), got an array of "
+                 r"shape \(5, 2, 1\)$", id="points-wrong-rank"),
+]
+# fmt: on
+
+
+@pytest.mark.parametrize(("call", "error", "argument", "rule", "value", "message"), WRONG_ARRAYS)
+def test_what_is_truly_wrong_with_an_array_is_named(
+    call: Callable[[], Any],
+    error: type[CurveError],
+    argument: str,
+    rule: str,
+    value: Any,
+    message: str,
+) -> None:
+    test_issue_10_bad_sizes_and_flags_fail_at_once_with_their_attributes(
+        call, error, argument, rule, value, message
+    )
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        pytest.param(lambda c, n, o: c([0.5, 1.0], extrapolate="no", out=o), id="flag"),
+        pytest.param(lambda c, n, o: n([0.5, 2.5], out=o), id="nurbs-domain"),
+        pytest.param(lambda c, n, o: n.derivatives([0.5, 1.0], 10**9, out=o[None]), id="size"),
+        pytest.param(lambda c, n, o: c(_unaligned(np.array([0.5, NAN])), out=o), id="unaligned"),
+    ],
+)
+def test_a_failed_call_of_any_kind_leaves_out_as_it_was(call: Callable[..., Any]) -> None:
+    out = np.full((2, 2), 7.0)
+    nurbs = kw.NURBS.from_bspline(CURVE)
+    with pytest.raises(CurveError):
+        call(CURVE, nurbs, out)
+    np.testing.assert_array_equal(out, 7.0)
+    assert nurbs == kw.NURBS.from_bspline(CURVE)

@@ -7,6 +7,7 @@ argument, the rule and the values (the core checks the mathematics).
 
 from __future__ import annotations
 
+import numbers
 import operator
 from typing import Any
 
@@ -33,8 +34,10 @@ def as_float_array(value: ArrayLike, argument: str, error: type[CurveError]) -> 
     """``value`` as a C-contiguous float64 array, or ``error`` naming ``argument``."""
     # The common case first, in a few attribute reads (a call on a few points is
     # otherwise dominated by these checks).
-    if type(value) is np.ndarray and value.dtype is _F64 and value.flags.c_contiguous:
-        return value
+    if type(value) is np.ndarray and value.dtype is _F64:
+        flags = value.flags
+        if flags.c_contiguous and flags.aligned:
+            return value
     try:
         array = np.asarray(value)
     except ValueError as exc:  # numpy refuses ragged nested sequences
@@ -43,13 +46,8 @@ def as_float_array(value: ArrayLike, argument: str, error: type[CurveError]) -> 
             argument=argument,
             rule="rectangular",
         ) from exc
-    if array.dtype.kind == "O":
-        raise error(
-            f"{argument} must be a rectangular array of numbers, got {value!r}",
-            argument=argument,
-            rule="rectangular",
-            value=value,
-        )
+    if array.dtype.kind == "O":  # Fractions, numpy scalars... or something that is no number
+        array = _objects_as_floats(array, argument, error)
     if array.dtype.kind not in "iuf":
         raise error(
             f"{argument} must hold real numbers, got dtype {array.dtype}",
@@ -57,8 +55,25 @@ def as_float_array(value: ArrayLike, argument: str, error: type[CurveError]) -> 
             rule="real_numbers",
             value=str(array.dtype),
         )
-    # asarray with order="C" keeps 0-d arrays 0-d (ascontiguousarray would make them 1-d).
-    return np.asarray(array, dtype=np.float64, order="C")
+    # asarray with order="C" keeps 0-d arrays 0-d (ascontiguousarray would make them 1-d);
+    # it converts any byte order, precision and stride, and copies an array that is not
+    # aligned (np.frombuffer at an odd offset), which the core cannot read in place.
+    out = np.asarray(array, dtype=np.float64, order="C")
+    return out if out.flags.aligned else out.copy()
+
+
+def _objects_as_floats(array: NDArray[Any], argument: str, error: type[CurveError]) -> Floats:
+    """An object array of real numbers as float64, else ``error`` naming the first
+    element that is not one (by its flat index, as the core names values)."""
+    for index, item in enumerate(array.reshape(-1)):
+        if isinstance(item, (bool, np.bool_)) or not isinstance(item, numbers.Real):
+            raise error(
+                f"{argument} must hold real numbers: {argument}[{index}] = {item!r} is not one",
+                argument=argument,
+                rule="real_numbers",
+                value=item,
+            )
+    return array.astype(np.float64)
 
 
 def as_points(value: ArrayLike, argument: str = "control_points") -> tuple[Floats, bool]:

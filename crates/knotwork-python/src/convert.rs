@@ -56,7 +56,7 @@ pub(crate) fn shape_err(py: Python<'_>, argument: &str) -> PyErr {
     typed_err(
         py,
         "ShapeError",
-        format!("{argument} must be a C-contiguous float64 array"),
+        format!("{argument} must be a C-contiguous, aligned float64 array (knotwork's Python layer makes one)"),
         argument,
         "layout",
         py.None(),
