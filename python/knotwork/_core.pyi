@@ -16,6 +16,7 @@ __all__ = [
     "BezierCore",
     "KnotVectorCore",
     "NURBSCore",
+    "convex_hull_2d",
     "fit_bezier",
     "fit_interpolate",
     "fit_least_squares",
@@ -35,6 +36,7 @@ MAX_VALUES: int
 
 def set_num_threads(n: int) -> None: ...
 def get_num_threads() -> int: ...
+def convex_hull_2d(points: _Floats) -> NDArray[np.int64]: ...
 
 @final
 class KnotVectorCore:

@@ -29,10 +29,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._arrays import Floats
-from .curves import Bezier, BSpline
+from .curves import Bezier, BSpline, convex_hull_2d
 from .knots import KnotsLike, KnotVector, basis_triangle
 from .knots import basis as _basis
-from .notes.check import convex_hull_2d
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -246,7 +245,8 @@ def _draw_hull(
 ) -> None:
     from matplotlib.patches import Polygon
 
-    hull = convex_hull_2d(points)
+    pts = np.ascontiguousarray(points, dtype=np.float64)
+    hull = pts[convex_hull_2d(pts)]
     patch = Polygon(
         hull,
         closed=True,
@@ -370,7 +370,7 @@ def bezier(curve: Curve, hull: bool = True, ax: Axes | None = None) -> Axes:
 
     The notes: a Bezier curve lies in the convex hull of its control points (so does a
     B-spline, which is drawn the same way). The hull is computed by
-    :func:`knotwork.notes.check.convex_hull_2d` and drawn as a shaded patch (gid
+    :func:`knotwork.curves.convex_hull_2d` and drawn as a shaded patch (gid
     ``"convex-hull"``).
 
     Parameters

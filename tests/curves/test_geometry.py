@@ -592,3 +592,19 @@ def test_bad_tolerances_are_typed(tol: float) -> None:
         with pytest.raises(ParameterError, match="tol must be positive"):
             call()
     assert issubclass(ParameterError, CurveError)
+
+
+def test_convex_hull_2d_of_any_points_against_scipy() -> None:
+    from scipy.spatial import ConvexHull
+
+    from knotwork.curves import convex_hull_2d
+
+    rng = np.random.default_rng(7)
+    pts = rng.normal(size=(50, 2))
+    ours = convex_hull_2d(pts)
+    assert set(ours.tolist()) == set(ConvexHull(pts).vertices.tolist())
+    assert ours[0] == np.lexsort((pts[:, 1], pts[:, 0]))[0]  # from the smallest (x, y)
+    with pytest.raises(ShapeError, match=r"points must be \(n, 2\)"):
+        convex_hull_2d(np.zeros((4, 3)))
+    with pytest.raises(ParameterError, match="points must be finite"):
+        convex_hull_2d([[0, 0], [1, np.nan], [1, 1]])

@@ -12,6 +12,7 @@ mod buffers;
 mod convert;
 mod fit;
 mod geometry;
+mod hull;
 mod nurbs;
 mod ops;
 
@@ -428,6 +429,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyBezier>()?;
     nurbs::register(m)?;
     fit::register(m)?;
+    hull::register(m)?;
     m.add("PARALLEL_MIN", knotwork::bspline::PARALLEL_MIN)?;
     m.add("MAX_DEGREE", knotwork::validate::MAX_DEGREE)?;
     m.add("MAX_VALUES", knotwork::validate::MAX_VALUES)?;

@@ -10,10 +10,20 @@ picture Jupyter shows; ``bezier``, ``bspline`` and ``nurbs`` one class each.
 
 from __future__ import annotations
 
+from ._geometry import convex_hull_2d
 from ._toolbox import Reduction
 from .base import Curve
 from .bezier import Bezier, BezierReduction
 from .bspline import BSpline, DeBoorNet
 from .nurbs import NURBS
 
-__all__ = ["NURBS", "BSpline", "Bezier", "BezierReduction", "Curve", "DeBoorNet", "Reduction"]
+__all__ = [
+    "NURBS",
+    "BSpline",
+    "Bezier",
+    "BezierReduction",
+    "Curve",
+    "DeBoorNet",
+    "Reduction",
+    "convex_hull_2d",
+]

@@ -20,6 +20,7 @@ from typing import Any, Literal, NamedTuple, cast, overload
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .. import _core as _core_module
 from .._arrays import Floats, as_count, as_float_array, as_params, as_scalar
 from ..errors import ParameterError, ShapeError
 
@@ -30,6 +31,7 @@ __all__ = [
     "LineIntersections",
     "PlaneIntersections",
     "Polyline",
+    "convex_hull_2d",
 ]
 
 Indices = NDArray[np.int64]
@@ -77,6 +79,42 @@ class PlaneIntersections(NamedTuple):
 
     u: Floats
     points: Floats
+
+
+def convex_hull_2d(points: ArrayLike) -> Indices:
+    """The convex hull of any 2-D points: indices of its vertices, counter-clockwise.
+
+    The core's hull (Andrew's monotone chain, ``knotwork::geometry::convex_hull_2d``),
+    the one :meth:`~GeometryMixin.control_hull` and :meth:`~GeometryMixin.span_hull`
+    use: it starts at the smallest ``(x, y)``; points on an edge are not vertices; of
+    equal points the first is kept; collinear points give the two extreme ones.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, 2)
+        Finite.
+
+    Examples
+    --------
+    >>> from knotwork.curves import convex_hull_2d
+    >>> convex_hull_2d([[0, 0], [2, 0], [1, 1], [2, 2], [0, 2], [1, 0]]).tolist()
+    [0, 1, 3, 4]
+    """
+    array = as_float_array(points, "points", ShapeError)
+    if array.ndim != 2 or array.shape[1] != 2:
+        raise ShapeError(
+            f"points must be (n, 2) for a plane hull, got an array of shape {array.shape}",
+            argument="points",
+            rule="shape",
+            value=array.shape,
+        )
+    if not np.isfinite(array).all():
+        raise ParameterError(
+            "points must be finite for a convex hull",
+            argument="points",
+            rule="finite",
+        )
+    return _core_module.convex_hull_2d(np.ascontiguousarray(array))
 
 
 def _tol(value: Any) -> float:

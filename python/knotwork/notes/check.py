@@ -55,12 +55,14 @@ from dataclasses import dataclass, field
 from typing import Any, Union
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
-from .._arrays import Floats
 from ..curves import Bezier, BSpline
+from ..curves import convex_hull_2d as hull_indices
 from ..errors import ParameterError
 from ..knots import basis as _basis
+
+Floats = NDArray[np.float64]
 
 __all__ = [
     "BASIS_ATOL",
@@ -88,7 +90,8 @@ Curve = Union[Bezier, BSpline]
 
 
 def convex_hull_2d(points: ArrayLike) -> Floats:
-    """The convex hull of 2-D points, counter-clockwise, by Andrew's monotone chain.
+    """The convex hull of 2-D points, counter-clockwise: the core's hull
+    (:func:`knotwork.curves.convex_hull_2d`, Andrew's monotone chain) as vertices.
 
     Collinear points on the boundary are dropped. Degenerate inputs give degenerate
     hulls: one point for coincident points, the two end points for collinear ones.
@@ -109,25 +112,8 @@ def convex_hull_2d(points: ArrayLike) -> Floats:
     >>> convex_hull_2d([[0, 0], [2, 0], [1, 1], [2, 2], [0, 2], [1, 0]]).tolist()
     [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]
     """
-    pts = np.asarray(points, dtype=np.float64).reshape(-1, 2)
-    unique = sorted({(float(x), float(y)) for x, y in pts})
-    if len(unique) <= 2:
-        return np.array(unique, dtype=np.float64).reshape(-1, 2)
-
-    def cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    lower: list[tuple[float, float]] = []
-    for p in unique:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    upper: list[tuple[float, float]] = []
-    for p in reversed(unique):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    return np.array(lower[:-1] + upper[:-1], dtype=np.float64)
+    pts = np.ascontiguousarray(np.asarray(points, dtype=np.float64).reshape(-1, 2))
+    return pts[hull_indices(pts)]
 
 
 def hull_distance_2d(hull: ArrayLike, points: ArrayLike) -> Floats:

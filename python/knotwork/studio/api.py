@@ -32,8 +32,8 @@ from fractions import Fraction
 from typing import Any, Callable
 
 import numpy as np
+from numpy.typing import NDArray
 
-from .._arrays import Floats
 from ..curves import NURBS, Bezier, BSpline
 from ..errors import (
     ControlPointError,
@@ -47,6 +47,8 @@ from ..knots import KnotVector
 from ..knots import basis as basis_matrix
 from ..notes import symbolic
 from .models import MAX_DEGREE, CurveSpec, KnotType, LoadRequest
+
+Floats = NDArray[np.float64]
 
 __all__ = [
     "DEFAULT_SPEC",

@@ -1,0 +1,196 @@
+"""docs/architecture.md held to the code: the package's imports, read with ``ast``.
+
+Every ``import`` and ``from ... import`` of every module of ``python/knotwork`` counts,
+inside functions too (a lazy import is still a dependency); only imports under
+``if TYPE_CHECKING:`` do not (they never run). Importing ``a.b.c`` also runs the
+``__init__`` of ``a.b`` (unless the importer lives inside it), so that counts as well.
+"""
+
+from __future__ import annotations
+
+import ast
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "python" / "knotwork"
+
+# The rooms of docs/architecture.md. A module's room is its subpackage; the modules at
+# the top level are the library's, but for the front door and the two applications.
+LIBRARY_INTERNALS = {"knotwork._core", "knotwork._arrays", "knotwork._evaluation"}
+FRONT_DOOR = "knotwork"
+APPLICATIONS = {"knotwork.cli"}
+COURSEWARE = "knotwork.notes"
+STUDIO = "knotwork.studio"
+
+
+@dataclass(frozen=True)
+class Import:
+    importer: str  # the module that imports
+    target: str  # the module it needs (a submodule where the name is one)
+    names: tuple[str, ...]  # the names it takes (empty for ``import x``)
+    line: int
+
+
+def _module_name(path: Path) -> str:
+    parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+MODULES = {
+    _module_name(p): p for p in sorted(PACKAGE.rglob("*.py")) if "__pycache__" not in p.parts
+}
+MODULES[f"{FRONT_DOOR}._core"] = PACKAGE / "_core.pyi"
+
+
+def _is_type_checking(test: ast.expr) -> bool:
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
+        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING"
+    )
+
+
+def _runtime_nodes(tree: ast.AST) -> list[ast.AST]:
+    """Every node, less the bodies of ``if TYPE_CHECKING:`` (their ``else`` runs)."""
+    out: list[ast.AST] = []
+    stack: list[ast.AST] = [tree]
+    while stack:
+        node = stack.pop()
+        out.append(node)
+        if isinstance(node, ast.If) and _is_type_checking(node.test):
+            stack.extend(node.orelse)
+            continue
+        stack.extend(ast.iter_child_nodes(node))
+    return out
+
+
+def _imports(name: str, path: Path) -> list[Import]:
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found = []
+    for node in _runtime_nodes(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.startswith(FRONT_DOOR):
+                    found.append(Import(name, alias.name, (), node.lineno))
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")[: len(package.split(".")) - node.level + 1]
+                module = ".".join(base + ([node.module] if node.module else []))
+            else:
+                module = node.module or ""
+            if not module.startswith(FRONT_DOOR):
+                continue
+            for alias in node.names:
+                sub = f"{module}.{alias.name}"
+                target = sub if sub in MODULES else module
+                found.append(Import(name, target, (alias.name,), node.lineno))
+    return found
+
+
+IMPORTS = [imp for name, path in MODULES.items() for imp in _imports(name, path)]
+
+
+def _needs(imp: Import) -> set[str]:
+    """The modules an import runs: the target and the packages above it that are not
+    the importer's own (those are already running), and an own package whose names it
+    reads (``from .. import __version__`` needs that ``__init__`` to have run)."""
+    parts = imp.target.split(".")
+    runs = {".".join(parts[:k]) for k in range(1, len(parts) + 1)}
+    mine = imp.importer.split(".")
+    own = {".".join(mine[:k]) for k in range(1, len(mine))}
+    return {m for m in runs - own if m in MODULES} | ({imp.target} & set(MODULES))
+
+
+def _graph() -> dict[str, set[str]]:
+    graph: dict[str, set[str]] = {name: set() for name in MODULES}
+    for imp in IMPORTS:
+        graph[imp.importer] |= _needs(imp) - {imp.importer}
+    return graph
+
+
+SUBPACKAGES = {m for m, p in MODULES.items() if p.name == "__init__.py" and m != FRONT_DOOR}
+LIBRARY_ROOMS = {"library", "knotwork.curves"}
+
+
+def _room(module: str) -> str:
+    """A subpackage, the front door, an application, or "library" (the top modules)."""
+    if module in APPLICATIONS or module == FRONT_DOOR:
+        return module
+    top = ".".join(module.split(".")[:2])
+    return top if top in SUBPACKAGES else "library"
+
+
+def _private_names(imp: Import) -> bool:
+    """Whether it takes a private name (not merely the private module it imports)."""
+    names = [n for n in imp.names if not imp.target.endswith(f".{n}")]
+    return any(n.startswith("_") and not n.startswith("__") for n in names)
+
+
+def _is_private(imp: Import) -> bool:
+    return any(p.startswith("_") for p in imp.target.split(".")[1:]) or _private_names(imp)
+
+
+def test_every_module_is_read() -> None:
+    assert {"knotwork.curves.base", "knotwork.notes.tour", "knotwork.studio.api"} <= set(MODULES)
+    assert any(imp.target == "knotwork.curves.fitting" for imp in IMPORTS)
+
+
+def test_no_import_cycle() -> None:
+    graph = _graph()
+    state: dict[str, int] = {}  # 1: on the path, 2: done
+
+    def visit(node: str, path: list[str]) -> None:
+        state[node] = 1
+        for nxt in sorted(graph[node]):
+            if state.get(nxt) == 1:
+                cycle = [*path[path.index(nxt) :], nxt]
+                pytest.fail("import cycle: " + " -> ".join(cycle))
+            if nxt not in state:
+                visit(nxt, [*path, nxt])
+        state[node] = 2
+
+    for name in sorted(graph):
+        if name not in state:
+            visit(name, [name])
+
+
+def test_the_library_imports_neither_the_courseware_nor_the_applications() -> None:
+    bad = [
+        imp
+        for imp in IMPORTS
+        if _room(imp.importer) in LIBRARY_ROOMS
+        and any(
+            m == COURSEWARE or m.startswith((f"{COURSEWARE}.", STUDIO)) or m in APPLICATIONS
+            for m in _needs(imp)
+        )
+    ]
+    assert bad == []
+
+
+def test_the_front_door_takes_only_check_from_the_courseware_and_nothing_from_the_apps() -> None:
+    front = [imp for imp in IMPORTS if imp.importer == FRONT_DOOR]
+    courseware = {(imp.target, imp.names) for imp in front if imp.target.startswith(COURSEWARE)}
+    assert courseware == {("knotwork.notes.check", ("check",))}
+    assert not [imp for imp in front if imp.target.startswith(STUDIO) or imp.target in APPLICATIONS]
+
+
+def test_no_private_name_crosses_a_room() -> None:
+    """A room's private modules and names are its own; the library's internals
+    (``_core``, ``_arrays``, ``_evaluation``) serve the library rooms only."""
+    bad = []
+    for imp in IMPORTS:
+        if not _is_private(imp) or _room(imp.importer) == _room(imp.target):
+            continue
+        library = _room(imp.importer) in LIBRARY_ROOMS | {FRONT_DOOR}
+        if library and imp.target in LIBRARY_INTERNALS and not _private_names(imp):
+            continue
+        bad.append(f"{imp.importer}:{imp.line} imports {imp.names or ''} from {imp.target}")
+    assert bad == []
+
+
+def test_the_map_names_every_room() -> None:
+    text = (ROOT / "docs" / "architecture.md").read_text(encoding="utf-8")
+    rooms = {m.split(".")[1] for m in MODULES if m != FRONT_DOOR}
+    missing = [room for room in sorted(rooms) if f"`{room}" not in text]
+    assert missing == []
