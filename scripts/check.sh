@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Every check of the project: Rust format, lints and tests; the Python package built and
-# installed into a fresh virtual environment with its test extras; ruff, mypy, the stub
-# check, and pytest. Installs what it needs itself (pip, cargo); needs python3 and cargo.
+# Every check of the project: Rust format, lints and tests, and a build with the declared
+# minimum Rust; the Python package built once as an abi3 wheel, installed into a fresh
+# virtual environment with its test extras (ruff, mypy, the stub check, pytest) and under
+# the lowest declared Python (a smoke test). Installs what it needs itself (pip, cargo);
+# needs python3 and cargo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -21,11 +23,46 @@ step "cargo test (core crate)"
 # code is tested through pytest; the core crate holds all the mathematics.
 cargo test -p knotwork
 
+# The Rust that Cargo.toml declares (rust-version) builds everything too; where that
+# toolchain is not installed the step says so (no toolchain is downloaded here).
+RUST_DECLARED="$(sed -n 's/^rust-version = "\(.*\)"/\1/p' Cargo.toml)"
+step "cargo +$RUST_DECLARED.0 build (the declared minimum Rust)"
+if rustup run "$RUST_DECLARED.0" rustc --version >/dev/null 2>&1; then
+    cargo "+$RUST_DECLARED.0" build --workspace --all-targets --quiet
+else
+    echo "Rust $RUST_DECLARED is not installed (rustup toolchain list): step skipped"
+fi
+
 step "fresh virtual environment: $VENV"
 rm -rf "$VENV"
 "$PYTHON" -m venv "$VENV"
 "$VENV/bin/python" -m pip install --quiet --upgrade pip
-"$VENV/bin/python" -m pip install --quiet ".[test]"
+"$VENV/bin/python" -m pip install --quiet "maturin>=1.7,<2"
+
+step "one abi3 wheel, built once: every check below installs this file"
+rm -rf build/wheels
+"$VENV/bin/maturin" build --release --quiet --out build/wheels -i "$VENV/bin/python"
+WHEEL="$(ls build/wheels/knotwork-*-abi3-*.whl)"
+echo "$WHEEL"
+"$VENV/bin/python" -m pip install --quiet "$WHEEL[test]"
+
+# The lowest Python pyproject.toml declares (requires-python), with the lowest numpy it
+# declares: the same wheel installed and the smoke test run (scripts/smoke.py).
+PY_LOWEST="$(sed -n 's/^requires-python = ">=\(.*\)"/\1/p' pyproject.toml)"
+NUMPY_LOWEST="$(sed -n 's/^dependencies = \["numpy>=\(.*\)"\]/\1/p' pyproject.toml)"
+step "smoke test under Python $PY_LOWEST with numpy $NUMPY_LOWEST"
+LOWEST=""
+for candidate in "python$PY_LOWEST" "$HOME"/.pyenv/versions/"$PY_LOWEST".*/bin/python; do
+    if command -v "$candidate" >/dev/null 2>&1; then LOWEST="$candidate"; break; fi
+done
+if [ -n "$LOWEST" ]; then
+    rm -rf "$VENV-lowest"
+    "$LOWEST" -m venv "$VENV-lowest"
+    "$VENV-lowest/bin/python" -m pip install --quiet "numpy==$NUMPY_LOWEST.*" "$WHEEL"
+    (cd "$VENV-lowest" && bin/python "$OLDPWD/scripts/smoke.py")
+else
+    echo "Python $PY_LOWEST is not installed (python$PY_LOWEST, ~/.pyenv/versions): step skipped"
+fi
 
 step "ruff"
 "$VENV/bin/ruff" check python tests

@@ -38,7 +38,9 @@ from .knots import (
 )
 from .notes.check import check
 
-__version__ = "0.1.0"
+# One version source: the workspace's in Cargo.toml, compiled into the extension (and
+# written by maturin into the wheel's metadata, which pyproject.toml leaves dynamic).
+__version__: str = _core.__version__
 
 
 def set_num_threads(n: int) -> None:

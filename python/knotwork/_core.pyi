@@ -16,6 +16,7 @@ __all__ = [
     "BezierCore",
     "KnotVectorCore",
     "NURBSCore",
+    "__version__",
     "convex_hull_2d",
     "fit_bezier",
     "fit_interpolate",
@@ -30,6 +31,7 @@ __all__ = [
 _Floats = NDArray[np.float64]
 _AnyCore: TypeAlias = "BSplineCore | BezierCore | NURBSCore"
 
+__version__: str
 PARALLEL_MIN: int
 MAX_DEGREE: int
 MAX_VALUES: int

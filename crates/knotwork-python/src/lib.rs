@@ -12,9 +12,9 @@ mod buffers;
 mod convert;
 mod fit;
 mod geometry;
-mod hull;
 mod nurbs;
 mod ops;
+mod package;
 
 use convert::{array1, array2, array3, computed, core_err, orders_shape, points, Floats};
 use knotwork::{basis, BSpline, Bezier, KnotVector};
@@ -429,7 +429,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyBezier>()?;
     nurbs::register(m)?;
     fit::register(m)?;
-    hull::register(m)?;
+    package::register(m)?;
     m.add("PARALLEL_MIN", knotwork::bspline::PARALLEL_MIN)?;
     m.add("MAX_DEGREE", knotwork::validate::MAX_DEGREE)?;
     m.add("MAX_VALUES", knotwork::validate::MAX_VALUES)?;

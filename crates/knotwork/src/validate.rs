@@ -132,7 +132,7 @@ pub fn points(argument: &'static str, values: &[f64], dim: usize) -> Result<usiz
     if values.is_empty() {
         return Err(Error::EmptyControlPoints);
     }
-    if values.len() % dim != 0 {
+    if !values.len().is_multiple_of(dim) {
         return Err(Error::Ragged {
             argument,
             len: values.len(),

@@ -58,7 +58,11 @@ impl Bezier {
         let r = (p - 1) / 2;
         let alpha = |i: usize| i as f64 / p as f64;
         // From the left: P_i = a_i Q_{i-1} + (1 - a_i) Q_i.
-        let left_end = if p % 2 == 0 { r } else { r.saturating_sub(1) };
+        let left_end = if p.is_multiple_of(2) {
+            r
+        } else {
+            r.saturating_sub(1)
+        };
         for i in 1..=left_end.min(p.saturating_sub(2)) {
             let a = alpha(i);
             for c in 0..d {

@@ -480,7 +480,7 @@ fn interpolate_closed(
         let (r, q) = (i.rem_euclid(n as isize), i.div_euclid(n as isize));
         u[r as usize] + q as f64 * period
     };
-    let average = matches!(options.knots, Knots::Average) || p % 2 == 0;
+    let average = matches!(options.knots, Knots::Average) || p.is_multiple_of(2);
     let c = (p / 2) as isize;
     let mut one: Vec<f64> = (0..n as isize)
         .map(|k| {

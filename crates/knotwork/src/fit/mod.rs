@@ -95,7 +95,7 @@ pub(crate) fn check_data(points: &[f64], dim: usize) -> Result<usize> {
             "must hold at least one point, got none",
         ));
     }
-    if points.len() % dim != 0 {
+    if !points.len().is_multiple_of(dim) {
         return Err(Error::Ragged {
             argument: "points",
             len: points.len(),

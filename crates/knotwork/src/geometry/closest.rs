@@ -52,7 +52,7 @@ pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
 ) -> Result<ClosestPoint> {
     check_tol("tol", tol)?;
     let d = curve.dim();
-    if points.len() % d != 0 {
+    if !points.len().is_multiple_of(d) {
         return Err(Error::Ragged {
             argument: "points",
             len: points.len(),

@@ -1,6 +1,8 @@
-//! The convex hull of any 2-D points, by the core's `geometry::convex_hull_2d` (Andrew's
-//! monotone chain), so that Python draws and checks hulls of point sets that are no
-//! curve's control polygon (a span's points, sampled points) without a hull of its own.
+//! What the Python package needs of the binding beyond the curve classes: its version
+//! (the one source: the workspace's `version` in Cargo.toml, which maturin also writes
+//! into the wheel's metadata), and the convex hull of any 2-D points, by the core's
+//! `geometry::convex_hull_2d` (Andrew's monotone chain), so that Python draws and checks
+//! hulls of point sets that are no curve's control polygon without a hull of its own.
 
 use numpy::{PyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
@@ -35,5 +37,6 @@ fn convex_hull_2d<'py>(
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(convex_hull_2d, m)?)
 }
