@@ -317,7 +317,7 @@ def load(path: str | os.PathLike[str]) -> Curve:
         raw = f.read(MAX_FILE_BYTES + 1)
     if len(raw) > MAX_FILE_BYTES:
         raise FormatError(
-            f"{name}: a saved curve must be at most {MAX_FILE_BYTES} bytes",
+            f"{name}: path must name a file of at most {MAX_FILE_BYTES} bytes",
             argument="path",
             rule="size_limit",
             value=name,
@@ -326,7 +326,7 @@ def load(path: str | os.PathLike[str]) -> Curve:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise FormatError(
-            f"{name}: a saved curve must be UTF-8 text, got byte {raw[exc.start]:#04x} "
+            f"{name}: path must name a UTF-8 text file, got byte {raw[exc.start]:#04x} "
             f"at offset {exc.start}",
             argument="path",
             rule="utf8",
