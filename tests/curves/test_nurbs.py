@@ -153,8 +153,11 @@ def test_circle_and_ellipse_in_3d() -> None:
 @pytest.mark.parametrize(
     ("call", "pattern"),
     [
-        (lambda: NURBS.circle([0, 0], 0), r"^radius must be positive and finite, got 0$"),
-        (lambda: NURBS.circle([0, 0], -1), r"^radius must be positive and finite, got -1$"),
+        (lambda: NURBS.circle([0, 0], 0), r"^radius must be positive and finite, got radius = 0$"),
+        (
+            lambda: NURBS.circle([0, 0], -1),
+            r"^radius must be positive and finite, got radius = -1$",
+        ),
         (lambda: NURBS.arc([0, 0], 1, 1, 1), r"^end must differ from start"),
         (lambda: NURBS.arc([0, 0], 1, 0, 7), r"sweep 7\)$"),
         (lambda: NURBS.circle([0], 1), r"^center must have dimension at least 2"),

@@ -38,11 +38,13 @@ fn default_plane(py: Python<'_>, d: usize) -> PyResult<(Vec<f64>, Vec<f64>)> {
     if d < 2 {
         return Err(core_err(
             py,
-            Error::invalid(
-                "center",
-                ErrorKind::Shape,
-                format!("must have dimension at least 2 for a conic, got {d}"),
-            ),
+            Error::Dimension {
+                argument: "center",
+                min: 2,
+                got: d,
+                purpose: "for a conic",
+                kind: ErrorKind::Shape,
+            },
         ));
     }
     let (mut x, mut y) = (vec![0.0; d], vec![0.0; d]);
@@ -150,15 +152,7 @@ impl PyNurbs {
             <[f64; 2]>::try_from(a).map_err(|_| {
                 core_err(
                     py,
-                    Error::invalid(
-                        argument,
-                        ErrorKind::Shape,
-                        format!(
-                            "must be 2-D for an ellipse with a scalar minor radius, got \
-                             dimension {} (pass the minor axis as a vector)",
-                            a.len()
-                        ),
-                    ),
+                    Error::DimensionNot { argument, allowed: &[2], got: a.len(), purpose: "for an ellipse with a scalar minor radius (pass the minor axis as a vector)" },
                 )
             })
         };
@@ -340,15 +334,10 @@ impl PyNurbs {
             if segments.len() != 1 {
                 return Err(core_err(
                     py,
-                    Error::invalid(
-                        "curves",
-                        ErrorKind::Knot,
-                        format!(
-                            "must each be a single rational Bezier segment: curves[{i}] has \
-                             {} segments",
-                            segments.len()
-                        ),
-                    ),
+                    Error::NotOneSegment {
+                        index: i,
+                        segments: segments.len(),
+                    },
                 ));
             }
             beziers.push(segments.remove(0).curve);
@@ -395,16 +384,9 @@ impl PyNurbs {
         offset: PyReadonlyArray1<'_, f64>,
     ) -> PyResult<Self> {
         let out_dim = matrix.shape()[0];
-        let m = matrix.as_slice().map_err(|_| {
-            core_err(
-                py,
-                Error::invalid(
-                    "matrix",
-                    ErrorKind::Shape,
-                    "must be a C-contiguous float64 array",
-                ),
-            )
-        })?;
+        let m = matrix
+            .as_slice()
+            .map_err(|_| crate::convert::shape_err(py, "matrix"))?;
         let off = offset.floats("offset")?;
         wrap(py, self.inner.transformed(m, out_dim, off))
     }

@@ -303,14 +303,437 @@ pub enum Error {
         /// The insertions asked for.
         times: usize,
     },
-    /// Any other violated rule: `argument` must satisfy `rule`.
-    Invalid {
+    /// A degree too low for an operation.
+    DegreeTooLow {
         /// The argument's name.
         argument: &'static str,
-        /// The rule with the values, as a sentence fragment.
-        rule: String,
-        /// Which class the error belongs to.
+        /// The degree given.
+        degree: usize,
+        /// The lowest degree the operation takes.
+        min: usize,
+        /// What needs it, e.g. `"to be reduced"`.
+        purpose: &'static str,
+    },
+    /// A degree reduction that would move the curve by more than `tol`.
+    ReductionExceedsTol {
+        /// The degree reduced (`None`: a rational curve).
+        degree: Option<usize>,
+        /// The distance the reduction moves the curve by, at most.
+        bound: f64,
+        /// The tolerance.
+        tol: f64,
+    },
+    /// An argument that must hold at least one item holds none.
+    Empty {
+        /// The argument's name.
+        argument: &'static str,
+        /// What it should hold, e.g. `"curve"`.
+        item: &'static str,
+        /// The class of the argument.
         kind: ErrorKind,
+    },
+    /// Curves that must share degree and dimension do not.
+    Incompatible {
+        /// The argument's name.
+        argument: &'static str,
+        /// Which of several curves differs.
+        index: Option<usize>,
+        /// The degree expected.
+        degree: usize,
+        /// The dimension expected.
+        dim: usize,
+        /// The degree given.
+        got_degree: usize,
+        /// The dimension given.
+        got_dim: usize,
+    },
+    /// Curves to be joined that do not meet within `tol`.
+    Gap {
+        /// The argument's name.
+        argument: &'static str,
+        /// Which of several curves starts away from the previous one's end.
+        index: Option<usize>,
+        /// Where the first curve ends.
+        end: Vec<f64>,
+        /// Where the next one starts.
+        start: Vec<f64>,
+        /// Their distance.
+        gap: f64,
+        /// The tolerance.
+        tol: f64,
+    },
+    /// An operation that closed curves do not support.
+    ClosedUnsupported {
+        /// The operation, e.g. `"degree reduction"`.
+        operation: &'static str,
+    },
+    /// A parameter that must lie strictly inside the domain.
+    NotInside {
+        /// The argument's name.
+        argument: &'static str,
+        /// The value given.
+        value: f64,
+        /// Domain start.
+        start: f64,
+        /// Domain end.
+        end: f64,
+        /// What needs it, e.g. `"to split"`.
+        purpose: &'static str,
+        /// The class of the argument.
+        kind: ErrorKind,
+    },
+    /// An interval `(u0, u1)` that is not `start <= u0 < u1 <= end`.
+    BadInterval {
+        /// Domain start.
+        start: f64,
+        /// Domain end.
+        end: f64,
+        /// The interval's start given.
+        u0: f64,
+        /// The interval's end given.
+        u1: f64,
+    },
+    /// A knot to be removed that is not among the knots.
+    NotAKnot {
+        /// The value given.
+        u: f64,
+    },
+    /// A number that must be finite and positive (or non-negative).
+    NotPositive {
+        /// The argument's name.
+        argument: &'static str,
+        /// The value given.
+        value: f64,
+        /// Whether zero is allowed (non-negative).
+        zero_allowed: bool,
+    },
+    /// Points of a dimension an operation does not take.
+    DimensionNot {
+        /// The argument's name.
+        argument: &'static str,
+        /// The dimensions the operation takes.
+        allowed: &'static [usize],
+        /// The dimension given.
+        got: usize,
+        /// What needs it.
+        purpose: &'static str,
+    },
+    /// A vector whose dimension differs from the one it must share.
+    DimensionMismatch {
+        /// The argument's name.
+        argument: &'static str,
+        /// The dimension expected.
+        expected: usize,
+        /// The dimension given.
+        got: usize,
+        /// Why, e.g. `"like the points"`.
+        purpose: &'static str,
+    },
+    /// Conic axes that are zero, dependent or (where asked for) not perpendicular.
+    AxesDependent {
+        /// The first axis.
+        x: Vec<f64>,
+        /// The second axis.
+        y: Vec<f64>,
+        /// What is wrong with them.
+        rule: ConicAxes,
+    },
+    /// An arc whose sweep is zero or more than a full turn.
+    BadSweep {
+        /// The start angle.
+        start: f64,
+        /// The end angle.
+        end: f64,
+        /// `end - start`.
+        sweep: f64,
+    },
+    /// An extrapolated rational curve whose denominator reaches zero.
+    PoleAt {
+        /// The parameter.
+        u: f64,
+        /// The denominator there.
+        w: f64,
+    },
+    /// A curve that lies along the line or plane it is intersected with.
+    LiesAlong {
+        /// The line or plane.
+        what: &'static str,
+        /// Where the stretch starts.
+        start: f64,
+        /// Where it ends.
+        end: f64,
+        /// The tolerance.
+        tol: f64,
+    },
+    /// Two curves that coincide along a stretch.
+    Coincide {
+        /// A parameter of the first curve on the stretch.
+        u: f64,
+        /// The matching parameter of the other.
+        v: f64,
+        /// The tolerance.
+        tol: f64,
+    },
+    /// A direction or normal that is the zero vector.
+    ZeroVector {
+        /// The argument's name.
+        argument: &'static str,
+        /// The vector given.
+        value: Vec<f64>,
+    },
+    /// A frame quantity asked for where it is undefined: zero speed or zero curvature.
+    Degenerate {
+        /// The parameter.
+        u: f64,
+        /// `|C'(u)|` or `|C' x C''|` there.
+        size: f64,
+        /// The quantity, e.g. `"normal"`.
+        what: &'static str,
+        /// Whether the curvature (not the speed) vanishes.
+        curvature: bool,
+    },
+    /// An arc length outside `[0, length]`.
+    LengthOutOfRange {
+        /// The index in `s`.
+        index: usize,
+        /// `s[index]`.
+        value: f64,
+        /// The curve's length.
+        total: f64,
+    },
+    /// A curve that must be one rational Bezier segment has several.
+    NotOneSegment {
+        /// Which curve.
+        index: usize,
+        /// How many segments it has.
+        segments: usize,
+    },
+    /// A count below the least an operation takes.
+    TooSmall {
+        /// The argument's name.
+        argument: &'static str,
+        /// The least it may be.
+        min: usize,
+        /// The value given.
+        got: usize,
+        /// Why, e.g. `"(both ends are samples)"`.
+        purpose: &'static str,
+        /// The class of the argument.
+        kind: ErrorKind,
+    },
+    /// Too few points (or other items) for an operation.
+    TooFew {
+        /// The argument's name.
+        argument: &'static str,
+        /// The least number of items.
+        min: usize,
+        /// The number given.
+        got: usize,
+        /// What needs them, e.g. `"for smoothing"`.
+        purpose: &'static str,
+        /// The class of the argument.
+        kind: ErrorKind,
+    },
+    /// Too few data points for a fit of a degree.
+    TooFewForDegree {
+        /// The degree.
+        degree: usize,
+        /// The least number of points.
+        min: usize,
+        /// The number given.
+        got: usize,
+        /// What is built, e.g. `"a Bezier curve"`.
+        what: &'static str,
+        /// What is counted, e.g. `"distinct points"`.
+        noun: &'static str,
+    },
+    /// Too few interpolation conditions for a degree.
+    TooFewConditions {
+        /// The degree.
+        degree: usize,
+        /// The points given.
+        points: usize,
+        /// The end derivatives given.
+        derivatives: usize,
+    },
+    /// More end derivatives than automatic knots allow.
+    TooManyEndDerivatives {
+        /// The degree.
+        degree: usize,
+        /// End derivatives at the start.
+        start: usize,
+        /// End derivatives at the end.
+        end: usize,
+    },
+    /// Options that cannot be combined: a rule without numbers.
+    OptionConflict {
+        /// The argument's name.
+        argument: &'static str,
+        /// The rule, e.g. `"do not apply to a closed curve (it has no ends)"`.
+        reason: &'static str,
+        /// The class of the argument.
+        kind: ErrorKind,
+    },
+    /// An end derivative of an order out of range or given twice.
+    EndDerivativeOrder {
+        /// `"start"` or `"end"`.
+        which: &'static str,
+        /// The order given.
+        order: usize,
+        /// The degree.
+        degree: usize,
+        /// Whether the order is given twice (else it is out of range).
+        repeated: bool,
+    },
+    /// An end derivative whose dimension is not the points'.
+    EndDerivativeDimension {
+        /// `"start"` or `"end"`.
+        which: &'static str,
+        /// The order.
+        order: usize,
+        /// The points' dimension.
+        expected: usize,
+        /// The values given.
+        got: usize,
+    },
+    /// A data point repeated where that makes the fit singular.
+    RepeatedPoint {
+        /// The repeat.
+        index: usize,
+        /// The point it repeats.
+        previous: usize,
+        /// The point.
+        point: Vec<f64>,
+        /// Whether the curve is closed (the last point repeats the first).
+        closed: bool,
+    },
+    /// Knots that break the Schoenberg-Whitney condition for interpolation.
+    NotInSupport {
+        /// The data point.
+        point: usize,
+        /// Its parameter.
+        u: f64,
+        /// The basis function.
+        basis: usize,
+        /// The degree.
+        degree: usize,
+        /// Its support's start.
+        start: f64,
+        /// Its support's end.
+        end: f64,
+    },
+    /// Knots that leave a basis function without parameters in a fit.
+    EmptySupport {
+        /// The basis function.
+        basis: usize,
+        /// The degree.
+        degree: usize,
+        /// Its support's start.
+        start: f64,
+        /// Its support's end.
+        end: f64,
+        /// Why no parameter is left.
+        what: String,
+    },
+    /// Knots that are not clamped where fixed end points need them to be.
+    NotClampedForEnds {
+        /// The degree.
+        degree: usize,
+        /// `n_control`.
+        n: usize,
+        /// `knots[0]`.
+        first: f64,
+        /// `knots[degree]`.
+        at_degree: f64,
+        /// `knots[n_control]`.
+        at_n: f64,
+        /// The last knot.
+        last: f64,
+    },
+    /// Fit parameters that do not cover, or leave, the knots' domain.
+    ParametersOffDomain {
+        /// Domain start.
+        start: f64,
+        /// Domain end.
+        end: f64,
+        /// The first parameter.
+        first: f64,
+        /// The last parameter.
+        last: f64,
+        /// Whether they must start and end at the domain's ends (else lie inside it).
+        ends: bool,
+        /// The degree.
+        degree: usize,
+        /// The number of control points.
+        n_control: usize,
+    },
+    /// A non-finite coordinate of a data point.
+    NonFiniteAt {
+        /// The argument's name.
+        argument: &'static str,
+        /// The point.
+        row: usize,
+        /// The coordinate.
+        col: usize,
+        /// The value.
+        value: f64,
+    },
+    /// Values that must not all be equal.
+    AllEqual {
+        /// The argument's name.
+        argument: &'static str,
+        /// How many values.
+        len: usize,
+        /// The one value.
+        value: f64,
+    },
+    /// A negative fitting weight.
+    NegativeWeight {
+        /// Its index.
+        index: usize,
+        /// The weight.
+        value: f64,
+    },
+    /// Fitting weights that are all zero.
+    AllZeroWeights,
+    /// A fitting system too ill-conditioned to trust.
+    IllConditioned {
+        /// The system, e.g. `"interpolation"`.
+        system: &'static str,
+        /// Its condition estimate.
+        condition: f64,
+        /// The largest condition accepted.
+        limit: f64,
+        /// What makes it so.
+        cause: String,
+    },
+    /// A parametrization that is not one of the known names.
+    UnknownParametrization {
+        /// The name given.
+        got: String,
+    },
+    /// Data points that all coincide.
+    CoincidentPoints {
+        /// How many points.
+        len: usize,
+        /// The one point.
+        point: Vec<f64>,
+    },
+    /// A least-squares fit asked for more control points than data points.
+    MoreControlsThanPoints {
+        /// The control points asked for.
+        n_control: usize,
+        /// The data points.
+        points: usize,
+    },
+    /// A fit to a tolerance that no curve of the kind reaches.
+    ToleranceNotReached {
+        /// The tolerance.
+        tol: f64,
+        /// The point left farthest.
+        index: usize,
+        /// Its distance.
+        distance: f64,
     },
 }
 
@@ -343,8 +766,56 @@ impl Error {
             Error::NonFinite { kind, .. }
             | Error::Unsorted { kind, .. }
             | Error::TooLarge { kind, .. }
-            | Error::Dimension { kind, .. }
-            | Error::Invalid { kind, .. } => *kind,
+            | Error::Dimension { kind, .. } => *kind,
+            Error::DegreeTooLow { .. } => ErrorKind::Degree,
+            Error::ReductionExceedsTol { .. } => ErrorKind::Degree,
+            Error::Empty { kind, .. } => *kind,
+            Error::Incompatible { .. } => ErrorKind::Degree,
+            Error::Gap { .. } => ErrorKind::ControlPoint,
+            Error::ClosedUnsupported { .. } => ErrorKind::Degree,
+            Error::NotInside { kind, .. } => *kind,
+            Error::BadInterval { .. } => ErrorKind::Domain,
+            Error::NotAKnot { .. } => ErrorKind::Knot,
+            Error::NotPositive { .. } => ErrorKind::Parameter,
+            Error::DimensionNot { .. } => ErrorKind::Shape,
+            Error::DimensionMismatch { .. } => ErrorKind::Shape,
+            Error::AxesDependent { .. } => ErrorKind::Parameter,
+            Error::BadSweep { .. } => ErrorKind::Parameter,
+            Error::PoleAt { .. } => ErrorKind::Domain,
+            Error::LiesAlong { .. } => ErrorKind::Parameter,
+            Error::Coincide { .. } => ErrorKind::Parameter,
+            Error::ZeroVector { .. } => ErrorKind::Parameter,
+            Error::Degenerate { .. } => ErrorKind::Parameter,
+            Error::LengthOutOfRange { .. } => ErrorKind::Domain,
+            Error::NotOneSegment { .. } => ErrorKind::Knot,
+            Error::TooSmall { kind, .. } => *kind,
+            Error::TooFew { kind, .. } => *kind,
+            Error::TooFewForDegree { .. } => ErrorKind::Degree,
+            Error::TooFewConditions { .. } => ErrorKind::Degree,
+            Error::TooManyEndDerivatives { .. } => ErrorKind::Parameter,
+            Error::OptionConflict { kind, .. } => *kind,
+            Error::EndDerivativeOrder { .. } => ErrorKind::Parameter,
+            Error::EndDerivativeDimension { .. } => ErrorKind::Shape,
+            Error::RepeatedPoint { .. } => ErrorKind::Parameter,
+            Error::NotInSupport { .. } => ErrorKind::Knot,
+            Error::EmptySupport { .. } => ErrorKind::Knot,
+            Error::NotClampedForEnds { .. } => ErrorKind::Knot,
+            Error::ParametersOffDomain { ends, .. } => {
+                if *ends {
+                    ErrorKind::Parameter
+                } else {
+                    ErrorKind::Knot
+                }
+            }
+            Error::NonFiniteAt { .. } => ErrorKind::Parameter,
+            Error::AllEqual { .. } => ErrorKind::Parameter,
+            Error::NegativeWeight { .. } => ErrorKind::Weight,
+            Error::AllZeroWeights => ErrorKind::Weight,
+            Error::IllConditioned { .. } => ErrorKind::Parameter,
+            Error::UnknownParametrization { .. } => ErrorKind::Parameter,
+            Error::CoincidentPoints { .. } => ErrorKind::Parameter,
+            Error::MoreControlsThanPoints { .. } => ErrorKind::Parameter,
+            Error::ToleranceNotReached { .. } => ErrorKind::Parameter,
             Error::TooFewDistinctKnots { .. }
             | Error::KnotCount { .. }
             | Error::Multiplicity { .. }
@@ -375,8 +846,56 @@ impl Error {
             | Error::Ragged { argument, .. }
             | Error::LengthMismatch { argument, .. }
             | Error::OutOfDomain { argument, .. }
-            | Error::IndexOutOfRange { argument, .. }
-            | Error::Invalid { argument, .. } => argument,
+            | Error::IndexOutOfRange { argument, .. } => argument,
+            Error::DegreeTooLow { argument, .. } => argument,
+            Error::ReductionExceedsTol { .. } => "tol",
+            Error::Empty { argument, .. } => argument,
+            Error::Incompatible { argument, .. } => argument,
+            Error::Gap { argument, .. } => argument,
+            Error::ClosedUnsupported { .. } => "curve",
+            Error::NotInside { argument, .. } => argument,
+            Error::BadInterval { .. } => "(u0, u1)",
+            Error::NotAKnot { .. } => "u",
+            Error::NotPositive { argument, .. } => argument,
+            Error::DimensionNot { argument, .. } => argument,
+            Error::DimensionMismatch { argument, .. } => argument,
+            Error::AxesDependent { .. } => "(x_axis, y_axis)",
+            Error::BadSweep { .. } => "end",
+            Error::PoleAt { .. } => "u",
+            Error::LiesAlong { .. } => "curve",
+            Error::Coincide { .. } => "other",
+            Error::ZeroVector { argument, .. } => argument,
+            Error::Degenerate { .. } => "u",
+            Error::LengthOutOfRange { .. } => "s",
+            Error::NotOneSegment { .. } => "curves",
+            Error::TooSmall { argument, .. } => argument,
+            Error::TooFew { argument, .. } => argument,
+            Error::TooFewForDegree { .. } => "points",
+            Error::TooFewConditions { .. } => "points",
+            Error::TooManyEndDerivatives { .. } => "end_derivatives",
+            Error::OptionConflict { argument, .. } => argument,
+            Error::EndDerivativeOrder { .. } => "end_derivatives",
+            Error::EndDerivativeDimension { .. } => "end_derivatives",
+            Error::RepeatedPoint { .. } => "points",
+            Error::NotInSupport { .. } => "knots",
+            Error::EmptySupport { .. } => "knots",
+            Error::NotClampedForEnds { .. } => "knots",
+            Error::ParametersOffDomain { ends, .. } => {
+                if *ends {
+                    "parameters"
+                } else {
+                    "knots"
+                }
+            }
+            Error::NonFiniteAt { argument, .. } => argument,
+            Error::AllEqual { argument, .. } => argument,
+            Error::NegativeWeight { .. } => "weights",
+            Error::AllZeroWeights => "weights",
+            Error::IllConditioned { .. } => "points",
+            Error::UnknownParametrization { .. } => "parametrization",
+            Error::CoincidentPoints { .. } => "points",
+            Error::MoreControlsThanPoints { .. } => "n_control",
+            Error::ToleranceNotReached { .. } => "tol",
             Error::TooFewDistinctKnots { .. }
             | Error::KnotCount { .. }
             | Error::Multiplicity { .. }
@@ -399,6 +918,71 @@ impl Error {
     /// `"non_decreasing"`, `"knot_count"` (`.rule` in Python).
     pub fn rule(&self) -> &'static str {
         match self {
+            Error::DegreeTooLow { .. } => "degree_at_least",
+            Error::ReductionExceedsTol { .. } => "tolerance",
+            Error::Empty { .. } => "non_empty",
+            Error::Incompatible { .. } => "same_degree_and_dimension",
+            Error::Gap { .. } => "continuous",
+            Error::ClosedUnsupported { .. } => "open_curve",
+            Error::NotInside { .. } => "inside_domain",
+            Error::BadInterval { .. } => "interval",
+            Error::NotAKnot { .. } => "is_knot",
+            Error::NotPositive { zero_allowed, .. } => {
+                if *zero_allowed {
+                    "non_negative"
+                } else {
+                    "positive"
+                }
+            }
+            Error::DimensionNot { .. } => "dimension",
+            Error::DimensionMismatch { .. } => "same_dimension",
+            Error::AxesDependent { rule, .. } => match rule {
+                ConicAxes::Zero => "non_zero",
+                ConicAxes::Dependent => "independent",
+                ConicAxes::NotPerpendicular(_) => "perpendicular",
+            },
+            Error::BadSweep { .. } => "sweep",
+            Error::PoleAt { .. } => "positive_weight",
+            Error::LiesAlong { .. } => "finitely_many",
+            Error::Coincide { .. } => "finitely_many",
+            Error::ZeroVector { .. } => "non_zero",
+            Error::Degenerate { curvature, .. } => {
+                if *curvature {
+                    "non_zero_curvature"
+                } else {
+                    "non_zero_speed"
+                }
+            }
+            Error::LengthOutOfRange { .. } => "in_domain",
+            Error::NotOneSegment { .. } => "one_segment",
+            Error::TooSmall { .. } => "at_least",
+            Error::TooFew { .. } => "at_least",
+            Error::TooFewForDegree { .. } => "at_least",
+            Error::TooFewConditions { .. } => "at_least",
+            Error::TooManyEndDerivatives { .. } => "at_most",
+            Error::OptionConflict { .. } => "compatible_options",
+            Error::EndDerivativeOrder { repeated, .. } => {
+                if *repeated {
+                    "once_each"
+                } else {
+                    "order_range"
+                }
+            }
+            Error::EndDerivativeDimension { .. } => "same_dimension",
+            Error::RepeatedPoint { .. } => "distinct",
+            Error::NotInSupport { .. } => "schoenberg_whitney",
+            Error::EmptySupport { .. } => "schoenberg_whitney",
+            Error::NotClampedForEnds { .. } => "clamped",
+            Error::ParametersOffDomain { .. } => "domain",
+            Error::NonFiniteAt { .. } => "finite",
+            Error::AllEqual { .. } => "not_all_equal",
+            Error::NegativeWeight { .. } => "non_negative",
+            Error::AllZeroWeights => "not_all_zero",
+            Error::IllConditioned { .. } => "well_conditioned",
+            Error::UnknownParametrization { .. } => "known_name",
+            Error::CoincidentPoints { .. } => "not_all_equal",
+            Error::MoreControlsThanPoints { .. } => "at_most",
+            Error::ToleranceNotReached { .. } => "reachable",
             Error::NonFinite { .. } => "finite",
             Error::Unsorted { strict: false, .. } => "non_decreasing",
             Error::Unsorted { strict: true, .. } => "increasing",
@@ -423,13 +1007,55 @@ impl Error {
             Error::WeightsUnequal { .. } => "all_equal",
             Error::InvalidDomain { .. } => "finite_increasing_pair",
             Error::TooManyInsertions { .. } => "multiplicity",
-            Error::Invalid { .. } => "invalid",
         }
     }
 
     /// The offending value (`.value` in Python).
     pub fn value(&self) -> Value {
         match self {
+            Error::DegreeTooLow { degree, .. } => Value::Count(*degree),
+            Error::ReductionExceedsTol { bound, .. } => Value::Float(*bound),
+            Error::Empty { .. } => Value::Count(0),
+            Error::Incompatible { got_degree, .. } => Value::Count(*got_degree),
+            Error::Gap { gap, .. } => Value::Float(*gap),
+            Error::ClosedUnsupported { .. } => Value::None,
+            Error::NotInside { value, .. } => Value::Float(*value),
+            Error::BadInterval { u0, u1, .. } => Value::Pair(*u0, *u1),
+            Error::NotAKnot { u } => Value::Float(*u),
+            Error::NotPositive { value, .. } => Value::Float(*value),
+            Error::DimensionNot { got, .. } => Value::Count(*got),
+            Error::DimensionMismatch { got, .. } => Value::Count(*got),
+            Error::AxesDependent { y, .. } => Value::Floats(y.clone()),
+            Error::BadSweep { sweep, .. } => Value::Float(*sweep),
+            Error::PoleAt { u, .. } => Value::Float(*u),
+            Error::LiesAlong { start, end, .. } => Value::Pair(*start, *end),
+            Error::Coincide { u, v, .. } => Value::Pair(*u, *v),
+            Error::ZeroVector { value, .. } => Value::Floats(value.clone()),
+            Error::Degenerate { u, .. } => Value::Float(*u),
+            Error::LengthOutOfRange { value, .. } => Value::Float(*value),
+            Error::NotOneSegment { segments, .. } => Value::Count(*segments),
+            Error::TooSmall { got, .. } => Value::Count(*got),
+            Error::TooFew { got, .. } => Value::Count(*got),
+            Error::TooFewForDegree { got, .. } => Value::Count(*got),
+            Error::TooFewConditions { points, .. } => Value::Count(*points),
+            Error::TooManyEndDerivatives { start, end, .. } => Value::Count((*start).max(*end)),
+            Error::OptionConflict { .. } => Value::None,
+            Error::EndDerivativeOrder { order, .. } => Value::Count(*order),
+            Error::EndDerivativeDimension { got, .. } => Value::Count(*got),
+            Error::RepeatedPoint { point, .. } => Value::Floats(point.clone()),
+            Error::NotInSupport { u, .. } => Value::Float(*u),
+            Error::EmptySupport { start, end, .. } => Value::Pair(*start, *end),
+            Error::NotClampedForEnds { first, last, .. } => Value::Pair(*first, *last),
+            Error::ParametersOffDomain { first, last, .. } => Value::Pair(*first, *last),
+            Error::NonFiniteAt { value, .. } => Value::Float(*value),
+            Error::AllEqual { value, .. } => Value::Float(*value),
+            Error::NegativeWeight { value, .. } => Value::Float(*value),
+            Error::AllZeroWeights => Value::Float(0.0),
+            Error::IllConditioned { condition, .. } => Value::Float(*condition),
+            Error::UnknownParametrization { .. } => Value::None,
+            Error::CoincidentPoints { point, .. } => Value::Floats(point.clone()),
+            Error::MoreControlsThanPoints { n_control, .. } => Value::Count(*n_control),
+            Error::ToleranceNotReached { distance, .. } => Value::Float(*distance),
             Error::NonFinite { value, .. }
             | Error::Unsorted { value, .. }
             | Error::Multiplicity { value, .. } => Value::Float(*value),
@@ -454,7 +1080,6 @@ impl Error {
             }
             Error::InvalidDomain { start, end } => Value::Pair(*start, *end),
             Error::TooManyInsertions { times, .. } => Value::Count(*times),
-            Error::Invalid { .. } => Value::None,
         }
     }
 }
@@ -678,20 +1303,184 @@ impl fmt::Display for Error {
                  {multiplicity}, so at most {} more insertion(s), got times = {times}",
                 degree.saturating_sub(*multiplicity)
             ),
-            Error::Invalid { argument, rule, .. } => write!(f, "{argument} {rule}"),
+            Error::DegreeTooLow { argument, degree, min, purpose } => {
+                if *argument == "degree" {
+                    write!(f, "degree must be at least {min} {purpose}, got {degree}")
+                } else {
+                    write!(f, "{argument} must have degree at least {min} {purpose}, got degree {degree}")
+                }
+            }
+            Error::ReductionExceedsTol { degree, bound, tol } => {
+                match degree {
+                    Some(p) => write!(f, "tol is exceeded: reducing degree {p} to {} moves the curve by up to {bound:e}, tol = {tol:e}", p.saturating_sub(1)),
+                    None => write!(f, "tol is exceeded: reducing the rational curve moves it by up to {bound:e}, tol = {tol:e}"),
+                }
+            }
+            Error::Empty { argument, item, .. } => {
+                write!(f, "{argument} must hold at least one {item}, got none")
+            }
+            Error::Incompatible { argument, index, degree, dim, got_degree, got_dim } => {
+                match index {
+                    Some(i) => write!(f, "{argument} must share degree {degree} and dimension {dim}: {argument}[{i}] has degree {got_degree} and dimension {got_dim}"),
+                    None => write!(f, "{argument} must have this curve's degree {degree} and dimension {dim}, got degree {got_degree} and dimension {got_dim} (elevate the lower degree first)"),
+                }
+            }
+            Error::Gap { argument, index, end, start, gap, tol } => {
+                match index {
+                    Some(i) => write!(f, "{argument} must meet end to start within tol = {tol}: {argument}[{}] ends at {end:?}, {argument}[{i}] starts at {start:?} (gap {gap})", i - 1),
+                    None => write!(f, "{argument} must start where this curve ends, within tol = {tol}: {end:?} vs {start:?} (gap {gap})"),
+                }
+            }
+            Error::ClosedUnsupported { operation } => {
+                write!(f, "curve must not be closed: {operation} of closed curves is not supported")
+            }
+            Error::NotInside { argument, value, start, end, purpose, .. } => {
+                write!(f, "{argument} must lie strictly inside the domain ({start}, {end}) {purpose}, got {value}")
+            }
+            Error::BadInterval { start, end, u0, u1 } => {
+                write!(f, "(u0, u1) must satisfy {start} <= u0 < u1 <= {end}, got ({u0}, {u1})")
+            }
+            Error::NotAKnot { u } => {
+                write!(f, "u must be a knot to be removed: {u} is not among the knots")
+            }
+            Error::NotPositive { argument, value, zero_allowed } => {
+                let rule = if *zero_allowed { "non-negative" } else { "positive" };
+                write!(f, "{argument} must be {rule} and finite, got {argument} = {value}")
+            }
+            Error::DimensionNot { argument, allowed, got, purpose } => {
+                let want: Vec<String> = allowed.iter().map(|d| format!("{d}-D")).collect();
+                write!(f, "{argument} must be {} {purpose}, got dimension {got}", want.join(" or "))
+            }
+            Error::DimensionMismatch { argument, expected, got, purpose } => {
+                write!(f, "{argument} must have dimension {expected} {purpose}, got dimension {got}")
+            }
+            Error::AxesDependent { x, y, rule } => {
+                match rule {
+                    ConicAxes::Zero => write!(f, "(x_axis, y_axis) must be non-zero vectors, got {x:?} and {y:?}"),
+                    ConicAxes::Dependent => write!(f, "(x_axis, y_axis) must be linearly independent vectors to span the conic's plane, got {x:?} and {y:?}"),
+                    ConicAxes::NotPerpendicular(cos) => write!(f, "(x_axis, y_axis) must be perpendicular, got {x:?} and {y:?} with cos(angle) = {cos:e} (the general elliptic arc takes any two independent vectors)"),
+                }
+            }
+            Error::BadSweep { start, end, sweep } => {
+                write!(f, "end must differ from start by a sweep 0 < |end - start| <= 2 pi, got start = {start}, end = {end} (sweep {sweep})")
+            }
+            Error::PoleAt { u, w } => {
+                write!(f, "u must give a positive weight w(u) to project the rational curve, got w({u}) = {w} (the extrapolated denominator reaches zero)")
+            }
+            Error::LiesAlong { what, start, end, tol } => {
+                write!(f, "curve must not lie along the {what} (infinitely many intersections): it does on [{start}, {end}] within tol = {tol}")
+            }
+            Error::Coincide { u, v, tol } => {
+                write!(f, "other must not coincide with the curve along a stretch (infinitely many intersections): the curves stay within tol = {tol} of each other near u = {u}, v = {v}")
+            }
+            Error::ZeroVector { argument, value } => {
+                write!(f, "{argument} must be a non-zero vector, got {value:?}")
+            }
+            Error::Degenerate { u, size, what, curvature } => {
+                if *curvature {
+                    write!(f, "u must be a point of non-zero curvature for the {what}: |C' x C''| = {size:e} at u = {u} (the curve is straight there: the {what} is undefined)")
+                } else {
+                    write!(f, "u must be a point of non-zero speed for the {what}: |C'(u)| = {size:e} at u = {u} (a cusp or a stationary point: the {what} is undefined there)")
+                }
+            }
+            Error::LengthOutOfRange { index, value, total } => {
+                write!(f, "s must lie in [0, length] = [0, {total}], got s[{index}] = {value}")
+            }
+            Error::NotOneSegment { index, segments } => {
+                write!(f, "curves must each be a single rational Bezier segment: curves[{index}] has {segments} segments")
+            }
+            Error::TooSmall { argument, min, got, purpose, .. } => {
+                write!(f, "{argument} must be at least {min} {purpose}, got {got}")
+            }
+            Error::TooFew { argument, min, got, purpose, .. } => {
+                write!(f, "{argument} must number at least {min} {purpose}, got {got}")
+            }
+            Error::TooFewForDegree { degree, min, got, what, noun } => {
+                write!(f, "points are too few for {what} of degree {degree}: it needs at least {min} {noun}, got {got}")
+            }
+            Error::TooFewConditions { degree, points, derivatives } => {
+                write!(f, "points are too few for degree {degree}: it needs at least {} conditions, got {points} point(s) and {derivatives} end derivative(s)", degree + 1)
+            }
+            Error::TooManyEndDerivatives { degree, start, end } => {
+                write!(f, "end_derivatives may number at most degree - 1 = {} per end with automatic knots, got {start} at the start and {end} at the end (pass knots to prescribe up to degree)", degree.saturating_sub(1))
+            }
+            Error::OptionConflict { argument, reason, .. } => {
+                write!(f, "{argument} {reason}")
+            }
+            Error::EndDerivativeOrder { which, order, degree, repeated } => {
+                if *repeated {
+                    write!(f, "end_derivatives at the {which} must give each order once, got order {order} twice")
+                } else {
+                    write!(f, "end_derivatives at the {which} must have orders 1 ..= degree = {degree}, got order {order}")
+                }
+            }
+            Error::EndDerivativeDimension { which, order, expected, got } => {
+                write!(f, "end_derivatives at the {which} must have dimension {expected} like the points, got {got} value(s) for order {order}")
+            }
+            Error::RepeatedPoint { index, previous, point, closed } => {
+                if *closed {
+                    write!(f, "points of a closed curve must be given once each: points[{index}] repeats points[{previous}] = {point:?} (the curve returns to points[0] by itself; a repeat is a duplicate parameter). Drop the last point")
+                } else {
+                    write!(f, "points must not repeat consecutively: points[{index}] = points[{previous}] = {point:?} get the same parameter (duplicate parameters make the interpolation system singular). Drop the repeat or use parametrization=\"uniform\"")
+                }
+            }
+            Error::NotInSupport { point, u, basis, degree, start, end } => {
+                write!(f, "knots must satisfy the Schoenberg-Whitney condition: point {point}'s parameter u = {u} must lie inside the support (knots[{basis}], knots[{}]) = ({start}, {end}) of basis function {basis}, or the interpolation system is singular", basis + degree + 1)
+            }
+            Error::EmptySupport { basis, degree, start, end, what } => {
+                write!(f, "knots must satisfy the Schoenberg-Whitney condition for these parameters: no parameter is left for basis function {basis}, whose support is (knots[{basis}], knots[{}]) = ({start}, {end}) ({what}); the system would be singular. Put fewer knots where the data are sparse, or use the default knots", basis + degree + 1)
+            }
+            Error::NotClampedForEnds { degree, n, first, at_degree, at_n, last } => {
+                write!(f, "knots must be clamped (both ends repeated degree + 1 = {} times) to fix the end points, got knots[0] = {first} and knots[{degree}] = {at_degree}, knots[{n}] = {at_n} and knots[{}] = {last}", degree + 1, n + degree)
+            }
+            Error::ParametersOffDomain { start, end, first, last, ends, degree, n_control } => {
+                if *ends {
+                    write!(f, "parameters must start and end at the domain [{start}, {end}] to fix the end points, got [{first}, {last}]")
+                } else {
+                    write!(f, "knots must have a domain [knots[{degree}], knots[{n_control}]] = [{start}, {end}] that holds every parameter, got parameters in [{first}, {last}]")
+                }
+            }
+            Error::NonFiniteAt { argument, row, col, value } => {
+                write!(f, "{argument} must be finite: {argument}[{row}][{col}] = {value}")
+            }
+            Error::AllEqual { argument, len, value } => {
+                write!(f, "{argument} must not all be equal, got all {len} = {value}")
+            }
+            Error::NegativeWeight { index, value } => {
+                write!(f, "weights must be non-negative: weights[{index}] = {value}")
+            }
+            Error::AllZeroWeights => {
+                write!(f, "weights must not all be zero")
+            }
+            Error::IllConditioned { system, condition, limit, cause } => {
+                write!(f, "points give an ill-conditioned {system} system (condition estimate {condition:.3e} > {limit:e}): {cause}; the curve would not be trustworthy")
+            }
+            Error::UnknownParametrization { got } => {
+                write!(f, "parametrization must be \"chord\", \"centripetal\", \"uniform\" or an array of parameters, got {got:?}")
+            }
+            Error::CoincidentPoints { len, point } => {
+                write!(f, "points must not all coincide: all {len} points equal {point:?}, so the polygon has length 0")
+            }
+            Error::MoreControlsThanPoints { n_control, points } => {
+                write!(f, "n_control must not exceed the number of points for a least-squares fit: n_control = {n_control} > {points} points")
+            }
+            Error::ToleranceNotReached { tol, index, distance } => {
+                write!(f, "tol = {tol} is not reached: the closest fit leaves point {index} at distance {distance:.6e} (repeated parameters with different points cannot be interpolated)")
+            }
         }
     }
 }
 
 impl std::error::Error for Error {}
 
-impl Error {
-    /// Shorthand for [`Error::Invalid`].
-    pub fn invalid(argument: &'static str, kind: ErrorKind, rule: impl Into<String>) -> Self {
-        Error::Invalid {
-            argument,
-            rule: rule.into(),
-            kind,
-        }
-    }
+/// What is wrong with a conic's axes ([`Error::AxesDependent`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum ConicAxes {
+    /// One of them is the zero vector.
+    Zero,
+    /// They do not span a plane.
+    Dependent,
+    /// They are not perpendicular (the cosine of their angle).
+    NotPerpendicular(f64),
 }

@@ -197,7 +197,7 @@ fn arc_rejects_bad_input() {
     let e = Nurbs::arc([0.0, 0.0], -1.0, 0.0, 1.0)
         .unwrap_err()
         .to_string();
-    assert_eq!(e, "radius must be positive and finite, got -1");
+    assert_eq!(e, "radius must be positive and finite, got radius = -1");
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! Degree elevation and reduction of Bezier curves.
 
 use super::Bezier;
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 
 impl Bezier {
     /// The same curve as a Bezier curve of degree `n + times` (The NURBS Book, eq. (5.36)):
@@ -44,11 +44,12 @@ impl Bezier {
     pub fn reduce(&self, tol: f64) -> Result<(Bezier, f64)> {
         let p = self.degree();
         if p == 0 {
-            return Err(Error::invalid(
-                "curve",
-                ErrorKind::Degree,
-                "must have degree at least 1 to be reduced, got degree 0",
-            ));
+            return Err(Error::DegreeTooLow {
+                argument: "curve",
+                degree: 0,
+                min: 1,
+                purpose: "to be reduced",
+            });
         }
         let d = self.dim;
         let pts = &self.control;
@@ -93,14 +94,11 @@ impl Bezier {
             .map(|(a, b)| crate::bspline::distance(a, b))
             .fold(0.0, f64::max);
         if bound.is_nan() || bound > tol {
-            return Err(Error::invalid(
-                "tol",
-                ErrorKind::Degree,
-                format!(
-                    "is exceeded: reducing degree {p} to {} moves the curve by up to {bound:e}, tol = {tol:e}",
-                    p - 1
-                ),
-            ));
+            return Err(Error::ReductionExceedsTol {
+                degree: Some(p),
+                bound,
+                tol,
+            });
         }
         Ok((reduced, bound))
     }

@@ -59,20 +59,19 @@ impl BSpline {
     /// `breaks` defaults to `0, 1, ..., len`. Consecutive curves must meet within `tol`
     /// (the joint takes the first curve's end point).
     pub fn from_beziers(curves: &[Bezier], breaks: Option<&[f64]>, tol: f64) -> Result<BSpline> {
-        let first = curves.first().ok_or_else(|| {
-            Error::invalid(
-                "curves",
-                ErrorKind::ControlPoint,
-                "must hold at least one curve, got none",
-            )
+        let first = curves.first().ok_or(Error::Empty {
+            argument: "curves",
+            item: "curve",
+            kind: ErrorKind::ControlPoint,
         })?;
         let (p, d) = (first.degree(), first.dim());
         if p == 0 {
-            return Err(Error::invalid(
-                "curves",
-                ErrorKind::Degree,
-                "must have degree at least 1 to be joined, got degree 0",
-            ));
+            return Err(Error::DegreeTooLow {
+                argument: "curves",
+                degree: 0,
+                min: 1,
+                purpose: "to be joined",
+            });
         }
         let default: Vec<f64> = (0..=curves.len()).map(|i| i as f64).collect();
         let breaks = breaks.unwrap_or(&default);
@@ -85,42 +84,39 @@ impl BSpline {
         }
         crate::validate::finite("breaks", crate::ErrorKind::Knot, breaks)?;
         if let Some(i) = (1..breaks.len()).find(|&i| breaks[i] <= breaks[i - 1]) {
-            return Err(Error::invalid(
-                "breaks",
-                ErrorKind::Knot,
-                format!(
-                    "must be strictly increasing: breaks[{i}] = {} <= breaks[{}] = {}",
-                    breaks[i],
-                    i - 1,
-                    breaks[i - 1]
-                ),
-            ));
+            return Err(Error::Unsorted {
+                argument: "breaks",
+                index: i,
+                value: breaks[i],
+                previous: breaks[i - 1],
+                strict: true,
+                kind: ErrorKind::Knot,
+            });
         }
         let mut control = first.control_points().to_vec();
         for (i, c) in curves.iter().enumerate().skip(1) {
             if c.degree() != p || c.dim() != d {
-                return Err(Error::invalid(
-                    "curves",
-                    ErrorKind::Degree,
-                    format!(
-                        "must share degree {p} and dimension {d}: curves[{i}] has degree {} and dimension {}",
-                        c.degree(),
-                        c.dim()
-                    ),
-                ));
+                return Err(Error::Incompatible {
+                    argument: "curves",
+                    index: Some(i),
+                    degree: p,
+                    dim: d,
+                    got_degree: c.degree(),
+                    got_dim: c.dim(),
+                });
             }
             let end = &control[control.len() - d..];
             let start = &c.control_points()[..d];
             let gap = distance(end, start);
             if gap > tol {
-                return Err(Error::invalid(
-                    "curves",
-                    ErrorKind::ControlPoint,
-                    format!(
-                        "must meet end to start within tol = {tol}: curves[{}] ends at {end:?}, curves[{i}] starts at {start:?} (gap {gap})",
-                        i - 1
-                    ),
-                ));
+                return Err(Error::Gap {
+                    argument: "curves",
+                    index: Some(i),
+                    end: end.to_vec(),
+                    start: start.to_vec(),
+                    gap,
+                    tol,
+                });
             }
             control.extend_from_slice(&c.control_points()[d..]);
         }

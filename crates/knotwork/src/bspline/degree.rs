@@ -9,7 +9,7 @@
 use super::sweep::Sweep;
 use super::{BSpline, Removal};
 use crate::bezier::Bezier;
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 
 impl BSpline {
     /// The same curve with its degree raised by `times`. A clamped curve stays clamped;
@@ -40,18 +40,17 @@ impl BSpline {
     /// Returns the curve and a bound on how far it moved.
     pub fn reduce(&self, tol: f64) -> Result<Removal> {
         if self.degree == 0 {
-            return Err(Error::invalid(
-                "curve",
-                ErrorKind::Degree,
-                "must have degree at least 1 to be reduced, got degree 0",
-            ));
+            return Err(Error::DegreeTooLow {
+                argument: "curve",
+                degree: 0,
+                min: 1,
+                purpose: "to be reduced",
+            });
         }
         if self.periodic {
-            return Err(Error::invalid(
-                "curve",
-                ErrorKind::Degree,
-                "must not be closed: degree reduction of closed curves is not supported",
-            ));
+            return Err(Error::ClosedUnsupported {
+                operation: "degree reduction",
+            });
         }
         let segments = self.to_beziers()?;
         let mut reduced = Vec::with_capacity(segments.len());

@@ -35,11 +35,14 @@ impl BSpline {
     pub fn split(&self, u: f64) -> Result<(BSpline, BSpline)> {
         let (a, b) = self.domain();
         if !(u.is_finite() && a < u && u < b) {
-            return Err(Error::invalid(
-                "u",
-                ErrorKind::Domain,
-                format!("must lie strictly inside the domain ({a}, {b}) to split, got {u}"),
-            ));
+            return Err(Error::NotInside {
+                argument: "u",
+                value: u,
+                start: a,
+                end: b,
+                purpose: "to split",
+                kind: ErrorKind::Domain,
+            });
         }
         let c = self.clamped_form()?;
         let p = c.degree;
@@ -56,11 +59,12 @@ impl BSpline {
     pub fn subcurve(&self, u0: f64, u1: f64) -> Result<BSpline> {
         let (a, b) = self.domain();
         if !(u0.is_finite() && u1.is_finite() && a <= u0 && u0 < u1 && u1 <= b) {
-            return Err(Error::invalid(
-                "(u0, u1)",
-                ErrorKind::Domain,
-                format!("must satisfy {a} <= u0 < u1 <= {b}, got ({u0}, {u1})"),
-            ));
+            return Err(Error::BadInterval {
+                start: a,
+                end: b,
+                u0,
+                u1,
+            });
         }
         let mut c = self.clamped_form()?;
         if u0 > a {
@@ -85,15 +89,14 @@ impl BSpline {
     /// a knot of multiplicity `degree` (`C^0`). Degrees must match (elevate first).
     pub fn join(&self, other: &BSpline, tol: f64) -> Result<BSpline> {
         if other.degree != self.degree || other.dim != self.dim {
-            return Err(Error::invalid(
-                "other",
-                ErrorKind::Degree,
-                format!(
-                    "must have this curve's degree {} and dimension {}, got degree {} and dimension {} \
-                     (elevate the lower degree first)",
-                    self.degree, self.dim, other.degree, other.dim
-                ),
-            ));
+            return Err(Error::Incompatible {
+                argument: "other",
+                index: None,
+                degree: self.degree,
+                dim: self.dim,
+                got_degree: other.degree,
+                got_dim: other.dim,
+            });
         }
         let (p, d) = (self.degree, self.dim);
         let left = self.clamped_form()?;
@@ -102,11 +105,14 @@ impl BSpline {
         let start = &right.control[..d];
         let gap = super::distance(end, start);
         if gap.is_nan() || gap > tol {
-            return Err(Error::invalid(
-                "other",
-                ErrorKind::ControlPoint,
-                format!("must start where this curve ends, within tol = {tol}: {end:?} vs {start:?} (gap {gap})"),
-            ));
+            return Err(Error::Gap {
+                argument: "other",
+                index: None,
+                end: end.to_vec(),
+                start: start.to_vec(),
+                gap,
+                tol,
+            });
         }
         let (_, b) = left.domain();
         let (c, _) = right.domain();

@@ -25,11 +25,11 @@ fn check_removal_tol(tol: f64) -> Result<()> {
     if tol >= 0.0 && tol.is_finite() {
         return Ok(());
     }
-    Err(Error::invalid(
-        "tol",
-        ErrorKind::Parameter,
-        format!("must be finite and >= 0, got {tol}"),
-    ))
+    Err(Error::NotPositive {
+        argument: "tol",
+        value: tol,
+        zero_allowed: true,
+    })
 }
 
 impl BSpline {
@@ -74,21 +74,17 @@ impl BSpline {
         }
         let (a, b) = self.domain();
         if self.knots.multiplicity(u) == 0 {
-            return Err(Error::invalid(
-                "u",
-                ErrorKind::Knot,
-                format!("must be a knot to be removed: {u} is not among the knots"),
-            ));
+            return Err(Error::NotAKnot { u });
         }
         if !self.periodic && (u <= a || u >= b) {
-            return Err(Error::invalid(
-                "u",
-                ErrorKind::Knot,
-                format!(
-                    "must be an interior knot of the domain ({a}, {b}) to be removed, got {u}: \
-                     removing a domain end would change the domain"
-                ),
-            ));
+            return Err(Error::NotInside {
+                argument: "u",
+                value: u,
+                start: a,
+                end: b,
+                purpose: "to be removed (removing a domain end would change the domain)",
+                kind: ErrorKind::Knot,
+            });
         }
         Ok(())
     }

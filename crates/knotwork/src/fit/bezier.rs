@@ -2,7 +2,7 @@
 
 use super::lsq::{solve_least_squares, Ends};
 use super::{check_data, check_weights, open_parameters, Parameters};
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 use crate::knots::KnotVector;
 use crate::Bezier;
 
@@ -56,21 +56,21 @@ pub fn fit_bezier(
     let m = check_data(points, dim)?;
     let p = degree;
     if m < p + 1 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Degree,
-            format!(
-                "are too few for a Bezier curve of degree {p}: it needs at least {} points, got {m}",
-                p + 1
-            ),
-        ));
+        return Err(Error::TooFewForDegree {
+            degree: p,
+            min: p + 1,
+            got: m,
+            what: "a Bezier curve",
+            noun: "points",
+        });
     }
     if options.fix_ends && p == 0 {
-        return Err(Error::invalid(
-            "fix_ends",
-            ErrorKind::Degree,
-            "needs degree >= 1 (a degree-0 curve is one point)",
-        ));
+        return Err(Error::DegreeTooLow {
+            argument: "degree",
+            degree: 0,
+            min: 1,
+            purpose: "to fix the ends (a degree-0 curve is one point)",
+        });
     }
     if let Some(w) = &options.weights {
         check_weights(w, m)?;

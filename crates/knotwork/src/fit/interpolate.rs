@@ -124,11 +124,12 @@ pub fn interpolate(
 ) -> Result<BSpline> {
     let n = check_data(points, dim)?;
     if degree == 0 {
-        return Err(Error::invalid(
-            "degree",
-            ErrorKind::Degree,
-            "must be at least 1 for interpolation, got 0",
-        ));
+        return Err(Error::DegreeTooLow {
+            argument: "degree",
+            degree: 0,
+            min: 1,
+            purpose: "for interpolation",
+        });
     }
     if options.closed {
         return interpolate_closed(points, dim, n, degree, options);
@@ -138,37 +139,28 @@ pub fn interpolate(
     let end = check_ends("end", &options.end, p, dim)?;
     let (kl, kr) = (start.len(), end.len());
     if n < 2 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Degree,
-            format!("must number at least 2 for an open interpolant, got {n}"),
-        ));
+        return Err(Error::TooFew {
+            argument: "points",
+            min: 2,
+            got: n,
+            purpose: "for an open interpolant",
+            kind: ErrorKind::Degree,
+        });
     }
     let n_control = n + kl + kr;
     if n_control < p + 1 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Degree,
-            format!(
-                "are too few for degree {p}: it needs at least {} conditions, got {n} point(s) and \
-                 {} end derivative(s)",
-                p + 1,
-                kl + kr
-            ),
-        ));
+        return Err(Error::TooFewConditions {
+            degree: p,
+            points: n,
+            derivatives: kl + kr,
+        });
     }
     if matches!(options.knots, Knots::Auto | Knots::Average) && kl.max(kr) + 1 > p {
-        return Err(Error::invalid(
-            "end_derivatives",
-            ErrorKind::Parameter,
-            format!(
-                "may number at most degree - 1 = {} per end with automatic knots, got {} at the \
-                 start and {} at the end (pass knots to prescribe up to degree)",
-                p - 1,
-                kl,
-                kr
-            ),
-        ));
+        return Err(Error::TooManyEndDerivatives {
+            degree: p,
+            start: kl,
+            end: kr,
+        });
     }
     let u = open_parameters(points, dim, n, &options.parameters, true)?;
     if let Parameters::Method(m) = options.parameters {
@@ -181,11 +173,12 @@ pub fn interpolate(
         Knots::Auto | Knots::Average => averaged_knots(&augmented(&u, kl, kr), p),
         Knots::NotAKnot => {
             if kl + kr > 0 {
-                return Err(Error::invalid(
-                    "knots",
-                    ErrorKind::Knot,
-                    "\"not-a-knot\" replaces end conditions and cannot be combined with them",
-                ));
+                return Err(Error::OptionConflict {
+                    argument: "knots",
+                    reason:
+                        "\"not-a-knot\" replaces end conditions and cannot be combined with them",
+                    kind: ErrorKind::Knot,
+                });
             }
             not_a_knot_knots(&u, p)
         }
@@ -303,36 +296,28 @@ fn check_ends(
     sorted.sort_by_key(|c| c.order);
     for (i, c) in sorted.iter().enumerate() {
         if c.order == 0 || c.order > degree {
-            return Err(Error::invalid(
-                "end_derivatives",
-                ErrorKind::Parameter,
-                format!(
-                    "at the {which} must have orders 1 ..= degree = {degree}, got order {}",
-                    c.order
-                ),
-            ));
+            return Err(Error::EndDerivativeOrder {
+                which,
+                order: c.order,
+                degree,
+                repeated: false,
+            });
         }
         if i > 0 && sorted[i - 1].order == c.order {
-            return Err(Error::invalid(
-                "end_derivatives",
-                ErrorKind::Parameter,
-                format!(
-                    "at the {which} must give each order once, got order {} twice",
-                    c.order
-                ),
-            ));
+            return Err(Error::EndDerivativeOrder {
+                which,
+                order: c.order,
+                degree,
+                repeated: true,
+            });
         }
         if c.value.len() != dim {
-            return Err(Error::invalid(
-                "end_derivatives",
-                ErrorKind::Shape,
-                format!(
-                    "at the {which} must have dimension {dim} like the points, got {} value(s) \
-                     for order {}",
-                    c.value.len(),
-                    c.order
-                ),
-            ));
+            return Err(Error::EndDerivativeDimension {
+                which,
+                order: c.order,
+                expected: dim,
+                got: c.value.len(),
+            });
         }
         check_finite_values("end_derivatives", &c.value)?;
     }
@@ -362,31 +347,21 @@ fn check_no_repeats(
         return Ok(());
     }
     if closed && n > 1 && distance(points, dim, 0, n - 1) == 0.0 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Parameter,
-            format!(
-                "of a closed curve must be given once each: points[{}] repeats points[0] = {:?} (the \
-                 curve returns to points[0] by itself; a repeat is a duplicate parameter). Drop the \
-                 last point",
-                n - 1,
-                &points[..dim]
-            ),
-        ));
+        return Err(Error::RepeatedPoint {
+            index: n - 1,
+            previous: 0,
+            point: points[..dim].to_vec(),
+            closed: true,
+        });
     }
     for k in 1..n {
         if distance(points, dim, k - 1, k) == 0.0 {
-            return Err(Error::invalid(
-                "points",
-                ErrorKind::Parameter,
-                format!(
-                    "must not repeat consecutively: points[{k}] = points[{}] = {:?} get the same \
-                     parameter (duplicate parameters make the interpolation system singular). \
-                     Drop the repeat or use parametrization=\"uniform\"",
-                    k - 1,
-                    &points[k * dim..(k + 1) * dim]
-                ),
-            ));
+            return Err(Error::RepeatedPoint {
+                index: k,
+                previous: k - 1,
+                point: points[k * dim..(k + 1) * dim].to_vec(),
+                closed: false,
+            });
         }
     }
     Ok(())
@@ -413,18 +388,14 @@ fn check_interpolation_sw(t: &[f64], p: usize, u: &[f64], kl: usize, kr: usize) 
             vals[j + p - span] > 0.0
         };
         if !ok {
-            return Err(Error::invalid(
-                "knots",
-                ErrorKind::Knot,
-                format!(
-                    "must satisfy the Schoenberg-Whitney condition: point {k}'s parameter u = {uk} \
-                     must lie inside the support (knots[{j}], knots[{}]) = ({}, {}) of basis \
-                     function {j}, or the interpolation system is singular",
-                    j + p + 1,
-                    t[j],
-                    t[j + p + 1]
-                ),
-            ));
+            return Err(Error::NotInSupport {
+                point: k,
+                u: uk,
+                basis: j,
+                degree: p,
+                start: t[j],
+                end: t[j + p + 1],
+            });
         }
     }
     Ok(())
@@ -439,30 +410,23 @@ fn interpolate_closed(
     options: &Interpolation,
 ) -> Result<BSpline> {
     if !options.start.is_empty() || !options.end.is_empty() {
-        return Err(Error::invalid(
-            "end_derivatives",
-            ErrorKind::Parameter,
-            "do not apply to a closed curve (it has no ends)",
-        ));
+        return Err(Error::OptionConflict {
+            argument: "end_derivatives",
+            reason: "do not apply to a closed curve (it has no ends)",
+            kind: ErrorKind::Parameter,
+        });
     }
     if matches!(options.knots, Knots::NotAKnot | Knots::Given(_)) {
-        return Err(Error::invalid(
-            "knots",
-            ErrorKind::Knot,
-            "of a closed interpolant must be automatic or \"average\" (they follow the cyclic \
-             parameters)",
-        ));
+        return Err(Error::OptionConflict { argument: "knots", reason: "of a closed interpolant must be automatic or \"average\" (they follow the cyclic parameters)", kind: ErrorKind::Knot });
     }
     if n < p + 1 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Degree,
-            format!(
-                "are too few for a closed curve of degree {p}: it needs at least {} distinct \
-                 points, got {n}",
-                p + 1
-            ),
-        ));
+        return Err(Error::TooFewForDegree {
+            degree: p,
+            min: p + 1,
+            got: n,
+            what: "a closed curve",
+            noun: "distinct points",
+        });
     }
     let u = match &options.parameters {
         Parameters::Method(m) => {

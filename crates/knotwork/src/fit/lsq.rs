@@ -82,11 +82,13 @@ pub fn least_squares(
 ) -> Result<BSpline> {
     let m = check_data(points, dim)?;
     if m < 2 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Degree,
-            format!("must number at least 2 for a least-squares fit, got {m}"),
-        ));
+        return Err(Error::TooFew {
+            argument: "points",
+            min: 2,
+            got: m,
+            purpose: "for a least-squares fit",
+            kind: ErrorKind::Degree,
+        });
     }
     if n_control < degree + 1 {
         return Err(Error::DegreeTooHigh { degree, n_control });
@@ -142,29 +144,28 @@ pub(crate) fn solve_least_squares(
     let m = u.len();
     let has_tangents = ends.start_tangent.is_some() || ends.end_tangent.is_some();
     if has_tangents && !ends.fix {
-        return Err(Error::invalid(
-            "end_tangents",
-            ErrorKind::Parameter,
-            "need fix_ends=True (a tangent is imposed at a fixed end point)",
-        ));
+        return Err(Error::OptionConflict {
+            argument: "end_tangents",
+            reason: "need fix_ends=True (a tangent is imposed at a fixed end point)",
+            kind: ErrorKind::Parameter,
+        });
     }
     if has_tangents && p == 0 {
-        return Err(Error::invalid(
-            "end_tangents",
-            ErrorKind::Degree,
-            "need degree >= 1",
-        ));
+        return Err(Error::DegreeTooLow {
+            argument: "degree",
+            degree: 0,
+            min: 1,
+            purpose: "for end tangents",
+        });
     }
     for v in [ends.start_tangent, ends.end_tangent].into_iter().flatten() {
         if v.len() != dim {
-            return Err(Error::invalid(
-                "end_tangents",
-                ErrorKind::Shape,
-                format!(
-                    "must have dimension {dim} like the points, got {} value(s)",
-                    v.len()
-                ),
-            ));
+            return Err(Error::DimensionMismatch {
+                argument: "end_tangents",
+                expected: dim,
+                got: v.len(),
+                purpose: "like the points",
+            });
         }
         check_finite_values("end_tangents", v)?;
     }
@@ -173,43 +174,36 @@ pub(crate) fn solve_least_squares(
     if ends.fix {
         let (a, b) = (t[p], t[n]);
         if t[0] != a || t[n + p] != b {
-            return Err(Error::invalid(
-                "knots",
-                ErrorKind::Knot,
-                format!(
-                    "must be clamped (both ends repeated degree + 1 = {} times) to fix the end \
-                     points, got knots[0] = {} and knots[{p}] = {a}, knots[{n}] = {b} and \
-                     knots[{}] = {}",
-                    p + 1,
-                    t[0],
-                    n + p,
-                    t[n + p]
-                ),
-            ));
+            return Err(Error::NotClampedForEnds {
+                degree: p,
+                n,
+                first: t[0],
+                at_degree: a,
+                at_n: b,
+                last: t[n + p],
+            });
         }
         if u[0] != a || u[m - 1] != b {
-            return Err(Error::invalid(
-                "parameters",
-                ErrorKind::Parameter,
-                format!(
-                    "must start and end at the domain [{a}, {b}] to fix the end points, got \
-                     [{}, {}]",
-                    u[0],
-                    u[m - 1]
-                ),
-            ));
+            return Err(Error::ParametersOffDomain {
+                start: a,
+                end: b,
+                first: u[0],
+                last: u[m - 1],
+                ends: true,
+                degree: p,
+                n_control: n,
+            });
         }
         let n_fixed =
             2 + usize::from(ends.start_tangent.is_some()) + usize::from(ends.end_tangent.is_some());
         if n_fixed > n {
-            return Err(Error::invalid(
-                "n_control",
-                ErrorKind::Parameter,
-                format!(
-                    "must be at least {n_fixed} to fix both end points and the tangents asked \
-                     for, got {n}"
-                ),
-            ));
+            return Err(Error::TooSmall {
+                argument: "n_control",
+                min: n_fixed,
+                got: n,
+                purpose: "to fix both end points and the tangents asked for",
+                kind: ErrorKind::Parameter,
+            });
         }
         control[..dim].copy_from_slice(&points[..dim]);
         control[(n - 1) * dim..].copy_from_slice(&points[(m - 1) * dim..]);

@@ -82,18 +82,20 @@ impl Default for Parameters {
 /// Checks a flat buffer of data points and returns their number.
 pub(crate) fn check_data(points: &[f64], dim: usize) -> Result<usize> {
     if dim == 0 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Shape,
-            "must have at least one coordinate per point, got dimension 0",
-        ));
+        return Err(Error::Dimension {
+            argument: "points",
+            min: 1,
+            got: 0,
+            purpose: "(one coordinate per point)",
+            kind: ErrorKind::Shape,
+        });
     }
     if points.is_empty() {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Degree,
-            "must hold at least one point, got none",
-        ));
+        return Err(Error::Empty {
+            argument: "points",
+            item: "point",
+            kind: ErrorKind::Degree,
+        });
     }
     if !points.len().is_multiple_of(dim) {
         return Err(Error::Ragged {
@@ -103,16 +105,12 @@ pub(crate) fn check_data(points: &[f64], dim: usize) -> Result<usize> {
         });
     }
     if let Some(i) = points.iter().position(|v| !v.is_finite()) {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Parameter,
-            format!(
-                "must be finite: points[{}][{}] = {}",
-                i / dim,
-                i % dim,
-                points[i]
-            ),
-        ));
+        return Err(Error::NonFiniteAt {
+            argument: "points",
+            row: i / dim,
+            col: i % dim,
+            value: points[i],
+        });
     }
     Ok(points.len() / dim)
 }
@@ -151,30 +149,22 @@ pub(crate) fn check_given_parameters(u: &[f64], n: usize, strict: bool) -> Resul
     check_finite_values("parameters", u)?;
     for k in 1..u.len() {
         if u[k] < u[k - 1] || (strict && u[k] == u[k - 1]) {
-            let rule = if strict {
-                "strictly increasing (equal parameters make the interpolation system singular)"
-            } else {
-                "non-decreasing"
-            };
-            return Err(Error::invalid(
-                "parameters",
-                ErrorKind::Parameter,
-                format!(
-                    "must be {rule}: parameters[{k}] = {} {} parameters[{}] = {}",
-                    u[k],
-                    if u[k] == u[k - 1] { "=" } else { "<" },
-                    k - 1,
-                    u[k - 1]
-                ),
-            ));
+            return Err(Error::Unsorted {
+                argument: "parameters",
+                index: k,
+                value: u[k],
+                previous: u[k - 1],
+                strict,
+                kind: ErrorKind::Parameter,
+            });
         }
     }
     if u.len() >= 2 && u[0] == u[u.len() - 1] {
-        return Err(Error::invalid(
-            "parameters",
-            ErrorKind::Parameter,
-            format!("must not all be equal, got all {} = {}", u.len(), u[0]),
-        ));
+        return Err(Error::AllEqual {
+            argument: "parameters",
+            len: u.len(),
+            value: u[0],
+        });
     }
     Ok(())
 }
@@ -190,32 +180,25 @@ pub(crate) fn check_weights(weights: &[f64], n: usize) -> Result<()> {
     }
     crate::validate::finite("weights", ErrorKind::Weight, weights)?;
     if let Some(i) = weights.iter().position(|&w| w < 0.0) {
-        return Err(Error::invalid(
-            "weights",
-            ErrorKind::Weight,
-            format!("must be non-negative: weights[{i}] = {}", weights[i]),
-        ));
+        return Err(Error::NegativeWeight {
+            index: i,
+            value: weights[i],
+        });
     }
     if weights.iter().all(|&w| w == 0.0) {
-        return Err(Error::invalid(
-            "weights",
-            ErrorKind::Weight,
-            "must not all be zero",
-        ));
+        return Err(Error::AllZeroWeights);
     }
     Ok(())
 }
 
 /// The error for a system whose condition estimate is too large (or infinite).
-pub(crate) fn ill_conditioned(system: &str, condition: f64, cause: &str) -> Error {
-    Error::invalid(
-        "points",
-        ErrorKind::Parameter,
-        format!(
-            "give an ill-conditioned {system} system (condition estimate {condition:.3e} > \
-             {MAX_CONDITION:e}): {cause}; the curve would not be trustworthy"
-        ),
-    )
+pub(crate) fn ill_conditioned(system: &'static str, condition: f64, cause: &str) -> Error {
+    Error::IllConditioned {
+        system,
+        condition,
+        limit: MAX_CONDITION,
+        cause: cause.to_string(),
+    }
 }
 
 /// The closest pair of consecutive parameters, as a sentence fragment for error messages.

@@ -27,14 +27,9 @@ impl Parametrization {
             "uniform" => Ok(Parametrization::Uniform),
             "chord" => Ok(Parametrization::Chord),
             "centripetal" => Ok(Parametrization::Centripetal),
-            other => Err(Error::invalid(
-                "parametrization",
-                ErrorKind::Parameter,
-                format!(
-                    "must be \"chord\", \"centripetal\", \"uniform\" or an array of parameters, \
-                     got {other:?}"
-                ),
-            )),
+            other => Err(Error::UnknownParametrization {
+                got: other.to_string(),
+            }),
         }
     }
 
@@ -71,11 +66,13 @@ pub(crate) fn distance(points: &[f64], dim: usize, i: usize, j: usize) -> f64 {
 pub fn parameters(points: &[f64], dim: usize, method: Parametrization) -> Result<Vec<f64>> {
     let n = super::check_data(points, dim)?;
     if n < 2 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Degree,
-            format!("must number at least 2 to be parametrised, got {n}"),
-        ));
+        return Err(Error::TooFew {
+            argument: "points",
+            min: 2,
+            got: n,
+            purpose: "to be parametrised",
+            kind: ErrorKind::Degree,
+        });
     }
     let mut u = Vec::with_capacity(n);
     u.push(0.0);
@@ -85,14 +82,10 @@ pub fn parameters(points: &[f64], dim: usize, method: Parametrization) -> Result
         u.push(acc);
     }
     if acc == 0.0 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Parameter,
-            format!(
-                "must not all coincide: all {n} points equal {:?}, so the polygon has length 0",
-                &points[..dim]
-            ),
-        ));
+        return Err(Error::CoincidentPoints {
+            len: n,
+            point: points[..dim].to_vec(),
+        });
     }
     for v in u.iter_mut() {
         *v /= acc;
@@ -114,11 +107,10 @@ pub fn closed_parameters(points: &[f64], dim: usize, method: Parametrization) ->
         u.push(acc);
     }
     if acc == 0.0 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Parameter,
-            format!("must not all coincide: all {n} points are equal"),
-        ));
+        return Err(Error::CoincidentPoints {
+            len: n,
+            point: points[..dim].to_vec(),
+        });
     }
     for v in u.iter_mut() {
         *v /= acc;
@@ -282,14 +274,10 @@ fn check_least_squares_counts(m: usize, n_control: usize, degree: usize) -> Resu
         return Err(Error::DegreeTooHigh { degree, n_control });
     }
     if n_control > m {
-        return Err(Error::invalid(
-            "n_control",
-            ErrorKind::Parameter,
-            format!(
-                "must not exceed the number of points for a least-squares fit: \
-                 n_control = {n_control} > {m} points"
-            ),
-        ));
+        return Err(Error::MoreControlsThanPoints {
+            n_control,
+            points: m,
+        });
     }
     Ok(())
 }
@@ -365,17 +353,13 @@ pub(crate) fn schoenberg_whitney_error(
     what: &str,
 ) -> Error {
     let (a, b) = (knots[j], knots[j + degree + 1]);
-    Error::invalid(
-        "knots",
-        ErrorKind::Knot,
-        format!(
-            "must satisfy the Schoenberg-Whitney condition for these parameters: no parameter \
-             is left for basis function {j}, whose support is (knots[{j}], knots[{}]) = ({a}, {b}) \
-             ({what}); the system would be singular. Put fewer knots where the data are sparse, \
-             or use the default knots",
-            j + degree + 1
-        ),
-    )
+    Error::EmptySupport {
+        basis: j,
+        degree,
+        start: a,
+        end: b,
+        what: what.to_string(),
+    }
 }
 
 /// Validates user knots for fitting: a [`KnotVector`] of `n_control + degree + 1` knots,
@@ -391,14 +375,15 @@ pub(crate) fn check_user_knots(
     let (a, b) = kv.domain(degree)?;
     let (u0, u1) = (params[0], params[params.len() - 1]);
     if u0 < a || u1 > b {
-        return Err(Error::invalid(
-            "knots",
-            ErrorKind::Knot,
-            format!(
-                "must have a domain [knots[{degree}], knots[{n_control}]] = [{a}, {b}] that holds \
-                 every parameter, got parameters in [{u0}, {u1}]"
-            ),
-        ));
+        return Err(Error::ParametersOffDomain {
+            start: a,
+            end: b,
+            first: u0,
+            last: u1,
+            ends: false,
+            degree,
+            n_control,
+        });
     }
     Ok(kv)
 }

@@ -103,43 +103,44 @@ pub fn smooth(points: &[f64], dim: usize, degree: usize, options: &Smoothing) ->
     let m = check_data(points, dim)?;
     let p = degree;
     if m < 2 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Degree,
-            format!("must number at least 2 for smoothing, got {m}"),
-        ));
+        return Err(Error::TooFew {
+            argument: "points",
+            min: 2,
+            got: m,
+            purpose: "for smoothing",
+            kind: ErrorKind::Degree,
+        });
     }
     let order = match options.penalty {
         Penalty::Difference(q) => {
             if q == 0 {
-                return Err(Error::invalid(
-                    "penalty",
-                    ErrorKind::Parameter,
-                    "difference order must be at least 1, got 0",
-                ));
+                return Err(Error::OptionConflict {
+                    argument: "penalty",
+                    reason: "difference order must be at least 1, got 0",
+                    kind: ErrorKind::Parameter,
+                });
             }
             q
         }
         Penalty::SecondDerivative => {
             if p < 2 {
-                return Err(Error::invalid(
-                    "degree",
-                    ErrorKind::Degree,
-                    format!(
-                        "must be at least 2 for the second-derivative penalty (C'' of degree {p} \
-                         is zero), got {p}"
-                    ),
-                ));
+                return Err(Error::DegreeTooLow {
+                    argument: "degree",
+                    degree: p,
+                    min: 2,
+                    purpose: "for the second-derivative penalty (C'' of a lower degree is zero)",
+                });
             }
             0
         }
     };
     if p == 0 {
-        return Err(Error::invalid(
-            "degree",
-            ErrorKind::Degree,
-            "must be at least 1 for smoothing, got 0",
-        ));
+        return Err(Error::DegreeTooLow {
+            argument: "degree",
+            degree: 0,
+            min: 1,
+            purpose: "for smoothing",
+        });
     }
     let u = open_parameters(points, dim, m, &options.parameters, false)?;
     if let Some(w) = &options.weights {
@@ -147,25 +148,24 @@ pub fn smooth(points: &[f64], dim: usize, degree: usize, options: &Smoothing) ->
     }
     if let Some(lam) = options.lam {
         if !(lam.is_finite() && lam >= 0.0) {
-            return Err(Error::invalid(
-                "lam",
-                ErrorKind::Parameter,
-                format!("must be finite and non-negative, got {lam}"),
-            ));
+            return Err(Error::NotPositive {
+                argument: "lam",
+                value: lam,
+                zero_allowed: true,
+            });
         }
     }
     let (a, b) = (u[0], u[m - 1]);
     let t = match (options.n_control, options.penalty) {
         (Some(n), _) => {
             if n < p + 1 || n < order + 1 {
-                return Err(Error::invalid(
-                    "n_control",
-                    ErrorKind::Degree,
-                    format!(
-                        "must be at least {} for degree {p} and this penalty, got {n}",
-                        (p + 1).max(order + 1)
-                    ),
-                ));
+                return Err(Error::TooSmall {
+                    argument: "n_control",
+                    min: (p + 1).max(order + 1),
+                    got: n,
+                    purpose: "for this degree and penalty",
+                    kind: ErrorKind::Degree,
+                });
             }
             // The banded system holds about n (2p + 2 + dim) values: refuse what cannot fit.
             crate::validate::values_for(

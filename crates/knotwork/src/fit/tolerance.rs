@@ -4,7 +4,7 @@
 use super::lsq::{solve_least_squares, Ends};
 use super::params::{averaged_knots, schoenberg_whitney};
 use super::{check_data, open_parameters, Parameters};
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 use crate::knots::KnotVector;
 use crate::BSpline;
 
@@ -58,22 +58,21 @@ pub fn fit_tolerance(
 ) -> Result<ToleranceFit> {
     let m = check_data(points, dim)?;
     if !(tol.is_finite() && tol > 0.0) {
-        return Err(Error::invalid(
-            "tol",
-            ErrorKind::Parameter,
-            format!("must be finite and positive, got {tol}"),
-        ));
+        return Err(Error::NotPositive {
+            argument: "tol",
+            value: tol,
+            zero_allowed: false,
+        });
     }
     let p = degree;
     if m < p + 1 || m < 2 {
-        return Err(Error::invalid(
-            "points",
-            ErrorKind::Degree,
-            format!(
-                "are too few for degree {p}: a fit needs at least {} points, got {m}",
-                (p + 1).max(2)
-            ),
-        ));
+        return Err(Error::TooFewForDegree {
+            degree: p,
+            min: (p + 1).max(2),
+            got: m,
+            what: "a fit",
+            noun: "points",
+        });
     }
     let u = open_parameters(points, dim, m, parameters, false)?;
     let (a, b) = (u[0], u[m - 1]);
@@ -233,15 +232,10 @@ fn interpolate_all(
     last: (usize, f64),
     out: &mut [f64],
 ) -> Result<ToleranceFit> {
-    let stuck = |e: f64, k: usize| {
-        Error::invalid(
-            "tol",
-            ErrorKind::Parameter,
-            format!(
-                "= {tol} is not reached: the closest fit leaves point {k} at distance {e:.6e} \
-                 (repeated parameters with different points cannot be interpolated)"
-            ),
-        )
+    let stuck = |e: f64, k: usize| Error::ToleranceNotReached {
+        tol,
+        index: k,
+        distance: e,
     };
     if u.windows(2).any(|w| w[0] == w[1]) {
         return Err(stuck(last.1, last.0));

@@ -269,14 +269,11 @@ pub(crate) fn param_at_length<C: ParamCurve + ?Sized>(
         .iter()
         .position(|&x| x < -slack || x > table.total + slack)
     {
-        return Err(Error::invalid(
-            "s",
-            ErrorKind::Domain,
-            format!(
-                "must lie in [0, length] = [0, {}], got s[{i}] = {}",
-                table.total, s[i]
-            ),
-        ));
+        return Err(Error::LengthOutOfRange {
+            index: i,
+            value: s[i],
+            total: table.total,
+        });
     }
     Ok(s.iter().map(|&x| table.param(x, 0.5 * tol)).collect())
 }
@@ -288,11 +285,13 @@ pub(crate) fn sample_equal_length<C: ParamCurve + ?Sized>(
 ) -> Result<Vec<f64>> {
     check_tol("tol", tol)?;
     if n < 2 {
-        return Err(Error::invalid(
-            "n",
-            ErrorKind::Parameter,
-            format!("must be at least 2 (both ends are samples), got n = {n}"),
-        ));
+        return Err(Error::TooSmall {
+            argument: "n",
+            min: 2,
+            got: n,
+            purpose: "(both ends are samples)",
+            kind: ErrorKind::Parameter,
+        });
     }
     crate::validate::values_for("n", n, "the number of parameters", &[n])?;
     let table = Table::new(curve, 0.5 * tol)?;

@@ -57,25 +57,23 @@ impl Frames {
     }
 
     /// `|C'|`, or the zero-speed error.
-    fn speed(&self, row: usize, u: f64, what: &str) -> Result<f64> {
+    fn speed(&self, row: usize, u: f64, what: &'static str) -> Result<f64> {
         let v = norm(self.der(1, row));
         if v > ZERO * self.speed_ref {
             Ok(v)
         } else {
-            Err(Error::invalid(
-                "u",
-                ErrorKind::Parameter,
-                format!(
-                    "must be a point of non-zero speed for the {what}: |C'(u)| = {v:e} at u = {u} \
-                     (a cusp or a stationary point: the {what} is undefined there)"
-                ),
-            ))
+            Err(Error::Degenerate {
+                u,
+                size: v,
+                what,
+                curvature: false,
+            })
         }
     }
 
     /// `C''_perp = C'' - (C'' . T) T` into `out`; returns `|C''_perp|` after checking
     /// that the curvature is not zero (unless `allow_zero`).
-    fn perp(&self, row: usize, u: f64, what: &str, out: &mut [f64]) -> Result<f64> {
+    fn perp(&self, row: usize, u: f64, what: &'static str, out: &mut [f64]) -> Result<f64> {
         let v = self.speed(row, u, what)?;
         let (d1, d2) = (self.der(1, row), self.der(2, row));
         let proj = dot(d1, d2) / (v * v);
@@ -87,15 +85,12 @@ impl Frames {
         if p * v > ZERO * v * scale && p > 0.0 {
             Ok(p)
         } else {
-            Err(Error::invalid(
-                "u",
-                ErrorKind::Parameter,
-                format!(
-                    "must be a point of non-zero curvature for the {what}: |C' x C''| = {:e} at \
-                     u = {u} (the curve is straight there: the {what} is undefined)",
-                    p * v
-                ),
-            ))
+            Err(Error::Degenerate {
+                u,
+                size: p * v,
+                what,
+                curvature: true,
+            })
         }
     }
 }
@@ -117,11 +112,13 @@ pub(crate) fn tangent<C: ParamCurve + ?Sized>(curve: &C, us: &[f64]) -> Result<V
 pub(crate) fn normal<C: ParamCurve + ?Sized>(curve: &C, us: &[f64]) -> Result<Vec<f64>> {
     let d = curve.dim();
     if d < 2 {
-        return Err(Error::invalid(
-            "curve",
-            ErrorKind::Shape,
-            format!("must have dimension 2 or more for a normal, got dimension {d}"),
-        ));
+        return Err(Error::Dimension {
+            argument: "curve",
+            min: 2,
+            got: d,
+            purpose: "for a normal",
+            kind: ErrorKind::Shape,
+        });
     }
     let f = Frames::new(curve, us, if d == 2 { 1 } else { 2 })?;
     let mut out = vec![0.0; us.len() * d];

@@ -97,11 +97,10 @@ pub(crate) fn intersect_line<C: ParamCurve + ?Sized>(
     check_vector("direction", direction, 2)?;
     let len = norm(direction);
     if len == 0.0 {
-        return Err(Error::invalid(
-            "direction",
-            ErrorKind::Parameter,
-            "must be a non-zero vector, got [0, 0]",
-        ));
+        return Err(Error::ZeroVector {
+            argument: "direction",
+            value: direction.to_vec(),
+        });
     }
     let n = [-direction[1] / len, direction[0] / len];
     let hits = hyperplane(curve, point, &n, tol, "line")?;
@@ -127,11 +126,10 @@ pub(crate) fn intersect_plane<C: ParamCurve + ?Sized>(
     check_vector("normal", normal, 3)?;
     let len = norm(normal);
     if len == 0.0 {
-        return Err(Error::invalid(
-            "normal",
-            ErrorKind::Parameter,
-            "must be a non-zero vector, got [0, 0, 0]",
-        ));
+        return Err(Error::ZeroVector {
+            argument: "normal",
+            value: normal.to_vec(),
+        });
     }
     let n: Vec<f64> = normal.iter().map(|x| x / len).collect();
     Ok(hyperplane(curve, point, &n, tol, "plane")?
@@ -158,7 +156,7 @@ fn hyperplane<C: ParamCurve + ?Sized>(
     q: &[f64],
     n: &[f64],
     tol: f64,
-    what: &str,
+    what: &'static str,
 ) -> Result<Vec<(f64, Vec<f64>)>> {
     let d = curve.dim();
     let pieces = curve.pieces()?;
@@ -177,16 +175,11 @@ fn hyperplane<C: ParamCurve + ?Sized>(
     for piece in &pieces {
         piece.affine_numerator(n, offset, &mut coeffs);
         ts.clear();
-        let lies_along = || {
-            Error::invalid(
-                "curve",
-                ErrorKind::Parameter,
-                format!(
-                    "must not lie along the {what} (infinitely many intersections): it does on \
-                     [{}, {}] within tol = {tol}",
-                    piece.start, piece.end
-                ),
-            )
+        let lies_along = || Error::LiesAlong {
+            what,
+            start: piece.start,
+            end: piece.end,
+            tol,
         };
         sign_change_roots(&coeffs, &mut ts).map_err(|_| lies_along())?;
         cands.extend(ts.iter().map(|&t| (piece.global(t), false)));
@@ -260,21 +253,21 @@ where
     check_tol("tol", tol)?;
     let d = a.dim();
     if b.dim() != d {
-        return Err(Error::invalid(
-            "other",
-            ErrorKind::Shape,
-            format!(
-                "must have the curve's dimension {d} to be intersected with it, got dimension {}",
-                b.dim()
-            ),
-        ));
+        return Err(Error::DimensionMismatch {
+            argument: "other",
+            expected: d,
+            got: b.dim(),
+            purpose: "to be intersected with the curve",
+        });
     }
     if d < 2 {
-        return Err(Error::invalid(
-            "curve",
-            ErrorKind::Shape,
-            format!("must have dimension 2 or more for intersections, got dimension {d}"),
-        ));
+        return Err(Error::Dimension {
+            argument: "curve",
+            min: 2,
+            got: d,
+            purpose: "for intersections",
+            kind: ErrorKind::Shape,
+        });
     }
     let pa = a.pieces()?;
     let pb = b.pieces()?;
@@ -440,16 +433,11 @@ impl Search {
         while let Some((a, b, depth)) = self.stack.pop() {
             count += 1;
             if count > MAX_PAIRS {
-                return Err(Error::invalid(
-                    "other",
-                    ErrorKind::Parameter,
-                    format!(
-                        "must not coincide with the curve along a stretch (infinitely many \
-                         intersections): the curves stay within tol = {tol} of each other near \
-                         u = {}, v = {}",
-                        a.start, b.start
-                    ),
-                ));
+                return Err(Error::Coincide {
+                    u: a.start,
+                    v: b.start,
+                    tol,
+                });
             }
             let [lo0, lo1] = &mut self.lo;
             let [hi0, hi1] = &mut self.hi;

@@ -47,7 +47,7 @@ mod roots;
 
 use std::ops::Range;
 
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 use crate::{BSpline, Bezier};
 
 pub use arclength::ArcLength;
@@ -326,11 +326,11 @@ pub(crate) fn check_tol(argument: &'static str, tol: f64) -> Result<()> {
     if tol.is_finite() && tol > 0.0 {
         Ok(())
     } else {
-        Err(Error::invalid(
+        Err(Error::NotPositive {
             argument,
-            ErrorKind::Parameter,
-            format!("must be positive and finite, got {argument} = {tol}"),
-        ))
+            value: tol,
+            zero_allowed: false,
+        })
     }
 }
 
@@ -340,20 +340,20 @@ pub(crate) fn check_in_domain(argument: &'static str, u: f64, (a, b): (f64, f64)
 }
 
 /// Checks that a curve has the dimension an operation needs.
-pub(crate) fn check_dim(operation: &str, dim: usize, allowed: &[usize]) -> Result<()> {
+pub(crate) fn check_dim(
+    operation: &'static str,
+    dim: usize,
+    allowed: &'static [usize],
+) -> Result<()> {
     if allowed.contains(&dim) {
         Ok(())
     } else {
-        let want = allowed
-            .iter()
-            .map(|d| format!("{d}-D"))
-            .collect::<Vec<_>>()
-            .join(" or ");
-        Err(Error::invalid(
-            "curve",
-            ErrorKind::Shape,
-            format!("must be {want} for {operation}, got a curve of dimension {dim}"),
-        ))
+        Err(Error::DimensionNot {
+            argument: "curve",
+            allowed,
+            got: dim,
+            purpose: operation,
+        })
     }
 }
 

@@ -9,7 +9,7 @@
 //! of its Euclidean control points `p_i`, which the bounds, flattening and
 //! intersection kernels rely on.
 
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 
 /// One Bezier piece of a curve: the curve on `[start, end]`.
 #[derive(Debug, Clone, PartialEq)]
@@ -67,14 +67,10 @@ impl Piece {
             });
         }
         if let Some(i) = weights.iter().position(|w| !(w.is_finite() && *w > 0.0)) {
-            return Err(Error::invalid(
-                "weights",
-                ErrorKind::Weight,
-                format!(
-                    "must be positive and finite, got weights[{i}] = {}",
-                    weights[i]
-                ),
-            ));
+            return Err(Error::WeightNotPositive {
+                index: i,
+                value: weights[i],
+            });
         }
         let mut h = Vec::with_capacity(weights.len() * (dim + 1));
         for (p, &w) in control.chunks_exact(dim).zip(weights) {

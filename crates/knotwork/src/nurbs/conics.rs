@@ -47,11 +47,13 @@ impl Nurbs {
             }
         }
         if d < 2 {
-            return Err(Error::invalid(
-                "center",
-                ErrorKind::Shape,
-                format!("must have dimension at least 2 for a conic, got {d}"),
-            ));
+            return Err(Error::Dimension {
+                argument: "center",
+                min: 2,
+                got: d,
+                purpose: "for a conic",
+                kind: ErrorKind::Shape,
+            });
         }
         let (xx, yy, xy) = (
             dot(x_axis, x_axis),
@@ -60,28 +62,18 @@ impl Nurbs {
         );
         let gram = xx * yy - xy * xy;
         if gram.is_nan() || gram <= 1e-24 * xx * yy {
-            return Err(Error::invalid(
-                "(x_axis, y_axis)",
-                ErrorKind::Parameter,
-                format!(
-                    "must be linearly independent vectors to span the conic's plane, got \
-                     {x_axis:?} and {y_axis:?}"
-                ),
-            ));
+            return Err(Error::AxesDependent {
+                x: x_axis.to_vec(),
+                y: y_axis.to_vec(),
+                rule: crate::error::ConicAxes::Dependent,
+            });
         }
         crate::validate::finite("start", crate::ErrorKind::Parameter, &[start])?;
         crate::validate::finite("end", crate::ErrorKind::Parameter, &[end])?;
         let sweep = end - start;
         let full = (sweep.abs() - TAU).abs() <= 4.0 * f64::EPSILON * TAU;
         if sweep == 0.0 || (sweep.abs() > TAU && !full) {
-            return Err(Error::invalid(
-                "end",
-                ErrorKind::Parameter,
-                format!(
-                    "must differ from start by a sweep 0 < |end - start| <= 2 pi, got start = \
-                     {start}, end = {end} (sweep {sweep})"
-                ),
-            ));
+            return Err(Error::BadSweep { start, end, sweep });
         }
         // A7.1: one segment per started quarter turn (a little slack for rounding).
         let narcs = if full {
@@ -231,11 +223,11 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 fn check_radius(argument: &'static str, r: f64) -> Result<()> {
     if !(r.is_finite() && r > 0.0) {
-        return Err(Error::invalid(
+        return Err(Error::NotPositive {
             argument,
-            ErrorKind::Parameter,
-            format!("must be positive and finite, got {r}"),
-        ));
+            value: r,
+            zero_allowed: false,
+        });
     }
     Ok(())
 }
@@ -254,22 +246,19 @@ fn orthonormal(x: &[f64], y: &[f64]) -> Result<(Vec<f64>, Vec<f64>)> {
     }
     let (nx, ny) = (dot(x, x).sqrt(), dot(y, y).sqrt());
     if !(nx > 0.0 && ny > 0.0) {
-        return Err(Error::invalid(
-            "(x_axis, y_axis)",
-            ErrorKind::Parameter,
-            format!("must be non-zero vectors, got {x:?} and {y:?}"),
-        ));
+        return Err(Error::AxesDependent {
+            x: x.to_vec(),
+            y: y.to_vec(),
+            rule: crate::error::ConicAxes::Zero,
+        });
     }
     let cos = dot(x, y) / (nx * ny);
     if cos.abs() > 1e-12 {
-        return Err(Error::invalid(
-            "(x_axis, y_axis)",
-            ErrorKind::Parameter,
-            format!(
-                "must be perpendicular, got {x:?} and {y:?} with cos(angle) = {cos:e} (the \
-                 general elliptic arc takes any two independent vectors)"
-            ),
-        ));
+        return Err(Error::AxesDependent {
+            x: x.to_vec(),
+            y: y.to_vec(),
+            rule: crate::error::ConicAxes::NotPerpendicular(cos),
+        });
     }
     Ok((
         x.iter().map(|v| v / nx).collect(),

@@ -3,7 +3,7 @@
 
 use super::Nurbs;
 use crate::basis::check_len;
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 
 impl Nurbs {
     /// The point at `u` (in the domain; a closed curve wraps `u`).
@@ -95,14 +95,7 @@ fn check_projectable(us: &[f64], h: &[f64], hd: usize) -> Result<()> {
     for (u, p) in us.iter().zip(h.chunks_exact(hd)) {
         let w = p[hd - 1];
         if w.is_nan() || w <= 0.0 {
-            return Err(Error::invalid(
-                "u",
-                ErrorKind::Domain,
-                format!(
-                    "must give a positive weight w(u) to project the rational curve, got \
-                     w({u}) = {w} (the extrapolated denominator reaches zero)"
-                ),
-            ));
+            return Err(Error::PoleAt { u: *u, w });
         }
     }
     Ok(())

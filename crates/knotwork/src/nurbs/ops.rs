@@ -11,7 +11,7 @@
 
 use super::{homogenize, Nurbs, RationalBezier, RationalBezierSegment};
 use crate::bspline::{distance, BSpline};
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 
 /// The result of a knot removal (or degree reduction) of a NURBS curve.
 #[derive(Debug, Clone, PartialEq)]
@@ -102,14 +102,11 @@ impl Nurbs {
         let curve = Nurbs::from_homogeneous(r.curve)?;
         let bound = r.bound * (1.0 + curve.max_norm()) / self.min_weight();
         if bound > tol {
-            return Err(Error::invalid(
-                "tol",
-                ErrorKind::Degree,
-                format!(
-                    "is exceeded: reducing the rational curve moves it by up to {bound:e}, \
-                     tol = {tol:e}"
-                ),
-            ));
+            return Err(Error::ReductionExceedsTol {
+                degree: None,
+                bound,
+                tol,
+            });
         }
         Ok(NurbsRemoval {
             curve,
@@ -194,15 +191,14 @@ impl Nurbs {
             let start = &c.control_points()[..d];
             let gap = distance(end, start);
             if gap.is_nan() || gap > tol {
-                return Err(Error::invalid(
-                    "curves",
-                    ErrorKind::ControlPoint,
-                    format!(
-                        "must meet end to start within tol = {tol}: curves[{}] ends at {end:?}, \
-                         curves[{i}] starts at {start:?} (gap {gap})",
-                        i - 1
-                    ),
-                ));
+                return Err(Error::Gap {
+                    argument: "curves",
+                    index: Some(i),
+                    end: end.to_vec(),
+                    start: start.to_vec(),
+                    gap,
+                    tol,
+                });
             }
             let factor = prev.weights()[prev.n_control() - 1] / c.weights()[0];
             scaled.push(c.scaled_weights(factor)?);
@@ -272,18 +268,14 @@ impl Nurbs {
     /// shifted to continue the domain; the joint is a knot of multiplicity `degree`.
     pub fn join(&self, other: &Nurbs, tol: f64) -> Result<Nurbs> {
         if other.degree() != self.degree() || other.dim() != self.dim() {
-            return Err(Error::invalid(
-                "other",
-                ErrorKind::Degree,
-                format!(
-                    "must have this curve's degree {} and dimension {}, got degree {} and \
-                     dimension {} (elevate the lower degree first)",
-                    self.degree(),
-                    self.dim(),
-                    other.degree(),
-                    other.dim()
-                ),
-            ));
+            return Err(Error::Incompatible {
+                argument: "other",
+                index: None,
+                degree: self.degree(),
+                dim: self.dim(),
+                got_degree: other.degree(),
+                got_dim: other.dim(),
+            });
         }
         let d = self.dim();
         let left = self.clamped_form()?;
@@ -292,14 +284,14 @@ impl Nurbs {
         let start = &right.control[..d];
         let gap = distance(end, start);
         if gap.is_nan() || gap > tol {
-            return Err(Error::invalid(
-                "other",
-                ErrorKind::ControlPoint,
-                format!(
-                    "must start where this curve ends, within tol = {tol}: {end:?} vs \
-                     {start:?} (gap {gap})"
-                ),
-            ));
+            return Err(Error::Gap {
+                argument: "other",
+                index: None,
+                end: end.to_vec(),
+                start: start.to_vec(),
+                gap,
+                tol,
+            });
         }
         let factor = left.weights[left.n_control() - 1] / right.weights[0];
         let weights: Vec<f64> = right.weights.iter().map(|w| w * factor).collect();
@@ -315,11 +307,11 @@ impl Nurbs {
 
 fn check_tol(tol: f64) -> Result<()> {
     if !(tol >= 0.0 && tol.is_finite()) {
-        return Err(Error::invalid(
-            "tol",
-            ErrorKind::Parameter,
-            format!("must be finite and >= 0, got {tol}"),
-        ));
+        return Err(Error::NotPositive {
+            argument: "tol",
+            value: tol,
+            zero_allowed: true,
+        });
     }
     Ok(())
 }
