@@ -331,3 +331,44 @@ def test_errors_name_the_argument() -> None:
         plot.local_modification(kw.Bezier(CUBIC), 1, [1, 2, 3])
     with pytest.raises(ValueError, match="planar"):
         plot.compare_degrees([0, 1, 2, 3, 4], (2,))
+
+
+# --- NURBS curves: the same figures, the rational construction in homogeneous form ---
+
+CIRCLE = kw.NURBS.circle([0, 0], 1)
+
+
+def test_nurbs_circle_is_drawn_as_four_segments_of_the_unit_circle() -> None:
+    ax = plot.bspline(CIRCLE)
+    segments = lines(ax, "segment")
+    assert len(segments) == 4  # the 9-point circle: four rational quadratic spans
+    for line in segments:
+        r = np.hypot(*np.asarray(line.get_xydata()).T)
+        np.testing.assert_allclose(r, 1.0, rtol=0, atol=1e-15)
+    assert "NURBS curve of degree 2" in ax.get_title()
+
+
+def test_nurbs_de_boor_levels_end_at_the_point_and_stay_on_the_segments() -> None:
+    quarter = kw.NURBS([0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], 2, weights=[1, 0.5**0.5, 1])
+    ax = plot.de_casteljau(quarter, us=[0.5])
+    levels = {line.get_gid(): np.asarray(line.get_xydata()) for line in lines(ax, "de-boor")}
+    # u = 1/2 of the quarter circle is the point at 45 degrees.
+    np.testing.assert_allclose(levels["de-boor-level-2"], [[0.5**0.5, 0.5**0.5]], atol=1e-15)
+    # Level 1 of the rational construction: the projected homogeneous midpoints
+    # (1, 0)-(1, 1) and (1, 1)-(0, 1) with weights (1 + w) / 2 each: (1, t) and (t, 1).
+    t = (0.5**0.5) / (1 + 0.5**0.5)
+    np.testing.assert_allclose(levels["de-boor-level-1"], [[1, t], [t, 1]], atol=1e-15)
+
+
+def test_nurbs_span_hull_and_local_modification() -> None:
+    ax = plot.span_hull(CIRCLE, 0.3)
+    hull = np.asarray(ax.patches[0].get_xy())[:-1]
+    assert {tuple(p) for p in hull.round(12)} == {(0.0, 1.0), (-1.0, 1.0), (-1.0, 0.0)}
+    # Moving P_4 changes the curve on [u_4, u_{4+p+1}) = [u_4, u_7) = [1/4, 3/4).
+    moved = plot.local_modification(CIRCLE, 4, [-2.0, 0.0])
+    assert one(moved, "affected").get_label() == "affected: u in [0.25, 0.75)"
+
+
+def test_a_scalar_nurbs_curve_has_no_graph() -> None:
+    with pytest.raises(kw.ShapeError, match="no graph in its control points"):
+        plot.bspline(kw.NURBS([0, 0, 1, 1], [0.0, 1.0], 1, weights=[1, 2]))

@@ -26,7 +26,6 @@ from typing import TYPE_CHECKING, Any, cast
 import numpy as np
 
 from . import __version__
-from .curves import NURBS
 from .errors import CurveError
 from .io import load
 
@@ -47,14 +46,9 @@ def _format_point(point: np.ndarray) -> str:
 def _eval(args: argparse.Namespace) -> int:
     curve = load(args.file)
     u = np.asarray(args.u, dtype=float)
-    k = args.derivative
-    if not k:
-        values = curve(u, extrapolate=args.extrapolate)
-    elif isinstance(curve, NURBS):
-        # A rational curve's derivative is no NURBS of lower degree: evaluate it directly.
-        values = curve.derivatives(u, k, extrapolate=args.extrapolate)[k]
-    else:
-        values = curve.derivative(k)(u, extrapolate=args.extrapolate)
+    # curve(u, k): every class evaluates its k-th derivative itself (a NURBS curve by
+    # the quotient rule, the others through their derivative curve).
+    values = curve(u, args.derivative, extrapolate=args.extrapolate)
     for point in values:
         print(_format_point(point))
     return 0

@@ -8,11 +8,9 @@ their public address.
 
 Examples
 --------
->>> import numpy as np
->>> from knotwork.fit import interpolate, parameters
->>> points = [[0, 0], [1, 2], [3, 3], [4, 0], [6, 1]]
->>> curve = interpolate(points)
->>> bool(np.allclose(curve(parameters(points)), points, atol=1e-12))
+>>> import knotwork
+>>> from knotwork.fit import interpolate
+>>> knotwork.BSpline.interpolate is interpolate
 True
 """
 

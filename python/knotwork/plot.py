@@ -29,7 +29,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._arrays import Floats
-from .curves import Bezier, BSpline, convex_hull_2d
+from .curves import NURBS, Bezier, BSpline, convex_hull_2d
+from .errors import ShapeError
 from .knots import KnotsLike, KnotVector, basis_triangle
 from .knots import basis as _basis
 
@@ -47,7 +48,8 @@ __all__ = [
     "span_hull",
 ]
 
-Curve = Union[Bezier, BSpline]
+Curve = Union[Bezier, BSpline, NURBS]
+Spline = Union[BSpline, NURBS]
 
 CURVE = "#1f5fbf"
 POLYGON = "#7f7f7f"
@@ -89,9 +91,28 @@ def _greville(knots: Floats, degree: int, n: int) -> Floats:
 
 def _planar(curve: Curve) -> Curve:
     """The curve in the plane: its first two coordinates, or the graph of a scalar curve."""
-    if not isinstance(curve, (Bezier, BSpline)):
-        raise TypeError(f"curve must be a Bezier or a BSpline, got {type(curve).__name__}")
+    if not isinstance(curve, (Bezier, BSpline, NURBS)):
+        raise TypeError(
+            f"curve must be a Bezier or a BSpline or a NURBS curve, got {type(curve).__name__}"
+        )
     pts = np.asarray(curve.control_points, dtype=np.float64).reshape(len(curve.control_points), -1)
+    if isinstance(curve, NURBS):
+        if pts.shape[1] == 1:
+            # u = sum R_i g_i holds for B-splines (linear precision), not for rational
+            # bases: the graph has no control points of its own.
+            raise ShapeError(
+                "a scalar NURBS curve has no graph in its control points; "
+                "plot its homogeneous B-spline (curve.homogeneous) instead",
+                argument="curve",
+                rule="plane",
+            )
+        if pts.shape[1] == 2:
+            return curve
+        # The projection onto the first two coordinates commutes with the rational
+        # combination: the same weights on the projected points.
+        return NURBS(
+            curve.knots, pts[:, :2], curve.degree, weights=curve.weights, periodic=curve.periodic
+        )
     if isinstance(curve, Bezier):
         if pts.shape[1] >= 2:
             return curve if pts.shape[1] == 2 else Bezier(pts[:, :2])
@@ -121,11 +142,11 @@ def _sample(curve: Curve, lo: float, hi: float, count: int = SAMPLES) -> Floats:
     return np.asarray(curve(u), dtype=np.float64).reshape(count, 2)
 
 
-def _as_spline(curve: Curve) -> BSpline:
+def _as_spline(curve: Curve) -> Spline:
     return curve.to_bspline() if isinstance(curve, Bezier) else curve
 
 
-def _spans(spline: BSpline) -> list[int]:
+def _spans(spline: Spline) -> list[int]:
     knots = spline.knots
     return [j for j in range(spline.degree, spline.n_control) if knots[j] < knots[j + 1]]
 
@@ -211,14 +232,14 @@ def _label_points(
 def _polygon(curve: Curve) -> tuple[Floats, bool]:
     """The control polygon to draw: the closed polygon of a closed curve's own points."""
     pts = _points(curve)
-    if isinstance(curve, BSpline) and curve.periodic:
+    if isinstance(curve, (BSpline, NURBS)) and curve.periodic:
         return pts[curve.degree :], True
     return pts, False
 
 
 def _user_index(curve: Curve, k: int) -> int:
     """The index of stored control point ``k`` among the points given to ``closed``."""
-    if isinstance(curve, BSpline) and curve.periodic:
+    if isinstance(curve, (BSpline, NURBS)) and curve.periodic:
         return (k - curve.degree) % (curve.n_control - curve.degree)
     return k
 
@@ -283,7 +304,7 @@ def de_casteljau(
 
     Parameters
     ----------
-    curve : Bezier or BSpline
+    curve : Bezier, BSpline or NURBS
     us : sequence of float, optional
         The parameters, the notes' ``0.25, 0.5, 0.75`` by default.
     ax : matplotlib Axes, optional
@@ -318,6 +339,12 @@ def de_casteljau(
         if isinstance(plane, Bezier):
             levels = [np.asarray(level).reshape(-1, 2) for level in plane.de_casteljau(u)]
             first = 1
+        elif isinstance(plane, NURBS):
+            # De Boor on the homogeneous curve (w P, w), each point projected by x / w:
+            # the rational construction (The NURBS Book, sec. 4.2).
+            net = plane.homogeneous.de_boor(u)
+            levels = [np.asarray(level[:, :-1] / level[:, -1:]) for level in net.levels]
+            first = 0
         else:
             net = plane.de_boor(u)
             levels = [np.asarray(level).reshape(-1, 2) for level in net.levels]
@@ -375,7 +402,7 @@ def bezier(curve: Curve, hull: bool = True, ax: Axes | None = None) -> Axes:
 
     Parameters
     ----------
-    curve : Bezier or BSpline
+    curve : Bezier, BSpline or NURBS
     hull : bool, optional
         Shade the convex hull of the control points.
     ax : matplotlib Axes, optional
@@ -425,7 +452,7 @@ def bspline(
 
     Parameters
     ----------
-    curve : BSpline or Bezier
+    curve : BSpline, NURBS or Bezier
         A Bezier curve is drawn as its B-spline (one segment).
     knot_points : bool, optional
         Mark ``P(u_i)`` at each distinct knot of the domain.
@@ -500,7 +527,8 @@ def bspline(
                 color="#333333",
             ).set_gid("knot-label")
     ax.legend(fontsize=7, loc="best", ncols=2 if len(spans) > 6 else 1)
-    title = f"B-spline of degree {plane.degree}: {len(spans)} polynomial segments"
+    kind = "NURBS curve" if isinstance(plane, NURBS) else "B-spline"
+    title = f"{kind} of degree {plane.degree}: {len(spans)} polynomial segments"
     if n_knot_points:
         title += f", {n_knot_points} knot points"
     return _finish(ax, graph, title)
@@ -816,7 +844,7 @@ def _moved(curve: Curve, index: int, new_point: ArrayLike) -> Curve:
         raise ValueError(
             f"new_point must have {dim} coordinates (or the first two), got {len(target)}"
         )
-    if isinstance(curve, BSpline) and curve.periodic:
+    if isinstance(curve, (BSpline, NURBS)) and curve.periodic:
         period = curve.n_control - curve.degree
         if not 0 <= index < period:
             raise IndexError(f"index must be in 0..{period - 1} for this closed curve, got {index}")
@@ -830,6 +858,10 @@ def _moved(curve: Curve, index: int, new_point: ArrayLike) -> Curve:
     new_pts = pts2[:, 0] if scalar else pts2
     if isinstance(curve, Bezier):
         return Bezier(new_pts)
+    if isinstance(curve, NURBS):
+        return NURBS(
+            curve.knots, new_pts, curve.degree, weights=curve.weights, periodic=curve.periodic
+        )
     return BSpline(curve.knots, new_pts, curve.degree, periodic=curve.periodic)
 
 
@@ -848,7 +880,7 @@ def local_modification(
 
     Parameters
     ----------
-    curve : BSpline or Bezier
+    curve : BSpline, NURBS or Bezier
     index : int
         Which control point moves.
     new_point : array_like
@@ -889,7 +921,7 @@ def local_modification(
         width=1.5,
         linestyle="--",
     )
-    periodic = isinstance(curve, BSpline) and curve.periodic
+    periodic = isinstance(curve, (BSpline, NURBS)) and curve.periodic
     # The moved point's interval [u_k, u_{k+p+1}): for a closed curve the stored copy
     # k = index + p, whose interval may run past the end of the domain and wraps (the
     # other copies' intervals are the same one shifted by the period).
@@ -951,7 +983,7 @@ def span_hull(curve: Curve, u: float, ax: Axes | None = None) -> Axes:
 
     Parameters
     ----------
-    curve : BSpline or Bezier
+    curve : BSpline, NURBS or Bezier
     u : float
         A parameter in the domain.
     ax : matplotlib Axes, optional

@@ -37,7 +37,8 @@ def curve_svg(curve: Any, samples: int = 256) -> str:
     pts = np.asarray(curve(u), dtype=float)
     ctrl = np.asarray(curve.control_points, dtype=float)
     if pts.ndim == 1 or pts.shape[1] == 1:
-        # Scalar curve: its graph, with the control values at the Greville abscissae.
+        # Scalar curve: its graph, with the control values spread evenly over the domain
+        # (a picture, not a construction: the Greville abscissae would place them exactly).
         values = pts.reshape(-1)
         n = len(ctrl.reshape(-1))
         pts = np.column_stack([u, values])

@@ -161,7 +161,7 @@ class Curve(GeometryMixin):
         out: Floats | None = None,
     ) -> Floats:
         """The point and its derivatives up to ``order`` in one pass (The NURBS Book, A3.2;
-        A4.2 for a rational curve).
+        A4.2 for a rational curve; a Bezier curve's order ``k`` is ``curve(u, k)``).
 
         Returns ``(order + 1,) + u.shape + (dim,)`` (``dim`` dropped for a scalar curve);
         ``out``, a C-contiguous writeable float64 array of that shape, receives them
@@ -169,12 +169,18 @@ class Curve(GeometryMixin):
 
         Examples
         --------
-        >>> from knotwork import BSpline
+        >>> from knotwork import Bezier, BSpline
         >>> c = BSpline.clamped([[0, 0], [1, 2], [3, 0]], 2)
         >>> c.derivatives(0.0, 2).tolist()
         [[0.0, 0.0], [2.0, 4.0], [2.0, -8.0]]
+        >>> Bezier([[0, 0], [1, 2], [3, 0]]).derivatives(1.0, 1).tolist()
+        [[3.0, 0.0], [4.0, -4.0]]
         """
-        return derivatives(self._core, u, order, self._scalar, extrapolate, out)
+        return self._all_orders(u, as_count(order, "order"), extrapolate, out)
+
+    def _all_orders(self, u: ArrayLike, k: int, extrapolate: bool, out: Floats | None) -> Floats:
+        """:meth:`derivatives` by the core's one-pass kernel (A3.2, A4.2)."""
+        return derivatives(self._core, u, k, self._scalar, extrapolate, out)
 
     # --- value semantics --------------------------------------------------------------
 

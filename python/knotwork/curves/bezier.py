@@ -59,24 +59,9 @@ class Bezier(Curve):
     def _state(self) -> dict[str, Any]:
         return {"control_points": self.control_points.tolist()}
 
-    def derivatives(
-        self,
-        u: ArrayLike,
-        order: int,
-        *,
-        extrapolate: bool = False,
-        out: Floats | None = None,
-    ) -> Floats:
-        """The point and its derivatives up to ``order``: ``(order + 1,) + u.shape + (dim,)``.
-
-        Order ``k`` is ``curve(u, k)`` (the hodographs, bit for bit), into ``out`` if given.
-
-        Examples
-        --------
-        >>> Bezier([[0, 0], [1, 2], [3, 0]]).derivatives(0.0, 2).tolist()
-        [[0.0, 0.0], [2.0, 4.0], [2.0, -8.0]]
-        """
-        k = as_count(order, "order")
+    def _all_orders(self, u: ArrayLike, k: int, extrapolate: bool, out: Floats | None) -> Floats:
+        """``derivatives(u, k)`` of a Bezier curve: order ``j`` is ``curve(u, j)``, its
+        hodograph's value, bit for bit (the curve has no one-pass kernel of its own)."""
         first = self(u, extrapolate=extrapolate)
         if out is None:
             out = np.empty((k + 1, *first.shape))

@@ -90,8 +90,7 @@ class NURBS(SplineToolbox):
     Parameters
     ----------
     knots : KnotVector or array_like
-        ``n_control + degree + 1`` non-decreasing knots, each repeated at most
-        ``degree + 1`` times. The domain is ``[knots[degree], knots[n_control]]``.
+        As for :class:`~knotwork.BSpline`: ``n_control + degree + 1`` knots.
     control_points : array_like, shape (n_control, dim) or (n_control,)
         The points ``P_i`` (Cartesian, not weighted). A 1-d array makes a scalar curve.
     degree : int
