@@ -429,3 +429,45 @@ def test_variation_diminishing_ignores_lines_through_knot_points() -> None:
     # two vertices' projections passes through one, where rounding must not count.
     pts = np.random.default_rng(1).normal(size=(3, 2))
     assert check(kw.BSpline.closed(pts, 2)).item("variation diminishing").passed
+
+
+# --- NURBS curves: the rational basis, the weighted end tangents --------------------
+
+W5 = [1.0, 2.0, 0.5, 3.0, 1.0]
+
+
+@pytest.mark.parametrize(
+    "curve",
+    [
+        kw.NURBS.circle([0, 0], 1),
+        kw.NURBS(kw.KnotVector.clamped(5, 3), EIGHT[:5], 3, weights=W5),
+        kw.NURBS.closed(EIGHT[:5], 3, weights=W5),
+    ],
+    ids=["circle", "clamped-cubic", "closed-cubic"],
+)
+def test_every_item_passes_on_nurbs_curves(curve: kw.NURBS) -> None:
+    report = check(curve)
+    assert report.passed, report.to_text()
+    assert "R_i" in report.item("partition of unity").explanation
+
+
+def test_nurbs_end_tangent_is_the_weighted_one() -> None:
+    # C'(0) = p / (u_(p+1) - u_1) w_1 / w_0 (P_1 - P_0) (The NURBS Book, eq. 4.9): for
+    # the clamped cubic on knots 0,0,0,0,1,2,2,2,2, 3 / 1 * 2 / 1 * (1, 2) = (6, 12).
+    curve = kw.NURBS(kw.KnotVector.clamped(5, 3), EIGHT[:5], 3, weights=W5)
+    np.testing.assert_allclose(curve(0.0, 1), [6.0, 12.0], rtol=1e-14)
+    assert check(curve).item("end tangents").passed
+
+
+class UnweightedTangents(kw.NURBS):
+    """A NURBS curve whose first derivative forgets the weights (the B-spline's)."""
+
+    def derivatives(self, u: ArrayLike, order: int, **kwargs: Any) -> Any:
+        plain = kw.BSpline(self.knots, self.control_points, self.degree)
+        return plain.derivatives(u, order, **kwargs)
+
+
+def test_a_nurbs_curve_with_the_polynomial_tangent_fails_the_end_tangent_item() -> None:
+    good = kw.NURBS(kw.KnotVector.clamped(5, 3), EIGHT[:5], 3, weights=W5)
+    bad = UnweightedTangents._wrap(good._core, False)
+    assert not check(bad).item("end tangents").passed

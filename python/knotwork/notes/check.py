@@ -57,7 +57,7 @@ from typing import Any, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..curves import Bezier, BSpline
+from ..curves import NURBS, Bezier, BSpline
 from ..curves import convex_hull_2d as hull_indices
 from ..errors import ParameterError
 from ..knots import basis as _basis
@@ -83,7 +83,9 @@ BASIS_ATOL = 1e-12
 DERIVATIVE_RTOL = 1e-8
 """Default tolerance on derivatives, relative to ``max(|left|, |right|, extent / h**k)``."""
 
-Curve = Union[Bezier, BSpline]
+Curve = Union[Bezier, BSpline, NURBS]
+#: What the checks run on: a non-periodic copy with the same knots, points (and weights).
+Spline = Union[BSpline, NURBS]
 
 
 # --------------------------------------------------------------------------- geometry
@@ -338,12 +340,25 @@ def _points2d(curve: Curve) -> Floats:
     return cp.reshape(len(cp), -1)
 
 
-def _eval(curve: Curve | BSpline, u: Floats) -> Floats:
+def _eval(curve: Curve, u: Floats) -> Floats:
     out = np.asarray(curve(u), dtype=np.float64)
     return out.reshape(len(u), -1)
 
 
-def _as_open_bspline(curve: Curve) -> BSpline:
+def _weights(curve: Curve) -> Floats | None:
+    return curve.weights if isinstance(curve, NURBS) else None
+
+
+def _spline(
+    knots: Floats, points: Floats, degree: int, weights: Floats | None, periodic: bool = False
+) -> Spline:
+    """A B-spline, or with ``weights`` a NURBS curve, on these knots and points."""
+    if weights is None:
+        return BSpline(knots, points, degree, periodic=periodic)
+    return NURBS(knots, points, degree, weights=weights, periodic=periodic)
+
+
+def _as_open_bspline(curve: Curve) -> Spline:
     """The curve as a non-periodic B-spline with the same knots and (2-D) control points.
 
     A closed curve stored on knots ``u_0 .. u_m`` with wrapped control points is, on its
@@ -353,7 +368,7 @@ def _as_open_bspline(curve: Curve) -> BSpline:
     if isinstance(curve, Bezier):
         spline = curve.to_bspline()
         return BSpline(spline.knots, _points2d(curve), spline.degree)
-    return BSpline(curve.knots, _points2d(curve), curve.degree)
+    return _spline(curve.knots, _points2d(curve), curve.degree, _weights(curve))
 
 
 def _extent(points: Floats) -> float:
@@ -379,11 +394,11 @@ def _samples(knots: Floats, spans: Sequence[int], per_span: int) -> Floats:
     return np.unique(np.concatenate(parts))
 
 
-def _derivatives(spline: BSpline, u: float, order: int) -> Floats:
+def _derivatives(spline: Spline, u: float, order: int) -> Floats:
     return np.asarray(spline.derivatives(u, order), dtype=np.float64).reshape(order + 1, -1)
 
 
-def _left_derivatives(spline: BSpline, span: int, order: int) -> Floats:
+def _left_derivatives(spline: Spline, span: int, order: int) -> Floats:
     """Derivatives at ``u_{span+1}`` of the polynomial of span ``span`` (left limits).
 
     The span's polynomial is the one-span B-spline on ``u_{span-p} .. u_{span+p+1}``
@@ -393,7 +408,8 @@ def _left_derivatives(spline: BSpline, span: int, order: int) -> Floats:
     p = spline.degree
     knots = spline.knots[span - p : span + p + 2]
     points = _points2d(spline)[span - p : span + 1]
-    piece = BSpline(knots, points, p)
+    w = _weights(spline)
+    piece = _spline(knots, points, p, None if w is None else w[span - p : span + 1])
     return _derivatives(piece, float(spline.knots[span + 1]), order)
 
 
@@ -409,10 +425,10 @@ def _ordinal(k: int) -> str:
 
 
 def _end_points(
-    curve: Curve, spline: BSpline, clamped: tuple[bool, bool], extent: float, tol: float
+    curve: Curve, spline: Spline, clamped: tuple[bool, bool], extent: float, tol: float
 ) -> CheckItem:
     name = "end-point interpolation"
-    if spline.degree > 0 and isinstance(curve, BSpline) and curve.periodic:
+    if spline.degree > 0 and isinstance(curve, (BSpline, NURBS)) and curve.periodic:
         return CheckItem(name, False, "n/a", "a closed curve has no end points", False)
     if not any(clamped):
         return CheckItem(
@@ -445,11 +461,11 @@ def _end_points(
 
 
 def _end_tangents(
-    curve: Curve, spline: BSpline, clamped: tuple[bool, bool], extent: float, tol: float
+    curve: Curve, spline: Spline, clamped: tuple[bool, bool], extent: float, tol: float
 ) -> CheckItem:
     name = "end tangents"
     p = spline.degree
-    if isinstance(curve, BSpline) and curve.periodic:
+    if isinstance(curve, (BSpline, NURBS)) and curve.periodic:
         return CheckItem(name, False, "n/a", "a closed curve has no end points", False)
     if p == 0:
         return CheckItem(name, False, "n/a", "degree 0: the curve is piecewise constant", False)
@@ -482,6 +498,13 @@ def _end_tangents(
         s_end = p / float(knots[n + p - 1] - knots[n - 1])
         formulas = ("p/(u_(p+1)-u_1) (P_1-P_0)", "p/(u_(m-1)-u_(m-p-1)) (P_n-P_(n-1))")
         note = ""
+        w = _weights(curve)
+        if w is not None:
+            # A rational curve's end derivative carries the weight ratio (The NURBS
+            # Book, eq. 4.9): C'(a) = p / (u_(p+1) - u_1) w_1 / w_0 (P_1 - P_0).
+            s_start *= float(w[1] / w[0])
+            s_end *= float(w[-2] / w[-1])
+            formulas = (f"{formulas[0]} w_1/w_0", f"{formulas[1]} w_(n-1)/w_n")
     spans = _spans(knots, p, n)
     h_start = float(knots[spans[0] + 1] - knots[spans[0]])
     h_end = float(knots[spans[-1] + 1] - knots[spans[-1]])
@@ -506,8 +529,14 @@ def _end_tangents(
     )
 
 
-def _partition(spline: BSpline, u: Floats, atol: float) -> tuple[CheckItem, CheckItem]:
+def _partition(spline: Spline, u: Floats, atol: float) -> tuple[CheckItem, CheckItem]:
     values = _basis(spline.knots, spline.degree, u)
+    w = _weights(spline)
+    name = "N"
+    if w is not None:
+        # The rational basis R_i = N_i w_i / sum_j N_j w_j (The NURBS Book, eq. 4.3).
+        values = values * w / (values @ w)[..., None]
+        name = "R"
     sums = values.sum(axis=-1)
     dev = float(np.abs(sums - 1.0).max())
     worst = float(u[int(np.argmax(np.abs(sums - 1.0)))])
@@ -517,7 +546,7 @@ def _partition(spline: BSpline, u: Floats, atol: float) -> tuple[CheckItem, Chec
         "partition of unity",
         dev <= atol,
         dev,
-        f"max |sum_i N_i,{spline.degree}(u) - 1| over {len(u)} samples of "
+        f"max |sum_i {name}_i,{spline.degree}(u) - 1| over {len(u)} samples of "
         f"[{_fmt(a)}, {_fmt(b)}] incl. every knot (worst at u = {worst:g}), "
         f"tolerance {atol:g}",
         tolerance=atol,
@@ -526,7 +555,7 @@ def _partition(spline: BSpline, u: Floats, atol: float) -> tuple[CheckItem, Chec
         "non-negativity",
         low >= -atol,
         low,
-        f"min N_i,{spline.degree}(u) over the same samples, must be >= -{atol:g}",
+        f"min {name}_i,{spline.degree}(u) over the same samples, must be >= -{atol:g}",
         tolerance=atol,
     )
     return unity, nonneg
@@ -580,14 +609,14 @@ def _continuity_item(
     )
 
 
-def _continuity(curve: Curve, spline: BSpline, extent: float, tol: float) -> list[CheckItem]:
+def _continuity(curve: Curve, spline: Spline, extent: float, tol: float) -> list[CheckItem]:
     p = spline.degree
     knots = spline.knots
     n = spline.n_control
     a, b = spline.domain
     interior = [float(t) for t in np.unique(knots) if a < t < b]
     items: list[CheckItem] = []
-    if not interior and not (isinstance(curve, BSpline) and curve.periodic):
+    if not interior and not (isinstance(curve, (BSpline, NURBS)) and curve.periodic):
         return [
             CheckItem(
                 "continuity",
@@ -609,7 +638,7 @@ def _continuity(curve: Curve, spline: BSpline, extent: float, tol: float) -> lis
         items.append(
             _continuity_item(t, r, p, left, right, h, extent, tol, f"continuity at u = {t:.12g}")
         )
-    if isinstance(curve, BSpline) and curve.periodic:
+    if isinstance(curve, (BSpline, NURBS)) and curve.periodic:
         # The seam of a closed curve: the end of the domain meets its start.
         spans = _spans(knots, p, n)
         left = _left_derivatives(spline, spans[-1], p)
@@ -654,13 +683,13 @@ def _interval_text(intervals: Sequence[tuple[float, float]]) -> str:
 
 
 def _local_support(
-    curve: Curve, spline: BSpline, spans: Sequence[int], u: Floats, extent: float
+    curve: Curve, spline: Spline, spans: Sequence[int], u: Floats, extent: float
 ) -> list[CheckItem]:
     p = spline.degree
     knots = spline.knots
     pts = _points2d(spline)
     a, b = spline.domain
-    periodic = isinstance(curve, BSpline) and curve.periodic
+    periodic = isinstance(curve, (BSpline, NURBS)) and curve.periodic
     base = _eval(curve, u)
     # The span of each sample (the domain's end belongs to the last span).
     span_of = np.searchsorted(knots, u, side="right") - 1
@@ -682,7 +711,7 @@ def _local_support(
         if isinstance(curve, Bezier):
             other: Curve = Bezier(moved)
         else:
-            other = BSpline(knots, moved, p, periodic=periodic)
+            other = _spline(knots, moved, p, _weights(curve), periodic)
         changed = (_eval(other, u) != base).any(axis=1)
         # Measured: the spans on which the curve moved, and whether it moved at every
         # sample inside them (N_i is a non-zero polynomial there, so it must).
@@ -725,7 +754,7 @@ def _local_support(
 
 
 def _convex_hull(
-    curve: Curve, spline: BSpline, spans: Sequence[int], per_span: int, extent: float, tol: float
+    curve: Curve, spline: Spline, spans: Sequence[int], per_span: int, extent: float, tol: float
 ) -> list[CheckItem]:
     p = spline.degree
     knots = spline.knots
@@ -735,7 +764,7 @@ def _convex_hull(
     for j in spans:
         lo, hi = float(knots[j]), float(knots[j + 1])
         u = np.linspace(lo, hi, per_span)
-        if j != spans[-1] or (isinstance(curve, BSpline) and curve.periodic):
+        if j != spans[-1] or (isinstance(curve, (BSpline, NURBS)) and curve.periodic):
             u = u[:-1]  # u_{j+1} belongs to the next span (on a closed curve, b is a)
         values = _eval(curve, u)
         local = pts[j - p : j + 1]
@@ -793,9 +822,9 @@ def _snap(values: Floats, zero: float) -> Floats:
     return np.where(np.abs(values) <= zero, 0.0, values)
 
 
-def _variation(curve: Curve, spline: BSpline, u: Floats) -> CheckItem:
+def _variation(curve: Curve, spline: Spline, u: Floats) -> CheckItem:
     pts = _points2d(spline)
-    closed = isinstance(curve, BSpline) and curve.periodic
+    closed = isinstance(curve, (BSpline, NURBS)) and curve.periodic
     if closed:
         period = spline.n_control - spline.degree
         polygon = pts[:period]  # one period of the wrapped points: the closed polygon
@@ -839,7 +868,7 @@ def _variation(curve: Curve, spline: BSpline, u: Floats) -> CheckItem:
     )
 
 
-def _affine(curve: Curve, spline: BSpline, u: Floats, tol: float) -> CheckItem:
+def _affine(curve: Curve, spline: Spline, u: Floats, tol: float) -> CheckItem:
     pts = _points2d(spline)
     dim = pts.shape[1]
     rng = np.random.default_rng(2024)
@@ -849,7 +878,7 @@ def _affine(curve: Curve, spline: BSpline, u: Floats, tol: float) -> CheckItem:
     if isinstance(curve, Bezier):
         other: Curve = Bezier(moved)
     else:
-        other = BSpline(curve.knots, moved, curve.degree, periodic=curve.periodic)
+        other = _spline(curve.knots, moved, curve.degree, _weights(curve), curve.periodic)
     expected = _eval(curve, u) @ matrix.T + shift
     err = float(_norm(_eval(other, u) - expected).max()) / _extent(moved)
     return CheckItem(
@@ -917,9 +946,10 @@ def check(
 
     Parameters
     ----------
-    curve : Bezier or BSpline
-        Any degree and dimension; a closed curve is checked on its stored (wrapped)
-        control points, with a closed control polygon for variation diminishing.
+    curve : Bezier, BSpline or NURBS
+        Any degree and dimension (a NURBS curve's basis is the rational one); a closed
+        curve is checked on its stored (wrapped) control points, with a closed control
+        polygon for variation diminishing.
     samples_per_span : int, optional
         Parameters per non-empty knot span, both ends included; every knot of the
         domain is a sample.
@@ -944,8 +974,10 @@ def check(
     >>> r.item("local support of P_1").details["interval"]
     (3.0, 5.0)
     """
-    if not isinstance(curve, (Bezier, BSpline)):
-        raise TypeError(f"curve must be a Bezier or a BSpline, got {type(curve).__name__}")
+    if not isinstance(curve, (Bezier, BSpline, NURBS)):
+        raise TypeError(
+            f"curve must be a Bezier or a BSpline or a NURBS curve, got {type(curve).__name__}"
+        )
     per_span = _check_samples(samples_per_span)
     for name, value in (
         ("position_rtol", position_rtol),
@@ -962,7 +994,7 @@ def check(
     spans = _spans(knots, p, n)
     u = _samples(knots, spans, per_span)
     a, b = spline.domain
-    periodic = isinstance(curve, BSpline) and curve.periodic
+    periodic = isinstance(curve, (BSpline, NURBS)) and curve.periodic
     if periodic:
         # On a closed curve u = b is u = a again (a degree-0 curve jumps there).
         u = u[u < b]
