@@ -120,7 +120,12 @@ def convex_hull_2d(points: ArrayLike) -> Indices:
 def _tol(value: Any) -> float:
     tol = as_scalar(value, "tol")
     if not (np.isfinite(tol) and tol > 0):
-        raise ParameterError(f"tol must be positive and finite, got tol = {tol}")
+        raise ParameterError(
+            f"tol must be positive and finite, got tol = {tol}",
+            argument="tol",
+            rule="finite_positive",
+            value=tol,
+        )
     return tol
 
 
@@ -128,7 +133,10 @@ def _vector(value: ArrayLike, argument: str, dim: int) -> Floats:
     array = as_float_array(value, argument, ParameterError)
     if array.shape != (dim,):
         raise ShapeError(
-            f"{argument} must have shape ({dim},), got an array of shape {array.shape}"
+            f"{argument} must have shape ({dim},), got an array of shape {array.shape}",
+            argument=argument,
+            rule="shape",
+            value=array.shape,
         )
     return np.ascontiguousarray(array)
 
@@ -436,7 +444,10 @@ class GeometryMixin:
         if q.ndim == 0 or q.shape[-1] != dim:
             raise ShapeError(
                 f"points must have shape (..., {dim}) for a {dim}-D curve, got an array of "
-                f"shape {q.shape}"
+                f"shape {q.shape}",
+                argument="points",
+                rule="shape",
+                value=q.shape,
             )
         shape = q.shape[:-1]
         flat = np.ascontiguousarray(q.reshape(-1, dim))

@@ -142,7 +142,10 @@ class SplineToolbox(Curve):
         if removed < k:
             raise KnotError(
                 f"u = {x} can be removed only {removed} of {k} time(s) within tol = {t:g}; "
-                "pass a larger tol, or full_output=True to see what can go"
+                "pass a larger tol, or full_output=True to see what can go",
+                argument="u",
+                rule="removable",
+                value=x,
             )
         return curve
 

@@ -204,7 +204,11 @@ class BSpline(SplineToolbox):
         meet within ``tol``.
         """
         if not curves or not all(isinstance(c, Bezier) for c in curves):
-            raise ControlPointError("curves must be a non-empty list of Bezier curves")
+            raise ControlPointError(
+                "curves must be a non-empty list of Bezier curves",
+                argument="curves",
+                rule="non_empty_beziers",
+            )
         b = None if breaks is None else as_params(breaks, "breaks")[0]
         core = _core.BSplineCore.from_beziers([c._core for c in curves], b, as_scalar(tol, "tol"))
         return cls._wrap(core, curves[0]._scalar)

@@ -87,7 +87,10 @@ def _data(points: ArrayLike) -> tuple[Floats, bool]:
         return np.ascontiguousarray(array.reshape(-1, 1)), True
     if array.ndim != 2:
         raise ShapeError(
-            f"points must be (n_points, dim) or (n_points,), got an array of shape {array.shape}"
+            f"points must be (n_points, dim) or (n_points,), got an array of shape {array.shape}",
+            argument="points",
+            rule="shape",
+            value=array.shape,
         )
     return array, False
 
@@ -98,14 +101,20 @@ def _parametrization(value: ParametrizationLike) -> tuple[str, Floats | None]:
         if value not in _METHODS:
             raise ParameterError(
                 'parametrization must be "chord", "centripetal", "uniform" or an array of '
-                f"parameters, got {value!r}"
+                f"parameters, got {value!r}",
+                argument="parametrization",
+                rule="method",
+                value=value,
             )
         return value, None
     u = as_float_array(value, "parametrization", ParameterError)
     if u.ndim != 1:
         raise ShapeError(
             f"parametrization must be one-dimensional (one parameter per point), got an "
-            f"array of shape {u.shape}"
+            f"array of shape {u.shape}",
+            argument="parametrization",
+            rule="one_dimensional",
+            value=u.shape,
         )
     return "given", np.ascontiguousarray(u)
 
@@ -116,14 +125,24 @@ def _vector(value: ArrayLike, dim: int, scalar: bool, argument: str) -> Floats:
     want = 0 if scalar else 1
     if v.ndim != want or (not scalar and v.shape[0] != dim):
         shape = "a number" if scalar else f"shape ({dim},)"
-        raise ShapeError(f"{argument} must be {shape} like the points, got shape {v.shape}")
+        raise ShapeError(
+            f"{argument} must be {shape} like the points, got shape {v.shape}",
+            argument=argument,
+            rule="shape",
+            value=v.shape,
+        )
     return np.ascontiguousarray(v.reshape(dim))
 
 
 def _pair(value: Any, argument: str) -> tuple[Any, Any]:
     """``(start, end)``."""
     if not isinstance(value, (tuple, list)) or len(value) != 2:
-        raise ParameterError(f"{argument} must be a pair (start, end), got {value!r}")
+        raise ParameterError(
+            f"{argument} must be a pair (start, end), got {value!r}",
+            argument=argument,
+            rule="pair",
+            value=repr(value),
+        )
     return value[0], value[1]
 
 
@@ -143,7 +162,10 @@ def _end_conditions(value: Any, dim: int, scalar: bool) -> tuple[list[Any], list
             raise ShapeError(
                 "end_derivatives must give each end as None, the first derivative "
                 f"{'(a number)' if scalar else f'({dim},)'} or the derivatives of orders 1..k "
-                f"{'(k,)' if scalar else f'(k, {dim})'}, got shape {d.shape}"
+                f"{'(k,)' if scalar else f'(k, {dim})'}, got shape {d.shape}",
+                argument="end_derivatives",
+                rule="shape",
+                value=d.shape,
             )
         rows = d.reshape(-1, dim)
         out.append([(k + 1, np.ascontiguousarray(rows[k])) for k in range(len(rows))])
@@ -183,7 +205,11 @@ def parameters(
     q, _ = _data(points)
     method, u = _parametrization(parametrization)
     if u is not None:
-        raise ParameterError('parametrization must be "chord", "centripetal" or "uniform" here')
+        raise ParameterError(
+            'parametrization must be "chord", "centripetal" or "uniform" here',
+            argument="parametrization",
+            rule="method",
+        )
     return _core.fit_parameters(q, method, as_flag(closed, "closed"))
 
 
@@ -272,13 +298,25 @@ def interpolate(
     end: list[Any] = []
     if bc_type is not None:
         if end_derivatives is not None:
-            raise ParameterError("pass either bc_type or end_derivatives, not both")
+            raise ParameterError(
+                "pass either bc_type or end_derivatives, not both",
+                argument="bc_type",
+                rule="exclusive",
+            )
         if bc_type not in ("natural", "clamped"):
-            raise ParameterError(f'bc_type must be "natural", "clamped" or None, got {bc_type!r}')
+            raise ParameterError(
+                f'bc_type must be "natural", "clamped" or None, got {bc_type!r}',
+                argument="bc_type",
+                rule="choice",
+                value=repr(bc_type),
+            )
         if p != 3:
             raise DegreeError(
                 f"bc_type={bc_type!r} is for cubics (degree 3), got degree {p}; pass "
-                "end_derivatives for other degrees"
+                "end_derivatives for other degrees",
+                argument="bc_type",
+                rule="cubic",
+                value=p,
             )
         order = 2 if bc_type == "natural" else 1
         start = [(order, np.zeros(dim))]
@@ -295,12 +333,20 @@ def _knots(value: Any) -> tuple[str, Floats | None]:
     if isinstance(value, str):
         if value not in ("average", "not-a-knot"):
             raise ParameterError(
-                f'knots must be None, "average", "not-a-knot" or an array, got {value!r}'
+                f'knots must be None, "average", "not-a-knot" or an array, got {value!r}',
+                argument="knots",
+                rule="choice",
+                value=value,
             )
         return value, None
     t = as_float_array(value, "knots", ParameterError)
     if t.ndim != 1:
-        raise ShapeError(f"knots must be one-dimensional, got an array of shape {t.shape}")
+        raise ShapeError(
+            f"knots must be one-dimensional, got an array of shape {t.shape}",
+            argument="knots",
+            rule="one_dimensional",
+            value=t.shape,
+        )
     return "given", np.ascontiguousarray(t)
 
 
@@ -309,7 +355,12 @@ def _weights(value: ArrayLike | None) -> Floats | None:
         return None
     w = as_float_array(value, "weights", ParameterError)
     if w.ndim != 1:
-        raise ShapeError(f"weights must be one-dimensional, got an array of shape {w.shape}")
+        raise ShapeError(
+            f"weights must be one-dimensional, got an array of shape {w.shape}",
+            argument="weights",
+            rule="one_dimensional",
+            value=w.shape,
+        )
     return np.ascontiguousarray(w)
 
 
@@ -377,7 +428,11 @@ def fit(
     if knots is not None:
         kind, t = _knots(knots)
         if kind != "given":
-            raise ParameterError("knots of a least-squares fit must be None or an array")
+            raise ParameterError(
+                "knots of a least-squares fit must be None or an array",
+                argument="knots",
+                rule="array",
+            )
     core = _core.fit_least_squares(
         q,
         as_count(n_control, "n_control"),
@@ -538,7 +593,10 @@ def smooth(
     method, u = _parametrization(parametrization)
     if penalty not in ("difference", "second-derivative"):
         raise ParameterError(
-            f'penalty must be "difference" or "second-derivative", got {penalty!r}'
+            f'penalty must be "difference" or "second-derivative", got {penalty!r}',
+            argument="penalty",
+            rule="choice",
+            value=repr(penalty),
         )
     n = None if n_control is None else as_count(n_control, "n_control")
     lam_value = None if lam is None else as_finite_scalar(lam, "lam")

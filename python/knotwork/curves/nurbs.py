@@ -55,11 +55,19 @@ def _as_weights(value: ArrayLike | None, n_control: int) -> Floats:
         return np.ones(n_control)
     w = as_float_array(value, "weights", WeightError)
     if w.ndim != 1:
-        raise WeightError(f"weights must be one-dimensional, got an array of shape {w.shape}")
+        raise WeightError(
+            f"weights must be one-dimensional, got an array of shape {w.shape}",
+            argument="weights",
+            rule="one_dimensional",
+            value=w.shape,
+        )
     if len(w) != n_control:
         raise WeightError(
             f"weights must hold one weight per control point: n_control = {n_control}, "
-            f"got {len(w)} weights"
+            f"got {len(w)} weights",
+            argument="weights",
+            rule="one_per_control_point",
+            value=len(w),
         )
     return w
 
@@ -68,7 +76,12 @@ def _as_vector(value: ArrayLike, argument: str) -> Floats:
     """A point or vector as a 1-d float64 array."""
     v = as_float_array(value, argument, ParameterError)
     if v.ndim != 1:
-        raise ShapeError(f"{argument} must be a vector (one-dimensional), got shape {v.shape}")
+        raise ShapeError(
+            f"{argument} must be a vector (one-dimensional), got shape {v.shape}",
+            argument=argument,
+            rule="vector",
+            value=v.shape,
+        )
     return v
 
 
@@ -79,7 +92,10 @@ def _as_plane(plane: Any) -> tuple[Floats, Floats] | None:
         x, y = plane
     except (TypeError, ValueError) as exc:
         raise ShapeError(
-            f"plane must be a pair (x_axis, y_axis) of vectors, got {plane!r}"
+            f"plane must be a pair (x_axis, y_axis) of vectors, got {plane!r}",
+            argument="plane",
+            rule="pair",
+            value=repr(plane),
         ) from exc
     return _as_vector(x, "x_axis"), _as_vector(y, "y_axis")
 
@@ -387,7 +403,11 @@ class NURBS(SplineToolbox):
         True
         """
         if not curves or not all(isinstance(c, NURBS) for c in curves):
-            raise ControlPointError("curves must be a non-empty list of NURBS curves")
+            raise ControlPointError(
+                "curves must be a non-empty list of NURBS curves",
+                argument="curves",
+                rule="non_empty_nurbs",
+            )
         b = None if breaks is None else as_params(breaks, "breaks")[0]
         core = _core.NURBSCore.from_beziers([c._core for c in curves], b, as_scalar(tol, "tol"))
         return cls._wrap(core, curves[0]._scalar)
