@@ -46,6 +46,13 @@ def as_float_array(value: ArrayLike, argument: str, error: type[CurveError]) -> 
             argument=argument,
             rule="rectangular",
         ) from exc
+    if array.size > _core.MAX_VALUES:  # a broadcast view of 1e12 values would copy 8 TB
+        raise error(
+            f"{argument} must hold at most {_core.MAX_VALUES} values, got {array.size}",
+            argument=argument,
+            rule="size_limit",
+            value=array.size,
+        )
     if array.dtype.kind == "O":  # Fractions, numpy scalars... or something that is no number
         array = _objects_as_floats(array, argument, error)
     if array.dtype.kind not in "iuf":
@@ -94,11 +101,17 @@ def as_points(value: ArrayLike, argument: str = "control_points") -> tuple[Float
 
 def as_knots(value: ArrayLike) -> Floats:
     """Knot values as a 1-d float64 array."""
-    array = as_float_array(value, "knots", KnotError)
+    return as_vector(value, "knots", KnotError)
+
+
+def as_vector(value: ArrayLike, argument: str, error: type[CurveError]) -> Floats:
+    """A one-dimensional float64 array (a list of new knots, of breaks...), never a
+    flattened matrix: another rank is a :class:`ShapeError`."""
+    array = as_float_array(value, argument, error)
     if array.ndim != 1:
         raise ShapeError(
-            f"knots must be one-dimensional, got an array of shape {array.shape}",
-            argument="knots",
+            f"{argument} must be one-dimensional, got an array of shape {array.shape}",
+            argument=argument,
             rule="shape",
             value=array.shape,
         )

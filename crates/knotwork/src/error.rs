@@ -726,6 +726,15 @@ pub enum Error {
         /// The data points.
         points: usize,
     },
+    /// An operation whose result would not be finite (an affine map that overflows).
+    Overflow {
+        /// The argument whose values overflow, e.g. `"matrix"`.
+        argument: &'static str,
+        /// The flat index of the first result that is not finite.
+        index: usize,
+        /// That result.
+        value: f64,
+    },
     /// A fit to a tolerance that no curve of the kind reaches.
     ToleranceNotReached {
         /// The tolerance.
@@ -816,6 +825,7 @@ impl Error {
             Error::CoincidentPoints { .. } => ErrorKind::Parameter,
             Error::MoreControlsThanPoints { .. } => ErrorKind::Parameter,
             Error::ToleranceNotReached { .. } => ErrorKind::Parameter,
+            Error::Overflow { .. } => ErrorKind::ControlPoint,
             Error::TooFewDistinctKnots { .. }
             | Error::KnotCount { .. }
             | Error::Multiplicity { .. }
@@ -896,6 +906,7 @@ impl Error {
             Error::CoincidentPoints { .. } => "points",
             Error::MoreControlsThanPoints { .. } => "n_control",
             Error::ToleranceNotReached { .. } => "tol",
+            Error::Overflow { argument, .. } => argument,
             Error::TooFewDistinctKnots { .. }
             | Error::KnotCount { .. }
             | Error::Multiplicity { .. }
@@ -983,6 +994,7 @@ impl Error {
             Error::CoincidentPoints { .. } => "not_all_equal",
             Error::MoreControlsThanPoints { .. } => "at_most",
             Error::ToleranceNotReached { .. } => "reachable",
+            Error::Overflow { .. } => "finite_result",
             Error::NonFinite { .. } => "finite",
             Error::Unsorted { strict: false, .. } => "non_decreasing",
             Error::Unsorted { strict: true, .. } => "increasing",
@@ -1056,6 +1068,7 @@ impl Error {
             Error::CoincidentPoints { point, .. } => Value::Floats(point.clone()),
             Error::MoreControlsThanPoints { n_control, .. } => Value::Count(*n_control),
             Error::ToleranceNotReached { distance, .. } => Value::Float(*distance),
+            Error::Overflow { value, .. } => Value::Float(*value),
             Error::NonFinite { value, .. }
             | Error::Unsorted { value, .. }
             | Error::Multiplicity { value, .. } => Value::Float(*value),
@@ -1463,6 +1476,13 @@ impl fmt::Display for Error {
             }
             Error::MoreControlsThanPoints { n_control, points } => {
                 write!(f, "n_control must not exceed the number of points for a least-squares fit: n_control = {n_control} > {points} points")
+            }
+            Error::Overflow {
+                argument,
+                index,
+                value,
+            } => {
+                write!(f, "{argument} maps the control points beyond the largest float: control_points[{index}] would be {value}")
             }
             Error::ToleranceNotReached { tol, index, distance } => {
                 write!(f, "tol = {tol} is not reached: the closest fit leaves point {index} at distance {distance:.6e} (repeated parameters with different points cannot be interpolated)")

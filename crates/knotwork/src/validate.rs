@@ -188,6 +188,20 @@ pub fn in_domain(argument: &'static str, u: f64, a: f64, b: f64) -> Result<()> {
     Ok(())
 }
 
+/// An absolute tolerance `tol`: `>= 0`, and finite unless `infinite_ok` (a join that
+/// accepts any gap). A NaN would compare false with every distance and so accept
+/// anything: it is refused.
+pub fn tolerance(tol: f64, infinite_ok: bool) -> Result<()> {
+    if !(tol >= 0.0 && (infinite_ok || tol.is_finite())) {
+        return Err(Error::NotPositive {
+            argument: "tol",
+            value: tol,
+            zero_allowed: true,
+        });
+    }
+    Ok(())
+}
+
 /// A domain `(start, end)` with finite `start < end`.
 pub fn domain(start: f64, end: f64) -> Result<()> {
     if !(start.is_finite() && end.is_finite() && start < end) {

@@ -12,7 +12,7 @@ from typing import Any, Literal, NamedTuple, TypeVar, overload
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import Floats, as_affine, as_count, as_params, as_scalar
+from .._arrays import Floats, as_affine, as_count, as_scalar, as_vector
 from ..errors import KnotError
 from ..knots import KnotVector
 from .base import Curve
@@ -105,8 +105,7 @@ class SplineToolbox(Curve):
 
         ``knots`` must be non-decreasing and in the domain; ``O(n + len(knots))``.
         """
-        flat, _ = as_params(knots, "knots")
-        return self._same(self._core.refine(flat))
+        return self._same(self._core.refine(as_vector(knots, "new_knots", KnotError)))
 
     @overload
     def remove_knot(

@@ -59,6 +59,7 @@ impl BSpline {
     /// `breaks` defaults to `0, 1, ..., len`. Consecutive curves must meet within `tol`
     /// (the joint takes the first curve's end point).
     pub fn from_beziers(curves: &[Bezier], breaks: Option<&[f64]>, tol: f64) -> Result<BSpline> {
+        crate::validate::tolerance(tol, true)?;
         let first = curves.first().ok_or(Error::Empty {
             argument: "curves",
             item: "curve",

@@ -39,6 +39,7 @@ impl BSpline {
     /// removed, within what is left of `tol`, back to the continuity of the original.
     /// Returns the curve and a bound on how far it moved.
     pub fn reduce(&self, tol: f64) -> Result<Removal> {
+        crate::validate::tolerance(tol, false)?;
         if self.degree == 0 {
             return Err(Error::DegreeTooLow {
                 argument: "curve",

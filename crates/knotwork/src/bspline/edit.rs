@@ -88,6 +88,7 @@ impl BSpline {
     /// `tol`. `other` is shifted to continue the domain; both are clamped; the joint is
     /// a knot of multiplicity `degree` (`C^0`). Degrees must match (elevate first).
     pub fn join(&self, other: &BSpline, tol: f64) -> Result<BSpline> {
+        crate::validate::tolerance(tol, true)?;
         if other.degree != self.degree || other.dim != self.dim {
             return Err(Error::Incompatible {
                 argument: "other",
@@ -156,6 +157,16 @@ pub(crate) fn affine_points(
             let row = &matrix[r * dim..(r + 1) * dim];
             out.push(offset[r] + row.iter().zip(x).map(|(m, v)| m * v).sum::<f64>());
         }
+    }
+    // Finite points and a finite map can still overflow: refuse, never return inf.
+    if let Err(Error::NonFinite { index, value, .. }) =
+        crate::validate::finite("control_points", crate::ErrorKind::ControlPoint, &out)
+    {
+        return Err(Error::Overflow {
+            argument: "matrix",
+            index,
+            value,
+        });
     }
     Ok(out)
 }

@@ -22,14 +22,7 @@ pub struct Removal {
 
 /// Checks a removal tolerance: finite and `>= 0`.
 fn check_removal_tol(tol: f64) -> Result<()> {
-    if tol >= 0.0 && tol.is_finite() {
-        return Ok(());
-    }
-    Err(Error::NotPositive {
-        argument: "tol",
-        value: tol,
-        zero_allowed: true,
-    })
+    crate::validate::tolerance(tol, false)
 }
 
 impl BSpline {

@@ -177,6 +177,7 @@ impl Nurbs {
         breaks: Option<&[f64]>,
         tol: f64,
     ) -> Result<Nurbs> {
+        crate::validate::tolerance(tol, true)?;
         let mut scaled: Vec<RationalBezier> = Vec::with_capacity(curves.len());
         for (i, c) in curves.iter().enumerate() {
             let Some(prev) = scaled.last() else {
@@ -267,6 +268,7 @@ impl Nurbs {
     /// its first weight equals this curve's last (which leaves it unchanged), and it is
     /// shifted to continue the domain; the joint is a knot of multiplicity `degree`.
     pub fn join(&self, other: &Nurbs, tol: f64) -> Result<Nurbs> {
+        crate::validate::tolerance(tol, true)?;
         if other.degree() != self.degree() || other.dim() != self.dim() {
             return Err(Error::Incompatible {
                 argument: "other",
@@ -306,12 +308,5 @@ impl Nurbs {
 }
 
 fn check_tol(tol: f64) -> Result<()> {
-    if !(tol >= 0.0 && tol.is_finite()) {
-        return Err(Error::NotPositive {
-            argument: "tol",
-            value: tol,
-            zero_allowed: true,
-        });
-    }
-    Ok(())
+    crate::validate::tolerance(tol, false)
 }
