@@ -28,7 +28,10 @@ cargo test -p knotwork
 RUST_DECLARED="$(sed -n 's/^rust-version = "\(.*\)"/\1/p' Cargo.toml)"
 step "cargo +$RUST_DECLARED.0 build (the declared minimum Rust)"
 if rustup run "$RUST_DECLARED.0" rustc --version >/dev/null 2>&1; then
-    cargo "+$RUST_DECLARED.0" build --workspace --all-targets --quiet
+    # The binding's test harness cannot link outside Python (extension-module): its
+    # library, and every target of the core.
+    cargo "+$RUST_DECLARED.0" build --workspace --quiet
+    cargo "+$RUST_DECLARED.0" build -p knotwork --all-targets --quiet
 else
     echo "Rust $RUST_DECLARED is not installed (rustup toolchain list): step skipped"
 fi

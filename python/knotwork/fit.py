@@ -16,26 +16,13 @@ True
 
 from __future__ import annotations
 
-from .curves.fitting import (
-    ParametrizationLike,
-    SmoothingFit,
-    ToleranceFit,
-    fit,
-    fit_bezier,
-    fit_tolerance,
-    interpolate,
-    parameters,
-    smooth,
-)
-
-__all__ = [
-    "ParametrizationLike",
-    "SmoothingFit",
-    "ToleranceFit",
-    "fit",
-    "fit_bezier",
-    "fit_tolerance",
-    "interpolate",
-    "parameters",
-    "smooth",
-]
+# Re-exported by name (``import x as x``): the names of knotwork.curves.fitting.__all__.
+from .curves.fitting import ParametrizationLike as ParametrizationLike
+from .curves.fitting import SmoothingFit as SmoothingFit
+from .curves.fitting import ToleranceFit as ToleranceFit
+from .curves.fitting import fit as fit
+from .curves.fitting import fit_bezier as fit_bezier
+from .curves.fitting import fit_tolerance as fit_tolerance
+from .curves.fitting import interpolate as interpolate
+from .curves.fitting import parameters as parameters
+from .curves.fitting import smooth as smooth

@@ -7,13 +7,14 @@ once here: check the arguments, call the core, wrap the result in the caller's c
 
 from __future__ import annotations
 
-from typing import Any, Literal, NamedTuple, TypeVar, overload
+from collections.abc import Sequence
+from typing import Any, ClassVar, Literal, NamedTuple, TypeVar, overload
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import Floats, as_affine, as_count, as_scalar, as_vector
-from ..errors import KnotError
+from .._arrays import Floats, as_affine, as_count, as_params, as_scalar, as_vector
+from ..errors import ControlPointError, KnotError
 from ..knots import KnotVector
 from .base import Curve
 
@@ -42,6 +43,9 @@ class SplineToolbox(Curve):
 
     __slots__ = ("_knots",)
     _knots: KnotVector
+    # The compiled class (its from_beziers) and the name of the pieces it joins.
+    _core_type: ClassVar[Any]
+    _piece_kind: ClassVar[str]
 
     def _init(self, core: Any, scalar: bool) -> None:
         super()._init(core, scalar)
@@ -194,6 +198,38 @@ class SplineToolbox(Curve):
         return Reduction(curve, int(removed), float(bound)) if full_output else curve
 
     # --- cut, join, map ----------------------------------------------------------------
+
+    @classmethod
+    def from_beziers(
+        cls: type[S], curves: Sequence[Any], breaks: ArrayLike | None = None, *, tol: float = 1e-12
+    ) -> S:
+        """Joins Bezier pieces of one degree, end to start, into a clamped curve.
+
+        A B-spline joins :class:`~knotwork.Bezier` curves; a NURBS curve joins rational
+        Bezier curves (single-segment NURBS, as :meth:`to_beziers` gives them), each
+        one's weights scaled (which leaves it unchanged) so that its first weight equals
+        the previous one's last. ``breaks`` (default ``0, 1, ..., len(curves)``) are the
+        parameters of the joints; interior ones become knots of multiplicity ``degree``.
+        Consecutive curves must meet within ``tol``.
+
+        Examples
+        --------
+        >>> from knotwork import NURBS
+        >>> c = NURBS.circle([0, 0], 1)
+        >>> NURBS.from_beziers(c.to_beziers(), c.breakpoints) == c
+        True
+        """
+        piece = Curve._kinds[cls._piece_kind]
+        if not curves or not all(isinstance(c, piece) for c in curves):
+            raise ControlPointError(
+                f"curves must be a non-empty list of {cls._piece_kind} curves",
+                argument="curves",
+                rule="non_empty_pieces",
+            )
+        b = None if breaks is None else as_params(breaks, "breaks")[0]
+        cores = [c._core for c in curves]
+        core = cls._core_type.from_beziers(cores, b, as_scalar(tol, "tol"))
+        return cls._wrap(core, curves[0]._scalar)
 
     def split(self: S, u: float) -> tuple[S, S]:
         """The curves on ``[a, u]`` and ``[u, b]``, each clamped, for ``a < u < b``."""

@@ -19,12 +19,10 @@ from .._arrays import (
     as_degree,
     as_domain,
     as_flag,
-    as_params,
     as_points,
     as_scalar,
 )
 from .._core import BSplineCore as _BSplineCore
-from ..errors import ControlPointError
 from ..knots import KnotsLike, KnotVector
 from . import fitting
 from ._toolbox import SplineToolbox
@@ -74,6 +72,8 @@ class BSpline(SplineToolbox):
 
     __slots__ = ()
     _core: _BSplineCore
+    _core_type = _BSplineCore
+    _piece_kind = "Bezier"
 
     def __init__(
         self,
@@ -192,26 +192,6 @@ class BSpline(SplineToolbox):
         5
         """
         return [Bezier._wrap(b, self._scalar) for _, _, b in self._core.to_beziers()]
-
-    @classmethod
-    def from_beziers(
-        cls, curves: list[Bezier], breaks: ArrayLike | None = None, *, tol: float = 1e-12
-    ) -> BSpline:
-        """Joins Bezier curves of one degree, end to start, into a clamped B-spline.
-
-        ``breaks`` (default ``0, 1, ..., len(curves)``) are the parameters of the joints;
-        interior ones become knots of multiplicity ``degree``. Consecutive curves must
-        meet within ``tol``.
-        """
-        if not curves or not all(isinstance(c, Bezier) for c in curves):
-            raise ControlPointError(
-                "curves must be a non-empty list of Bezier curves",
-                argument="curves",
-                rule="non_empty_beziers",
-            )
-        b = None if breaks is None else as_params(breaks, "breaks")[0]
-        core = _core.BSplineCore.from_beziers([c._core for c in curves], b, as_scalar(tol, "tol"))
-        return cls._wrap(core, curves[0]._scalar)
 
     # --- fitting: curves through and near data (knotwork.fit) ---------------------------
     # The module's functions themselves, so that each is written (and documented) once.

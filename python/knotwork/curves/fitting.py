@@ -25,7 +25,15 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _core
-from .._arrays import Floats, as_count, as_degree, as_finite_scalar, as_flag, as_float_array
+from .._arrays import (
+    Floats,
+    as_count,
+    as_degree,
+    as_finite_scalar,
+    as_flag,
+    as_float_array,
+    as_vector,
+)
 from ..errors import DegreeError, ParameterError, ShapeError
 from .base import Curve
 
@@ -107,15 +115,7 @@ def _parametrization(value: ParametrizationLike) -> tuple[str, Floats | None]:
                 value=value,
             )
         return value, None
-    u = as_float_array(value, "parametrization", ParameterError)
-    if u.ndim != 1:
-        raise ShapeError(
-            f"parametrization must be one-dimensional (one parameter per point), got an "
-            f"array of shape {u.shape}",
-            argument="parametrization",
-            rule="one_dimensional",
-            value=u.shape,
-        )
+    u = as_vector(value, "parametrization", ParameterError)
     return "given", np.ascontiguousarray(u)
 
 
@@ -339,28 +339,14 @@ def _knots(value: Any) -> tuple[str, Floats | None]:
                 value=value,
             )
         return value, None
-    t = as_float_array(value, "knots", ParameterError)
-    if t.ndim != 1:
-        raise ShapeError(
-            f"knots must be one-dimensional, got an array of shape {t.shape}",
-            argument="knots",
-            rule="one_dimensional",
-            value=t.shape,
-        )
+    t = as_vector(value, "knots", ParameterError)
     return "given", np.ascontiguousarray(t)
 
 
 def _weights(value: ArrayLike | None) -> Floats | None:
     if value is None:
         return None
-    w = as_float_array(value, "weights", ParameterError)
-    if w.ndim != 1:
-        raise ShapeError(
-            f"weights must be one-dimensional, got an array of shape {w.shape}",
-            argument="weights",
-            rule="one_dimensional",
-            value=w.shape,
-        )
+    w = as_vector(value, "weights", ParameterError)
     return np.ascontiguousarray(w)
 
 

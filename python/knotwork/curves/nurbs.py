@@ -21,13 +21,13 @@ from .._arrays import (
     as_degree,
     as_flag,
     as_float_array,
-    as_params,
     as_points,
     as_scalar,
+    as_vector,
     frozen,
 )
 from .._core import NURBSCore as _NURBSCore
-from ..errors import ControlPointError, ParameterError, ShapeError, WeightError
+from ..errors import ParameterError, ShapeError, WeightError
 from ..knots import KnotsLike, KnotVector
 from ._toolbox import SplineToolbox
 from .base import Curve
@@ -53,14 +53,10 @@ def _as_weights(value: ArrayLike | None, n_control: int) -> Floats:
     all 1 when ``value`` is None."""
     if value is None:
         return np.ones(n_control)
-    w = as_float_array(value, "weights", WeightError)
-    if w.ndim != 1:
-        raise WeightError(
-            f"weights must be one-dimensional, got an array of shape {w.shape}",
-            argument="weights",
-            rule="one_dimensional",
-            value=w.shape,
-        )
+    try:
+        w = as_vector(value, "weights", WeightError)
+    except ShapeError as exc:  # a weight rule: the weights' own class, not a ShapeError
+        raise WeightError(str(exc), argument="weights", rule=exc.rule, value=exc.value) from None
     if len(w) != n_control:
         raise WeightError(
             f"weights must hold one weight per control point: n_control = {n_control}, "
@@ -74,15 +70,7 @@ def _as_weights(value: ArrayLike | None, n_control: int) -> Floats:
 
 def _as_vector(value: ArrayLike, argument: str) -> Floats:
     """A point or vector as a 1-d float64 array."""
-    v = as_float_array(value, argument, ParameterError)
-    if v.ndim != 1:
-        raise ShapeError(
-            f"{argument} must be a vector (one-dimensional), got shape {v.shape}",
-            argument=argument,
-            rule="vector",
-            value=v.shape,
-        )
-    return v
+    return as_vector(value, argument, ParameterError)
 
 
 def _as_plane(plane: Any) -> tuple[Floats, Floats] | None:
@@ -137,6 +125,8 @@ class NURBS(SplineToolbox):
 
     __slots__ = ("_weights",)
     _core: _NURBSCore
+    _core_type = _NURBSCore
+    _piece_kind = "NURBS"
 
     def __init__(
         self,
@@ -384,33 +374,6 @@ class NURBS(SplineToolbox):
         (4, [[0.0, 1.0], [-1.0, 1.0], [-1.0, 0.0]])
         """
         return [self._same(s) for _, _, s in self._core.to_beziers()]
-
-    @classmethod
-    def from_beziers(
-        cls, curves: list[NURBS], breaks: ArrayLike | None = None, *, tol: float = 1e-12
-    ) -> NURBS:
-        """Joins rational Bezier curves (single-segment NURBS) of one degree, end to start.
-
-        Each curve's weights are scaled (which leaves it unchanged) so that its first
-        weight equals the previous curve's last; ``breaks`` (default ``0, 1, ...,
-        len(curves)``) become knots of multiplicity ``degree``. Consecutive curves must
-        meet within ``tol``.
-
-        Examples
-        --------
-        >>> c = NURBS.circle([0, 0], 1)
-        >>> NURBS.from_beziers(c.to_beziers(), c.breakpoints) == c
-        True
-        """
-        if not curves or not all(isinstance(c, NURBS) for c in curves):
-            raise ControlPointError(
-                "curves must be a non-empty list of NURBS curves",
-                argument="curves",
-                rule="non_empty_nurbs",
-            )
-        b = None if breaks is None else as_params(breaks, "breaks")[0]
-        core = _core.NURBSCore.from_beziers([c._core for c in curves], b, as_scalar(tol, "tol"))
-        return cls._wrap(core, curves[0]._scalar)
 
     def to_bspline(self) -> BSpline:
         """The same curve as a :class:`~knotwork.BSpline`, when all weights are equal.
