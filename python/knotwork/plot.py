@@ -315,12 +315,10 @@ def de_casteljau(
 
     Examples
     --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
+    >>> from knotwork.plot import de_casteljau
     >>> import matplotlib.pyplot as plt
     >>> import knotwork as kw
-    >>> from knotwork import plot
-    >>> ax = plot.de_casteljau(kw.Bezier([[0, 0], [1, 2], [3, 2], [4, 0]]), us=[0.5])
+    >>> ax = de_casteljau(kw.Bezier([[0, 0], [1, 2], [3, 2], [4, 0]]), us=[0.5])
     >>> [line.get_gid() for line in ax.lines if "level" in (line.get_gid() or "")]
     ['de-casteljau-level-1', 'de-casteljau-level-2', 'de-casteljau-level-3']
     >>> plt.close(ax.figure)
@@ -413,12 +411,10 @@ def bezier(curve: Curve, hull: bool = True, ax: Axes | None = None) -> Axes:
 
     Examples
     --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
+    >>> from knotwork.plot import bezier
     >>> import matplotlib.pyplot as plt
     >>> import knotwork as kw
-    >>> from knotwork import plot
-    >>> ax = plot.bezier(kw.Bezier([[0, 0], [1, 2], [3, 2], [4, 0]]))
+    >>> ax = bezier(kw.Bezier([[0, 0], [1, 2], [3, 2], [4, 0]]))
     >>> [patch.get_gid() for patch in ax.patches]
     ['convex-hull']
     >>> plt.close(ax.figure)
@@ -467,13 +463,11 @@ def bspline(
 
     Examples
     --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
+    >>> from knotwork.plot import bspline
     >>> import matplotlib.pyplot as plt
     >>> import knotwork as kw
-    >>> from knotwork import plot
     >>> points = [[0, 0], [1, 2], [2, 2], [3, 0], [4, 1], [5, 3], [6, 0], [7, 1]]
-    >>> ax = plot.bspline(kw.BSpline.clamped(points, 3))  # the notes: 5 cubic segments
+    >>> ax = bspline(kw.BSpline.clamped(points, 3))  # the notes: 5 cubic segments
     >>> sum((line.get_gid() or "").startswith("segment") for line in ax.lines)
     5
     >>> plt.close(ax.figure)
@@ -665,14 +659,12 @@ def basis(
 
     Examples
     --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
+    >>> from knotwork.plot import basis
     >>> import matplotlib.pyplot as plt
-    >>> from knotwork import plot
-    >>> ax = plot.basis([0, 0, 0, 0, 1, 2, 2, 2, 2], 3)
+    >>> ax = basis([0, 0, 0, 0, 1, 2, 2, 2, 2], 3)
     >>> [line.get_gid() for line in ax.lines]
     ['N-0-3', 'N-1-3', 'N-2-3', 'N-3-3', 'N-4-3']
-    >>> axes = plot.basis([0, 0, 0, 0, 1, 2, 2, 2, 2], 3, all_degrees=True)
+    >>> axes = basis([0, 0, 0, 0, 1, 2, 2, 2, 2], 3, all_degrees=True)
     >>> axes.shape, len(axes[0].lines)
     ((4,), 8)
     >>> plt.close("all")
@@ -733,12 +725,10 @@ def compare_kinds(points: ArrayLike, degree: int, ax: Axes | None = None) -> Axe
 
     Examples
     --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
+    >>> from knotwork.plot import compare_kinds
     >>> import matplotlib.pyplot as plt
-    >>> from knotwork import plot
     >>> square = [[0, 0], [2, 0], [3, 2], [1, 3], [-1, 2]]
-    >>> ax = plot.compare_kinds(square, 3)
+    >>> ax = compare_kinds(square, 3)
     >>> [line.get_gid() for line in ax.lines][:3]
     ['clamped', 'unclamped', 'closed']
     >>> plt.close(ax.figure)
@@ -800,12 +790,10 @@ def compare_degrees(
 
     Examples
     --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
+    >>> from knotwork.plot import compare_degrees
     >>> import matplotlib.pyplot as plt
-    >>> from knotwork import plot
     >>> points = [[0, 0], [1, 3], [2, 0], [3, 3], [4, 0], [5, 3], [6, 0], [7, 3]]
-    >>> ax = plot.compare_degrees(points)
+    >>> ax = compare_degrees(points)
     >>> [line.get_gid() for line in ax.lines][:3]
     ['degree-3', 'degree-5', 'degree-7']
     >>> plt.close(ax.figure)
@@ -893,13 +881,11 @@ def local_modification(
 
     Examples
     --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
+    >>> from knotwork.plot import local_modification
     >>> import matplotlib.pyplot as plt
     >>> import knotwork as kw
-    >>> from knotwork import plot
     >>> points = [[0, 0], [1, 2], [2, 2], [3, 0], [4, 1], [5, 3], [6, 0], [7, 1]]
-    >>> ax = plot.local_modification(kw.BSpline.clamped(points, 3), 4, [4, 3])
+    >>> ax = local_modification(kw.BSpline.clamped(points, 3), 4, [4, 3])
     >>> [line.get_label() for line in ax.lines if line.get_gid() == "affected"]
     ['affected: u in [1, 5)']
     >>> plt.close(ax.figure)
@@ -994,13 +980,11 @@ def span_hull(curve: Curve, u: float, ax: Axes | None = None) -> Axes:
 
     Examples
     --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
+    >>> from knotwork.plot import span_hull
     >>> import matplotlib.pyplot as plt
     >>> import knotwork as kw
-    >>> from knotwork import plot
     >>> points = [[0, 0], [1, 2], [2, 2], [3, 0], [4, 1], [5, 3], [6, 0], [7, 1]]
-    >>> ax = plot.span_hull(kw.BSpline.clamped(points, 3), 2.5)
+    >>> ax = span_hull(kw.BSpline.clamped(points, 3), 2.5)
     >>> ax.patches[0].get_gid(), len(ax.patches[0].get_xy()) - 1  # closed: first repeated
     ('span-hull', 4)
     >>> plt.close(ax.figure)
