@@ -212,6 +212,21 @@ class KnotVector:
         self._core.domain(degree)
         return len(self) - degree - 1
 
+    def check_for(self, degree: int, n_control: int) -> None:
+        """Checks these knots for a curve of ``n_control`` points of degree ``degree``:
+        ``n_control + degree + 1`` of them, each repeated at most ``degree + 1`` times,
+        a non-empty domain; else the core's :class:`~knotwork.KnotError` (or
+        :class:`~knotwork.DegreeError`), whose words are the rule's one definition.
+
+        Examples
+        --------
+        >>> KnotVector([0, 0, 0, 0, 1, 2, 2, 2]).check_for(3, 5)  # doctest: +ELLIPSIS
+        Traceback (most recent call last):
+        ...
+        knotwork.errors.KnotError: knots must number n_control + degree + 1 = 5 + 3 + 1 = 9 ...got 8
+        """
+        self._core.check_for(as_degree(degree), as_count(n_control, "n_control"))
+
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, KnotVector):
             return NotImplemented

@@ -529,7 +529,7 @@ def test_erratum_eight_knots_for_degree3_five_points():
     with pytest.raises(KnotError) as info:
         curve_pieces([0, 0, 0, 0, 1, 2, 2, 2], 3, n_control=5)
     msg = str(info.value)
-    assert "n + k + 1" in msg and "= 9 values" in msg and "got 8" in msg
+    assert "n + k + 1" in msg and "= 9 (in the notes' notation" in msg and "got 8" in msg
     assert "n + 1 = 5" in msg and "k = degree + 1 = 4" in msg
     assert "(0, 0, 0, 0, 1, 2, 2, 2, 2)" in msg
     assert "erratum" in msg

@@ -211,7 +211,9 @@ def test_errata_section(page: tuple[str, _Page]) -> None:
     text = parser.section_text("errata")
     assert "(0, 0, 0, 0, 1, 2, 2, 2, 2)" in text
     assert "(0, 1, 2, 3, 4, 5, 6, 7)" in text
-    assert "knots must have n_control + degree + 1 = 5 + 3 + 1 = 9 values" in text
+    assert (
+        "knots must number n_control + degree + 1 = 5 + 3 + 1 = 9 (in the notes' notation" in text
+    )
     assert "n (P1 \u2212 P0)" in text
     assert "C1" in text  # the double knot of a cubic: C^(p - r) = C^1
 

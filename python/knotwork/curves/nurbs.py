@@ -57,14 +57,7 @@ def _as_weights(value: ArrayLike | None, n_control: int) -> Floats:
         w = as_vector(value, "weights", WeightError)
     except ShapeError as exc:  # a weight rule: the weights' own class, not a ShapeError
         raise WeightError(str(exc), argument="weights", rule=exc.rule, value=exc.value) from None
-    if len(w) != n_control:
-        raise WeightError(
-            f"weights must hold one weight per control point: n_control = {n_control}, "
-            f"got {len(w)} weights",
-            argument="weights",
-            rule="one_per_control_point",
-            value=len(w),
-        )
+    # One weight per control point is the core's rule (and message): it checks.
     return w
 
 

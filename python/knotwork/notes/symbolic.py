@@ -67,6 +67,7 @@ from fractions import Fraction
 from typing import Literal, Union, overload
 
 from knotwork.errors import CurveError, DegreeError, DomainError, KnotError
+from knotwork.knots import KnotVector
 
 __all__ = [
     "BasisFunction",
@@ -1304,6 +1305,16 @@ def _check_uniform_steps(
     return None
 
 
+def _knot_count_error(length: int, n_control: int, degree: int) -> KnotError:
+    """The core's error for ``length`` knots where ``n_control + degree + 1`` are due:
+    the knot-count rule and its words are defined once, in the core."""
+    try:
+        KnotVector(list(range(length))).check_for(degree, n_control)
+    except KnotError as exc:
+        return exc
+    raise AssertionError(f"{length} knots fit n_control = {n_control}, degree = {degree}")
+
+
 def check_knots(
     knots: Iterable[ExactLike],
     degree: int,
@@ -1346,8 +1357,8 @@ def check_knots(
     >>> check_knots([0, 0, 0, 0, 1, 2, 2, 2], 3, n_control=5)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    knotwork.errors.KnotError: knots must have n_control + degree + 1 = 5 + 3 + 1 = 9 \
-values ...(0, 0, 0, 0, 1, 2, 2, 2, 2)...
+    knotwork.errors.KnotError: knots must number n_control + degree + 1 = 5 + 3 + 1 = 9 \
+...(0, 0, 0, 0, 1, 2, 2, 2, 2)...
     >>> check_knots(["0", "0.5", "1"], 1)
     (Fraction(0, 1), Fraction(1, 2), Fraction(1, 1))
     """
@@ -1399,14 +1410,12 @@ values ...(0, 0, 0, 0, 1, 2, 2, 2, 2)...
             else:
                 advice = _suggest(kd, n1, p)
                 note = _erratum_note(kv, kd, n1, p)
+            core = _knot_count_error(len(kv), n1, p)
             raise KnotError(
-                f"knots must have n_control + degree + 1 = {n1} + {p} + 1 = "
-                f"{n1 + p + 1} values (the notes' n + k + 1 with n + 1 = {n1} control "
-                f"points, n = {n1 - 1}, and order k = degree + 1 = {p + 1}), got "
-                f"{len(kv)}: {_vec(kv)}; {advice}{note}",
-                argument="knots",
-                rule="knot_count",
-                value=len(kv),
+                f"{core}: {_vec(kv)}; {advice}{note}",
+                argument=core.argument,
+                rule=core.rule,
+                value=core.value,
             )
     if len(kv) < p + 2:
         raise KnotError(
