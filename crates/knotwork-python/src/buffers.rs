@@ -1,15 +1,52 @@
-//! The methods that write into a caller's numpy buffer (`out=` in Python), the same for
-//! every curve class: written once here and stamped onto each class (the crate enables
-//! pyo3's `multiple-pymethods`, so a class may have several `#[pymethods]` blocks).
+//! The methods that the three curve classes share, written once here and stamped onto
+//! each class (the crate enables pyo3's `multiple-pymethods`, so a class may have several
+//! `#[pymethods]` blocks): the `control_points`, `degree` and `dim` getters, evaluation
+//! into a new array or into the caller's numpy buffer (`out=` in Python) and, for the
+//! classes that have them, derivatives of every order up to `order`.
 
-/// `evaluate_into(u, out, extrapolate)` on `$class`, whose `inner` curve has
-/// `evaluate_into(&[f64], &mut [f64], bool)`; with `derivatives`, also
+/// The shared methods on `$class`, whose `inner` curve has `control_points()`,
+/// `n_control()`, `dim()`, `degree()` and `evaluate_into(&[f64], &mut [f64], bool)`;
+/// with `derivatives`, also `derivatives(u, order, extrapolate)` and
 /// `derivatives_into(u, order, out, extrapolate)` from its `derivatives_into`.
-/// The GIL is released while the core writes.
-macro_rules! buffer_methods {
+/// The GIL is released while the core computes.
+macro_rules! shared_methods {
     ($class:ty) => {
         #[::pyo3::pymethods]
         impl $class {
+            #[getter]
+            fn control_points<'py>(
+                &self,
+                py: ::pyo3::Python<'py>,
+            ) -> ::pyo3::PyResult<::pyo3::Bound<'py, ::numpy::PyArray2<f64>>> {
+                let c = &self.inner;
+                $crate::convert::array2(py, c.control_points().to_vec(), c.n_control(), c.dim())
+            }
+
+            #[getter]
+            fn degree(&self) -> usize {
+                self.inner.degree()
+            }
+
+            #[getter]
+            fn dim(&self) -> usize {
+                self.inner.dim()
+            }
+
+            /// The points at `u`, `(len(u), dim)`.
+            fn evaluate<'py>(
+                &self,
+                py: ::pyo3::Python<'py>,
+                u: ::numpy::PyReadonlyArray1<'_, f64>,
+                extrapolate: bool,
+            ) -> ::pyo3::PyResult<::pyo3::Bound<'py, ::numpy::PyArray2<f64>>> {
+                use $crate::convert::Floats as _;
+                let us = u.floats("u")?;
+                let c = &self.inner;
+                $crate::convert::computed(py, [us.len(), c.dim()], |out| {
+                    c.evaluate_into(us, out, extrapolate)
+                })
+            }
+
             /// Evaluates into the caller's `(len(u), dim)` buffer.
             fn evaluate_into(
                 &self,
@@ -26,10 +63,28 @@ macro_rules! buffer_methods {
         }
     };
     ($class:ty, derivatives) => {
-        $crate::buffers::buffer_methods!($class);
+        $crate::buffers::shared_methods!($class);
 
         #[::pyo3::pymethods]
         impl $class {
+            /// Derivatives of orders `0 ..= order`, `(order + 1, len(u), dim)` (its size
+            /// checked before anything is allocated).
+            fn derivatives<'py>(
+                &self,
+                py: ::pyo3::Python<'py>,
+                u: ::numpy::PyReadonlyArray1<'_, f64>,
+                order: usize,
+                extrapolate: bool,
+            ) -> ::pyo3::PyResult<::pyo3::Bound<'py, ::numpy::PyArray3<f64>>> {
+                use $crate::convert::Floats as _;
+                let us = u.floats("u")?;
+                let c = &self.inner;
+                let shape = $crate::convert::orders_shape(py, order, us.len(), c.dim())?;
+                $crate::convert::computed(py, shape, |out| {
+                    c.derivatives_into(us, order, out, extrapolate)
+                })
+            }
+
             /// Derivatives up to `order` into the caller's `(order + 1, len(u), dim)`
             /// buffer.
             fn derivatives_into(
@@ -51,4 +106,4 @@ macro_rules! buffer_methods {
     };
 }
 
-pub(crate) use buffer_methods;
+pub(crate) use shared_methods;

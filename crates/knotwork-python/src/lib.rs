@@ -168,7 +168,7 @@ pub(crate) struct PyBSpline {
     pub(crate) inner: BSpline,
 }
 
-buffers::buffer_methods!(PyBSpline, derivatives);
+buffers::shared_methods!(PyBSpline, derivatives);
 
 #[pymethods]
 impl PyBSpline {
@@ -232,22 +232,6 @@ impl PyBSpline {
     }
 
     #[getter]
-    fn control_points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let c = &self.inner;
-        array2(py, c.control_points().to_vec(), c.n_control(), c.dim())
-    }
-
-    #[getter]
-    fn degree(&self) -> usize {
-        self.inner.degree()
-    }
-
-    #[getter]
-    fn dim(&self) -> usize {
-        self.inner.dim()
-    }
-
-    #[getter]
     fn periodic(&self) -> bool {
         self.inner.is_periodic()
     }
@@ -255,33 +239,6 @@ impl PyBSpline {
     #[getter]
     fn domain(&self) -> (f64, f64) {
         self.inner.domain()
-    }
-
-    fn evaluate<'py>(
-        &self,
-        py: Python<'py>,
-        u: PyReadonlyArray1<'_, f64>,
-        extrapolate: bool,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let us = u.floats("u")?;
-        let c = &self.inner;
-        computed(py, [us.len(), c.dim()], |out| {
-            c.evaluate_into(us, out, extrapolate)
-        })
-    }
-
-    fn derivatives<'py>(
-        &self,
-        py: Python<'py>,
-        u: PyReadonlyArray1<'_, f64>,
-        order: usize,
-        extrapolate: bool,
-    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
-        let us = u.floats("u")?;
-        let c = &self.inner;
-        computed(py, orders_shape(py, order, us.len(), c.dim())?, |out| {
-            c.derivatives_into(us, order, out, extrapolate)
-        })
     }
 
     fn derivative(&self, py: Python<'_>, order: usize) -> PyResult<Self> {
@@ -326,7 +283,7 @@ pub(crate) struct PyBezier {
     pub(crate) inner: Bezier,
 }
 
-buffers::buffer_methods!(PyBezier);
+buffers::shared_methods!(PyBezier);
 
 #[pymethods]
 impl PyBezier {
@@ -336,35 +293,6 @@ impl PyBezier {
         Bezier::new(control, dim)
             .map(|inner| PyBezier { inner })
             .map_err(|e| core_err(py, e))
-    }
-
-    #[getter]
-    fn control_points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let c = &self.inner;
-        array2(py, c.control_points().to_vec(), c.n_control(), c.dim())
-    }
-
-    #[getter]
-    fn degree(&self) -> usize {
-        self.inner.degree()
-    }
-
-    #[getter]
-    fn dim(&self) -> usize {
-        self.inner.dim()
-    }
-
-    fn evaluate<'py>(
-        &self,
-        py: Python<'py>,
-        u: PyReadonlyArray1<'_, f64>,
-        extrapolate: bool,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let us = u.floats("u")?;
-        let c = &self.inner;
-        computed(py, [us.len(), c.dim()], |out| {
-            c.evaluate_into(us, out, extrapolate)
-        })
     }
 
     fn de_casteljau<'py>(

@@ -1,12 +1,10 @@
 //! Binding of rational curves (`knotwork::nurbs`).
 
-use crate::convert::{array1, array2, computed, core_err, points, Floats};
+use crate::convert::{array1, core_err, points, Floats};
 use crate::{wrap_bspline, PyBSpline, PyKnotVector};
 use knotwork::nurbs::{Nurbs, RationalBezier};
 use knotwork::{Error, ErrorKind};
-use numpy::{
-    PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
-};
+use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
 /// A NURBS curve (see `knotwork.NURBS`).
@@ -15,7 +13,7 @@ pub(crate) struct PyNurbs {
     pub(crate) inner: Nurbs,
 }
 
-crate::buffers::buffer_methods!(PyNurbs, derivatives);
+crate::buffers::shared_methods!(PyNurbs, derivatives);
 
 fn wrap(py: Python<'_>, r: knotwork::Result<Nurbs>) -> PyResult<PyNurbs> {
     r.map(|inner| PyNurbs { inner })
@@ -207,24 +205,8 @@ impl PyNurbs {
     }
 
     #[getter]
-    fn control_points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let c = &self.inner;
-        array2(py, c.control_points().to_vec(), c.n_control(), c.dim())
-    }
-
-    #[getter]
     fn weights<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         array1(py, self.inner.weights().to_vec())
-    }
-
-    #[getter]
-    fn degree(&self) -> usize {
-        self.inner.degree()
-    }
-
-    #[getter]
-    fn dim(&self) -> usize {
-        self.inner.dim()
     }
 
     #[getter]
@@ -250,35 +232,6 @@ impl PyNurbs {
 
     fn to_bspline(&self, py: Python<'_>) -> PyResult<PyBSpline> {
         wrap_bspline(py, self.inner.to_bspline())
-    }
-
-    fn evaluate<'py>(
-        &self,
-        py: Python<'py>,
-        u: PyReadonlyArray1<'_, f64>,
-        extrapolate: bool,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let us = u.floats("u")?;
-        let c = &self.inner;
-        computed(py, [us.len(), c.dim()], |out| {
-            c.evaluate_into(us, out, extrapolate)
-        })
-    }
-
-    fn derivatives<'py>(
-        &self,
-        py: Python<'py>,
-        u: PyReadonlyArray1<'_, f64>,
-        order: usize,
-        extrapolate: bool,
-    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
-        let us = u.floats("u")?;
-        let c = &self.inner;
-        computed(
-            py,
-            crate::convert::orders_shape(py, order, us.len(), c.dim())?,
-            |out| c.derivatives_into(us, order, out, extrapolate),
-        )
     }
 
     fn insert_knot(&self, py: Python<'_>, u: f64, times: usize) -> PyResult<Self> {
