@@ -27,7 +27,9 @@ cargo test -p knotwork
 # toolchain is not installed the step says so (no toolchain is downloaded here).
 RUST_DECLARED="$(sed -n 's/^rust-version = "\(.*\)"/\1/p' Cargo.toml)"
 step "cargo +$RUST_DECLARED.0 build (the declared minimum Rust)"
-if rustup run "$RUST_DECLARED.0" rustc --version >/dev/null 2>&1; then
+if [ "$(rustc --version | cut -d' ' -f2)" = "$RUST_DECLARED.0" ]; then
+    echo "the default rustc is $RUST_DECLARED.0: the steps above built everything with it"
+elif rustup run "$RUST_DECLARED.0" rustc --version >/dev/null 2>&1; then
     # The binding's test harness cannot link outside Python (extension-module): its
     # library, and every target of the core.
     cargo "+$RUST_DECLARED.0" build --workspace --quiet
