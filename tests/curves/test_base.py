@@ -71,3 +71,11 @@ def test_the_fitting_methods_are_the_module_functions() -> None:
     assert kw.BSpline.interpolate is fit.interpolate and kw.BSpline.fit is fit.fit
     assert kw.BSpline.fit_tolerance is fit.fit_tolerance and kw.BSpline.smooth is fit.smooth
     assert kw.Bezier.fit is fit.fit_bezier
+
+
+def test_a_user_subclass_does_not_replace_the_class_conversions_make() -> None:
+    class BSpline(kw.BSpline):  # the same name, another module
+        pass
+
+    assert type(kw.Bezier(CUBIC).to_bspline()) is kw.BSpline
+    assert type(BSpline.clamped(CUBIC, 2)) is BSpline

@@ -45,7 +45,8 @@ class Curve(GeometryMixin):
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
-        Curve._kinds[cls.__name__] = cls
+        if cls.__module__.startswith(__package__ or "knotwork.curves"):
+            Curve._kinds[cls.__name__] = cls  # not a user's subclass of the same name
 
     def _init(self, core: Any, scalar: bool) -> None:
         self._core = core
