@@ -776,39 +776,49 @@ impl Error {
             | Error::Unsorted { kind, .. }
             | Error::TooLarge { kind, .. }
             | Error::Dimension { kind, .. } => *kind,
-            Error::DegreeTooLow { .. } => ErrorKind::Degree,
-            Error::ReductionExceedsTol { .. } => ErrorKind::Degree,
-            Error::Empty { kind, .. } => *kind,
-            Error::Incompatible { .. } => ErrorKind::Degree,
-            Error::Gap { .. } => ErrorKind::ControlPoint,
-            Error::ClosedUnsupported { .. } => ErrorKind::Degree,
-            Error::NotInside { kind, .. } => *kind,
-            Error::BadInterval { .. } => ErrorKind::Domain,
-            Error::NotAKnot { .. } => ErrorKind::Knot,
-            Error::NotPositive { .. } => ErrorKind::Parameter,
-            Error::DimensionNot { .. } => ErrorKind::Shape,
-            Error::DimensionMismatch { .. } => ErrorKind::Shape,
-            Error::AxesDependent { .. } => ErrorKind::Parameter,
-            Error::BadSweep { .. } => ErrorKind::Parameter,
-            Error::PoleAt { .. } => ErrorKind::Domain,
-            Error::LiesAlong { .. } => ErrorKind::Parameter,
-            Error::Coincide { .. } => ErrorKind::Parameter,
-            Error::ZeroVector { .. } => ErrorKind::Parameter,
-            Error::Degenerate { .. } => ErrorKind::Parameter,
-            Error::LengthOutOfRange { .. } => ErrorKind::Domain,
-            Error::NotOneSegment { .. } => ErrorKind::Knot,
-            Error::TooSmall { kind, .. } => *kind,
-            Error::TooFew { kind, .. } => *kind,
-            Error::TooFewForDegree { .. } => ErrorKind::Degree,
-            Error::TooFewConditions { .. } => ErrorKind::Degree,
-            Error::TooManyEndDerivatives { .. } => ErrorKind::Parameter,
-            Error::OptionConflict { kind, .. } => *kind,
-            Error::EndDerivativeOrder { .. } => ErrorKind::Parameter,
-            Error::EndDerivativeDimension { .. } => ErrorKind::Shape,
-            Error::RepeatedPoint { .. } => ErrorKind::Parameter,
-            Error::NotInSupport { .. } => ErrorKind::Knot,
-            Error::EmptySupport { .. } => ErrorKind::Knot,
-            Error::NotClampedForEnds { .. } => ErrorKind::Knot,
+            Error::DegreeTooLow { .. }
+            | Error::ReductionExceedsTol { .. }
+            | Error::Incompatible { .. }
+            | Error::ClosedUnsupported { .. }
+            | Error::TooFewForDegree { .. }
+            | Error::TooFewConditions { .. } => ErrorKind::Degree,
+            Error::Empty { kind, .. }
+            | Error::NotInside { kind, .. }
+            | Error::TooSmall { kind, .. }
+            | Error::TooFew { kind, .. }
+            | Error::OptionConflict { kind, .. } => *kind,
+            Error::Gap { .. } | Error::Overflow { .. } => ErrorKind::ControlPoint,
+            Error::BadInterval { .. }
+            | Error::PoleAt { .. }
+            | Error::LengthOutOfRange { .. }
+            | Error::OutOfDomain { .. } => ErrorKind::Domain,
+            Error::NotAKnot { .. }
+            | Error::NotOneSegment { .. }
+            | Error::NotInSupport { .. }
+            | Error::EmptySupport { .. }
+            | Error::NotClampedForEnds { .. } => ErrorKind::Knot,
+            Error::NotPositive { .. }
+            | Error::AxesDependent { .. }
+            | Error::BadSweep { .. }
+            | Error::LiesAlong { .. }
+            | Error::Coincide { .. }
+            | Error::ZeroVector { .. }
+            | Error::Degenerate { .. }
+            | Error::TooManyEndDerivatives { .. }
+            | Error::EndDerivativeOrder { .. }
+            | Error::RepeatedPoint { .. }
+            | Error::NonFiniteAt { .. }
+            | Error::AllEqual { .. }
+            | Error::IllConditioned { .. }
+            | Error::UnknownParametrization { .. }
+            | Error::CoincidentPoints { .. }
+            | Error::MoreControlsThanPoints { .. }
+            | Error::ToleranceNotReached { .. }
+            | Error::InvalidDomain { .. }
+            | Error::IndexOutOfRange { .. } => ErrorKind::Parameter,
+            Error::DimensionNot { .. }
+            | Error::DimensionMismatch { .. }
+            | Error::EndDerivativeDimension { .. } => ErrorKind::Shape,
             Error::ParametersOffDomain { ends, .. } => {
                 if *ends {
                     ErrorKind::Parameter
@@ -816,16 +826,8 @@ impl Error {
                     ErrorKind::Knot
                 }
             }
-            Error::NonFiniteAt { .. } => ErrorKind::Parameter,
-            Error::AllEqual { .. } => ErrorKind::Parameter,
             Error::NegativeWeight { .. } => ErrorKind::Weight,
             Error::AllZeroWeights => ErrorKind::Weight,
-            Error::IllConditioned { .. } => ErrorKind::Parameter,
-            Error::UnknownParametrization { .. } => ErrorKind::Parameter,
-            Error::CoincidentPoints { .. } => ErrorKind::Parameter,
-            Error::MoreControlsThanPoints { .. } => ErrorKind::Parameter,
-            Error::ToleranceNotReached { .. } => ErrorKind::Parameter,
-            Error::Overflow { .. } => ErrorKind::ControlPoint,
             Error::TooFewDistinctKnots { .. }
             | Error::KnotCount { .. }
             | Error::Multiplicity { .. }
@@ -837,12 +839,9 @@ impl Error {
             Error::WeightCount { .. }
             | Error::WeightNotPositive { .. }
             | Error::WeightsUnequal { .. } => ErrorKind::Weight,
-            Error::InvalidDomain { .. } => ErrorKind::Parameter,
             Error::DegreeTooHigh { .. } | Error::TooFewKnots { .. } => ErrorKind::Degree,
             Error::EmptyControlPoints | Error::ZeroDimension => ErrorKind::ControlPoint,
             Error::Ragged { .. } | Error::LengthMismatch { .. } => ErrorKind::Shape,
-            Error::OutOfDomain { .. } => ErrorKind::Domain,
-            Error::IndexOutOfRange { .. } => ErrorKind::Parameter,
         }
     }
 
@@ -858,38 +857,37 @@ impl Error {
             | Error::OutOfDomain { argument, .. }
             | Error::IndexOutOfRange { argument, .. } => argument,
             Error::DegreeTooLow { argument, .. } => argument,
-            Error::ReductionExceedsTol { .. } => "tol",
+            Error::ReductionExceedsTol { .. } | Error::ToleranceNotReached { .. } => "tol",
             Error::Empty { argument, .. } => argument,
             Error::Incompatible { argument, .. } => argument,
             Error::Gap { argument, .. } => argument,
-            Error::ClosedUnsupported { .. } => "curve",
+            Error::ClosedUnsupported { .. } | Error::LiesAlong { .. } => "curve",
             Error::NotInside { argument, .. } => argument,
             Error::BadInterval { .. } => "(u0, u1)",
-            Error::NotAKnot { .. } => "u",
+            Error::NotAKnot { .. } | Error::PoleAt { .. } | Error::Degenerate { .. } => "u",
             Error::NotPositive { argument, .. } => argument,
             Error::DimensionNot { argument, .. } => argument,
             Error::DimensionMismatch { argument, .. } => argument,
             Error::AxesDependent { .. } => "(x_axis, y_axis)",
             Error::BadSweep { .. } => "end",
-            Error::PoleAt { .. } => "u",
-            Error::LiesAlong { .. } => "curve",
             Error::Coincide { .. } => "other",
             Error::ZeroVector { argument, .. } => argument,
-            Error::Degenerate { .. } => "u",
             Error::LengthOutOfRange { .. } => "s",
             Error::NotOneSegment { .. } => "curves",
             Error::TooSmall { argument, .. } => argument,
             Error::TooFew { argument, .. } => argument,
-            Error::TooFewForDegree { .. } => "points",
-            Error::TooFewConditions { .. } => "points",
-            Error::TooManyEndDerivatives { .. } => "end_derivatives",
+            Error::TooFewForDegree { .. }
+            | Error::TooFewConditions { .. }
+            | Error::RepeatedPoint { .. }
+            | Error::IllConditioned { .. }
+            | Error::CoincidentPoints { .. } => "points",
+            Error::TooManyEndDerivatives { .. }
+            | Error::EndDerivativeOrder { .. }
+            | Error::EndDerivativeDimension { .. } => "end_derivatives",
             Error::OptionConflict { argument, .. } => argument,
-            Error::EndDerivativeOrder { .. } => "end_derivatives",
-            Error::EndDerivativeDimension { .. } => "end_derivatives",
-            Error::RepeatedPoint { .. } => "points",
-            Error::NotInSupport { .. } => "knots",
-            Error::EmptySupport { .. } => "knots",
-            Error::NotClampedForEnds { .. } => "knots",
+            Error::NotInSupport { .. }
+            | Error::EmptySupport { .. }
+            | Error::NotClampedForEnds { .. } => "knots",
             Error::ParametersOffDomain { ends, .. } => {
                 if *ends {
                     "parameters"
@@ -901,11 +899,8 @@ impl Error {
             Error::AllEqual { argument, .. } => argument,
             Error::NegativeWeight { .. } => "weights",
             Error::AllZeroWeights => "weights",
-            Error::IllConditioned { .. } => "points",
             Error::UnknownParametrization { .. } => "parametrization",
-            Error::CoincidentPoints { .. } => "points",
             Error::MoreControlsThanPoints { .. } => "n_control",
-            Error::ToleranceNotReached { .. } => "tol",
             Error::Overflow { argument, .. } => argument,
             Error::TooFewDistinctKnots { .. }
             | Error::KnotCount { .. }
@@ -946,7 +941,9 @@ impl Error {
                 }
             }
             Error::DimensionNot { .. } => "dimension",
-            Error::DimensionMismatch { .. } => "same_dimension",
+            Error::DimensionMismatch { .. } | Error::EndDerivativeDimension { .. } => {
+                "same_dimension"
+            }
             Error::AxesDependent { rule, .. } => match rule {
                 ConicAxes::Zero => "non_zero",
                 ConicAxes::Dependent => "independent",
@@ -954,8 +951,7 @@ impl Error {
             },
             Error::BadSweep { .. } => "sweep",
             Error::PoleAt { .. } => "positive_weight",
-            Error::LiesAlong { .. } => "finitely_many",
-            Error::Coincide { .. } => "finitely_many",
+            Error::LiesAlong { .. } | Error::Coincide { .. } => "finitely_many",
             Error::ZeroVector { .. } => "non_zero",
             Error::Degenerate { curvature, .. } => {
                 if *curvature {
@@ -964,13 +960,13 @@ impl Error {
                     "non_zero_speed"
                 }
             }
-            Error::LengthOutOfRange { .. } => "in_domain",
+            Error::LengthOutOfRange { .. } | Error::OutOfDomain { .. } => "in_domain",
             Error::NotOneSegment { .. } => "one_segment",
-            Error::TooSmall { .. } => "at_least",
-            Error::TooFew { .. } => "at_least",
-            Error::TooFewForDegree { .. } => "at_least",
-            Error::TooFewConditions { .. } => "at_least",
-            Error::TooManyEndDerivatives { .. } => "at_most",
+            Error::TooSmall { .. }
+            | Error::TooFew { .. }
+            | Error::TooFewForDegree { .. }
+            | Error::TooFewConditions { .. } => "at_least",
+            Error::TooManyEndDerivatives { .. } | Error::MoreControlsThanPoints { .. } => "at_most",
             Error::OptionConflict { .. } => "compatible_options",
             Error::EndDerivativeOrder { repeated, .. } => {
                 if *repeated {
@@ -979,28 +975,23 @@ impl Error {
                     "order_range"
                 }
             }
-            Error::EndDerivativeDimension { .. } => "same_dimension",
             Error::RepeatedPoint { .. } => "distinct",
-            Error::NotInSupport { .. } => "schoenberg_whitney",
-            Error::EmptySupport { .. } => "schoenberg_whitney",
+            Error::NotInSupport { .. } | Error::EmptySupport { .. } => "schoenberg_whitney",
             Error::NotClampedForEnds { .. } => "clamped",
             Error::ParametersOffDomain { .. } => "domain",
-            Error::NonFiniteAt { .. } => "finite",
-            Error::AllEqual { .. } => "not_all_equal",
+            Error::NonFiniteAt { .. } | Error::NonFinite { .. } => "finite",
+            Error::AllEqual { .. } | Error::CoincidentPoints { .. } => "not_all_equal",
             Error::NegativeWeight { .. } => "non_negative",
             Error::AllZeroWeights => "not_all_zero",
             Error::IllConditioned { .. } => "well_conditioned",
             Error::UnknownParametrization { .. } => "known_name",
-            Error::CoincidentPoints { .. } => "not_all_equal",
-            Error::MoreControlsThanPoints { .. } => "at_most",
             Error::ToleranceNotReached { .. } => "reachable",
             Error::Overflow { .. } => "finite_result",
-            Error::NonFinite { .. } => "finite",
             Error::Unsorted { strict: false, .. } => "non_decreasing",
             Error::Unsorted { strict: true, .. } => "increasing",
             Error::TooFewDistinctKnots { .. } => "distinct_values",
             Error::KnotCount { .. } => "knot_count",
-            Error::Multiplicity { .. } => "multiplicity",
+            Error::Multiplicity { .. } | Error::TooManyInsertions { .. } => "multiplicity",
             Error::EmptyDomain { .. } => "non_empty_domain",
             Error::TooFewKnots { .. } => "enough_knots",
             Error::DegreeTooHigh { .. } => "enough_control_points",
@@ -1009,7 +1000,6 @@ impl Error {
             Error::ZeroDimension | Error::Dimension { .. } => "dimension",
             Error::Ragged { .. } => "whole_points",
             Error::LengthMismatch { .. } => "length",
-            Error::OutOfDomain { .. } => "in_domain",
             Error::IndexOutOfRange { .. } => "index_range",
             Error::PointsDoNotWrap { .. }
             | Error::KnotsDoNotWrap { .. }
@@ -1018,7 +1008,6 @@ impl Error {
             Error::WeightNotPositive { .. } => "positive",
             Error::WeightsUnequal { .. } => "all_equal",
             Error::InvalidDomain { .. } => "finite_increasing_pair",
-            Error::TooManyInsertions { .. } => "multiplicity",
         }
     }
 
