@@ -296,6 +296,12 @@ TABLE: list[Row] = [
     Row("c.intersect(b, tol=nan)", "ParameterError", "tol", "nan"),
     Row("c.intersect(kw.Bezier([[0, 0, 0], [1, 1, 1]]))", "ShapeError", "other", None),
     Row("kw.BSpline.clamped([[1e300 * (-1) ** i, 1e300] for i in range(8)], 3).length()", "ControlPointError", "control_points", None, owner="algorithms", kind=HANG),
+    # ---------------------------------------------------------------- fuzz findings (tests/test_fuzz_api.py): an answer without NaN, or a CurveError
+    Row("kw.BSpline.clamped([[0, 0], [1, 1]], 1)(1e300, extrapolate=True)", "answer", None, None, owner="kernels", kind=WRONG),
+    Row("kw.basis_derivatives([0, 0, 0, 0, 1e-200, 1e-200, 1e-200, 1e-200], 3, 0.0, 2)", "answer", None, None, owner="kernels", kind=WRONG),
+    Row("kw.Bezier([[0.0, 0.0]]).closest_point([[0.0, 1e300]], tol=1.0)", "answer", None, None, owner="algorithms", kind=WRONG),
+    Row("kw.BSpline([0.0, 1.0], [[0.0, 0.0, 0.0]], 0, periodic=True).simplify(1.0)", "answer", None, None, owner="algorithms", kind=HANG),
+    Row("kw.BSpline(list(range(13)), [[0.5, -5e-324], [-3.15, 7.5e-119], [5e-324, 0.5], [4.96, -9.24], [-3.28, 2.31], [0.447, -1e300], [1.13, 6.9e-306], [1.1e-90, 6.71]], 4).sample_equal_length(10)", "answer", None, None, owner="algorithms", kind=HANG),
     # ---------------------------------------------------------------- fitting
     Row("kw.BSpline.interpolate([[0, 0]], 3)", "DegreeError", "points", "1"),
     Row("kw.BSpline.interpolate([[0, 0], [nan, 1], [2, 0], [3, 1]], 3)", "ParameterError", "points", "nan"),
@@ -478,7 +484,7 @@ def _run_one(code: str, tmp: str) -> dict[str, Any]:
     exec(PRELUDE, names)
     before = _snapshot(names)
     try:
-        eval(code, names)
+        result = eval(code, names)
     except BaseException as exc:  # what a user's program would see
         after = _snapshot(names)
         mro = [cls.__name__ for cls in type(exc).__mro__]
@@ -493,7 +499,21 @@ def _run_one(code: str, tmp: str) -> dict[str, Any]:
             "message": str(exc)[:2000],
             "unchanged": before == after,
         }
-    return {"outcome": "returned", "unchanged": before == _snapshot(names)}
+    return {"outcome": "returned", "nan": _has_nan(result), "unchanged": before == _snapshot(names)}
+
+
+def _has_nan(value: Any) -> bool:
+    """Whether an answer holds a NaN: an array, a float, a tuple of them, a curve."""
+    import numpy as np
+
+    if isinstance(value, (tuple, list)):
+        return any(_has_nan(v) for v in value)
+    if hasattr(value, "control_points"):
+        return _has_nan(value.control_points)
+    try:
+        return bool(np.isnan(np.asarray(value, dtype=np.float64)).any())
+    except (TypeError, ValueError):
+        return False
 
 
 def _worker() -> None:
@@ -583,6 +603,10 @@ def test_the_table_is_large_and_distinct() -> None:
 @pytest.mark.parametrize("row", [pytest.param(r, id=r.id, marks=_marks(r.owner)) for r in TABLE])
 def test_hostile_call(worker: _Worker, row: Row) -> None:
     result = worker.run(row.code, LIMIT_OWNED if row.owner else LIMIT)
+    if row.error == "answer":  # a fuzz finding: a NaN-free answer, or a CurveError
+        if result["outcome"] == "returned":
+            assert not result["nan"], result
+            return
     assert result["outcome"] == "raised", result
     assert result["type"] == row.error, result
     if row.error not in ("IsADirectoryError", "FileNotFoundError"):
