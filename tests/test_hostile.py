@@ -681,5 +681,22 @@ def test_hostile_command_line(
     assert shown.format(**files).lower() in proc.stderr.lower(), proc.stderr
 
 
+def test_reliability_page_shows_this_table() -> None:
+    """docs/reliability.md is current in its deterministic part: this table's counts
+    (rerun ``bash scripts/dev.sh python scripts/reliability.py`` after changing it)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "_reliability", ROOT / "scripts" / "reliability.py"
+    )
+    assert spec is not None and spec.loader is not None
+    reliability = importlib.util.module_from_spec(spec)
+    sys.modules["_reliability"] = reliability
+    spec.loader.exec_module(reliability)
+    page = (ROOT / "docs" / "reliability.md").read_text()
+    assert reliability.hostile_section(reliability.hostile_table()) in page
+    assert reliability.promises_section() in page
+
+
 if __name__ == "__main__" and sys.argv[1:] == ["--worker"]:
     _worker()
