@@ -245,10 +245,8 @@ impl PyBSpline {
         wrap_bspline(py, self.inner.derivative(order))
     }
 
-    fn reversed(&self) -> Self {
-        PyBSpline {
-            inner: self.inner.reversed(),
-        }
+    fn reversed(&self, py: Python<'_>) -> PyResult<Self> {
+        wrap_bspline(py, self.inner.reversed())
     }
 
     /// `(span, u, levels)`: every level of de Boor's algorithm at `u`.

@@ -319,10 +319,8 @@ impl PyNurbs {
         wrap(py, self.inner.subcurve(u0, u1))
     }
 
-    fn reversed(&self) -> Self {
-        PyNurbs {
-            inner: self.inner.reversed(),
-        }
+    fn reversed(&self, py: Python<'_>) -> PyResult<Self> {
+        wrap(py, self.inner.reversed())
     }
 
     fn reparametrized(&self, py: Python<'_>, start: f64, end: f64) -> PyResult<Self> {

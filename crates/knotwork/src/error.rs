@@ -407,6 +407,39 @@ pub enum Error {
         /// Whether zero is allowed (non-negative).
         zero_allowed: bool,
     },
+    /// A result that float64 cannot hold, from finite input (a length, a spread).
+    Unrepresentable {
+        /// The argument whose value overflows the result.
+        argument: &'static str,
+        /// What overflows, as a phrase after the argument ("must map ... into float64").
+        what: &'static str,
+        /// The first value that overflowed (inf), or the largest input.
+        value: f64,
+        /// The class of the argument.
+        kind: ErrorKind,
+    },
+    /// A tolerance below what the arithmetic can certify for this curve.
+    BelowRounding {
+        /// The argument's name.
+        argument: &'static str,
+        /// The tolerance given.
+        value: f64,
+        /// The smallest tolerance that can be met.
+        floor: f64,
+        /// Why that is the floor.
+        reason: &'static str,
+    },
+    /// Two distinct knots that an operation's arithmetic would merge into one.
+    KnotsMerge {
+        /// The operation.
+        operation: &'static str,
+        /// The smaller knot.
+        first: f64,
+        /// The larger knot.
+        second: f64,
+        /// The value both map to.
+        image: f64,
+    },
     /// Points of a dimension an operation does not take.
     DimensionNot {
         /// The argument's name.
@@ -786,7 +819,8 @@ impl Error {
             | Error::NotInside { kind, .. }
             | Error::TooSmall { kind, .. }
             | Error::TooFew { kind, .. }
-            | Error::OptionConflict { kind, .. } => *kind,
+            | Error::OptionConflict { kind, .. }
+            | Error::Unrepresentable { kind, .. } => *kind,
             Error::Gap { .. } | Error::Overflow { .. } => ErrorKind::ControlPoint,
             Error::BadInterval { .. }
             | Error::PoleAt { .. }
@@ -796,7 +830,8 @@ impl Error {
             | Error::NotOneSegment { .. }
             | Error::NotInSupport { .. }
             | Error::EmptySupport { .. }
-            | Error::NotClampedForEnds { .. } => ErrorKind::Knot,
+            | Error::NotClampedForEnds { .. }
+            | Error::KnotsMerge { .. } => ErrorKind::Knot,
             Error::NotPositive { .. }
             | Error::AxesDependent { .. }
             | Error::BadSweep { .. }
@@ -815,7 +850,8 @@ impl Error {
             | Error::MoreControlsThanPoints { .. }
             | Error::ToleranceNotReached { .. }
             | Error::InvalidDomain { .. }
-            | Error::IndexOutOfRange { .. } => ErrorKind::Parameter,
+            | Error::IndexOutOfRange { .. }
+            | Error::BelowRounding { .. } => ErrorKind::Parameter,
             Error::DimensionNot { .. }
             | Error::DimensionMismatch { .. }
             | Error::EndDerivativeDimension { .. } => ErrorKind::Shape,
@@ -866,6 +902,10 @@ impl Error {
             Error::BadInterval { .. } => "(u0, u1)",
             Error::NotAKnot { .. } | Error::PoleAt { .. } | Error::Degenerate { .. } => "u",
             Error::NotPositive { argument, .. } => argument,
+            Error::Unrepresentable { argument, .. } | Error::BelowRounding { argument, .. } => {
+                argument
+            }
+            Error::KnotsMerge { .. } => "curve",
             Error::DimensionNot { argument, .. } => argument,
             Error::DimensionMismatch { argument, .. } => argument,
             Error::AxesDependent { .. } => "(x_axis, y_axis)",
@@ -940,6 +980,9 @@ impl Error {
                     "positive"
                 }
             }
+            Error::Unrepresentable { .. } => "representable",
+            Error::BelowRounding { .. } => "achievable",
+            Error::KnotsMerge { .. } => "knots_stay_distinct",
             Error::DimensionNot { .. } => "dimension",
             Error::DimensionMismatch { .. } | Error::EndDerivativeDimension { .. } => {
                 "same_dimension"
@@ -1024,6 +1067,10 @@ impl Error {
             Error::BadInterval { u0, u1, .. } => Value::Pair(*u0, *u1),
             Error::NotAKnot { u } => Value::Float(*u),
             Error::NotPositive { value, .. } => Value::Float(*value),
+            Error::Unrepresentable { value, .. } | Error::BelowRounding { value, .. } => {
+                Value::Float(*value)
+            }
+            Error::KnotsMerge { first, second, .. } => Value::Pair(*first, *second),
             Error::DimensionNot { got, .. } => Value::Count(*got),
             Error::DimensionMismatch { got, .. } => Value::Count(*got),
             Error::AxesDependent { y, .. } => Value::Floats(y.clone()),
@@ -1349,6 +1396,18 @@ impl fmt::Display for Error {
                 let rule = if *zero_allowed { "non-negative" } else { "positive" };
                 write!(f, "{argument} must be {rule} and finite, got {argument} = {value}")
             }
+            Error::Unrepresentable { argument, what, value, .. } => {
+                write!(f, "{argument} {what}: got {value:e}, beyond the largest float64 {:e}", f64::MAX)
+            }
+            Error::BelowRounding { argument, value, floor, reason } => write!(
+                f,
+                "{argument} must be at least {floor:e} for this curve ({reason}), got {argument} = {value:e}"
+            ),
+            Error::KnotsMerge { operation, first, second, image } => write!(
+                f,
+                "curve cannot be {operation} in float64: its distinct knots {first:e} and {second:e} \
+                 both become {image:e}"
+            ),
             Error::DimensionNot { argument, allowed, got, purpose } => {
                 let want: Vec<String> = allowed.iter().map(|d| format!("{d}-D")).collect();
                 write!(f, "{argument} must be {} {purpose}, got dimension {got}", want.join(" or "))

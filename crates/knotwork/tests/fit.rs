@@ -958,3 +958,108 @@ fn banded_lu_and_condition_against_dense() {
         assert!(cond <= true_cond * (1.0 + 1e-12) && cond >= true_cond / 10.0);
     }
 }
+
+/// The natural cubic spline through `(x_k, y_k)` by its textbook tridiagonal system in
+/// the second derivatives `M_k` (Burden & Faires, *Numerical Analysis*, 3.5, Alg. 3.4),
+/// evaluated at `v`: the reference for the `lam = 0` smoothing limit, no code shared.
+fn natural_spline(x: &[f64], y: &[f64], v: f64) -> f64 {
+    let n = x.len() - 1;
+    let h: Vec<f64> = (0..n).map(|i| x[i + 1] - x[i]).collect();
+    // Thomas algorithm on the interior equations, M_0 = M_n = 0.
+    let (mut c, mut d) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+    for i in 1..n {
+        let rhs = 6.0 * ((y[i + 1] - y[i]) / h[i] - (y[i] - y[i - 1]) / h[i - 1]);
+        let diag = 2.0 * (h[i - 1] + h[i]) - h[i - 1] * c[i - 1];
+        c[i] = h[i] / diag;
+        d[i] = (rhs - h[i - 1] * d[i - 1]) / diag;
+    }
+    let mut m = vec![0.0; n + 1];
+    for i in (1..n).rev() {
+        m[i] = d[i] - c[i] * m[i + 1];
+    }
+    let i = (0..n).rev().find(|&i| x[i] <= v).unwrap_or(0);
+    let (a, b) = (x[i + 1] - v, v - x[i]);
+    (m[i] * a * a * a + m[i + 1] * b * b * b) / (6.0 * h[i])
+        + (y[i] / h[i] - m[i] * h[i] / 6.0) * a
+        + (y[i + 1] / h[i] - m[i + 1] * h[i] / 6.0) * b
+}
+
+#[test]
+fn smoothing_with_lam_zero_is_the_natural_interpolant() {
+    // Issue 10: `lam = 0` with the second-derivative penalty was refused as
+    // ill-conditioned; the limit is the natural cubic spline through the data.
+    let x: Vec<f64> = (0..15).map(|k| (k as f64 / 14.0).powf(1.3)).collect();
+    let y: Vec<f64> = x.iter().map(|&t| (3.0 * t).sin() + 0.2 * t).collect();
+    for weights in [None, Some((0..15).map(|k| 1.0 + k as f64 / 7.0).collect())] {
+        let s = smooth(
+            &y,
+            1,
+            3,
+            &Smoothing {
+                parameters: Parameters::Given(x.clone()),
+                penalty: Penalty::SecondDerivative,
+                lam: Some(0.0),
+                weights,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        assert_eq!(s.lam, 0.0);
+        assert!(s.rss <= 1e-24, "rss {}", s.rss);
+        assert!(!s.gcv.is_nan() && !s.dof.is_nan());
+        for k in 0..=280 {
+            let v = (k as f64 / 280.0).min(1.0);
+            let got = s.curve.point(v).unwrap()[0];
+            let want = natural_spline(&x, &y, v);
+            assert!((got - want).abs() <= 1e-13, "v = {v}: {got} vs {want}");
+        }
+    }
+}
+
+#[test]
+fn smoothing_with_lam_zero_and_every_documented_option() {
+    // lam = 0 with the difference penalty on fewer control points than data is plain
+    // least squares; with chord or centripetal parameters and weights it still works.
+    let pts = walk(40, 2, 3);
+    for penalty in [
+        Penalty::Difference(2),
+        Penalty::Difference(3),
+        Penalty::SecondDerivative,
+    ] {
+        for method in [
+            Parametrization::Chord,
+            Parametrization::Centripetal,
+            Parametrization::Uniform,
+        ] {
+            let s = smooth(
+                &pts,
+                2,
+                3,
+                &Smoothing {
+                    parameters: Parameters::Method(method),
+                    penalty,
+                    lam: Some(0.0),
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+            assert!(s.curve.control_points().iter().all(|v| v.is_finite()));
+            assert!(s.rss.is_finite() && !s.gcv.is_nan());
+        }
+    }
+}
+
+#[test]
+fn smoothing_points_near_1e299_do_not_panic() {
+    // Issue 10: the chord lengths overflowed to inf, the parameters became NaN and the
+    // banded QR's row-order assertion panicked.
+    let mut pts = vec![1e299];
+    pts.extend([0.0; 10]);
+    match smooth(&pts, 1, 3, &Smoothing::default()) {
+        Ok(s) => assert!(s.curve.control_points().iter().all(|v| v.is_finite())),
+        Err(e) => assert!(!e.to_string().is_empty()),
+    }
+    // A polygon longer than f64 holds still gets its chord-length ratios.
+    let u = fit::parameters(&[0.0, 1e308, 0.0, 1e308], 1, Parametrization::Chord).unwrap();
+    assert_eq!(u, vec![0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0]);
+}

@@ -1053,3 +1053,87 @@ fn intersections_of_a_long_curve_with_its_mirror_are_its_zeros() {
         assert!((h.v - z.u).abs() <= 1e-8, "{} vs {}", h.v, z.u);
     }
 }
+
+/// The segment from the origin to `(3 s, 4 s)` as a cubic with equally spaced control
+/// points (so `|C'| = 5 s` everywhere and the length is `5 s`).
+fn scaled_segment(s: f64) -> Bezier {
+    Bezier::new(
+        vec![
+            0.,
+            0.,
+            s,
+            4.0 / 3.0 * s,
+            2.0 * s,
+            8.0 / 3.0 * s,
+            3.0 * s,
+            4.0 * s,
+        ],
+        2,
+    )
+    .unwrap()
+}
+
+#[test]
+fn huge_coordinates_measure_and_flatten_without_hanging() {
+    // Issue 10: |C'|^2 overflowed to inf near 1e300, the error estimates became NaN
+    // and the subdivision ran to its depth limit (2^48 intervals).
+    let c = scaled_segment(1e300);
+    let l = c.length(None, 1e-6).unwrap();
+    assert!((l.value - 5e300).abs() <= 1e-13 * 5e300, "{}", l.value);
+    let u = c.sample_equal_length(5, 1e-6).unwrap();
+    for (k, v) in u.iter().enumerate() {
+        assert!((v - k as f64 / 4.0).abs() <= 1e-12, "{u:?}");
+    }
+    // A straight curve is flat at any tolerance the coordinates can carry.
+    let poly = c.flatten(1e290).unwrap();
+    assert!(poly.u.len() >= 2 && poly.points.iter().all(|x| x.is_finite()));
+    // Below the rounding of the coordinates: refused, naming what is achievable.
+    let e = c.flatten(1e-3).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Parameter);
+    assert!(e.to_string().contains("must be at least"), "{e}");
+    // Tiny coordinates: squares underflow to 0, the norms must not.
+    let t = scaled_segment(1e-300);
+    let l = t.length(None, 1e-310).unwrap();
+    assert!((l.value - 5e-300).abs() <= 1e-13 * 5e-300, "{}", l.value);
+}
+
+#[test]
+fn a_flattening_tolerance_below_rounding_is_refused_not_a_hang() {
+    // Issue 10: flatten(1e-20) on a unit-sized curve never returned.
+    let c = cubic_bspline();
+    let e = c.flatten(1e-20).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Parameter);
+    assert!(e.to_string().contains("tol = 1e-20"), "{e}");
+    // At the documented floor it finishes, and every chord is within tol.
+    let p = c.flatten(1e-9).unwrap();
+    assert!(p.u.windows(2).all(|w| w[0] <= w[1]));
+}
+
+#[test]
+fn length_below_rounding_reports_the_accuracy_it_reached() {
+    // Asked for 1e-300, the quadrature stops at the rounding level and its error
+    // estimate says so (it never claims more than float64 gives): the estimate
+    // bounds the true error and is at least the rounding of the value.
+    let b = parabola01();
+    let exact = parabola_length(1.0);
+    let l = b.length(None, 1e-300).unwrap();
+    assert!(
+        l.error >= f64::EPSILON * l.value,
+        "estimate {} claims too much",
+        l.error
+    );
+    assert!(
+        (l.value - exact).abs() <= l.error,
+        "{} vs {exact}, estimate {}",
+        l.value,
+        l.error
+    );
+}
+
+#[test]
+fn an_overflowing_length_is_an_error_not_inf() {
+    // Control points up to 1.6e308, length 2e308.
+    let c = scaled_segment(4e307);
+    let e = c.length(None, 1e300).unwrap_err();
+    assert!(e.to_string().contains("float64"), "{e}");
+}

@@ -345,12 +345,12 @@ fn toolbox_operations_keep_the_curve() {
         let t = a + 0.5 * (b - a);
         assert!(max_diff(&sub.point(t).unwrap(), &c.point(t).unwrap()) <= 1e-13);
         // Reversal, reparametrisation.
-        let rev = c.reversed();
+        let rev = c.reversed().unwrap();
         for t in params(&c, 100) {
             let (p, q) = (rev.point(a + b - t).unwrap(), c.point(t).unwrap());
             assert!(max_diff(&p, &q) <= 1e-13);
         }
-        assert_same(&c, &rev.reversed(), 1e-13);
+        assert_same(&c, &rev.reversed().unwrap(), 1e-13);
         let re = c.reparametrized(-1.0, 1.0).unwrap();
         for (p, q) in sample(&re, 100)
             .chunks_exact(2)

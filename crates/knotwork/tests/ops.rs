@@ -341,3 +341,63 @@ fn refinement_of_a_long_curve_keeps_it() {
     assert_eq!(r.n_control(), c.n_control() + x.len());
     assert_same(&c, &r, 1e-10);
 }
+
+#[test]
+fn reversal_that_rounding_would_break_is_an_error() {
+    // Issue 10: on the domain [0, 1], 1 - 1e-300 and 1 - 2e-300 both round to 1, so the
+    // reversed knots gained a triple knot at 1 (beyond degree + 1 = 2): a broken
+    // invariant for BSpline, a panic for NURBS.
+    let kv = KnotVector::new(vec![-1.0, 0.0, 1e-300, 2e-300, 1.0, 2.0]).unwrap();
+    let c = BSpline::new(kv.clone(), vec![0.0; 8], 2, 1).unwrap();
+    let e = c.reversed().unwrap_err();
+    assert_eq!(e.kind(), knotwork::ErrorKind::Knot);
+    assert!(e.to_string().contains("1e-300"), "{e}");
+    let n = knotwork::nurbs::Nurbs::new(kv, vec![0.0; 8], 2, vec![1.0; 4], 1).unwrap();
+    assert!(n.reversed().is_err());
+    // Ordinary knots reverse as before.
+    let r = cubic().reversed().unwrap();
+    assert_eq!(
+        r.reversed().unwrap().control_points(),
+        cubic().control_points()
+    );
+}
+
+#[test]
+fn an_overflowing_transform_is_an_error() {
+    // Issue 10: a finite matrix mapping finite points beyond f64 returned inf silently.
+    let c = cubic();
+    let e = c
+        .transformed(&[1e308, 0.0, 0.0, 1.0], 2, &[0.0, 0.0])
+        .unwrap_err();
+    assert_eq!(e.kind(), knotwork::ErrorKind::Parameter);
+    assert!(e.to_string().contains("float64"), "{e}");
+    let b = Bezier::new(vec![0.0, 0.0, 1e300, 1.0], 2).unwrap();
+    assert!(b
+        .transformed(&[1e10, 0.0, 0.0, 1.0], 2, &[0.0, 0.0])
+        .is_err());
+}
+
+#[test]
+fn nan_tolerances_are_refused() {
+    // Issue 10: every comparison with NaN is false, so NaN accepted any gap or bound.
+    let nan = f64::NAN;
+    let c = cubic();
+    assert!(c.reduce(nan).is_err());
+    assert!(c.join(&c, nan).is_err());
+    assert!(c.join(&c, -1.0).is_err());
+    let seg = c.to_beziers().unwrap();
+    let beziers: Vec<Bezier> = seg.iter().map(|s| s.curve.clone()).collect();
+    assert!(BSpline::from_beziers(&beziers, None, nan).is_err());
+    assert!(BSpline::from_beziers(&beziers, None, f64::INFINITY).is_ok());
+    assert!(beziers[0].reduce(nan).is_err());
+    let n = knotwork::nurbs::Nurbs::new(
+        c.knots().clone(),
+        c.control_points().to_vec(),
+        2,
+        vec![1.0; 8],
+        3,
+    )
+    .unwrap();
+    assert!(n.join(&n, nan).is_err());
+    assert!(n.reduce(nan).is_err());
+}

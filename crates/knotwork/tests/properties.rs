@@ -567,7 +567,7 @@ proptest! {
     #[test]
     fn reversal(c in curves(0..=8, false), picks in picks()) {
         let curve = c.bspline();
-        let rev = curve.reversed();
+        let rev = curve.reversed().unwrap();
         let (a, b) = c.domain();
         prop_assert_eq!(rev.domain(), (a, b));
         let m1 = c.derivative_bound(1);
@@ -582,7 +582,7 @@ proptest! {
             let (got, want) = (rev.point(v).unwrap(), curve.point(u).unwrap());
             prop_assert!(close(&got, &want, tol), "u = {u}: {got:?} vs {want:?}");
         }
-        let twice = rev.reversed();
+        let twice = rev.reversed().unwrap();
         prop_assert_eq!(twice.control_points(), curve.control_points());
         prop_assert_eq!(twice.domain(), (a, b));
         for (x, y) in twice.knots().values().iter().zip(&c.t) {

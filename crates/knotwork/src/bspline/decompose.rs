@@ -131,11 +131,7 @@ impl BSpline {
     }
 }
 
-/// Euclidean distance between two points.
+/// Euclidean distance between two points, without overflow (see `geometry`).
 pub fn distance(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
+    crate::geometry::dist(a, b)
 }

@@ -1,7 +1,7 @@
 //! Curves derived from a B-spline: its derivative and its reversal.
 
 use super::BSpline;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::knots::KnotVector;
 
 impl BSpline {
@@ -58,17 +58,14 @@ impl BSpline {
 
     /// The same curve traversed backwards on the same domain `[a, b]`:
     /// `Q(u) = P(a + b - u)`, with knots `a + b - t_{m-i}` and the control points reversed.
-    pub fn reversed(&self) -> BSpline {
+    ///
+    /// Fails ([`Error::KnotsMerge`], a knot error naming the knots) where `a + b - t` rounds two
+    /// distinct knots to one value (knots `1e-300` and `2e-300` on the domain `[0, 1]`
+    /// both become `1`): the reversed knots would describe another curve, or none.
+    pub fn reversed(&self) -> Result<BSpline> {
         let (a, b) = self.domain();
         let t = self.knots.values();
         let mut knots: Vec<f64> = t.iter().rev().map(|&x| (a + b) - x).collect();
-        let control = self
-            .control
-            .chunks_exact(self.dim)
-            .rev()
-            .flatten()
-            .copied()
-            .collect();
         // a + b - b = a and a + b - a = b are exact in real arithmetic; pin them so the
         // domain is exactly the same.
         for (i, v) in knots.iter_mut().enumerate() {
@@ -79,13 +76,33 @@ impl BSpline {
                 *v = a;
             }
         }
-        BSpline {
-            knots: KnotVector::new(knots).expect("reversal keeps the knots valid"),
+        let m = t.len() - 1;
+        if let Some(i) = (1..knots.len()).find(|&i| {
+            let (x, y) = (t[m - i + 1], t[m - i]);
+            x != y && knots[i - 1] >= knots[i]
+        }) {
+            let (x, y) = (t[m - i], t[m - i + 1]);
+            return Err(Error::KnotsMerge {
+                operation: "reversed on its domain",
+                first: x,
+                second: y,
+                image: knots[i],
+            });
+        }
+        let control = self
+            .control
+            .chunks_exact(self.dim)
+            .rev()
+            .flatten()
+            .copied()
+            .collect();
+        Ok(BSpline {
+            knots: KnotVector::new(knots)?,
             control,
             dim: self.dim,
             degree: self.degree,
             periodic: self.periodic,
-        }
+        })
     }
 }
 
@@ -136,12 +153,15 @@ mod tests {
         let kv = KnotVector::new(vec![0., 0., 0.3, 0.7, 1., 1.]).unwrap();
         let c = BSpline::new(kv, vec![0., 1., 3., 2.], 1, 1).unwrap();
         // a + b - (a + b - t) rounds: the knots come back to within an ulp of the domain.
-        let twice = c.reversed().reversed();
+        let twice = c.reversed().unwrap().reversed().unwrap();
         assert_eq!(twice.control_points(), c.control_points());
         for (x, y) in twice.knots().values().iter().zip(c.knots().values()) {
             assert!((x - y).abs() <= f64::EPSILON, "{x} vs {y}");
         }
-        let (r, o) = (c.reversed().point(0.2).unwrap(), c.point(0.8).unwrap());
+        let (r, o) = (
+            c.reversed().unwrap().point(0.2).unwrap(),
+            c.point(0.8).unwrap(),
+        );
         assert!((r[0] - o[0]).abs() < 1e-14, "{r:?} vs {o:?}");
     }
 }

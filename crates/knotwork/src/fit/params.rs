@@ -42,14 +42,11 @@ impl Parametrization {
     }
 }
 
-/// Distance between points `i` and `j` of a flat buffer.
+/// Distance between points `i` and `j` of a flat buffer, without overflow (points
+/// near `1e300` have finite chords).
 pub(crate) fn distance(points: &[f64], dim: usize, i: usize, j: usize) -> f64 {
     let (a, b) = (&points[i * dim..][..dim], &points[j * dim..][..dim]);
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
+    crate::geometry::dist(a, b)
 }
 
 /// Parameters `u_0 = 0 <= u_1 <= ... <= u_m = 1` of the `m + 1` points (flat,
@@ -80,6 +77,18 @@ pub fn parameters(points: &[f64], dim: usize, method: Parametrization) -> Result
     for k in 1..n {
         acc += method.step(distance(points, dim, k - 1, k));
         u.push(acc);
+    }
+    if acc.is_infinite() {
+        // The polygon is longer than f64 holds: accumulate the steps relative to the
+        // largest one (the parameters are ratios, so nothing else changes).
+        let big = (1..n)
+            .map(|k| method.step(distance(points, dim, k - 1, k)))
+            .fold(0.0f64, f64::max);
+        acc = 0.0;
+        for (k, v) in u.iter_mut().enumerate().skip(1) {
+            acc += method.step(distance(points, dim, k - 1, k)) / big;
+            *v = acc;
+        }
     }
     if acc == 0.0 {
         return Err(Error::CoincidentPoints {

@@ -225,6 +225,12 @@ pub fn smooth(points: &[f64], dim: usize, degree: usize, options: &Smoothing) ->
         Some(lam) => lam,
         None => problem.gcv_search(),
     };
+    let determined = |f: &Fit| super::well_conditioned(f.qr.condition());
+    if lam == 0.0 && p == 3 && !problem.evaluate(0.0).is_some_and(|f| determined(&f)) {
+        if let Some(exact) = natural_limit(points, dim, &u, &knots, options)? {
+            return Ok(exact);
+        }
+    }
     let fit = problem.evaluate(lam).ok_or_else(|| {
         ill_conditioned(
             "smoothing",
@@ -251,6 +257,63 @@ pub fn smooth(points: &[f64], dim: usize, degree: usize, options: &Smoothing) ->
         dof: fit.dof,
         rss: fit.rss,
     })
+}
+
+/// The fit at `lam = 0` where the data alone do not determine it: the limit
+/// `lam -> 0+` of the penalised fit is the curve of least penalty among those through
+/// the data. For the cubic with the second-derivative penalty and knots at distinct
+/// parameters, every point weighted, that is the natural cubic spline interpolant
+/// (Holladay's theorem; de Boor, *A Practical Guide to Splines*, V: among all
+/// interpolants it alone minimises `integral |C''|^2`, and it has exactly these
+/// knots), which scipy's `make_smoothing_spline(lam=0)` and
+/// `make_interp_spline(bc_type="natural")` return. `None` for the other cases.
+fn natural_limit(
+    points: &[f64],
+    dim: usize,
+    u: &[f64],
+    knots: &KnotVector,
+    options: &Smoothing,
+) -> Result<Option<Smoothed>> {
+    let distinct = u.windows(2).all(|w| w[0] < w[1]);
+    let weighted = options
+        .weights
+        .as_ref()
+        .is_none_or(|w| w.iter().all(|&x| x > 0.0));
+    if options.penalty != Penalty::SecondDerivative
+        || options.n_control.is_some()
+        || knots.len() != u.len() + 6 // the cubic's knots at every parameter
+        || !distinct
+        || !weighted
+    {
+        return Ok(None);
+    }
+    let spline = super::interpolate(
+        points,
+        dim,
+        3,
+        &super::Interpolation {
+            parameters: Parameters::Given(u.to_vec()),
+            knots: super::Knots::Given(knots.values().to_vec()),
+            ..super::Interpolation::natural(dim)
+        },
+    )?;
+    let mut at = vec![0.0; u.len() * dim];
+    spline.evaluate_into(u, &mut at, false)?;
+    let rss = at
+        .iter()
+        .zip(points)
+        .enumerate()
+        .map(|(i, (c, q))| options.weights.as_ref().map_or(1.0, |w| w[i / dim]) * (q - c) * (q - c))
+        .sum();
+    Ok(Some(Smoothed {
+        curve: spline,
+        lam: 0.0,
+        // n - tr H = 0: GCV's denominator vanishes at the interpolant (as `evaluate`
+        // reports a vanishing denominator).
+        gcv: f64::INFINITY,
+        dof: u.len() as f64,
+        rss,
+    }))
 }
 
 /// The penalty rows `(first column, values)`, sorted by first column, without `lam`.

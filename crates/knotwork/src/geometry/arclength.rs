@@ -76,21 +76,54 @@ struct Integrator<'a> {
     piece: &'a Piece,
     work: Work,
     out: Vec<f64>,
+    /// For a polynomial piece of degree `n >= 1`, its hodograph with respect to the
+    /// curve parameter: the Bezier points `n (p_{i+1} - p_i) / (end - start)` of `C'`
+    /// (Farin, 5th ed., 5.3), so that the speed is one de Casteljau run of degree
+    /// `n - 1` instead of the general derivative triangle.
+    hodograph: Vec<f64>,
 }
 
 impl<'a> Integrator<'a> {
     fn new(piece: &'a Piece) -> Self {
+        let (d, n) = (piece.dim(), piece.degree());
+        let mut hodograph = Vec::new();
+        if !piece.is_rational() && n >= 1 {
+            let scale = n as f64 / (piece.end - piece.start);
+            for i in 0..n {
+                for c in 0..d {
+                    hodograph.push(scale * (piece.ctrl(i + 1, c) - piece.ctrl(i, c)));
+                }
+            }
+        }
         Integrator {
             piece,
             work: Work::default(),
-            out: vec![0.0; 2 * piece.dim()],
+            out: vec![0.0; 2 * d],
+            hodograph,
         }
     }
 
     fn speed(&mut self, u: f64) -> f64 {
         let t = self.piece.local(u);
-        self.piece.derivs(t, 1, &mut self.work, &mut self.out);
-        norm(&self.out[self.piece.dim()..])
+        let d = self.piece.dim();
+        if self.hodograph.is_empty() {
+            self.piece.derivs(t, 1, &mut self.work, &mut self.out);
+            return norm(&self.out[d..]);
+        }
+        // de Casteljau on the hodograph, in a scratch copy.
+        let a = &mut self.out;
+        a.clear();
+        a.extend_from_slice(&self.hodograph);
+        let m = a.len() / d;
+        for level in 1..m {
+            for i in 0..m - level {
+                for c in 0..d {
+                    let (x, y) = (a[i * d + c], a[(i + 1) * d + c]);
+                    a[i * d + c] = x + t * (y - x);
+                }
+            }
+        }
+        norm(&a[..d])
     }
 
     /// `G(a, b)`.
@@ -121,7 +154,9 @@ impl<'a> Integrator<'a> {
             let (ql, qr) = (self.rule(a, m), self.rule(m, b));
             let e = (ql + qr - q).abs();
             let rounding = 64.0 * f64::EPSILON * (ql.abs() + qr.abs());
-            if e <= tl || e <= rounding || depth >= MAX_DEPTH || !(a < m && m < b) {
+            // A non-finite estimate (a speed that overflows) cannot shrink by halving.
+            if e <= tl || e <= rounding || depth >= MAX_DEPTH || !(a < m && m < b) || !e.is_finite()
+            {
                 value += ql + qr;
                 // Never below the rounding of the sum itself.
                 error += e.max(2.0 * f64::EPSILON * (ql.abs() + qr.abs()));
@@ -177,13 +212,31 @@ pub(crate) fn length<C: ParamCurve + ?Sized>(
     check_in_domain("u1", u1, domain)?;
     let pieces = curve.pieces()?;
     if u1 < u0 {
-        let r = integrate(&pieces, u1, u0, tol, None);
+        let r = finite_length(integrate(&pieces, u1, u0, tol, None))?;
         return Ok(ArcLength {
             value: -r.value,
             error: r.error,
         });
     }
-    Ok(integrate(&pieces, u0, u1, tol, None))
+    finite_length(integrate(&pieces, u0, u1, tol, None))
+}
+
+/// The length, or an error if it (or its estimate) overflows `f64`: a curve whose
+/// coordinates come near `1e308` may be longer than any `f64`.
+fn finite_length(r: ArcLength) -> Result<ArcLength> {
+    if r.value.is_finite() && r.error.is_finite() {
+        return Ok(r);
+    }
+    Err(Error::Unrepresentable {
+        argument: "curve",
+        what: "must have an arc length that float64 holds",
+        value: if r.value.is_finite() {
+            r.error
+        } else {
+            r.value
+        },
+        kind: crate::ErrorKind::ControlPoint,
+    })
 }
 
 /// The accepted intervals of the whole domain with their cumulative lengths.
@@ -200,7 +253,7 @@ impl Table {
         let pieces = curve.pieces()?;
         let domain = curve.domain();
         let mut raw = Vec::new();
-        integrate(&pieces, domain.0, domain.1, tol, Some(&mut raw));
+        finite_length(integrate(&pieces, domain.0, domain.1, tol, Some(&mut raw)))?;
         let mut leaves = Vec::with_capacity(raw.len());
         let mut cum = 0.0;
         for (a, b, l) in raw {
@@ -221,7 +274,9 @@ impl Table {
         if s <= 0.0 {
             return self.domain.0;
         }
-        if s >= self.total {
+        // Within rounding of the total (a length computed by another call, to another
+        // tolerance, differs from it by a few ulps): the end itself.
+        if s >= self.total * (1.0 - 4.0 * f64::EPSILON) {
             return self.domain.1;
         }
         let k = self.leaves.partition_point(|l| l.2 <= s).saturating_sub(1);

@@ -16,11 +16,13 @@
 //!   steps adaptive to where the curve bends.
 //!
 //! Every vertex is a point of the curve, with its parameter; the maximum distance of
-//! the curve from its polyline is at most `tol` by either bound.
+//! the curve from its polyline is at most `tol` by either bound. A `tol` below the
+//! rounding of the curve's own points (`16 eps` times its largest control-point
+//! coordinate) cannot be certified and is refused, naming the achievable one.
 
 use super::piece::{Piece, Work};
 use super::{check_tol, ParamCurve};
-use crate::error::Result;
+use crate::error::{Error, ErrorKind, Result};
 
 /// Halvings of one piece at most: the bound is met long before for any `tol` above
 /// the rounding level of the coordinates.
@@ -39,13 +41,12 @@ fn uniform_steps(p: &Piece, tol: f64) -> usize {
         return 1;
     }
     let mut m: f64 = 0.0;
+    let mut second = vec![0.0; d];
     for i in 0..=n - 2 {
-        let mut s = 0.0;
-        for c in 0..d {
-            let x = p.ctrl(i, c) - 2.0 * p.ctrl(i + 1, c) + p.ctrl(i + 2, c);
-            s += x * x;
+        for (c, x) in second.iter_mut().enumerate() {
+            *x = p.ctrl(i, c) - 2.0 * p.ctrl(i + 1, c) + p.ctrl(i + 2, c);
         }
-        m = m.max(s.sqrt());
+        m = m.max(super::norm(&second));
     }
     let steps = ((n * (n - 1)) as f64 * m / (8.0 * tol)).sqrt().ceil();
     if steps.is_finite() && steps <= MAX_UNIFORM as f64 {
@@ -53,6 +54,37 @@ fn uniform_steps(p: &Piece, tol: f64) -> usize {
     } else {
         usize::MAX
     }
+}
+
+/// The smallest chordal tolerance flattening can certify: the points it computes
+/// round by a few ulps of the largest coordinate `M` of the control points, and so do
+/// the distances of the flatness test, so below `16 eps M` no halving can bring the
+/// bound under `tol` and the subdivision would run to its depth limit (`2^50` parts, a
+/// hang). Such a `tol` is refused with the achievable one in the message, as are
+/// control points whose spread overflows `f64` (no distance between them is finite).
+pub(crate) fn achievable_tol(control: &[f64]) -> f64 {
+    16.0 * f64::EPSILON * super::magnitude(control)
+}
+
+fn check_achievable(control: &[f64], d: usize, tol: f64) -> Result<()> {
+    let floor = achievable_tol(control);
+    if !super::extent(control, d).is_finite() {
+        return Err(Error::Unrepresentable {
+            argument: "curve",
+            what: "must have control points whose differences float64 holds to be flattened",
+            value: super::magnitude(control),
+            kind: ErrorKind::ControlPoint,
+        });
+    }
+    if tol < floor {
+        return Err(Error::BelowRounding {
+            argument: "tol",
+            value: tol,
+            floor,
+            reason: "16 eps times its largest coordinate, the rounding of its points",
+        });
+    }
+    Ok(())
 }
 
 /// A polyline through points of a curve.
@@ -68,6 +100,7 @@ pub struct Polyline {
 pub(crate) fn flatten<C: ParamCurve + ?Sized>(curve: &C, tol: f64) -> Result<Polyline> {
     check_tol("tol", tol)?;
     let d = curve.dim();
+    check_achievable(curve.control_polygon(), d, tol)?;
     let pieces = curve.pieces()?;
     let mut out = Polyline {
         points: Vec::new(),

@@ -357,18 +357,25 @@ pub(crate) fn check_dim(
     }
 }
 
-/// The diagonal of the bounding box of flat points: the curve's length scale.
+/// The diagonal of the bounding box of flat points: the curve's length scale
+/// (without overflow, see [`norm`]).
 pub(crate) fn extent(points: &[f64], dim: usize) -> f64 {
-    let mut s = 0.0;
-    for c in 0..dim {
+    let mut side = vec![0.0; dim];
+    for (c, s) in side.iter_mut().enumerate() {
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for p in points.chunks_exact(dim) {
             lo = lo.min(p[c]);
             hi = hi.max(p[c]);
         }
-        s += (hi - lo) * (hi - lo);
+        *s = hi - lo;
     }
-    s.sqrt()
+    norm(&side)
+}
+
+/// The largest magnitude of a coordinate: what the rounding of points on the curve
+/// is proportional to.
+pub(crate) fn magnitude(points: &[f64]) -> f64 {
+    points.iter().fold(0.0f64, |m, x| m.max(x.abs()))
 }
 
 #[inline]
@@ -376,16 +383,40 @@ pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
+/// The Euclidean norm, without overflow or underflow: the plain sum of squares where
+/// it is a normal number (every ordinary input, bit for bit as before), else the sum
+/// of squares of the components divided by the largest one, times that one (as
+/// LAPACK's `dnrm2` scales), so that coordinates near `1e300` or `1e-300` give their
+/// true length instead of `inf` or `0`. NaN stays NaN.
 #[inline]
 pub(crate) fn norm(a: &[f64]) -> f64 {
-    dot(a, a).sqrt()
+    let s = dot(a, a);
+    if s.is_finite() && s >= f64::MIN_POSITIVE {
+        return s.sqrt();
+    }
+    scaled_norm(a.iter().copied())
 }
 
+/// `|a - b|`, without overflow or underflow (see [`norm`]).
 #[inline]
 pub(crate) fn dist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
+    let s: f64 = a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum();
+    if s.is_finite() && s >= f64::MIN_POSITIVE {
+        return s.sqrt();
+    }
+    scaled_norm(a.iter().zip(b).map(|(x, y)| x - y))
+}
+
+/// The norm of the components by scaling with the largest (see [`norm`]).
+fn scaled_norm(v: impl Iterator<Item = f64> + Clone) -> f64 {
+    let m = v.clone().fold(0.0f64, |m, x| m.max(x.abs()));
+    if m == 0.0 || m.is_infinite() {
+        // All zero, or a component already infinite; NaN components propagate below.
+        return if v.clone().any(f64::is_nan) {
+            f64::NAN
+        } else {
+            m
+        };
+    }
+    m * v.map(|x| (x / m) * (x / m)).sum::<f64>().sqrt()
 }

@@ -362,14 +362,32 @@ pub(crate) fn binomial(n: usize, k: usize) -> f64 {
 }
 
 /// The distance from `q` to the segment `a b`, and the segment's parameter of the
-/// nearest point.
+/// nearest point. Coordinates whose squares overflow (near `1e154` and beyond) or
+/// underflow are handled by working relative to `a`, scaled by the largest offset.
 pub(crate) fn segment_distance(a: &[f64], b: &[f64], q: &[f64]) -> (f64, f64) {
+    let (dist2, s, ok) = segment_distance2(a, b, q, 1.0);
+    if ok {
+        return (dist2.sqrt(), s);
+    }
+    let m = a.iter().zip(b).zip(q).fold(0.0f64, |m, ((x, y), z)| {
+        m.max((y - x).abs()).max((z - x).abs())
+    });
+    if m == 0.0 || !m.is_finite() {
+        return (if m == 0.0 { 0.0 } else { f64::INFINITY }, 0.0);
+    }
+    let (dist2, s, _) = segment_distance2(a, b, q, 1.0 / m);
+    (m * dist2.sqrt(), s)
+}
+
+/// The squared distance of [`segment_distance`] with every offset from `a` multiplied
+/// by `scale`, the parameter, and whether the sums stayed normal numbers.
+fn segment_distance2(a: &[f64], b: &[f64], q: &[f64], scale: f64) -> (f64, f64, bool) {
     let mut ab2 = 0.0;
     let mut aq_ab = 0.0;
     for c in 0..a.len() {
-        let ab = b[c] - a[c];
+        let ab = (b[c] - a[c]) * scale;
         ab2 += ab * ab;
-        aq_ab += (q[c] - a[c]) * ab;
+        aq_ab += (q[c] - a[c]) * scale * ab;
     }
     let s = if ab2 > 0.0 {
         (aq_ab / ab2).clamp(0.0, 1.0)
@@ -378,10 +396,12 @@ pub(crate) fn segment_distance(a: &[f64], b: &[f64], q: &[f64]) -> (f64, f64) {
     };
     let mut dist2 = 0.0;
     for c in 0..a.len() {
-        let e = a[c] + s * (b[c] - a[c]) - q[c];
+        let e = (a[c] + s * (b[c] - a[c]) - q[c]) * scale;
         dist2 += e * e;
     }
-    (dist2.sqrt(), s)
+    let normal = |x: f64| x.is_finite() && (x == 0.0 || x >= f64::MIN_POSITIVE);
+    let ok = normal(ab2) && normal(dist2) && aq_ab.is_finite();
+    (dist2, s, ok)
 }
 
 /// Locates the piece holding the curve parameter `u` (pieces in order, the last

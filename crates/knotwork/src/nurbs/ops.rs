@@ -233,8 +233,10 @@ impl Nurbs {
     }
 
     /// The same curve traversed backwards on the same domain: `Q(u) = C(a + b - u)`.
-    pub fn reversed(&self) -> Nurbs {
-        Nurbs::from_homogeneous(self.homog.reversed()).expect("reversal keeps the weights")
+    ///
+    /// Fails where [`BSpline::reversed`] does (knots that rounding would merge).
+    pub fn reversed(&self) -> Result<Nurbs> {
+        Nurbs::from_homogeneous(self.homog.reversed()?)
     }
 
     /// The same curve on the domain `[start, end]` (an affine change of parameter; the
