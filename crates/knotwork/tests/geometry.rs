@@ -1137,3 +1137,73 @@ fn an_overflowing_length_is_an_error_not_inf() {
     let e = c.length(None, 1e300).unwrap_err();
     assert!(e.to_string().contains("float64"), "{e}");
 }
+
+// Findings of the fuzz harness (crates/knotwork/examples/fuzz.rs), each with its seed.
+
+#[test]
+fn fuzz_length_through_cusps_at_1e300_terminates() {
+    // `--replay length 12750985932495973402`: a 1-D cubic near 1e300 whose speed |x'|
+    // has kinks; the speed's rounding (ulps of 1e300) never fell below the value-based
+    // rounding test, so 2^48 intervals around each kink. Its exact length: the total
+    // variation of x between its extrema, bounded here by the control polygon's.
+    let kv = KnotVector::new(vec![0., 0., 0., 0., 1., 2., 3., 4., 5., 6., 7., 7., 7., 7.]).unwrap();
+    let pts = vec![
+        -1.617209229180979e300,
+        1.247792931862435e298,
+        -4.010586705394861e300,
+        3.8889258719546085e300,
+        2.7883847707784994e300,
+        -6.5227088676841e300,
+        5.232133202841089e300,
+        4.26899527385598e300,
+        -8.150366081796492e300,
+        -1.3863908748772113e300,
+    ];
+    let c = BSpline::new(kv, pts.clone(), 1, 3).unwrap();
+    let polygon: f64 = pts.windows(2).map(|w| (w[1] - w[0]).abs()).sum();
+    for tol in [1e-3, 1e-12, 1e290] {
+        let l = c.length(None, tol).unwrap();
+        assert!(l.value > 0.0 && l.value <= polygon * (1.0 + 1e-12), "{l:?}");
+        assert!(l.error.is_finite());
+    }
+}
+
+#[test]
+fn fuzz_closest_point_with_huge_and_mixed_coordinates() {
+    // `--replay closest_point 7159328670391257150` / `9596221828864072584`: squared
+    // distances overflowed to inf and the result was NaN.
+    let c = BSpline::clamped(vec![0.0, 0.0, 3e300, 4e300], 2, 1, None).unwrap();
+    let r = c.closest_points(&[3e300, 4e300, 0.0, 5e300], 1e-6).unwrap();
+    assert_eq!(r.u[0], 1.0);
+    assert_eq!(r.distance[0], 0.0);
+    // The foot of (0, 5e300) on the line through 0 and (3, 4) e300: t = 4/5 * 5/5.
+    assert!((r.u[1] - 0.8).abs() <= 1e-12, "{}", r.u[1]);
+    assert!(
+        (r.distance[1] - 3e300).abs() <= 1e-12 * 3e300,
+        "{}",
+        r.distance[1]
+    );
+    // A small curve beside a huge query keeps its small distances exact.
+    let s = BSpline::clamped(vec![0.0, 0.0, 3.0, 4.0], 2, 1, None).unwrap();
+    let r = s.closest_points(&[f64::MAX, 0.0, 3.0, 0.0], 1e-12).unwrap();
+    assert!(r.distance.iter().all(|d| d.is_finite()));
+    assert!((r.distance[1] - 2.4).abs() <= 1e-14, "{}", r.distance[1]);
+}
+
+#[test]
+fn fuzz_curvature_of_tiny_curves_is_finite() {
+    // `--replay curvature 869478379260061766`: |C'|^3 underflowed to 0 for coordinates
+    // near 1e-300, giving 0 / 0. Curvature scales as 1 / size.
+    let big = cubic_bspline();
+    let scale = 1e-300;
+    let pts: Vec<f64> = big.control_points().iter().map(|x| x * scale).collect();
+    let tiny = BSpline::new(big.knots().clone(), pts, 2, 3).unwrap();
+    let us = [0.1, 0.7, 1.5, 2.9];
+    let (kb, kt) = (big.curvature(&us).unwrap(), tiny.curvature(&us).unwrap());
+    for (b, t) in kb.iter().zip(&kt) {
+        assert!(
+            (t * scale - b).abs() <= 1e-12 * b.abs().max(1.0),
+            "{t} vs {b}"
+        );
+    }
+}

@@ -401,3 +401,14 @@ fn nan_tolerances_are_refused() {
     assert!(n.join(&n, nan).is_err());
     assert!(n.reduce(nan).is_err());
 }
+
+#[test]
+fn fuzz_simplify_of_a_closed_single_span_curve_terminates() {
+    // `--replay simplify 5375783018455287577`: a closed degree-0 curve on one span kept
+    // its knot, but the periodic removal reported a removed copy, so simplify looped.
+    let c = BSpline::closed(vec![-3.2e-300, -5.8e-300], 2, 0).unwrap();
+    let r = c.simplify(1e-6).unwrap();
+    assert_eq!(r.removed, c.n_control() - r.curve.n_control());
+    let r = c.remove_knot(0.0, usize::MAX, 1.0).unwrap();
+    assert_eq!(r.removed, c.n_control() - r.curve.n_control());
+}

@@ -46,6 +46,9 @@ impl BSpline {
                 }
                 Ok(c)
             })?;
+            // The copies that actually went (the three shifted removals may disagree, and
+            // a curve with a single span keeps its knot however often it is asked).
+            let removed = removed.min(self.n_control().saturating_sub(curve.n_control()));
             return Ok(Removal {
                 curve,
                 removed,

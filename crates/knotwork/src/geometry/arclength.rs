@@ -81,6 +81,10 @@ struct Integrator<'a> {
     /// (Farin, 5th ed., 5.3), so that the speed is one de Casteljau run of degree
     /// `n - 1` instead of the general derivative triangle.
     hodograph: Vec<f64>,
+    /// The largest hodograph point's norm: `|C'| <= S` on the piece, and the rounding
+    /// of an evaluated speed is a few ulps of `S`, not of the speed (near a cusp the
+    /// speed is a difference of much larger numbers).
+    speed_scale: f64,
 }
 
 impl<'a> Integrator<'a> {
@@ -95,11 +99,16 @@ impl<'a> Integrator<'a> {
                 }
             }
         }
+        let speed_scale = hodograph
+            .chunks_exact(d.max(1))
+            .map(norm)
+            .fold(0.0f64, f64::max);
         Integrator {
             piece,
             work: Work::default(),
             out: vec![0.0; 2 * d],
             hodograph,
+            speed_scale,
         }
     }
 
@@ -153,13 +162,18 @@ impl<'a> Integrator<'a> {
             let m = 0.5 * (a + b);
             let (ql, qr) = (self.rule(a, m), self.rule(m, b));
             let e = (ql + qr - q).abs();
-            let rounding = 64.0 * f64::EPSILON * (ql.abs() + qr.abs());
+            // The rounding level: of the values, and of the speeds' own evaluation over
+            // the interval (which does not shrink relative to the value near a cusp,
+            // where halving would otherwise go on to the depth limit everywhere in the
+            // cusp's rounding neighbourhood: 2^48 intervals).
+            let noise = self.speed_scale * (b - a);
+            let rounding = 64.0 * f64::EPSILON * (ql.abs() + qr.abs()).max(noise);
             // A non-finite estimate (a speed that overflows) cannot shrink by halving.
             if e <= tl || e <= rounding || depth >= MAX_DEPTH || !(a < m && m < b) || !e.is_finite()
             {
                 value += ql + qr;
                 // Never below the rounding of the sum itself.
-                error += e.max(2.0 * f64::EPSILON * (ql.abs() + qr.abs()));
+                error += e.max(2.0 * f64::EPSILON * (ql.abs() + qr.abs()).max(noise));
                 if let Some(l) = leaves.as_deref_mut() {
                     l.push((a, m, ql));
                     l.push((m, b, qr));

@@ -60,7 +60,28 @@ pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
         });
     }
     crate::validate::finite("points", crate::ErrorKind::Parameter, points)?;
-    let pieces = curve.pieces()?;
+    // Coordinates whose squared distances would overflow (beyond 2^510) are brought
+    // down to 2^510 by a power of two, exactly, and tiny ones (below 2^-500) up to 1,
+    // and the results scaled back: the squares stay finite, and values near 1 beside
+    // huge ones keep their bits (2^-500 is still a normal number).
+    let big = super::magnitude(curve.control_polygon()).max(super::magnitude(points));
+    let e = big.log2().floor();
+    let scale = if e > 510.0 {
+        2f64.powi(510 - e as i32)
+    } else if big > 0.0 && e < -500.0 {
+        2f64.powi(-e as i32)
+    } else {
+        1.0
+    };
+    let mut pieces = curve.pieces()?;
+    let scaled_points: Vec<f64>;
+    let points = if scale != 1.0 {
+        pieces = pieces.iter().map(|p| p.scaled(scale)).collect();
+        scaled_points = points.iter().map(|x| x * scale).collect();
+        &scaled_points[..]
+    } else {
+        points
+    };
     let tree = BoxTree::new(&pieces, d);
     let n = points.len() / d;
     let mut out = ClosestPoint {
@@ -85,6 +106,11 @@ pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
             .for_each(|(((q, u), p), dist)| run(q, u, p, dist));
     } else {
         run(points, &mut out.u, &mut out.points, &mut out.distance);
+    }
+    if scale != 1.0 {
+        for x in out.points.iter_mut().chain(out.distance.iter_mut()) {
+            *x /= scale;
+        }
     }
     Ok(out)
 }

@@ -170,20 +170,28 @@ pub(crate) fn curvature<C: ParamCurve + ?Sized>(curve: &C, us: &[f64]) -> Result
     let mut perp = vec![0.0; d];
     let mut out = Vec::with_capacity(us.len());
     for (row, &u) in us.iter().enumerate() {
-        let v = f.speed(row, u, "curvature")?;
-        let (d1, d2) = (f.der(1, row), f.der(2, row));
-        let k = match d {
-            1 => 0.0,
-            2 => (d1[0] * d2[1] - d1[1] * d2[0]) / (v * v * v),
-            3 => norm(&cross(d1, d2)) / (v * v * v),
-            _ => {
-                let proj = dot(d1, d2) / (v * v);
-                for c in 0..d {
-                    perp[c] = d2[c] - proj * d1[c];
+        f.speed(row, u, "curvature")?;
+        // Powers |C'|^3 of speeds near 1e-300 or 1e300 underflow or overflow: the
+        // derivatives are scaled by a power of two sigma (exact) that brings the speed
+        // near 1, and kappa(sigma C) = kappa(C) / sigma is scaled back.
+        let sigma = 2f64.powi(-(norm(f.der(1, row)).log2().floor().clamp(-1000.0, 1000.0) as i32));
+        let d1: Vec<f64> = f.der(1, row).iter().map(|x| x * sigma).collect();
+        let d2: Vec<f64> = f.der(2, row).iter().map(|x| x * sigma).collect();
+        let (d1, d2) = (&d1[..], &d2[..]);
+        let v = norm(d1);
+        let k = sigma
+            * match d {
+                1 => 0.0,
+                2 => (d1[0] * d2[1] - d1[1] * d2[0]) / (v * v * v),
+                3 => norm(&cross(d1, d2)) / (v * v * v),
+                _ => {
+                    let proj = dot(d1, d2) / (v * v);
+                    for c in 0..d {
+                        perp[c] = d2[c] - proj * d1[c];
+                    }
+                    norm(&perp) / (v * v)
                 }
-                norm(&perp) / (v * v)
-            }
-        };
+            };
         out.push(k);
     }
     Ok(out)

@@ -86,6 +86,19 @@ impl Piece {
         })
     }
 
+    /// The same piece with its Euclidean coordinates multiplied by `f` (a power of two
+    /// keeps every value exact), the weights unchanged.
+    pub(crate) fn scaled(&self, f: f64) -> Piece {
+        let s = self.dim + 1;
+        let mut h = self.h.clone();
+        for (i, x) in h.iter_mut().enumerate() {
+            if i % s != self.dim {
+                *x *= f;
+            }
+        }
+        Piece { h, ..self.clone() }
+    }
+
     /// The degree of the piece.
     pub fn degree(&self) -> usize {
         self.h.len() / (self.dim + 1) - 1
