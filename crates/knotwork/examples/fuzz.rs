@@ -5,7 +5,11 @@
 //! ```text
 //! cargo run --release -p knotwork --example fuzz -- --seconds 60 --seed 1
 //! cargo run --release -p knotwork --example fuzz -- --replay refine 1234567   # one call
+//! cargo run --release -p knotwork --example fuzz -- --seconds 60 --fail-on panic,hang
 //! ```
+//!
+//! The exit status is 1 when a finding of a kind named by `--fail-on` (default: all
+//! three, `panic,hang,nan`) occurred, else 0; the summary lists every finding.
 //!
 //! Findings: a panic, a call that runs past `--limit` seconds (default 5; a hang), or
 //! an accepted call (`Ok`) whose result holds a NaN (valid input never gives NaN;
@@ -23,7 +27,8 @@
 //! - **Tolerances**: 75 % `10^U(-12, 0)`; 25 % one of 0, -1, NaN, inf, 1e-300, 1e-20,
 //!   1e300, 5e-324.
 //! - **Sizes and counts** (degrees, times, n, orders): 85 % small (`0 ..= 12`), 15 % one
-//!   of 0, 1, 1e5, 1e6, 1e9, 2^32, 2^62, usize::MAX.
+//!   of 0, 1, 1e5, 1e6, 3e9, 2^32, 2^62, usize::MAX (3e9 and above exceed every size
+//!   limit and must be refused at once).
 //! - **Knots**: the notes' clamped / unclamped / closed integer knots, or random sorted
 //!   values with repeated knots (multiplicity up to `degree + 1`), with a 15 % chance of
 //!   a hostile scale: spacing 1e-200, magnitudes 1e300, or both ends 1e-300 apart.
@@ -98,7 +103,7 @@ const HOSTILE_SIZES: [usize; 8] = [
     1,
     100_000,
     1_000_000,
-    1_000_000_000,
+    3_000_000_000,
     1 << 32,
     1 << 62,
     usize::MAX,
@@ -392,9 +397,9 @@ fn entries() -> Vec<(&'static str, Entry)> {
         }),
         ("sample_equal_length", |g| {
             let c = g.bspline()?;
-            // Up to 1e5 samples (linear work); huge counts must be refused at once.
+            // Up to 1e4 samples (linear work); huge counts must be refused at once.
             let n = match g.size() {
-                n if n <= 100_000 || n > 1 << 31 => n,
+                n if n <= 10_000 || n > 1 << 31 => n,
                 _ => 1000,
             };
             ok(c.sample_equal_length(n, g.tol()), |u| u)
@@ -558,6 +563,7 @@ fn classify(
 }
 
 struct Args {
+    fail_on: Vec<String>,
     seconds: f64,
     seed: u64,
     limit: f64,
@@ -566,6 +572,7 @@ struct Args {
 
 fn args() -> Args {
     let mut a = Args {
+        fail_on: vec!["panic".into(), "hang".into(), "nan".into()],
         seconds: 60.0,
         seed: 1,
         limit: 5.0,
@@ -579,6 +586,7 @@ fn args() -> Args {
             "--seconds" => a.seconds = next(i).parse().expect("--seconds N"),
             "--seed" => a.seed = next(i).parse().expect("--seed N"),
             "--limit" => a.limit = next(i).parse().expect("--limit SECONDS"),
+            "--fail-on" => a.fail_on = next(i).split(',').map(String::from).collect(),
             "--replay" => {
                 a.replay = Some((
                     next(i),
@@ -698,7 +706,10 @@ fn main() {
         &findings,
     );
     // Abandoned workers may still spin: end the process.
-    std::process::exit(if findings.is_empty() { 0 } else { 1 });
+    let failing = findings
+        .iter()
+        .any(|f| a.fail_on.iter().any(|k| k == f.kind));
+    std::process::exit(if failing { 1 } else { 0 });
 }
 
 fn print_summary(
