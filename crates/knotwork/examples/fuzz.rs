@@ -423,7 +423,9 @@ fn entries() -> Vec<(&'static str, Entry)> {
         }),
         ("flatten", |g| {
             let c = g.bspline()?;
-            ok(c.flatten(g.tol()), |p| [p.points, p.u].concat())
+            // Ordinary tolerances from 1e-8 (the output grows as tol^-1/2); hostile ones.
+            let tol = g.tol().max(if g.0.chance(0.8) { 1e-8 } else { 0.0 });
+            ok(c.flatten(tol), |p| [p.points, p.u].concat())
         }),
         ("curvature", |g| {
             let c = g.bspline()?;
