@@ -278,7 +278,7 @@ TABLE: list[Row] = [
     Row("c.length(0.0, 9.0)", "DomainError", "u1", "9"),
     Row("c.flatten(nan)", "ParameterError", "tol", "nan"),
     Row("c.flatten(0)", "ParameterError", "tol", "0"),
-    Row("c.flatten(1e-20)", "ParameterError", "tol", "1e-20", owner="algorithms", kind=HANG),
+    Row("c.flatten(1e-20)", "ParameterError", "tol", "1e-20", kind=HANG),
     Row("c.sample_equal_length(-1)", "ParameterError", "n", "-1"),
     Row("c.sample_equal_length(10**12)", "ParameterError", "n", "1000000000000", kind=CRASH),
     Row("c.sample_equal_length(2**64 - 1)", "ParameterError", "n", None, kind=PANIC),

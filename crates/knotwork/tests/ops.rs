@@ -369,8 +369,7 @@ fn an_overflowing_transform_is_an_error() {
     let e = c
         .transformed(&[1e308, 0.0, 0.0, 1.0], 2, &[0.0, 0.0])
         .unwrap_err();
-    assert_eq!(e.kind(), knotwork::ErrorKind::Parameter);
-    assert!(e.to_string().contains("float64"), "{e}");
+    assert_eq!(e.argument(), "matrix", "{e}");
     let b = Bezier::new(vec![0.0, 0.0, 1e300, 1.0], 2).unwrap();
     assert!(b
         .transformed(&[1e10, 0.0, 0.0, 1.0], 2, &[0.0, 0.0])
