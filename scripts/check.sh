@@ -64,7 +64,8 @@ NUMPY_LOWEST="$(sed -n 's/^dependencies = \["numpy>=\(.*\)"\]/\1/p' pyproject.to
 step "smoke test under Python $PY_LOWEST with numpy $NUMPY_LOWEST"
 LOWEST=""
 for candidate in "python$PY_LOWEST" "$HOME"/.pyenv/versions/"$PY_LOWEST".*/bin/python; do
-    if command -v "$candidate" >/dev/null 2>&1; then LOWEST="$candidate"; break; fi
+    # A pyenv shim exists for every version but runs only the selected ones: try it.
+    if "$candidate" -c "import sys" >/dev/null 2>&1; then LOWEST="$candidate"; break; fi
 done
 if [ -n "$LOWEST" ]; then
     rm -rf "$VENV-lowest"
