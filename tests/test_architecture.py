@@ -65,8 +65,20 @@ def _runtime_nodes(tree: ast.AST) -> list[ast.AST]:
     return out
 
 
+def _package(name: str, path: Path) -> str:
+    return name if path.name == "__init__.py" else name.rpartition(".")[0]
+
+
+def _from_module(package: str, node: ast.ImportFrom) -> str:
+    """The module a ``from ... import`` reads, relative levels resolved."""
+    if not node.level:
+        return node.module or ""
+    base = package.split(".")[: len(package.split(".")) - node.level + 1]
+    return ".".join(base + ([node.module] if node.module else []))
+
+
 def _imports(name: str, path: Path) -> list[Import]:
-    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    package = _package(name, path)
     found = []
     for node in _runtime_nodes(ast.parse(path.read_text(encoding="utf-8"))):
         if isinstance(node, ast.Import):
@@ -74,11 +86,7 @@ def _imports(name: str, path: Path) -> list[Import]:
                 if alias.name.startswith(FRONT_DOOR):
                     found.append(Import(name, alias.name, (), node.lineno))
         elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = package.split(".")[: len(package.split(".")) - node.level + 1]
-                module = ".".join(base + ([node.module] if node.module else []))
-            else:
-                module = node.module or ""
+            module = _from_module(package, node)
             if not module.startswith(FRONT_DOOR):
                 continue
             for alias in node.names:
@@ -124,7 +132,7 @@ def _room(module: str) -> str:
 def _private_names(imp: Import) -> bool:
     """Whether it takes a private name (not merely the private module it imports)."""
     names = [n for n in imp.names if not imp.target.endswith(f".{n}")]
-    return any(n.startswith("_") and not n.startswith("__") for n in names)
+    return any(_is_private_name(n) for n in names)
 
 
 def _is_private(imp: Import) -> bool:
@@ -186,6 +194,71 @@ def test_no_private_name_crosses_a_room() -> None:
         if library and imp.target in LIBRARY_INTERNALS and not _private_names(imp):
             continue
         bad.append(f"{imp.importer}:{imp.line} imports {imp.names or ''} from {imp.target}")
+    assert bad == []
+
+
+def _bound_modules(name: str, path: Path, tree: ast.AST) -> dict[str, str]:
+    """The local names its imports bind to knotwork modules (``symbolic`` for
+    ``from . import symbolic``, ``knotwork`` for ``import knotwork.notes``)."""
+    package = _package(name, path)
+    bound: dict[str, str] = {}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.startswith(FRONT_DOOR):
+                    local = alias.asname or alias.name.split(".")[0]
+                    bound[local] = alias.name if alias.asname else FRONT_DOOR
+        elif isinstance(node, ast.ImportFrom):
+            module = _from_module(package, node)
+            for alias in node.names:
+                if f"{module}.{alias.name}" in MODULES:
+                    bound[alias.asname or alias.name] = f"{module}.{alias.name}"
+    return bound
+
+
+def _dotted(node: ast.expr) -> list[str] | None:
+    """``a.b.c`` as ``["a", "b", "c"]``; None for anything but names and attributes."""
+    if isinstance(node, ast.Name):
+        return [node.id]
+    if isinstance(node, ast.Attribute):
+        head = _dotted(node.value)
+        return None if head is None else [*head, node.attr]
+    return None
+
+
+def _private_attributes(name: str, path: Path) -> list[str]:
+    """Private names it reads off another knotwork module (``symbolic._triangle``)."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    bound = _bound_modules(name, path, tree)
+    found = []
+    for node in ast.walk(tree):
+        if not isinstance(node, ast.Attribute) or not _is_private_name(node.attr):
+            continue
+        chain = _dotted(node.value)
+        if chain is None or chain[0] not in bound:
+            continue
+        owner = ".".join([bound[chain[0]], *chain[1:]])
+        if owner in MODULES and owner != name and f"{owner}.{node.attr}" not in MODULES:
+            found.append(f"{name}:{node.lineno} reads {owner}.{node.attr}")
+    return found
+
+
+def _is_private_name(name: str) -> bool:
+    return name.startswith("_") and not name.startswith("__")
+
+
+def test_no_module_takes_a_private_name_of_another() -> None:
+    """Stricter than the rooms: inside a room too (the courseware's explain and tour
+    once took ``_Renderer``, ``_render_poly`` and more from symbolic), no module imports
+    a private name of another or reads one off an imported module. A private module
+    (``_core``, ``_arrays``, ``curves._toolbox``) is the rule above's; its public names
+    are its room's to share."""
+    bad = [
+        f"{imp.importer}:{imp.line} imports {imp.names} from {imp.target}"
+        for imp in IMPORTS
+        if _private_names(imp) and imp.importer != imp.target
+    ]
+    bad += [hit for name, path in MODULES.items() for hit in _private_attributes(name, path)]
     assert bad == []
 
 

@@ -99,7 +99,7 @@ def _refuse_erratum(knots: Sequence[str], degree: int) -> None:
         exact = symbolic.check_knots(knots, degree)
     except CurveError:
         return  # the ordinary validation reports it
-    hit = symbolic._ERRATUM_INPUTS.get(exact)
+    hit = symbolic.ERRATUM_INPUTS.get(exact)
     if hit is None or hit[2] != degree:
         return
     kind, n_points, _ = hit

@@ -40,20 +40,20 @@ from typing import Any, Union
 from knotwork.errors import ControlPointError, DomainError, ParameterError
 from knotwork.notes import symbolic
 from knotwork.notes.symbolic import (
-    _RENDERERS,
+    RENDERERS,
     ExactLike,
     Kind,
+    Latex,
     Notation,
     Polynomial,
-    _basis_name,
-    _check_count,
-    _check_degree,
-    _check_kind,
-    _check_notation,
-    _exact,
-    _Latex,
-    _render_poly,
-    _Renderer,
+    Renderer,
+    as_exact,
+    basis_name,
+    check_count,
+    check_degree,
+    check_kind,
+    check_notation,
+    render_poly,
 )
 
 __all__ = ["MAX_POINTS", "Derivation", "basis", "de_casteljau", "knots"]
@@ -85,13 +85,13 @@ class Derivation:
     result: Any
     data: Mapping[str, Any]
     notation: Notation
-    _build: Callable[[_Renderer, Notation], list[str]] = field(repr=False, compare=False)
+    _build: Callable[[Renderer, Notation], list[str]] = field(repr=False, compare=False)
     # The title in another notation than the derivation's own (None: the same words).
     _title_in: Callable[[Notation], str] | None = field(default=None, repr=False, compare=False)
 
     def _render(self, fmt: str, notation: Notation | None) -> str:
-        nt = self.notation if notation is None else _check_notation(notation)
-        r = _RENDERERS[fmt]
+        nt = self.notation if notation is None else check_notation(notation)
+        r = RENDERERS[fmt]
         title = self.title if self._title_in is None else self._title_in(nt)
         return r.join([r.heading(title), *self._build(r, nt)])
 
@@ -111,15 +111,15 @@ class Derivation:
         return self.to_text()
 
 
-def _n(r: _Renderer, q: Fraction) -> str:
+def _n(r: Renderer, q: Fraction) -> str:
     return r.num(q)
 
 
-def _vec(r: _Renderer, values: Iterable[Fraction]) -> str:
+def _vec(r: Renderer, values: Iterable[Fraction]) -> str:
     return r.vec(r.num(v) for v in values)
 
 
-def _m(r: _Renderer, s: str) -> str:
+def _m(r: Renderer, s: str) -> str:
     return r.math(s)
 
 
@@ -163,10 +163,10 @@ def knots(kind: Kind, n_control: int, degree: int, notation: Notation = "degree"
     >>> "erratum" in d.to_text()
     True
     """
-    kd = _check_kind(kind)
-    p = _check_degree(degree)
-    n1 = _check_count(n_control, p)
-    nt = _check_notation(notation)
+    kd = check_kind(kind)
+    p = check_degree(degree)
+    n1 = check_count(n_control, p)
+    nt = check_notation(notation)
     values = symbolic.knot_vector(kd, n1, p)
     n, k = n1 - 1, p + 1
     titles = {
@@ -177,7 +177,7 @@ def knots(kind: Kind, n_control: int, degree: int, notation: Notation = "degree"
     n_basis = len(values) - p - 1
     domain = (values[p], values[n_basis])
 
-    def build(r: _Renderer, nt: Notation) -> list[str]:
+    def build(r: Renderer, nt: Notation) -> list[str]:
         order = nt == "order"
 
         def u(i: object) -> str:
@@ -204,8 +204,8 @@ def knots(kind: Kind, n_control: int, degree: int, notation: Notation = "degree"
                 + "."
             )
         )
-        if (kd, n1, p) in symbolic._ERRATA:
-            blocks.append(r.para(f"Note: {symbolic._ERRATA[(kd, n1, p)]}."))
+        if (kd, n1, p) in symbolic.ERRATA:
+            blocks.append(r.para(f"Note: {symbolic.ERRATA[(kd, n1, p)]}."))
         return blocks
 
     return Derivation(
@@ -217,7 +217,7 @@ def knots(kind: Kind, n_control: int, degree: int, notation: Notation = "degree"
     )
 
 
-def _count_line(r: _Renderer, order: bool, n: int, p: int, total: int, name: str = "n") -> str:
+def _count_line(r: Renderer, order: bool, n: int, p: int, total: int, name: str = "n") -> str:
     k = p + 1
     if order:
         rule = f"m + 1 = {name} + k + 1 = {n} + {k} + 1 = {total}"
@@ -233,7 +233,7 @@ def _count_line(r: _Renderer, order: bool, n: int, p: int, total: int, name: str
 
 
 def _result_line(
-    r: _Renderer,
+    r: Renderer,
     order: bool,
     values: Sequence[Fraction],
     extra: str = "",
@@ -247,7 +247,7 @@ def _result_line(
 
 
 def _build_clamped(
-    r: _Renderer,
+    r: Renderer,
     order: bool,
     n: int,
     p: int,
@@ -304,7 +304,7 @@ def _build_clamped(
 
 
 def _build_unclamped(
-    r: _Renderer,
+    r: Renderer,
     order: bool,
     n: int,
     p: int,
@@ -339,7 +339,7 @@ def _build_unclamped(
 
 
 def _build_closed(
-    r: _Renderer,
+    r: Renderer,
     order: bool,
     n: int,
     p: int,
@@ -388,10 +388,10 @@ def _build_closed(
     return blocks
 
 
-def _cases(r: _Renderer, lhs: str, rows: Sequence[tuple[str, str]]) -> str:
+def _cases(r: Renderer, lhs: str, rows: Sequence[tuple[str, str]]) -> str:
     if r.fmt == "text":
         return r.cases(lhs, rows)
-    assert isinstance(r, _Latex)
+    assert isinstance(r, Latex)
     return r.cases(lhs, [(e, c) for e, c in rows])
 
 
@@ -416,7 +416,7 @@ def _paren(s: str) -> str:
     return f"({s})" if _top_level_space(s) else s
 
 
-def _lin(r: _Renderer, value: Fraction, left: bool) -> str:
+def _lin(r: Renderer, value: Fraction, left: bool) -> str:
     """``u - value`` (left) or ``value - u`` (right), simplified."""
     if left:
         if value == 0:
@@ -475,27 +475,27 @@ def basis(
     P(u) = (2 - u) p_1 + (u - 1) p_2   for 1 <= u < 2
     ...
     """
-    p = _check_degree(degree)
-    nt = _check_notation(notation)
+    p = check_degree(degree)
+    nt = check_notation(notation)
     kv = symbolic.check_knots(knots, p, n_control=n_control, kind=kind)
-    functions = symbolic._basis_from(kv, p)
-    tri = symbolic._triangle(kv, p)
+    functions = symbolic.basis_from(kv, p)
+    tri = symbolic.exact_triangle(kv, p)
     m = len(kv) - 1
     n_basis = m - p
     curve: symbolic.CurvePieces | None = None
     if n_basis >= p + 1 and kv[p] < kv[n_basis]:
         curve = symbolic.curve_pieces(kv, p, kind=kind)
-    last = symbolic._last_nonempty(kv)
+    last = symbolic.last_nonempty(kv)
     roots = sorted(set(kv))
 
-    def build(r: _Renderer, nt: Notation) -> list[str]:
+    def build(r: Renderer, nt: Notation) -> list[str]:
         order = nt == "order"
 
         def u(i: object) -> str:
             return r.sub("u", i)
 
         def N(i: object, q: int) -> str:
-            return _basis_name(r, i, q, nt)
+            return basis_name(r, i, q, nt)
 
         blocks: list[str] = []
         kword = f"k = {p + 1}" if order else f"p = {p}"
@@ -602,7 +602,7 @@ def _words(p: int, nt: Notation) -> str:
     return f"order k = {p + 1} (degree {p})" if nt == "order" else f"degree p = {p}"
 
 
-def _general(r: _Renderer, nt: Notation, q: int) -> str:
+def _general(r: Renderer, nt: Notation, q: int) -> str:
     """(1.1) with symbolic indices, for the level of degree ``q``."""
     order = nt == "order"
     j = "k" if order else "p"
@@ -620,7 +620,7 @@ def _general(r: _Renderer, nt: Notation, q: int) -> str:
 
 
 def _one_function(
-    r: _Renderer,
+    r: Renderer,
     nt: Notation,
     kv: tuple[Fraction, ...],
     tri: list[list[dict[int, Polynomial]]],
@@ -632,7 +632,7 @@ def _one_function(
     """The derivation of ``N_{i,q}`` (degree ``q``) from the level below."""
 
     def N(i_: object, q_: int) -> str:
-        return _basis_name(r, i_, q_, nt)
+        return basis_name(r, i_, q_, nt)
 
     def u(j: object) -> str:
         return r.sub("u", j)
@@ -705,9 +705,9 @@ def _one_function(
             if prev.degree == 0 and prev.coefficients[0] == 1:
                 products.append(coef)
             else:
-                shown = _render_poly(prev, r, roots, (kv[j], kv[j + 1]), standalone=False)
+                shown = render_poly(prev, r, roots, (kv[j], kv[j + 1]), standalone=False)
                 products.append(f"{_paren(coef)}{r.times}{_paren(shown)}")
-        value = _render_poly(poly, r, roots, (kv[j], kv[j + 1]))
+        value = render_poly(poly, r, roots, (kv[j], kv[j + 1]))
         expr = " + ".join(products)
         rhs = expr if expr == value else f"{expr} = {value}"
         cond = r.cond(kv[j], kv[j + 1], j == last)
@@ -716,7 +716,7 @@ def _one_function(
     return blocks
 
 
-def _coef(r: _Renderer, num: str, den: Fraction) -> str:
+def _coef(r: Renderer, num: str, den: Fraction) -> str:
     return num if den == 1 else r.frac(num, r.num(den))
 
 
@@ -847,9 +847,9 @@ def de_casteljau(points: Sequence[Any], u: ExactLike) -> Derivation:
     t: Number
     pts: list[tuple[Number, ...]]
     if exact:
-        t = _exact(u, "u", ParameterError)
+        t = as_exact(u, "u", ParameterError)
         pts = [
-            tuple(_exact(x, f"points[{i}][{j}]", ControlPointError) for j, x in enumerate(row))
+            tuple(as_exact(x, f"points[{i}][{j}]", ControlPointError) for j, x in enumerate(row))
             for i, row in enumerate(rows)
         ]
     else:
@@ -880,15 +880,15 @@ def de_casteljau(points: Sequence[Any], u: ExactLike) -> Derivation:
     result: Any = final[0] if scalar else final
     n = len(pts) - 1
 
-    def num(r: _Renderer, x: Number) -> str:
+    def num(r: Renderer, x: Number) -> str:
         return r.num(x) if isinstance(x, Fraction) else format(x, ".15g")
 
-    def point(r: _Renderer, pt: tuple[Number, ...]) -> str:
+    def point(r: Renderer, pt: tuple[Number, ...]) -> str:
         if scalar:
             return num(r, pt[0])
         return r.vec(num(r, x) for x in pt)
 
-    def build(r: _Renderer, nt: Notation) -> list[str]:
+    def build(r: Renderer, nt: Notation) -> list[str]:
         def P(i: object, lev: object) -> str:
             return r.sup(r.sub("P", i), lev)
 
@@ -930,5 +930,5 @@ def de_casteljau(points: Sequence[Any], u: ExactLike) -> Derivation:
         )
         return blocks
 
-    title = f"De Casteljau's algorithm at u = {num(_RENDERERS['text'], t)}"
+    title = f"De Casteljau's algorithm at u = {num(RENDERERS['text'], t)}"
     return Derivation(title, result, {"levels": levels, "exact": exact, "u": t}, "degree", build)

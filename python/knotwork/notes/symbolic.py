@@ -69,6 +69,10 @@ from typing import Literal, Union, overload
 from knotwork.errors import CurveError, DegreeError, DomainError, KnotError
 from knotwork.knots import KnotVector
 
+# Beside __all__ (the API for readers of the notes), the public helpers the sibling
+# courseware modules (explain, tour, check, and the CLI) share: as_exact, check_degree,
+# check_count, check_notation, check_kind, Renderer, Latex, RENDERERS, basis_name,
+# render_poly, ERRATA, ERRATUM_INPUTS, last_nonempty, exact_triangle, basis_from.
 __all__ = [
     "BasisFunction",
     "BasisFunctions",
@@ -166,7 +170,7 @@ def _short(text: str) -> str:
     return repr(text) if len(text) <= 40 else f"{text[:30]!r}... ({len(text)} characters)"
 
 
-def _exact(value: object, name: str = "value", error: type[CurveError] = CurveError) -> Fraction:
+def as_exact(value: object, name: str = "value", error: type[CurveError] = CurveError) -> Fraction:
     """``value`` as an exact Fraction, or ``error`` naming ``name`` and the rule."""
     if isinstance(value, bool):
         raise error(
@@ -241,7 +245,8 @@ def _exact(value: object, name: str = "value", error: type[CurveError] = CurveEr
     )
 
 
-def _check_degree(degree: object, limit: int | None = None, why: str = "") -> int:
+def check_degree(degree: object, limit: int | None = None, why: str = "") -> int:
+    """``degree`` as an int, or a `DegreeError`: not an integer, negative, or over ``limit``."""
     if isinstance(degree, bool) or not isinstance(degree, numbers.Integral):
         raise DegreeError(
             f"degree must be a non-negative integer, got {degree!r}",
@@ -303,7 +308,8 @@ def _check_exact_size(kv: Sequence[Fraction], degree: int) -> None:
         )
 
 
-def _check_count(n_control: object, degree: int) -> int:
+def check_count(n_control: object, degree: int) -> int:
+    """``n_control`` as an int, or a `DegreeError` unless it is at least ``degree + 1``."""
     if isinstance(n_control, bool) or not isinstance(n_control, numbers.Integral):
         raise DegreeError(
             f"n_control must be a positive integer, got {n_control!r}",
@@ -324,7 +330,8 @@ def _check_count(n_control: object, degree: int) -> int:
     return n
 
 
-def _check_notation(notation: object) -> Notation:
+def check_notation(notation: object) -> Notation:
+    """``notation`` as a `Notation`, or a `CurveError` unless ``"degree"`` or ``"order"``."""
     if notation == "degree":
         return "degree"
     if notation == "order":
@@ -337,7 +344,8 @@ def _check_notation(notation: object) -> Notation:
     )
 
 
-def _check_kind(kind: object) -> Kind:
+def check_kind(kind: object) -> Kind:
+    """``kind`` as a `Kind`, or a `CurveError` unless one of the notes' three types."""
     if kind == "clamped":
         return "clamped"
     if kind == "unclamped":
@@ -366,8 +374,9 @@ def _check_kind(kind: object) -> Kind:
 # --------------------------------------------------------------------------------------
 
 
-class _Renderer:
-    """Plain text."""
+class Renderer:
+    """Plain text; the base of every renderer (`Latex`, the Markdown one): how the
+    courseware writes numbers, subscripts, paragraphs and displays in one format."""
 
     fmt = "text"
     le = "<="
@@ -465,7 +474,7 @@ class _Renderer:
         return "otherwise"
 
 
-class _Latex(_Renderer):
+class Latex(Renderer):
     """A LaTeX fragment (amsmath) to paste into a document."""
 
     fmt = "latex"
@@ -548,7 +557,7 @@ class _Latex(_Renderer):
         return r"\text{otherwise}"
 
 
-class _Markdown(_Latex):
+class _Markdown(Latex):
     """Markdown with ``$...$`` / ``$$...$$`` math (GitHub, Jupyter, MkDocs)."""
 
     fmt = "markdown"
@@ -569,36 +578,38 @@ class _Markdown(_Latex):
         return f"$$\n{self._cases(lhs, rows)}\n$$"
 
 
-_RENDERERS: dict[str, _Renderer] = {
-    "text": _Renderer(),
+#: The renderers by format name: ``"text"``, ``"markdown"``, ``"latex"``.
+RENDERERS: dict[str, Renderer] = {
+    "text": Renderer(),
     "markdown": _Markdown(),
-    "latex": _Latex(),
+    "latex": Latex(),
 }
 
 
 class _Renderable:
     """``to_text``, ``to_markdown``, ``to_latex`` and ``str`` from one ``_render``."""
 
-    def _render(self, r: _Renderer, notation: Notation) -> str:  # pragma: no cover
+    def _render(self, r: Renderer, notation: Notation) -> str:  # pragma: no cover
         raise NotImplementedError
 
     def to_text(self, notation: Notation = "degree") -> str:
         """Plain text; ``notation="order"`` writes the notes' ``N_{i,k}``."""
-        return self._render(_RENDERERS["text"], _check_notation(notation))
+        return self._render(RENDERERS["text"], check_notation(notation))
 
     def to_markdown(self, notation: Notation = "degree") -> str:
         """Markdown with ``$...$`` math; ``notation`` as in :meth:`to_text`."""
-        return self._render(_RENDERERS["markdown"], _check_notation(notation))
+        return self._render(RENDERERS["markdown"], check_notation(notation))
 
     def to_latex(self, notation: Notation = "degree") -> str:
         """A LaTeX (amsmath) fragment; ``notation`` as in :meth:`to_text`."""
-        return self._render(_RENDERERS["latex"], _check_notation(notation))
+        return self._render(RENDERERS["latex"], check_notation(notation))
 
     def __str__(self) -> str:
         return self.to_text()
 
 
-def _basis_name(r: _Renderer, i: object, degree: int, notation: Notation) -> str:
+def basis_name(r: Renderer, i: object, degree: int, notation: Notation) -> str:
+    """The name ``N_{i,p}`` (or ``N_{i,k}`` in the order notation) in ``r``'s markup."""
     return r.sub("N", i, degree + 1 if notation == "order" else degree)
 
 
@@ -637,7 +648,7 @@ class Polynomial(_Renderable):
     _coefficients: tuple[Fraction, ...]
 
     def __init__(self, coefficients: Iterable[ExactLike] = ()) -> None:
-        cs = [_exact(c, "coefficient") for c in coefficients]
+        cs = [as_exact(c, "coefficient") for c in coefficients]
         while cs and cs[-1] == 0:
             cs.pop()
         object.__setattr__(self, "_coefficients", tuple(cs))
@@ -684,7 +695,7 @@ class Polynomial(_Renderable):
             for c in reversed(self.coefficients):
                 acc = acc * u + float(c)
             return acc
-        x = _exact(u, "u")
+        x = as_exact(u, "u")
         exact = Fraction(0)
         for c in reversed(self.coefficients):
             exact = exact * x + c
@@ -738,7 +749,7 @@ class Polynomial(_Renderable):
         >>> Polynomial((0, 0, 1)).shifted(1).coefficients  # (t + 1)^2
         (Fraction(1, 1), Fraction(2, 1), Fraction(1, 1))
         """
-        shift = Polynomial((_exact(a, "a"), 1))
+        shift = Polynomial((as_exact(a, "a"), 1))
         out = Polynomial(())
         for c in reversed(self.coefficients):
             out = out * shift + c
@@ -757,8 +768,8 @@ class Polynomial(_Renderable):
         return Polynomial(tuple(q)), acc
 
     # rendering -----------------------------------------------------------------------
-    def _render(self, r: _Renderer, notation: Notation) -> str:
-        return _render_poly(self, r)
+    def _render(self, r: Renderer, notation: Notation) -> str:
+        return render_poly(self, r)
 
     def to_text(
         self,
@@ -773,7 +784,7 @@ class Polynomial(_Renderable):
         ``[0, 1]``, as the notes write them). ``notation`` is accepted for symmetry
         with the other results and changes nothing here.
         """
-        return self._format(_RENDERERS["text"], notation, roots, interval)
+        return self._format(RENDERERS["text"], notation, roots, interval)
 
     def to_markdown(
         self,
@@ -783,7 +794,7 @@ class Polynomial(_Renderable):
         interval: tuple[ExactLike, ExactLike] | None = None,
     ) -> str:
         """Markdown (``$...$``); arguments as in :meth:`to_text`."""
-        return "$" + self._format(_RENDERERS["markdown"], notation, roots, interval) + "$"
+        return "$" + self._format(RENDERERS["markdown"], notation, roots, interval) + "$"
 
     def to_latex(
         self,
@@ -793,22 +804,22 @@ class Polynomial(_Renderable):
         interval: tuple[ExactLike, ExactLike] | None = None,
     ) -> str:
         """LaTeX math (no ``$``); arguments as in :meth:`to_text`."""
-        return self._format(_RENDERERS["latex"], notation, roots, interval)
+        return self._format(RENDERERS["latex"], notation, roots, interval)
 
     def _format(
         self,
-        r: _Renderer,
+        r: Renderer,
         notation: Notation,
         roots: Iterable[ExactLike],
         interval: tuple[ExactLike, ExactLike] | None,
     ) -> str:
-        _check_notation(notation)
-        rs = tuple(_exact(x, "roots") for x in roots)
-        iv = None if interval is None else (_exact(interval[0]), _exact(interval[1]))
-        return _render_poly(self, r, rs, iv)
+        check_notation(notation)
+        rs = tuple(as_exact(x, "roots") for x in roots)
+        iv = None if interval is None else (as_exact(interval[0]), as_exact(interval[1]))
+        return render_poly(self, r, rs, iv)
 
 
-def _linear_factor(r: _Renderer, root: Fraction, right: bool) -> str:
+def _linear_factor(r: Renderer, root: Fraction, right: bool) -> str:
     """``(u - root)``, or ``(root - u)`` when ``right``; ``u`` for ``u - 0``."""
     if right:
         return f"({r.num(root)} - u)" if root != 0 else "(-u)"
@@ -819,7 +830,7 @@ def _linear_factor(r: _Renderer, root: Fraction, right: bool) -> str:
     return f"(u + {r.num(-root)})"
 
 
-def _expanded(poly: Polynomial, r: _Renderer) -> tuple[str, bool]:
+def _expanded(poly: Polynomial, r: Renderer) -> tuple[str, bool]:
     """An integer polynomial written out; ``(text, is_single_term)``."""
     cs = poly.coefficients
     terms = [(j, c) for j, c in enumerate(cs) if c != 0]
@@ -851,9 +862,9 @@ def _near(
     return roots[max(lo - degree - 1, 0) : hi + degree + 1]
 
 
-def _render_poly(
+def render_poly(
     poly: Polynomial,
-    r: _Renderer,
+    r: Renderer,
     roots: Sequence[Fraction] = (),
     interval: tuple[Fraction, Fraction] | None = None,
     standalone: bool = True,
@@ -940,13 +951,13 @@ class Piece:
 
     def contains(self, u: ExactLike) -> bool:
         """Whether ``u`` lies in this piece's (half-open or closed) interval."""
-        x = _exact(u, "u")
+        x = as_exact(u, "u")
         a, b = self.interval
         return a <= x < b or (self.closed and x == b)
 
     def __call__(self, u: ExactLike) -> Fraction:
         """The piece's polynomial at ``u`` (exact; wherever ``u`` lies)."""
-        return self.polynomial(_exact(u, "u"))
+        return self.polynomial(as_exact(u, "u"))
 
 
 @dataclass(frozen=True)
@@ -981,7 +992,7 @@ class BasisFunction(_Renderable):
 
         Raises :class:`~knotwork.errors.DomainError` outside ``[u_0, u_m]``.
         """
-        x = _exact(u, "u")
+        x = as_exact(u, "u")
         if not self.knots[0] <= x <= self.knots[-1]:
             raise DomainError(
                 f"u must lie in the knot range [{_plain(self.knots[0])}, "
@@ -995,20 +1006,20 @@ class BasisFunction(_Renderable):
                 return piece(x)
         return Fraction(0)
 
-    def _render(self, r: _Renderer, notation: Notation) -> str:
+    def _render(self, r: Renderer, notation: Notation) -> str:
         roots = sorted(set(self.knots))
         rows = [
             (
-                _render_poly(pc.polynomial, r, _near(roots, pc.interval, self.degree), pc.interval),
+                render_poly(pc.polynomial, r, _near(roots, pc.interval, self.degree), pc.interval),
                 r.for_cond(r.cond(pc.interval[0], pc.interval[1], pc.closed)),
             )
             for pc in self.pieces
         ]
         rows.append(("0", r.otherwise()))
-        lhs = _basis_name(r, self.index, self.degree, notation) + "(u)"
+        lhs = basis_name(r, self.index, self.degree, notation) + "(u)"
         if r.fmt == "text":
             return r.cases(lhs, rows)
-        assert isinstance(r, _Latex)
+        assert isinstance(r, Latex)
         return r._cases(lhs, rows) if r.fmt == "latex" else r.cases(lhs, rows)
 
 
@@ -1040,20 +1051,20 @@ class BasisFunctions(tuple[BasisFunction, ...]):
 
     def to_text(self, notation: Notation = "degree") -> str:
         """Plain text; ``notation="order"`` writes the notes' ``N_{i,k}``."""
-        return self._render(_RENDERERS["text"], _check_notation(notation))
+        return self._render(RENDERERS["text"], check_notation(notation))
 
     def to_markdown(self, notation: Notation = "degree") -> str:
         """Markdown with ``$$...$$`` math; ``notation`` as in :meth:`to_text`."""
-        return self._render(_RENDERERS["markdown"], _check_notation(notation))
+        return self._render(RENDERERS["markdown"], check_notation(notation))
 
     def to_latex(self, notation: Notation = "degree") -> str:
         """A LaTeX (amsmath) fragment; ``notation`` as in :meth:`to_text`."""
-        return self._render(_RENDERERS["latex"], _check_notation(notation))
+        return self._render(RENDERERS["latex"], check_notation(notation))
 
     def __str__(self) -> str:
         return self.to_text()
 
-    def _render(self, r: _Renderer, notation: Notation) -> str:
+    def _render(self, r: Renderer, notation: Notation) -> str:
         head = (
             f"B-spline basis functions of {_degree_words(self.degree, notation)}, "
             f"knots {_vec(self.knots)}"
@@ -1138,7 +1149,7 @@ class CurvePieces(_Renderable):
         >>> curve_pieces([0, 0, 0, 1, 2, 3, 4, 4, 5, 5, 5], 2).weights_at("5/2")[2:5]
         (Fraction(1, 8), Fraction(3, 4), Fraction(1, 8))
         """
-        x = _exact(u, "u")
+        x = as_exact(u, "u")
         a, b = self.domain
         if not a <= x <= b:
             raise DomainError(
@@ -1153,7 +1164,7 @@ class CurvePieces(_Renderable):
                 return tuple(w(x) for w in pc.weights)
         raise AssertionError("unreachable: the pieces cover the domain")
 
-    def _render(self, r: _Renderer, notation: Notation) -> str:
+    def _render(self, r: Renderer, notation: Notation) -> str:
         n = self.n_control
         if self.kind == "bezier":
             head = f"Bezier curve of degree n = {self.degree} in Bernstein form"
@@ -1169,7 +1180,7 @@ class CurvePieces(_Renderable):
             terms = []
             for i in pc.active:
                 near = _near(roots, pc.interval, self.degree)
-                w = _render_poly(pc.weights[i], r, near, pc.interval, standalone=False)
+                w = render_poly(pc.weights[i], r, near, pc.interval, standalone=False)
                 p = r.sub("p", i)
                 sep = "" if w in ("", "-") else (" " if r.fmt == "text" else r"\,")
                 terms.append(w + sep + p)
@@ -1181,7 +1192,7 @@ class CurvePieces(_Renderable):
             width = max(len(e) for e, _ in rows)
             lines = [f"P(u) = {e:<{width}}   {c}" for e, c in rows]
             return "\n".join([head, *lines])
-        assert isinstance(r, _Latex)
+        assert isinstance(r, Latex)
         body = r._cases("P(u)", rows) if len(rows) > 1 else f"P(u) = {rows[0][0]}"
         if len(rows) == 1:
             body += rf", \quad {rows[0][1]}"
@@ -1224,9 +1235,9 @@ def knot_vector(kind: Kind, n_control: int, degree: int) -> tuple[Fraction, ...]
     >>> [int(u) for u in knot_vector("unclamped", 4, 3)]
     [0, 1, 2, 3, 4, 5, 6, 7]
     """
-    kind = _check_kind(kind)
-    p = _check_degree(degree)
-    n1 = _check_count(n_control, p)
+    kind = check_kind(kind)
+    p = check_degree(degree)
+    n1 = check_count(n_control, p)
     _check_knot_count(n1 + (2 * p + 1 if kind == "closed" else p + 1))
     if kind == "clamped":
         n, k = n1 - 1, p + 1
@@ -1249,7 +1260,8 @@ def _runs(knots: Sequence[Fraction]) -> list[tuple[Fraction, int, int]]:
     return out
 
 
-_ERRATA = {
+#: The notes' misprinted examples, by ``(kind, n_control, degree)``: what the notes print.
+ERRATA = {
     ("clamped", 5, 3): (
         "the lecture notes print this vector with eight knots, (0, 0, 0, 0, 1, 2, 2, 2): an erratum"
     ),
@@ -1258,16 +1270,17 @@ _ERRATA = {
         "periodic uniform vector are evenly spaced"
     ),
 }
-_ERRATUM_INPUTS = {
+#: The misprinted knot vectors themselves, to the example of `ERRATA` each stands for.
+ERRATUM_INPUTS = {
     (Fraction(0),) * 4 + (Fraction(1),) + (Fraction(2),) * 3: ("clamped", 5, 3),
     tuple(Fraction(i) for i in (0, 1, 2, 3, 4, 5, 6, 8)): ("unclamped", 4, 3),
 }
 
 
 def _erratum_note(knots: tuple[Fraction, ...], kind: str, n1: int, p: int) -> str:
-    hit = _ERRATUM_INPUTS.get(knots)
+    hit = ERRATUM_INPUTS.get(knots)
     if hit == (kind, n1, p):
-        return f" ({_ERRATA[hit]})"
+        return f" ({ERRATA[hit]})"
     return ""
 
 
@@ -1362,7 +1375,7 @@ def check_knots(
     >>> check_knots(["0", "0.5", "1"], 1)
     (Fraction(0, 1), Fraction(1, 2), Fraction(1, 1))
     """
-    p = _check_degree(degree)
+    p = check_degree(degree)
     if isinstance(knots, (str, bytes)) or not isinstance(knots, Iterable):
         raise KnotError(
             f"knots must be a sequence of numbers, got {knots!r}",
@@ -1374,7 +1387,7 @@ def check_knots(
         _check_knot_count(len(knots))
     taken = list(itertools.islice(knots, MAX_KNOTS + 1))
     _check_knot_count(len(taken))
-    kv = tuple(_exact(v, f"knots[{i}]", KnotError) for i, v in enumerate(taken))
+    kv = tuple(as_exact(v, f"knots[{i}]", KnotError) for i, v in enumerate(taken))
     _check_exact_size(kv, p)
     for i in range(1, len(kv)):
         if kv[i] < kv[i - 1]:
@@ -1385,10 +1398,10 @@ def check_knots(
                 rule="non_decreasing",
                 value=_approx(kv[i]),
             )
-    kd: Kind | None = None if kind is None else _check_kind(kind)
+    kd: Kind | None = None if kind is None else check_kind(kind)
     runs = _runs(kv)
     if n_control is not None:
-        n1 = _check_count(n_control, p)
+        n1 = check_count(n_control, p)
         if kd == "closed":
             need = n1 + 2 * p + 1
             if len(kv) != need:
@@ -1506,11 +1519,12 @@ def _check_kind_shape(
 # --------------------------------------------------------------------------------------
 
 
-def _last_nonempty(knots: Sequence[Fraction]) -> int:
+def last_nonempty(knots: Sequence[Fraction]) -> int:
+    """The index ``j`` of the last non-empty span ``[knots[j], knots[j + 1])``."""
     return max(j for j in range(len(knots) - 1) if knots[j] < knots[j + 1])
 
 
-def _triangle(knots: tuple[Fraction, ...], degree: int) -> list[list[dict[int, Polynomial]]]:
+def exact_triangle(knots: tuple[Fraction, ...], degree: int) -> list[list[dict[int, Polynomial]]]:
     """``tri[q][i][j]``: ``N_{i,q}`` on span ``j`` (only non-empty, non-zero pieces).
 
     The notes' (1.2) for ``q = 0`` (half-open spans) and (1.1) for ``q >= 1``; a
@@ -1553,9 +1567,10 @@ def _triangle(knots: tuple[Fraction, ...], degree: int) -> list[list[dict[int, P
     return tri
 
 
-def _basis_from(knots: tuple[Fraction, ...], degree: int) -> BasisFunctions:
-    tri = _triangle(knots, degree)
-    last = _last_nonempty(knots)
+def basis_from(knots: tuple[Fraction, ...], degree: int) -> BasisFunctions:
+    """Every ``N_{i,degree}`` over ``knots`` as exact pieces (from `exact_triangle`)."""
+    tri = exact_triangle(knots, degree)
+    last = last_nonempty(knots)
     functions = []
     for i, spans in enumerate(tri[degree]):
         pieces = tuple(
@@ -1608,7 +1623,7 @@ def basis_pieces(
     ((Fraction(2, 1), Fraction(3, 1)), (Fraction(-11, 2), Fraction(5, 1), Fraction(-1, 1)))
     """
     kv = check_knots(knots, degree, n_control=n_control, kind=kind)
-    return _basis_from(kv, int(degree))
+    return basis_from(kv, int(degree))
 
 
 def curve_pieces(
@@ -1660,13 +1675,13 @@ def curve_pieces(
     P(u) = 1/6 (4 - u)^3 p_0 + 1/6 (3u^3 - 33u^2 + 117u - 131) p_1
     + 1/6 (-3u^3 + 30u^2 - 96u + 100) p_2 + 1/6 (u - 3)^3 p_3   for 3 <= u <= 4
     """
-    p = _check_degree(degree)
+    p = check_degree(degree)
     kv = check_knots(knots, p, n_control=n_control, kind=kind)
     n_basis = len(kv) - p - 1
     closed = kind == "closed"
     n_points = n_basis - p if closed else n_basis
     if closed:
-        _check_count(n_points, p)
+        check_count(n_points, p)
     if n_basis < p + 1:
         raise DegreeError(
             f"degree {p} needs at least k = degree + 1 = {p + 1} control points (the "
@@ -1686,7 +1701,7 @@ def curve_pieces(
             rule="non_empty_domain",
             value=(_approx(a), _approx(b)),
         )
-    tri = _triangle(kv, p)[p]
+    tri = exact_triangle(kv, p)[p]
     spans = [j for j in range(p, n_basis) if kv[j] < kv[j + 1]]
     pieces = []
     for j in spans:
@@ -1732,7 +1747,7 @@ def bezier_pieces(degree: int) -> CurvePieces:
     Bezier curve of degree n = 3 in Bernstein form
     P(u) = (1 - u)^3 p_0 + 3u(1 - u)^2 p_1 + 3u^2(1 - u) p_2 + u^3 p_3   for 0 <= u <= 1
     """
-    p = _check_degree(degree, MAX_BEZIER_DEGREE, "the Bernstein form has (p + 1)^2 terms")
+    p = check_degree(degree, MAX_BEZIER_DEGREE, "the Bernstein form has (p + 1)^2 terms")
     knots = (Fraction(0),) * (p + 1) + (Fraction(1),) * (p + 1)
     weights = tuple(_bernstein(p, i) for i in range(p + 1))
     piece = CurvePiece((Fraction(0), Fraction(1)), p, weights, True)
@@ -1777,7 +1792,7 @@ class BasisMatrix(_Renderable):
         """The entries as a list of lists."""
         return [list(row) for row in self.entries]
 
-    def _render(self, r: _Renderer, notation: Notation) -> str:
+    def _render(self, r: Renderer, notation: Notation) -> str:
         p = self.degree
         mono = [r.pow("u", p - j) if p - j > 0 else "1" for j in range(p + 1)]
         if self.kind == "bezier":
@@ -1798,7 +1813,7 @@ class BasisMatrix(_Renderable):
             lead = f"M = {scale + ' * ' if scale else ''}"
             lines = [(lead if j == 0 else " " * len(lead)) + s for j, s in enumerate(mat)]
             return "\n".join([head, eq, *lines])
-        assert isinstance(r, _Latex)
+        assert isinstance(r, Latex)
         head = head.replace("0 <= u <= 1", "$0 \\le u \\le 1$")
         eq = (
             rf"P(u) = \begin{{pmatrix}} {' & '.join(mono)} \end{{pmatrix}} M "
@@ -1837,11 +1852,11 @@ def uniform_matrix(degree: int) -> BasisMatrix:
               [ -3  0  3  0 ]
               [  1  4  1  0 ]
     """
-    p = _check_degree(
+    p = check_degree(
         degree, MAX_UNIFORM_MATRIX_DEGREE, "its exact derivation costs O(degree^4) steps"
     )
     knots = tuple(Fraction(i) for i in range(2 * p + 2))
-    tri = _triangle(knots, p)[p]
+    tri = exact_triangle(knots, p)[p]
     local = [tri[j][p].shifted(p).coefficients for j in range(p + 1)]
     entries = tuple(
         tuple(local[j][p - r] if p - r < len(local[j]) else Fraction(0) for j in range(p + 1))
@@ -1868,7 +1883,7 @@ def bezier_matrix(degree: int) -> BasisMatrix:
     >>> bezier_matrix(2).integer_entries
     ((1, -2, 1), (-2, 2, 0), (1, 0, 0))
     """
-    p = _check_degree(degree, MAX_BEZIER_DEGREE, "the matrix has (degree + 1)^2 entries")
+    p = check_degree(degree, MAX_BEZIER_DEGREE, "the matrix has (degree + 1)^2 entries")
     cols = [_bernstein(p, j).coefficients for j in range(p + 1)]
     entries = tuple(
         tuple(cols[j][p - r] if p - r < len(cols[j]) else Fraction(0) for j in range(p + 1))

@@ -50,9 +50,9 @@ from .symbolic import (
     CurvePieces,
     Notation,
     Polynomial,
-    _check_notation,
-    _render_poly,
-    _Renderer,
+    Renderer,
+    check_notation,
+    render_poly,
 )
 
 __all__ = ["DEFAULT_DIR", "EXACT_TOL", "Tour", "TourCheck", "build_tour", "to_html", "write_tour"]
@@ -78,7 +78,7 @@ def _tag(markup: str) -> str:
     return f"{_L}{markup}{_R}"
 
 
-class _Html(_Renderer):
+class _Html(Renderer):
     """HTML, reusing the plain-text code paths of the renderers (``fmt == "text"``)."""
 
     le = "\u2264"
@@ -228,7 +228,7 @@ def _curve_blocks(c: CurvePieces, notation: Notation) -> str:
     for pc in c.pieces:
         terms = []
         for i in pc.active:
-            w = _render_poly(pc.weights[i], r, roots, pc.interval, standalone=False)
+            w = render_poly(pc.weights[i], r, roots, pc.interval, standalone=False)
             sep = "" if w in ("", "-") else _tag("&thinsp;")
             terms.append(w + sep + r.sub("p", i))
         expr = terms[0]
@@ -295,20 +295,20 @@ def to_html(obj: Renderable, notation: Notation | None = None) -> str:
         (see :func:`build_tour`) gives fractions and brackets their shape.
     """
     if isinstance(obj, Derivation):
-        nt = obj.notation if notation is None else _check_notation(notation)
+        nt = obj.notation if notation is None else check_notation(notation)
         blocks = obj._build(_HTML, nt)
         curve = obj.data.get("curve")
         if isinstance(curve, CurvePieces):
             text_form = curve._render(_HTML, nt)
             blocks = [_curve_blocks(curve, nt) if b == text_form else b for b in blocks]
         return _finish(_HTML.join([_HTML.heading(obj.title), *blocks]))
-    nt = "degree" if notation is None else _check_notation(notation)
+    nt = "degree" if notation is None else check_notation(notation)
     if isinstance(obj, CurvePieces):
         return _finish(_curve_blocks(obj, nt))
     if isinstance(obj, BasisMatrix):
         return _finish(_matrix_blocks(obj, nt))
     if isinstance(obj, Polynomial):
-        return _finish(_HTML.math(_render_poly(obj, _HTML)))
+        return _finish(_HTML.math(render_poly(obj, _HTML)))
     if isinstance(obj, (BasisFunctions, BasisFunction)):
         return _finish(obj._render(_HTML, nt))
     raise TypeError(f"to_html cannot render a {type(obj).__name__}")
@@ -1111,7 +1111,7 @@ def _section_cox_de_boor(page: _Page) -> str:
     ]
     knots = symbolic.knot_vector("clamped", 5, 3)
     u = Fraction(1, 2)
-    tri = symbolic._triangle(knots, 3)
+    tri = symbolic.exact_triangle(knots, 3)
     core = basis_triangle([float(x) for x in knots], 3, float(u))
     n_knots = len(knots)
     header = "".join(f"<th>i = {i}</th>" for i in range(n_knots - 1))
@@ -1361,7 +1361,7 @@ def _section_periodic(page: _Page) -> str:
     unit = (Fraction(0), Fraction(1))
     rows = "".join(
         f'<tr><td class="l">N<sub>{i},4</sub>(u)</td><td>=</td><td>'
-        f"{_finish(_render_poly(poly, _HTML, unit, (unit[0], unit[1])))}"
+        f"{_finish(render_poly(poly, _HTML, unit, (unit[0], unit[1])))}"
         "</td></tr>"
         for i, poly in enumerate(local)
     )
@@ -1645,7 +1645,7 @@ def _section_errata(page: _Page) -> str:
         "<li><p><b>The stray &sum; 1/2<sup>i+1</sup></b> on one slide of the degree 2 "
         "example is an artefact of the export, not part of the method. The exercise needs "
         "no such term: its three functions sum to exactly "
-        f"<b class='value'>{_finish(_render_poly(total, _HTML))}</b>.</p>"
+        f"<b class='value'>{_finish(render_poly(total, _HTML))}</b>.</p>"
         + page.exact(
             "N<sub>0,3</sub> + N<sub>1,3</sub> + N<sub>2,3</sub> = 1",
             total == Polynomial((1,)),
