@@ -46,12 +46,6 @@ EXAMPLES = int(os.environ.get("FUZZ_EXAMPLES", "80"))
 KNOWN: dict[str, tuple[str, str]] = {
     "extrapolate": ("kernels", "NaN from a line extrapolated to u = 1e300"),
     "basis": ("kernels", "NaN derivatives on knots 1e-200 apart"),
-    "length": ("algorithms", "a hang on control points near 1e300"),
-    "sample_equal_length": ("algorithms", "a hang on a control point near -1e300"),
-    "simplify": ("algorithms", "a hang on a closed degree-0 curve of one point"),
-    "closest_point": ("algorithms", "u = NaN, distance = inf accepted on a degree-0 curve"),
-    "smooth": ("boundary", "a Rust panic: rows must be sorted by first column"),
-    "interpolate": ("algorithms", "a Rust panic: index out of bounds (an index below 0)"),
 }
 
 
