@@ -17,6 +17,7 @@ scipy). Pure Python floats, ``math.comb``, plain recursion.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from fractions import Fraction
@@ -208,12 +209,21 @@ def exact_bspline(
 ) -> list[Fraction]:
     """The ``order``-th derivative of the B-spline at ``u``, exactly (any ``u``: the end
     spans' polynomials continue outside the domain)."""
-    t = [Fraction(x) for x in knots]
-    c = [[Fraction(x) for x in row] for row in control]
-    for _ in range(order):
-        t, c, p = exact_derivative_curve(t, c, p)
+    key = (tuple(map(float, knots)), tuple(tuple(map(float, row)) for row in control), p)
+    t, c, q = _derivative_chain(key, order)
     # The derivative curve keeps the domain [t_p, t_n] of the curve, so the spans agree.
-    return exact_de_boor(t, c, p, Fraction(u))
+    return exact_de_boor(t, c, q, Fraction(u))
+
+
+@functools.lru_cache(maxsize=256)
+def _derivative_chain(
+    key: tuple[tuple[float, ...], tuple[tuple[float, ...], ...], int], order: int
+) -> tuple[list[Fraction], list[list[Fraction]], int]:
+    """The ``order``-th derivative curve, exactly, kept for the next parameters."""
+    knots, control, p = key
+    if order == 0:
+        return [Fraction(x) for x in knots], [[Fraction(x) for x in row] for row in control], p
+    return exact_derivative_curve(*_derivative_chain(key, order - 1))
 
 
 def exact_bezier(control: Sequence[Sequence[float]], u: float) -> list[Fraction]:
@@ -242,3 +252,29 @@ def exact_abs_sum(
         nj = exact_de_boor(t, unit, p, x)[0]
         out = [o + abs(nj * Fraction(control[j][d])) for d, o in enumerate(out)]
     return out
+
+
+def exact_bound_scale(
+    knots: Sequence[float], control: Sequence[Sequence[float]], p: int, u: float, order: int
+) -> Fraction:
+    """The scale ``M`` of the kernels' documented bound (docs/accuracy.md) for the
+    ``order``-th derivative at ``u``: ``max(1, |x|)^q max_r |Q|_r`` over the ``q + 1``
+    control points of the span of ``u`` of the derivative curve (degree ``q = p -
+    order``), where ``|Q|`` is eq. (3.8) with ``|P_{i+1}| + |P_i|`` for the difference
+    (so ``|Q| = |P|`` for the curve itself) and ``x = (2u - t_k - t_{k+1}) / (t_{k+1} -
+    t_k)`` the local parameter, in ``[-1, 1]`` on the span."""
+    t = [Fraction(x) for x in knots]
+    c = [[abs(Fraction(x)) for x in row] for row in control]
+    q = p
+    for _ in range(order):
+        if q == 0:
+            return Fraction(0)
+        nxt = []
+        for i in range(len(c) - 1):
+            h = t[i + q + 1] - t[i + 1]
+            nxt.append([q * (a + b) / h if h else Fraction(0) for a, b in zip(c[i], c[i + 1])])
+        t, c, q = t[1:-1], nxt, q - 1
+    x = Fraction(u)
+    k = exact_span(t, q, x)
+    local = abs((2 * x - t[k] - t[k + 1]) / (t[k + 1] - t[k]))
+    return max(Fraction(1), local) ** q * max(max(row) for row in c[k - q : k + 1])

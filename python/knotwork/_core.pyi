@@ -26,6 +26,8 @@ __all__ = [
     "fit_tolerance",
     "get_num_threads",
     "set_num_threads",
+    "_force_kernel",
+    "_forced_kernel",
 ]
 
 _Floats = NDArray[np.float64]
@@ -39,6 +41,8 @@ MAX_VALUES: int
 def set_num_threads(n: int) -> None: ...
 def get_num_threads() -> int: ...
 def convex_hull_2d(points: _Floats) -> NDArray[np.int64]: ...
+def _force_kernel(kernel: str, portable: bool = False) -> None: ...
+def _forced_kernel() -> tuple[str, bool]: ...
 
 @final
 class KnotVectorCore:

@@ -12,6 +12,7 @@ mod buffers;
 mod convert;
 mod fit;
 mod geometry;
+mod kernels;
 mod nurbs;
 mod ops;
 mod package;
@@ -356,6 +357,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     nurbs::register(m)?;
     fit::register(m)?;
     package::register(m)?;
+    kernels::register(m)?;
     m.add("PARALLEL_MIN", knotwork::bspline::PARALLEL_MIN)?;
     m.add("MAX_DEGREE", knotwork::validate::MAX_DEGREE)?;
     m.add("MAX_VALUES", knotwork::validate::MAX_VALUES)?;

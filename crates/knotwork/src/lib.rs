@@ -27,6 +27,8 @@ pub mod bezier;
 pub mod bspline;
 pub mod error;
 pub mod fit;
+#[doc(hidden)]
+pub mod force;
 pub mod geometry;
 pub mod knots;
 pub mod nurbs;

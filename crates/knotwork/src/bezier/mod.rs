@@ -4,7 +4,7 @@
 //! `[0, 1]` (the notes, section 1). De Casteljau's algorithm divides every segment of
 //! the control polygon in the ratio `u : 1 - u` until one point is left; it uses only
 //! convex combinations, so it stays accurate and finite at any degree (no `n!`),
-//! at `O(n^2)` per point (Farin, *Curves and Surfaces for CAGD*, 5th ed., 4.1).
+//! at `O(n^2)` per point, four points in step ([`fast`]) (Farin, *Curves and Surfaces for CAGD*, 5th ed., 4.1).
 
 mod degree;
 mod fast;
@@ -14,7 +14,7 @@ pub(crate) use fast::ipow;
 use crate::bspline::BSpline;
 use crate::error::Result;
 use crate::knots::KnotVector;
-use crate::points::{check_points, lerp_into};
+use crate::points::check_points;
 
 /// A Bezier curve of any degree and dimension on `[0, 1]`.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,44 +65,14 @@ impl Bezier {
         Ok(out)
     }
 
-    /// Evaluates at every `u` into `out` (`us.len() * dim`, row-major). `u` must lie in
-    /// `[0, 1]` unless `extrapolate` (the polynomial continues outside).
+    /// Evaluates at every `u` into `out` (`us.len() * dim`, row-major) by de Casteljau's
+    /// algorithm, for every degree and batch ([`fast`]: one parameter, one answer). `u`
+    /// must lie in `[0, 1]` unless `extrapolate` (the polynomial continues outside).
     pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], extrapolate: bool) -> Result<()> {
         check_parameters(us, extrapolate).map_err(|e| e.offering_extrapolation(true))?;
         crate::basis::check_len("out", out.len(), us.len() * self.dim)?;
-        let d = self.dim;
-        let inside = !extrapolate || crate::basis::within(us, 0.0, 1.0);
-        if inside && self.degree() <= fast::MAX_VS_DEGREE && us.len() > self.degree() {
-            let form = fast::ScaledBernstein::new(self);
-            crate::bspline::for_chunks(us, out, d, |u, o| form.evaluate(u, o));
-        } else {
-            crate::bspline::for_chunks(us, out, d, |u, o| self.de_casteljau_chunk(u, o));
-        }
+        crate::bspline::for_chunks(us, out, self.dim, |u, o| self.de_casteljau_into(u, o));
         Ok(())
-    }
-
-    fn de_casteljau_chunk(&self, us: &[f64], out: &mut [f64]) {
-        let mut work = self.control.clone();
-        for (&u, o) in us.iter().zip(out.chunks_exact_mut(self.dim)) {
-            self.de_casteljau_in_place(u, &mut work);
-            o.copy_from_slice(&work[..self.dim]);
-        }
-    }
-
-    /// Runs de Casteljau's triangle in `work` (a copy of the control points is written
-    /// first), leaving the point in `work[..dim]`.
-    #[inline]
-    fn de_casteljau_in_place(&self, u: f64, work: &mut [f64]) {
-        work.copy_from_slice(&self.control);
-        let d = self.dim;
-        for level in 1..self.n_control() {
-            for i in 0..self.n_control() - level {
-                for c in 0..d {
-                    let (a, b) = (work[i * d + c], work[(i + 1) * d + c]);
-                    work[i * d + c] = a + u * (b - a);
-                }
-            }
-        }
     }
 
     /// Every level of de Casteljau's construction at `u`: level 0 is the control
@@ -116,7 +86,7 @@ impl Bezier {
             let prev = &levels[level - 1];
             let mut next = vec![0.0; prev.len() - d];
             for (i, o) in next.chunks_exact_mut(d).enumerate() {
-                lerp_into(&prev[i * d..][..d], &prev[(i + 1) * d..][..d], u, o);
+                fast::step_into(&prev[i * d..][..d], &prev[(i + 1) * d..][..d], u, o);
             }
             levels.push(next);
         }

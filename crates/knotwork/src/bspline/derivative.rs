@@ -102,6 +102,7 @@ impl BSpline {
             dim: self.dim,
             degree: self.degree,
             periodic: self.periodic,
+            forms: Default::default(),
         })
     }
 }

@@ -1,27 +1,69 @@
 //! Evaluation of B-spline curves at many parameters.
 //!
-//! Points: `P(u) = sum_{j=0..p} N_{span-p+j,p}(u) p_{span-p+j}` with the non-zero
-//! basis functions of A2.2 (The NURBS Book, A3.1, p. 82). Derivatives: A3.2 (p. 93)
-//! with the basis derivatives of A2.3. Sorted parameters walk the spans
-//! ([`SpanCursor`]); nothing is allocated per point; above [`PARALLEL_MIN`] points the
-//! work is split across rayon's threads, each chunk with its own work space, so the
-//! results do not depend on the number of threads.
+//! Points: `P(u) = sum_{j=0..p} N_{span-p+j,p}(u) p_{span-p+j}`, by one of three kernels
+//! chosen by the curve's degree and by whether `u` lies in the domain, never by how many
+//! parameters a call holds or in what order (one parameter, one answer):
+//!
+//! | degree | in the domain | outside (extrapolation) |
+//! |---|---|---|
+//! | 0, 1 | de Boor | de Boor |
+//! | 2, 3 | power form ([`super::fast`]) | power form |
+//! | 4 ..= 24 | Bernstein form ([`super::segments`]) | de Boor |
+//! | above | de Boor | de Boor |
+//!
+//! De Boor's algorithm (The NURBS Book, eq. (5.8); A3.1 by knot insertion) is the
+//! reference the two per-span forms are held to. The per-span forms are built once per
+//! curve, when first needed ([`Forms`]), so one point and a million take the same
+//! kernel. Derivatives of order `k` are the values of the derivative curve `P^(k)` (The
+//! NURBS Book, eq. (3.8)), kept the same way, evaluated by the kernel of its degree.
+//! Above [`PARALLEL_MIN`] points the work is split across the configured threads in fixed
+//! chunks; each point's arithmetic is the same in any chunk, so the results do not
+//! depend on the number of threads. `docs/accuracy.md` gives each kernel's bound.
 
-use rayon::prelude::*;
+use std::sync::OnceLock;
 
 use super::fast::{PolyForm, MAX_POLY_DEGREE};
 use super::segments::{SegmentForm, MAX_SEGMENT_DEGREE};
 use super::BSpline;
-use crate::basis::{
-    check_finite, check_len, check_params, derivatives_into, nonzero_into, BasisScratch,
-};
+use crate::basis::{check_finite, check_len, check_params};
 use crate::error::Result;
+use crate::force::Kernel;
 use crate::knots::SpanCursor;
 
 /// Number of points from which evaluation runs on several threads.
 pub const PARALLEL_MIN: usize = 1 << 14;
 /// Points per parallel task.
 const CHUNK: usize = 1 << 12;
+
+/// What a curve derives for evaluation, built on first use and kept (thread-safely):
+/// its per-span power and Bernstein forms and its first derivative curve (which keeps
+/// its own). Derived data only: a clone starts empty (it may be edited before it is
+/// evaluated), two curves compare equal whatever their caches hold, and nothing of it
+/// is serialised.
+#[derive(Default)]
+pub(crate) struct Forms {
+    power: OnceLock<PolyForm>,
+    bernstein: OnceLock<SegmentForm>,
+    derivative: OnceLock<Box<BSpline>>,
+}
+
+impl Clone for Forms {
+    fn clone(&self) -> Self {
+        Forms::default()
+    }
+}
+
+impl PartialEq for Forms {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for Forms {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Forms")
+    }
+}
 
 /// The de Boor net at one parameter: every level of de Boor's algorithm, from the
 /// `degree + 1` control points of the span down to the point (the B-spline
@@ -34,6 +76,18 @@ pub struct DeBoorNet {
     pub u: f64,
     /// Level `r` holds `degree + 1 - r` points, flat row-major.
     pub levels: Vec<Vec<f64>>,
+}
+
+/// The kernel that evaluates a curve's points.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Choice {
+    Power,
+    /// The Bernstein form; with `de_boor_outside`, de Boor for parameters outside the
+    /// domain (the scaled Bernstein form's ratio loses accuracy far from its span).
+    Bernstein {
+        de_boor_outside: bool,
+    },
+    DeBoor,
 }
 
 impl BSpline {
@@ -87,69 +141,120 @@ impl BSpline {
         self.check_parameters(us, extrapolate)
             .map_err(|e| e.offering_extrapolation(true))?;
         check_len("out", out.len(), us.len() * self.dim)?;
-        let d = self.dim;
-        if self.use_poly_form(us.len()) {
-            let form = PolyForm::new(self);
-            let t = self.knots.values();
-            let run = |u: &[f64], o: &mut [f64]| form.evaluate(t, u, o, |x| self.wrap(x));
-            for_chunks(us, out, d, run);
-        } else if self.use_segment_form(us.len()) && !(extrapolate && self.any_outside(us)) {
-            // (Far outside its span the scaled Bernstein form loses the accuracy that de
-            // Boor's extrapolation keeps, so extrapolated batches take the basis path.)
-            let form = SegmentForm::new(self)?;
-            for_chunks(us, out, d, |u, o| form.evaluate(u, o, |x| self.wrap(x)));
-        } else {
-            for_chunks(us, out, d, |u, o| self.evaluate_chunk(u, o));
-        }
+        for_chunks(us, out, self.dim, |u, o| self.evaluate_chunk(u, o));
         Ok(())
     }
 
-    /// Whether some parameter lies outside the domain (a closed curve wraps them all in).
-    fn any_outside(&self, us: &[f64]) -> bool {
-        let (a, b) = self.domain();
-        !self.periodic && !us.iter().fold(true, |acc, &u| acc & (u >= a) & (u <= b))
+    /// The kernel for this curve: the one forced (`crate::force`), else by degree.
+    fn choice(&self) -> Choice {
+        match crate::force::kernel() {
+            Kernel::Power => Choice::Power,
+            Kernel::Bernstein => Choice::Bernstein {
+                de_boor_outside: false,
+            },
+            Kernel::DeBoor => Choice::DeBoor,
+            // Degrees 0 and 1: de Boor is one copy or one division of a segment, exact
+            // where it can be (a line's `P(u) = u` evaluates to `u`); the power form's
+            // Horner about the midpoint would round it.
+            Kernel::Auto if self.degree <= 1 => Choice::DeBoor,
+            Kernel::Auto if self.degree <= MAX_POLY_DEGREE => Choice::Power,
+            Kernel::Auto if self.degree <= MAX_SEGMENT_DEGREE => Choice::Bernstein {
+                de_boor_outside: true,
+            },
+            Kernel::Auto => Choice::DeBoor,
+        }
     }
 
-    /// Whether evaluating `m` points goes span by span in Bernstein form: the degrees
-    /// above the power form's, with enough points per span to pay for the decomposition.
-    fn use_segment_form(&self, m: usize) -> bool {
-        self.degree > MAX_POLY_DEGREE
-            && self.degree <= MAX_SEGMENT_DEGREE
-            && m >= 4 * (self.n_control() - self.degree)
+    /// The per-span power form, built on first use.
+    fn power_form(&self) -> &PolyForm {
+        self.forms.power.get_or_init(|| PolyForm::new(self))
     }
 
-    /// Whether evaluating `m` points goes through the per-span power form: low degree
-    /// (well conditioned) and enough points per span to pay for the set-up.
-    fn use_poly_form(&self, m: usize) -> bool {
-        self.degree >= 1
-            && self.degree <= MAX_POLY_DEGREE
-            && m >= 4 * (self.n_control() - self.degree)
+    /// The per-span Bernstein form, built on first use.
+    fn bernstein_form(&self) -> &SegmentForm {
+        self.forms.bernstein.get_or_init(|| SegmentForm::new(self))
     }
 
+    /// The first derivative curve, built on first use.
+    fn derived(&self) -> Result<&BSpline> {
+        if let Some(d) = self.forms.derivative.get() {
+            return Ok(d);
+        }
+        let d = Box::new(self.derivative(1)?);
+        // Another thread may have set it meanwhile: the same curve, so either will do.
+        Ok(self.forms.derivative.get_or_init(|| d))
+    }
+
+    /// Evaluates checked parameters into `out` by [`Self::choice`]'s kernel.
     pub(super) fn evaluate_chunk(&self, us: &[f64], out: &mut [f64]) {
-        let (p, d) = (self.degree, self.dim);
         let t = self.knots.values();
-        let mut scratch = BasisScratch::new(p);
-        let mut n = vec![0.0; p + 1];
+        match self.choice() {
+            Choice::Power => self.power_form().evaluate(t, us, out, |x| self.wrap(x)),
+            Choice::Bernstein { de_boor_outside } => {
+                self.bernstein_form().evaluate(us, out, |x| self.wrap(x));
+                if de_boor_outside && !self.periodic {
+                    self.de_boor_outside(us, out);
+                }
+            }
+            Choice::DeBoor => self.de_boor_chunk(us, out),
+        }
+    }
+
+    /// Re-evaluates by de Boor the parameters that lie outside the domain.
+    fn de_boor_outside(&self, us: &[f64], out: &mut [f64]) {
+        let (a, b) = self.domain();
+        let d = self.dim;
+        if us.iter().fold(true, |acc, &u| acc & (u >= a) & (u <= b)) {
+            return;
+        }
+        let mut work = vec![0.0; (self.degree + 1) * d];
         let mut cursor = self.cursor();
         for (&u, o) in us.iter().zip(out.chunks_exact_mut(d)) {
-            let u = self.wrap(u);
-            let span = cursor.find(t, u);
-            nonzero_into(t, span, u, p, &mut n, &mut scratch);
-            o.fill(0.0);
-            let base = (span - p) * d;
-            for (j, &nj) in n.iter().enumerate() {
-                let cp = &self.control[base + j * d..][..d];
-                for (oc, &pc) in o.iter_mut().zip(cp) {
-                    *oc += nj * pc;
-                }
+            if !(a <= u && u <= b) {
+                self.de_boor_point(&mut cursor, u, &mut work, o);
             }
         }
     }
 
-    /// Points and derivatives up to `order` at every `u` in one pass (A3.2), into `out`
-    /// laid out `(order + 1, us.len(), dim)`: `out[k]` holds the `k`-th derivatives.
-    /// Derivatives above the degree are zero.
+    /// De Boor's algorithm at every (wrapped) parameter.
+    pub(super) fn de_boor_chunk(&self, us: &[f64], out: &mut [f64]) {
+        let d = self.dim;
+        let mut work = vec![0.0; (self.degree + 1) * d];
+        let mut cursor = self.cursor();
+        for (&u, o) in us.iter().zip(out.chunks_exact_mut(d)) {
+            self.de_boor_point(&mut cursor, self.wrap(u), &mut work, o);
+        }
+    }
+
+    /// The point at `u` by de Boor's algorithm (The NURBS Book, eq. (5.8) applied
+    /// `degree` times): `d_j <- (1 - a) d_{j-1} + a d_j` with `a = (u - t_i) /
+    /// (t_{i+p+1-r} - t_i)`. In the domain every `a` lies in `[0, 1]` (convex
+    /// combinations: the rounding is `O(p)` ulps of `sum_i |N_i P_i|`); outside, the
+    /// knot differences are taken from the knots themselves, never as `(t - u) + (u -
+    /// t')`, which cancels when `|u|` is far beyond the knots.
+    #[inline]
+    fn de_boor_point(&self, cursor: &mut SpanCursor, u: f64, work: &mut [f64], o: &mut [f64]) {
+        let (p, d) = (self.degree, self.dim);
+        let t = self.knots.values();
+        let span = cursor.find(t, u);
+        let first = span - p;
+        work.copy_from_slice(&self.control[first * d..(span + 1) * d]);
+        for r in 1..=p {
+            for j in (r..=p).rev() {
+                let i = first + j;
+                let a = (u - t[i]) / (t[i + p + 1 - r] - t[i]);
+                for c in 0..d {
+                    work[j * d + c] = (1.0 - a) * work[(j - 1) * d + c] + a * work[j * d + c];
+                }
+            }
+        }
+        o.copy_from_slice(&work[p * d..]);
+    }
+
+    /// Points and derivatives up to `order` at every `u`, into `out` laid out
+    /// `(order + 1, us.len(), dim)`: `out[k]` holds the `k`-th derivatives, the values
+    /// of the derivative curve `P^(k)` (The NURBS Book, eq. (3.8); kept once built),
+    /// each by the kernel of its degree. Derivatives above the degree are zero.
     pub fn derivatives_into(
         &self,
         us: &[f64],
@@ -160,49 +265,20 @@ impl BSpline {
         self.check_parameters(us, extrapolate)
             .map_err(|e| e.offering_extrapolation(true))?;
         check_len("out", out.len(), (order + 1) * us.len() * self.dim)?;
-        if self.use_poly_form(us.len()) && !us.is_empty() {
-            return self.poly_derivatives(us, order, out);
-        }
-        let (p, d, m) = (self.degree, self.dim, us.len());
-        let q = p + 1;
-        let t = self.knots.values();
-        let mut scratch = BasisScratch::new(p);
-        let mut ders = vec![0.0; (order + 1) * q];
-        let mut cursor = self.cursor();
-        out.fill(0.0);
-        for (row, &u) in us.iter().enumerate() {
-            let u = self.wrap(u);
-            let span = cursor.find(t, u);
-            derivatives_into(t, span, u, p, order.min(p), &mut ders, &mut scratch);
-            let base = (span - p) * d;
-            for k in 0..=order.min(p) {
-                let o = &mut out[(k * m + row) * d..][..d];
-                for j in 0..q {
-                    let njk = ders[k * q + j];
-                    let cp = &self.control[base + j * d..][..d];
-                    for (oc, &pc) in o.iter_mut().zip(cp) {
-                        *oc += njk * pc;
-                    }
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// [`Self::derivatives_into`] for many parameters: the `k`-th derivatives are the
-    /// values of the derivative curve `P^(k)` (The NURBS Book, eq. (3.8)), each evaluated
-    /// by the fast path into its slab of `out`.
-    fn poly_derivatives(&self, us: &[f64], order: usize, out: &mut [f64]) -> Result<()> {
         let (m, d) = (us.len(), self.dim);
+        if m == 0 {
+            return Ok(());
+        }
         let top = order.min(self.degree);
+        // Every derivative curve first, so that a failure leaves `out` untouched.
+        let mut curves = vec![self];
+        for _ in 0..top {
+            let next = curves[curves.len() - 1].derived()?;
+            curves.push(next);
+        }
         out[(top + 1) * m * d..].fill(0.0);
-        let mut curve = self.clone();
-        for (k, slab) in out[..(top + 1) * m * d].chunks_mut(m * d).enumerate() {
-            if k > 0 {
-                curve = curve.derivative(1)?;
-            }
-            // The parameters are checked (or may extrapolate) already.
-            curve.evaluate_into(us, slab, true)?;
+        for (curve, slab) in curves.iter().zip(out.chunks_mut(m * d)) {
+            for_chunks(us, slab, d, |u, o| curve.evaluate_chunk(u, o));
         }
         Ok(())
     }
@@ -244,11 +320,7 @@ pub(crate) fn for_chunks(
     work: impl Fn(&[f64], &mut [f64]) + Sync,
 ) {
     if us.len() >= PARALLEL_MIN {
-        crate::threads::install(|| {
-            us.par_chunks(CHUNK)
-                .zip(out.par_chunks_mut(CHUNK * width))
-                .for_each(|(u, o)| work(u, o))
-        });
+        crate::threads::for_each_chunk(us, out, CHUNK, width, &work);
     } else {
         work(us, out);
     }

@@ -75,6 +75,7 @@ impl BSpline {
             dim: d,
             degree: p,
             periodic: false,
+            forms: Default::default(),
         }
     }
 

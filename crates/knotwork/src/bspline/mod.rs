@@ -39,6 +39,8 @@ pub struct BSpline {
     dim: usize,
     degree: usize,
     periodic: bool,
+    /// Kept forms for evaluation (derived data, built on first use: `eval::Forms`).
+    forms: eval::Forms,
 }
 
 impl BSpline {
@@ -62,6 +64,7 @@ impl BSpline {
             dim,
             degree,
             periodic: false,
+            forms: Default::default(),
         })
     }
 

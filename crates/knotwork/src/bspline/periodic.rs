@@ -73,6 +73,7 @@ impl BSpline {
             dim: d,
             degree: self.degree,
             periodic: false,
+            forms: Default::default(),
         }
     }
 

@@ -1,22 +1,28 @@
 //! Evaluation of higher degrees span by span in Bernstein form.
 //!
 //! Above [`super::fast::MAX_POLY_DEGREE`] the power form loses accuracy, so each non-empty
-//! span keeps its Bezier control points instead (the Bezier decomposition, A5.6 by
-//! refinement) and a point is evaluated by Horner on the scaled Bernstein form
-//! (Schumaker & Volk, as for [`crate::Bezier`]): `O(degree)` per coordinate, every term a
-//! positive multiple of a control point, so the rounding stays `O(p)` ulps of
-//! `sum_i B_i |Q_i|`, as de Boor's does.
+//! span keeps its Bezier control points `Q_i` instead (each a blossom of the curve,
+//! [`super::fast::span_bernstein`]: convex combinations of control points) and a point
+//! is evaluated by Horner on the scaled Bernstein form (Schumaker & Volk, "Efficient
+//! evaluation of multivariate polynomials", CAGD 3 (1986)): `O(degree)` per coordinate,
+//! every term a positive multiple of a control point, so the rounding stays `O(p)` ulps
+//! of `sum_i B_i |Q_i|`, as de Boor's does (docs/accuracy.md).
+//!
+//! The rows are `2^-p C(p, i) Q_i` and the sum is scaled back by `(2 max(s, 1 - s))^p`:
+//! powers of two change no rounding, and `2^-p C(p, i) <= 1` keeps every partial sum
+//! within `max |Q_i|`, so coordinates near the largest floats do not overflow.
 
+use super::fast::span_bernstein;
 use super::BSpline;
 use crate::bezier::ipow;
-use crate::error::Result;
 use crate::span_lookup::SpanLookup;
 
 /// Highest degree evaluated this way (de Boor above it: the binomials of the scaled
 /// form stay small and exact).
 pub(crate) const MAX_SEGMENT_DEGREE: usize = 24;
 
-/// Per-span scaled Bezier control points `C(p, i) Q_i` of a curve.
+/// Per-span scaled Bezier control points `2^-p C(p, i) Q_i` of a curve.
+#[derive(Debug)]
 pub(crate) struct SegmentForm {
     degree: usize,
     dim: usize,
@@ -29,7 +35,7 @@ pub(crate) struct SegmentForm {
 impl SegmentForm {
     /// The Bernstein form of every non-empty span of the domain (empty spans get
     /// zeros and are never used).
-    pub(crate) fn new(curve: &BSpline) -> Result<SegmentForm> {
+    pub(crate) fn new(curve: &BSpline) -> SegmentForm {
         let (p, d) = (curve.degree, curve.dim);
         let t = curve.knots.values();
         let n = curve.n_control();
@@ -45,43 +51,37 @@ impl SegmentForm {
                 }
             })
             .collect();
-        let binom: Vec<f64> = (0..=p)
+        // 2^-p C(p, i): an integer below 2^53 times a power of two, exact.
+        let half_p = 0.5f64.powi(p as i32);
+        let weights: Vec<f64> = (0..=p)
             .scan(1.0, |c, i| {
                 if i > 0 {
                     *c = *c * (p + 1 - i) as f64 / i as f64;
                 }
-                Some(*c)
+                Some(*c * half_p)
             })
             .collect();
         let mut scaled = vec![0.0; (n - p) * q * d];
-        let mut segments = curve.to_beziers()?.into_iter();
-        for idx in 0..n - p {
-            if inv_h[idx] == 0.0 {
+        let mut work = vec![0.0; q * d];
+        for k in p..n {
+            if t[k + 1] <= t[k] {
                 continue;
             }
-            let seg = segments
-                .next()
-                .expect("one Bezier segment per non-empty span");
-            let block = &mut scaled[idx * q * d..(idx + 1) * q * d];
-            for (i, (out, qi)) in block
-                .chunks_exact_mut(d)
-                .zip(seg.curve.control_points().chunks_exact(d))
-                .enumerate()
-            {
-                for (o, &x) in out.iter_mut().zip(qi) {
-                    *o = binom[i] * x;
-                }
+            let block = &mut scaled[(k - p) * q * d..(k - p + 1) * q * d];
+            span_bernstein(curve, k, block, &mut work);
+            for (row, &w) in block.chunks_exact_mut(d).zip(&weights) {
+                row.iter_mut().for_each(|x| *x *= w);
             }
         }
         let lookup = SpanLookup::new(&starts, &ends, t[p], t[n]);
-        Ok(SegmentForm {
+        SegmentForm {
             degree: p,
             dim: d,
             starts,
             inv_h,
             scaled,
             lookup,
-        })
+        }
     }
 
     /// Evaluates every `u` (already wrapped / checked) into `out` (`us.len() * dim`).
@@ -151,7 +151,7 @@ impl SegmentForm {
 }
 
 /// For local parameter `s` in `[0, 1]`: Horner's ratio (at most 1), the power that
-/// scales the sum, the first row and the step between rows (Schumaker & Volk, as in
+/// scales the sum (times `2^p`, undoing the rows' `2^-p`), the first row and the step between rows (Schumaker & Volk, as in
 /// `crate::bezier`): `s / (1 - s)` from row `p` down for `s <= 1/2`, `(1 - s) / s` from
 /// row 0 up above.
 #[inline(always)]
@@ -161,7 +161,7 @@ fn ratios(s: f64, p: usize) -> (f64, f64, usize, isize) {
     let upper = s > 0.5;
     let first = if upper { 0 } else { p };
     let step = if upper { 1 } else { -1 };
-    (num / den, ipow(den, p), first, step)
+    (num / den, ipow(2.0 * den, p), first, step)
 }
 
 #[cfg(test)]
@@ -192,11 +192,9 @@ mod tests {
                     .collect();
                 us.extend_from_slice(&c.knots().values()[p..=n]);
                 let mut fast = vec![0.0; us.len() * d];
-                SegmentForm::new(&c)
-                    .unwrap()
-                    .evaluate(&us, &mut fast, |x| x);
+                SegmentForm::new(&c).evaluate(&us, &mut fast, |x| x);
                 let mut slow = vec![0.0; us.len() * d];
-                c.evaluate_chunk(&us, &mut slow);
+                c.de_boor_chunk(&us, &mut slow);
                 // Both round to O(p) ulps of sum |N_i P_i| <= 2 (points in [-2, 2]).
                 let tol = 8.0 * (p as f64 + 1.0) * f64::EPSILON * 2.0;
                 for (x, y) in fast.iter().zip(&slow) {

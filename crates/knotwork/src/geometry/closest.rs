@@ -18,6 +18,7 @@
 //! `|u_{i+1} - u_i| |C'(u_i)| <= tol` (the book's (6.4) first criterion, on the step).
 //! A minimum at a piece end (`g` does not change sign there) is the end itself.
 
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
 use super::boxtree::BoxTree;
@@ -37,6 +38,7 @@ pub struct ClosestPoint {
 }
 
 /// Queries per parallel task.
+#[cfg(feature = "parallel")]
 const CHUNK: usize = 256;
 
 /// A piece and its samples `(u, point)`, `dim + 1` per sample.
@@ -97,7 +99,13 @@ pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
             dist[i] = di;
         }
     };
-    if n >= 4 * CHUNK {
+    // Without the `parallel` feature (no rayon) every query runs on this thread.
+    #[cfg(feature = "parallel")]
+    let parallel = n >= 4 * CHUNK;
+    #[cfg(not(feature = "parallel"))]
+    let parallel = false;
+    if parallel {
+        #[cfg(feature = "parallel")]
         points
             .par_chunks(CHUNK * d)
             .zip(out.u.par_chunks_mut(CHUNK))
