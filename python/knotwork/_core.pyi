@@ -26,8 +26,6 @@ __all__ = [
     "fit_tolerance",
     "get_num_threads",
     "set_num_threads",
-    "_force_kernel",
-    "_forced_kernel",
 ]
 
 _Floats = NDArray[np.float64]
