@@ -26,6 +26,8 @@ __all__ = [
     "fit_tolerance",
     "get_num_threads",
     "set_num_threads",
+    "_force_kernel",
+    "_forced_kernel",
 ]
 
 _Floats = NDArray[np.float64]
