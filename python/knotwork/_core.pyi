@@ -17,6 +17,8 @@ __all__ = [
     "KnotVectorCore",
     "NURBSCore",
     "__version__",
+    "_force_kernel",
+    "_forced_kernel",
     "convex_hull_2d",
     "fit_bezier",
     "fit_interpolate",
@@ -26,8 +28,6 @@ __all__ = [
     "fit_tolerance",
     "get_num_threads",
     "set_num_threads",
-    "_force_kernel",
-    "_forced_kernel",
 ]
 
 _Floats = NDArray[np.float64]
