@@ -76,17 +76,6 @@ def curves() -> list[tuple[str, list[float], np.ndarray, int]]:
     return out
 
 
-def parameters(t: list[float], p: int) -> np.ndarray:
-    n = len(t) - p - 1
-    a, b = t[p], t[n]
-    us: set[float] = set()
-    for x in t[p : n + 1]:
-        us |= {x, float(np.nextafter(x, -np.inf)), float(np.nextafter(x, np.inf))}
-    us |= {a + (b - a) * f for f in (0.1, 0.37, 0.5, 0.93)}
-    us |= {a - 0.3 * (b - a), b + 0.25 * (b - a), a - 2.0 * (b - a)}
-    return np.array(sorted(us))
-
-
 def bound(p: int, k: int, scale: float) -> float:
     """docs/accuracy.md: ``(4q + 4k + 8) u 3^q M``, ``q = p - k``."""
     q = max(p - k, 0)
@@ -104,7 +93,7 @@ def report() -> dict[str, Any]:
     # The references once per curve: exact values and the bound's scale per (u, order).
     refs = []
     for name, t, c, p in cases:
-        us = parameters(t, p)
+        us = np.array(naive.knot_parameters(t, p))
         orders = list(range(p + 2)) if p <= 5 else [0, 1, p, p + 1]
         table = {}
         for k in orders:

@@ -278,3 +278,17 @@ def exact_bound_scale(
     k = exact_span(t, q, x)
     local = abs((2 * x - t[k] - t[k + 1]) / (t[k + 1] - t[k]))
     return max(Fraction(1), local) ** q * max(max(row) for row in c[k - q : k + 1])
+
+
+def knot_parameters(knots: Sequence[float], p: int) -> list[float]:
+    """The parameters the kernels are judged at: each knot of the domain and the floats
+    one ulp either side (``math.nextafter``), a few points between, and a few outside
+    the domain (extrapolation)."""
+    n = len(knots) - p - 1
+    a, b = float(knots[p]), float(knots[n])
+    us: set[float] = set()
+    for t in knots[p : n + 1]:
+        us |= {float(t), math.nextafter(t, -math.inf), math.nextafter(t, math.inf)}
+    us |= {a + (b - a) * f for f in (0.1, 0.37, 0.5, 0.93)}
+    us |= {a - 0.3 * (b - a), b + 0.25 * (b - a), a - 2.0 * (b - a)}
+    return sorted(us)

@@ -114,19 +114,6 @@ def knot_vectors(p: int, rng: np.random.Generator) -> list[tuple[str, list[float
     return out
 
 
-def parameters(knots: list[float], p: int) -> list[float]:
-    """Each knot of the domain and one ulp either side, a few points between, and a
-    few outside the domain (extrapolation)."""
-    n = len(knots) - p - 1
-    a, b = knots[p], knots[n]
-    us: set[float] = set()
-    for t in knots[p : n + 1]:
-        us |= {t, float(np.nextafter(t, -np.inf)), float(np.nextafter(t, np.inf))}
-    us |= {a + (b - a) * f for f in (0.1, 0.37, 0.5, 0.93)}
-    us |= {a - 0.3 * (b - a), b + 0.25 * (b - a), a - 2.0 * (b - a)}
-    return sorted(us)
-
-
 DEGREES = [*range(11), 15, 24, 25]
 
 
@@ -188,7 +175,7 @@ def test_every_kernel_within_its_bound_of_the_exact_value(
     """Values and derivatives of every order at each knot, one ulp either side, between
     and outside the domain, against exact rational arithmetic."""
     c = kw.BSpline(knots, control, p)
-    us = np.array(parameters(knots, p))
+    us = np.array(naive.knot_parameters(knots, p))
     exact = EXACT[name]
     for order in orders(p):
         got = c(us, order, extrapolate=True)

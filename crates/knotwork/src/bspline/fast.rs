@@ -104,6 +104,20 @@ pub(crate) fn span_bernstein(curve: &BSpline, k: usize, out: &mut [f64], work: &
     }
 }
 
+/// The candidate spans `k = p .. n - 1` of knots `t`: their starts, ends and inverse
+/// widths (0 for an empty span, which is never evaluated).
+#[allow(clippy::type_complexity)]
+pub(crate) fn span_table(t: &[f64], p: usize, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let starts: Vec<f64> = (p..n).map(|k| t[k]).collect();
+    let ends: Vec<f64> = (p..n).map(|k| t[k + 1]).collect();
+    let inv_h = starts
+        .iter()
+        .zip(&ends)
+        .map(|(&a, &b)| if b > a { 1.0 / (b - a) } else { 0.0 })
+        .collect();
+    (starts, ends, inv_h)
+}
+
 /// The weights `w_{ij}` (row `i`, column `j`) with `sum_i B_{p,i}((1 + x) / 2) Q_i =
 /// sum_j (sum_i w_{ij} Q_i) x^j`: `w_{ij} = 2^-p C(p,i) [x^j] (1 + x)^i (1 - x)^(p-i)`,
 /// integers times a power of two, exact for the degrees used.
@@ -135,17 +149,7 @@ impl PolyForm {
         let t = curve.knots.values();
         let n = curve.n_control();
         let q = p + 1;
-        let starts: Vec<f64> = (p..n).map(|k| t[k]).collect();
-        let ends: Vec<f64> = (p..n).map(|k| t[k + 1]).collect();
-        let inv_h: Vec<f64> = (p..n)
-            .map(|k| {
-                if t[k + 1] > t[k] {
-                    1.0 / (t[k + 1] - t[k])
-                } else {
-                    0.0
-                }
-            })
-            .collect();
+        let (starts, ends, inv_h) = span_table(t, p, n);
         let w = power_weights(p);
         let mut coeffs = vec![0.0; (n - p) * q * d];
         let mut q0 = vec![0.0; (n - p) * d];

@@ -12,7 +12,7 @@
 //! powers of two change no rounding, and `2^-p C(p, i) <= 1` keeps every partial sum
 //! within `max |Q_i|`, so coordinates near the largest floats do not overflow.
 
-use super::fast::span_bernstein;
+use super::fast::{span_bernstein, span_table};
 use super::BSpline;
 use crate::bezier::ipow;
 use crate::span_lookup::SpanLookup;
@@ -40,17 +40,7 @@ impl SegmentForm {
         let t = curve.knots.values();
         let n = curve.n_control();
         let q = p + 1;
-        let starts: Vec<f64> = (p..n).map(|k| t[k]).collect();
-        let ends: Vec<f64> = (p..n).map(|k| t[k + 1]).collect();
-        let inv_h: Vec<f64> = (p..n)
-            .map(|k| {
-                if t[k + 1] > t[k] {
-                    1.0 / (t[k + 1] - t[k])
-                } else {
-                    0.0
-                }
-            })
-            .collect();
+        let (starts, ends, inv_h) = span_table(t, p, n);
         // 2^-p C(p, i): an integer below 2^53 times a power of two, exact.
         let half_p = 0.5f64.powi(p as i32);
         let weights: Vec<f64> = (0..=p)
