@@ -404,8 +404,11 @@ TABLE: list[Row] = [
     Row("studio('/api/curve', spec(weights=[1, 1, -1, 1, 1]))", "WeightError", "weights", "-1"),
     Row("studio('/api/curve', spec(weights=[1, 1]))", "WeightError", "weights", "got 2"),
     Row("studio('/api/curve', {'kind': 'bezier', 'control_points': [[0, 0]] * 70})", "DegreeError", "degree", "70"),
-    Row("studio('/api/curve', spec(control_points=[[0, 0], [1.7e308, 1.7e308], [-1.7e308, 1], [1, 1]]))", "ControlPointError", "control_points", "1.7e+308", kind=UNTYPED),
-    Row("studio('/api/curve', spec(knot_type='custom', knots=[0, 0, 0, 0, 1e-200, 2e-200, 2e-200, 2e-200, 2e-200]))", "KnotError", "knots", "1e-200", kind=UNTYPED),
+    # Coordinates near 1.7e308 (a 500 in the issue) now evaluate, finitely and exactly to
+    # the kernels' bound (tests/test_kernels.py::test_coordinates_near_the_largest_floats),
+    # so the studio answers 200 with the curve: no row here.
+    # Knots 1e-200 apart (a 500 in the issue) now evaluate too (test_kernels.py::
+    # test_knots_1e200_apart): the studio answers 200 with the curve.
     Row("studio('/api/symbolic', spec(control_points=[[i, i % 2] for i in range(14)], degree=12, knot_type='custom', knots=[0] * 13 + [1e-300] + [1e300] * 13))", "KnotError", "knots", "1e-300", kind=UNTYPED),
     Row("studio('/api/load', {'text': GOOD + ', \"name\": ' + '[' * 5000 + ']' * 5000 + '}'})", "FormatError", "text", None, kind=UNTYPED),
     Row("studio('/api/load', {'text': GOOD + ', \"degree\": 3}'})", "FormatError", "text", "degree"),

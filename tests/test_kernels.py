@@ -408,3 +408,20 @@ def test_knots_1e200_apart() -> None:
             want = float(naive.exact_bspline(t, pts.tolist(), p, float(x))[0])
             assert abs(g[0] - want) <= 64 * EPS * n * n, (p, x)
         assert np.all(np.isfinite(c(u, 1)))  # first derivatives near 1e200, finite
+
+
+def test_coordinates_near_the_largest_floats() -> None:
+    """Control points near 1.7e308 (the studio answered 500: the per-span forms
+    overflowed) evaluate finitely, within the bound of the exact value, on every path."""
+    pts = [[0.0, 0.0], [1.7e308, 1.7e308], [-1.7e308, 1.0], [1.0, 1.0]]
+    c = kw.BSpline.clamped(pts, 3)
+    u = np.linspace(0, 1, 201)
+    for kernel in ("auto", "power", "bernstein", "deboor"):
+        _core._force_kernel(kernel, False)
+        got = c(u)
+        _core._force_kernel("auto", False)
+        assert np.all(np.isfinite(got)), kernel
+        for x, g in zip(u[::20], got[::20]):
+            want = [float(v) for v in naive.exact_bspline(list(c.knots), pts, 3, float(x))]
+            scale = float(naive.exact_bound_scale(list(c.knots), pts, 3, float(x), 0))
+            assert np.max(np.abs(g - want)) <= bound(3, 0, scale), (kernel, x)
