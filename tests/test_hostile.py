@@ -297,7 +297,7 @@ TABLE: list[Row] = [
     Row("c.intersect(kw.Bezier([[0, 0, 0], [1, 1, 1]]))", "ShapeError", "other", None),
     Row("kw.BSpline.clamped([[1e300 * (-1) ** i, 1e300] for i in range(8)], 3).length()", "ControlPointError", "control_points", None, owner="algorithms", kind=HANG),
     # ---------------------------------------------------------------- fuzz findings (tests/test_fuzz_api.py): an answer without NaN, or a CurveError
-    Row("kw.BSpline.clamped([[0, 0], [1, 1]], 1)(1e300, extrapolate=True)", "answer", None, None, owner="kernels", kind=WRONG),
+    Row("kw.BSpline.clamped([[0, 0], [1, 1]], 1)(1e300, extrapolate=True)", "answer", None, None, kind=WRONG),
     Row("kw.basis_derivatives([0, 0, 0, 0, 1e-200, 1e-200, 1e-200, 1e-200], 3, 0.0, 2)", "answer", None, None, owner="kernels", kind=WRONG),
     Row("kw.Bezier([[0.0, 0.0]]).closest_point([[0.0, 1e300]], tol=1.0)", "answer", None, None, kind=WRONG),
     Row("kw.BSpline([0.0, 1.0], [[0.0, 0.0, 0.0]], 0, periodic=True).simplify(1.0)", "answer", None, None, kind=HANG),
