@@ -43,8 +43,13 @@ from .notes.check import check
 __version__: str = _core.__version__
 
 
+#: The most threads :func:`set_num_threads` accepts (more than any machine's cores).
+MAX_THREADS = 4096
+
+
 def set_num_threads(n: int) -> None:
-    """Limits knotwork's parallel kernels to ``n`` threads (``0``: one per core).
+    """Limits knotwork's parallel kernels to ``n`` threads (``0``: one per core), at most
+    :data:`MAX_THREADS`.
 
     The environment variable ``KNOTWORK_NUM_THREADS``, read at the first parallel call,
     does the same. Large evaluations (from ``knotwork._core.PARALLEL_MIN`` points) run
@@ -59,7 +64,8 @@ def set_num_threads(n: int) -> None:
     """
     from ._arrays import as_count
 
-    _core.set_num_threads(as_count(n, "n"))
+    # A stated limit: rayon would try to start every thread asked for (10**12 hung).
+    _core.set_num_threads(as_count(n, "n", limit=MAX_THREADS))
 
 
 def get_num_threads() -> int:
@@ -87,6 +93,7 @@ def __getattr__(name: str) -> object:
 
 
 __all__ = [
+    "MAX_THREADS",
     "NURBS",
     "BSpline",
     "Bezier",
