@@ -53,6 +53,9 @@ class Row:
     shown: str | None = None  # how the message shows the offending value
     owner: str | None = None  # whose fix it waits for (xfail until then)
     kind: str = "wrong input"  # the issue's list: panic, crash, hang, ...
+    # An "answer" row's value: a condition on ``result`` that holds where the answer is
+    # right, judged by an independent source (the references below, closed forms).
+    expect: str | None = None
 
     @property
     def id(self) -> str:
@@ -269,11 +272,13 @@ TABLE: list[Row] = [
     Row("c.join(c.transform(np.eye(2), offset=[9, 9]))", "ControlPointError", "other", "9.43"),
     Row("kw.BSpline.from_beziers([b, b], tol=nan)", "ParameterError", "tol", "nan", kind=WRONG),
     Row("kw.BSpline.from_beziers([])", "ControlPointError", "curves", None),
-    Row("kw.NURBS([-1, 0, 1e-300, 2e-300, 1, 2], np.zeros((4, 2)), 1, weights=np.ones(4)).reversed()", "KnotError", "knots", None, owner="algorithms", kind=PANIC),
+    # Reversed on its domain [0, 1], the knots 1e-300 and 2e-300 both round to 1: refused (the curve is the argument).
+    Row("kw.NURBS([-1, 0, 1e-300, 2e-300, 1, 2], np.zeros((4, 2)), 1, weights=np.ones(4)).reversed()", "KnotError", "curve", "1e-300 and 2e-300", kind=PANIC),
     # ---------------------------------------------------------------- geometry
     Row("c.length(tol=nan)", "ParameterError", "tol", "nan"),
     Row("c.length(tol=-1)", "ParameterError", "tol", "-1"),
-    Row("c.length(tol=1e-300)", "ParameterError", "tol", "1e-300", owner="algorithms", kind=WRONG),
+    # Below rounding, length reports the accuracy it reached (its docstring): an error estimate of at least an ulp of the length that covers the true error.
+    Row("c.length(tol=1e-300, full_output=True)", "answer", None, None, kind=WRONG, expect="abs(result[0] - arc_length(c)) <= result[1] and result[1] >= 2**-53 * result[0]"),
     Row("c.length(0.0, nan)", "ParameterError", "u1", "nan"),
     Row("c.length(0.0, 9.0)", "DomainError", "u1", "9"),
     Row("c.flatten(nan)", "ParameterError", "tol", "nan"),
@@ -295,10 +300,12 @@ TABLE: list[Row] = [
     Row("c.intersect_plane([0, 0], [0, 0])", "ShapeError", "point", "(2,)"),
     Row("c.intersect(b, tol=nan)", "ParameterError", "tol", "nan"),
     Row("c.intersect(kw.Bezier([[0, 0, 0], [1, 1, 1]]))", "ShapeError", "other", None),
-    Row("kw.BSpline.clamped([[1e300 * (-1) ** i, 1e300] for i in range(8)], 3).length()", "ControlPointError", "control_points", None, owner="algorithms", kind=HANG),
+    # A curve on the line y = 1e300: its length is the total variation of x(u) (scipy's roots of x'), 1e300 times that of the unit curve.
+    Row("kw.BSpline.clamped([[1e300 * (-1) ** i, 1e300] for i in range(8)], 3).length()", "answer", None, None, kind=HANG, expect="abs(result / (1e300 * total_variation([0] * 4 + [1, 2, 3, 4] + [5] * 4, [(-1) ** i for i in range(8)])) - 1) < 1e-12"),
     # ---------------------------------------------------------------- fuzz findings (tests/test_fuzz_api.py): an answer without NaN, or a CurveError
     Row("kw.BSpline.clamped([[0, 0], [1, 1]], 1)(1e300, extrapolate=True)", "answer", None, None, kind=WRONG),
-    Row("kw.basis_derivatives([0, 0, 0, 0, 1e-200, 1e-200, 1e-200, 1e-200], 3, 0.0, 2)", "answer", None, None, owner="kernels", kind=WRONG),
+    # Bernstein on [0, h], h = 1e-200: N^(k)(0) = k! C(3, k) / h^k (-1)^(k-j) C(k, j); the second derivatives 6 / h^2 overflow to inf with their signs.
+    Row("kw.basis_derivatives([0, 0, 0, 0, 1e-200, 1e-200, 1e-200, 1e-200], 3, 0.0, 2)", "answer", None, None, owner="trust", kind=WRONG, expect="np.array_equal(result, [[1, 0, 0, 0], [-3 / 1e-200, 3 / 1e-200, 0, 0], [inf, -inf, inf, 0]])"),
     Row("kw.Bezier([[0.0, 0.0]]).closest_point([[0.0, 1e300]], tol=1.0)", "answer", None, None, kind=WRONG),
     Row("kw.BSpline([0.0, 1.0], [[0.0, 0.0, 0.0]], 0, periodic=True).simplify(1.0)", "answer", None, None, kind=HANG),
     Row("kw.BSpline(list(range(13)), [[0.5, -5e-324], [-3.15, 7.5e-119], [5e-324, 0.5], [4.96, -9.24], [-3.28, 2.31], [0.447, -1e300], [1.13, 6.9e-306], [1.1e-90, 6.71]], 4).sample_equal_length(10)", "answer", None, None, kind=HANG),
@@ -315,7 +322,8 @@ TABLE: list[Row] = [
     Row("kw.BSpline.smooth(Y, 6, lam=-1)", "ParameterError", "lam", "-1"),
     Row("kw.BSpline.smooth(Y, 6, lam=nan)", "ParameterError", "lam", "nan"),
     Row("kw.BSpline.smooth(Y, n_control=10**9)", "ParameterError", "n_control", "1000000000", kind=CRASH),
-    Row("kw.BSpline.smooth(np.column_stack([[1e299] + [0.0] * 10, np.arange(11.0)]), 5)", "ParameterError", "points", None, owner="boundary", kind=PANIC),
+    # Chord parameters 0 and ten times 1 (1e299 + k over 1e299 + 10 rounds to 1): the least squares ends are (1e299, 0) and the mean (0, 5.5), and the penalty's minimiser between them the line, its control points at the Greville abscissae 0, 1/6, 1/2, 5/6, 1.
+    Row("kw.BSpline.smooth(np.column_stack([[1e299] + [0.0] * 10, np.arange(11.0)]), 5)", "answer", None, None, kind=PANIC, expect="np.allclose(result.control_points / [1e299, 1], [[1 - g, 5.5 * g] for g in (0, 1 / 6, 1 / 2, 5 / 6, 1)], rtol=0, atol=1e-12)"),
     Row("kw.BSpline.fit_tolerance(Y, nan)", "ParameterError", "tol", "nan"),
     Row("kw.BSpline.fit_tolerance(Y, -1.0)", "ParameterError", "tol", "-1"),
     Row("kw.Bezier.fit(Y, 40)", "DegreeError", "points", "40"),
@@ -419,15 +427,18 @@ TABLE: list[Row] = [
 ]
 # fmt: on
 
-# ``knotwork`` on the command line: (arguments, the text the error must show, owner, kind).
+# ``knotwork`` on the command line: (arguments, the text the error must show, owner, kind);
+# a row whose text starts with CLI_ANSWER must succeed and print the rest.
+CLI_ANSWER = "answer: "
 CLI_TABLE: list[tuple[tuple[str, ...], str, str | None, str]] = [
     (("eval", "{good}", "--u", "nan"), "nan", None, "wrong input"),
     (("eval", "{good}", "--u", "5"), "5", None, "wrong input"),
     (("eval", "{good}", "--u", "0.5", "--derivative", "-1"), "-1", None, "wrong input"),
+    # Past the degree every derivative is zero: the answer, printed (see CLI_ANSWER).
     (
         ("eval", "{good}", "--u", "0.5", "--derivative", "1000000000000"),
-        "1000000000000",
-        "boundary",
+        CLI_ANSWER + "0.0 0.0",
+        None,
         HANG,
     ),
     (("eval", "{missing}", "--u", "0.5"), "missing.json", None, "wrong input"),
@@ -482,7 +493,36 @@ def _snapshot(names: dict[str, Any]) -> dict[str, bytes]:
     return out
 
 
-def _run_one(code: str, tmp: str) -> dict[str, Any]:
+def arc_length(curve: Any) -> float:
+    """The arc length by scipy's adaptive quadrature of ``|C'|`` on each knot span."""
+    import numpy as np
+    from scipy.integrate import quad
+    from scipy.interpolate import BSpline
+
+    knots = np.asarray(curve.knots, dtype=float)
+    speed = BSpline(knots, np.asarray(curve.control_points), curve.degree).derivative()
+    ends = np.unique(knots[curve.degree : len(knots) - curve.degree])
+    pieces = [
+        quad(lambda u: float(np.linalg.norm(speed(u))), a, b, epsabs=1e-16, epsrel=1e-16)[0]
+        for a, b in zip(ends[:-1], ends[1:])
+    ]
+    return float(sum(pieces))
+
+
+def total_variation(knots: list[float], values: list[float], degree: int = 3) -> float:
+    """``integral |x'(u)| du`` of a scalar spline: the sum of ``|x|``'s changes between the
+    roots of ``x'`` (scipy's ``PPoly.roots``)."""
+    import numpy as np
+    from scipy.interpolate import BSpline, PPoly
+
+    x = BSpline(np.asarray(knots, dtype=float), np.asarray(values, dtype=float), degree)
+    a, b = knots[degree], knots[len(knots) - degree - 1]
+    roots = PPoly.from_spline(x.derivative()).roots(extrapolate=False)
+    stops = np.unique(np.concatenate([[a, b], roots[(roots > a) & (roots < b)]]))
+    return float(np.abs(np.diff(x(stops))).sum())
+
+
+def _run_one(code: str, tmp: str, expect: str | None = None) -> dict[str, Any]:
     names: dict[str, Any] = {"tmp": tmp}
     exec(PRELUDE, names)
     before = _snapshot(names)
@@ -502,7 +542,22 @@ def _run_one(code: str, tmp: str) -> dict[str, Any]:
             "message": str(exc)[:2000],
             "unchanged": before == after,
         }
-    return {"outcome": "returned", "nan": _has_nan(result), "unchanged": before == _snapshot(names)}
+    unchanged = before == _snapshot(names)
+    expected: bool | str = True
+    if expect is not None:
+        refs = {"arc_length": arc_length, "total_variation": total_variation}
+        try:
+            expected = bool(eval(expect, {**names, **refs, "result": result}))
+        except Exception as exc:  # an answer of the wrong shape: reported, as False
+            expected = False
+            code = f"{code} -> {exc!r}"
+    return {
+        "outcome": "returned",
+        "nan": _has_nan(result),
+        "unchanged": unchanged,
+        "expected": expected,
+        "code": code,
+    }
 
 
 def _has_nan(value: Any) -> bool:
@@ -527,7 +582,8 @@ def _worker() -> None:
     sys.stdout.write("ready\n")
     sys.stdout.flush()
     for line in sys.stdin:
-        result = _run_one(json.loads(line), folder.name)
+        code, expect = json.loads(line)
+        result = _run_one(code, folder.name, expect)
         sys.stdout.write(json.dumps(result) + "\n")
         sys.stdout.flush()
 
@@ -552,12 +608,12 @@ class _Worker:
         assert proc.stdout.readline() == "ready\n", proc.communicate()[1][-2000:]
         return proc
 
-    def run(self, code: str, limit: float = LIMIT) -> dict[str, Any]:
+    def run(self, code: str, limit: float = LIMIT, expect: str | None = None) -> dict[str, Any]:
         if self.proc is None or self.proc.poll() is not None:
             self.proc = self._start()
         proc = self.proc
         assert proc.stdin is not None and proc.stdout is not None
-        proc.stdin.write(json.dumps(code) + "\n")
+        proc.stdin.write(json.dumps([code, expect]) + "\n")
         proc.stdin.flush()
         ready, _, _ = select.select([proc.stdout], [], [], limit)
         if not ready:
@@ -605,10 +661,13 @@ def test_the_table_is_large_and_distinct() -> None:
 
 @pytest.mark.parametrize("row", [pytest.param(r, id=r.id, marks=_marks(r.owner)) for r in TABLE])
 def test_hostile_call(worker: _Worker, row: Row) -> None:
-    result = worker.run(row.code, LIMIT_OWNED if row.owner else LIMIT)
+    result = worker.run(row.code, LIMIT_OWNED if row.owner else LIMIT, row.expect)
     if row.error == "answer":  # a fuzz finding: a NaN-free answer, or a CurveError
+        if row.expect is not None:
+            assert result["outcome"] == "returned", result
         if result["outcome"] == "returned":
             assert not result["nan"], result
+            assert result["expected"], (row.expect, result)
             return
     assert result["outcome"] == "raised", result
     assert result["type"] == row.error, result
@@ -667,6 +726,7 @@ def test_hostile_command_line(
     files: dict[str, str], args: tuple[str, ...], shown: str, owner: str | None
 ) -> None:
     argv = [a.format(**files) for a in args]
+    answer = shown.removeprefix(CLI_ANSWER) if shown.startswith(CLI_ANSWER) else None
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}
     try:
         proc = subprocess.run(
@@ -678,6 +738,9 @@ def test_hostile_command_line(
         )
     except subprocess.TimeoutExpired:
         pytest.fail("no answer in time")
+    if answer is not None:
+        assert (proc.returncode, proc.stdout.strip()) == (0, answer), proc.stderr[-2000:]
+        return
     assert proc.returncode == 2, (proc.returncode, proc.stderr[-2000:])
     assert proc.stderr.startswith("knotwork: error: ") or "error:" in proc.stderr, proc.stderr
     assert "Traceback" not in proc.stderr, proc.stderr[-2000:]

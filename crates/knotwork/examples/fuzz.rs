@@ -109,6 +109,13 @@ const HOSTILE_SIZES: [usize; 8] = [
     usize::MAX,
 ];
 
+/// Prints a generated input when `FUZZ_SHOW` is set (for `--replay`).
+fn show(x: &dyn std::fmt::Debug) {
+    if std::env::var_os("FUZZ_SHOW").is_some() {
+        eprintln!("{x:?}");
+    }
+}
+
 /// The generators of the module docs.
 struct Gen(Rng);
 
@@ -183,13 +190,13 @@ impl Gen {
     fn bezier(&mut self) -> Option<Bezier> {
         let dim = self.0.pick(&[1, 2, 2, 2, 3]);
         let n = 1 + self.0.below(9);
-        Bezier::new(self.floats(n * dim), dim).ok()
+        let c = Bezier::new(self.floats(n * dim), dim).ok();
+        show(&c);
+        c
     }
     fn bspline(&mut self) -> Option<BSpline> {
         let c = self.bspline_raw();
-        if std::env::var_os("FUZZ_SHOW").is_some() {
-            eprintln!("{c:?}");
-        }
+        show(&c);
         c
     }
     fn bspline_raw(&mut self) -> Option<BSpline> {
@@ -283,6 +290,7 @@ fn entries() -> Vec<(&'static str, Entry)> {
             let us = g.params((0.0, 1.0));
             let mut out = vec![0.0; us.len() * b.dim()];
             let ex = g.0.chance(0.3);
+            show(&(&us, ex));
             ok(b.evaluate_into(&us, &mut out, ex), |_| out)
         }),
         ("nurbs_eval", |g| {
@@ -299,6 +307,7 @@ fn entries() -> Vec<(&'static str, Entry)> {
             let (a, b) = (kv.values()[0], kv.values()[kv.len() - 1]);
             let us = g.params((a, b));
             let order = g.size().min(1 << 20);
+            show(&(&kv, p, &us, order));
             let mut out = vec![0.0; (order.min(8) + 1) * us.len() * n];
             ok(
                 knotwork::basis::dense_derivatives_into(&kv, p, &us, order.min(8), &mut out),
