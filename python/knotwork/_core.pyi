@@ -142,6 +142,9 @@ class BSplineCore:
     def intersect_plane(
         self, point: _Floats, normal: _Floats, tol: float
     ) -> tuple[_Floats, _Floats]: ...
+    # analysis (crates/knotwork-python/src/analysis.rs)
+    def antiderivative(self, order: int) -> BSplineCore: ...
+    def integral(self, a: float, b: float, extrapolate: str) -> _Floats: ...
 
 @final
 class BezierCore:

@@ -8,6 +8,7 @@
 //! Each capability adds its methods in a module of its own (`#[pymethods]` blocks are
 //! merged by pyo3's `multiple-pymethods`).
 
+mod analysis;
 mod buffers;
 mod convert;
 mod fit;

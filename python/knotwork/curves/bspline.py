@@ -25,6 +25,7 @@ from .._arrays import (
 from .._core import BSplineCore as _BSplineCore
 from ..knots import KnotsLike, KnotVector
 from . import fitting
+from ._analysis import SplineAnalysis
 from ._toolbox import SplineToolbox
 from .bezier import Bezier
 
@@ -43,7 +44,7 @@ class DeBoorNet(NamedTuple):
     levels: list[Floats]
 
 
-class BSpline(SplineToolbox):
+class BSpline(SplineToolbox, SplineAnalysis):
     """A B-spline curve ``P(u) = sum_i N_{i,p}(u) p_i``.
 
     Parameters

@@ -741,6 +741,27 @@ class Polynomial(_Renderable):
             cs = [j * c for j, c in enumerate(cs)][1:]
         return Polynomial(tuple(cs))
 
+    def antiderivative(self) -> Polynomial:
+        """The antiderivative that vanishes at ``u = 0``: ``c0 u + c1 u^2 / 2 + ...``.
+
+        Examples
+        --------
+        >>> print(Polynomial((1, -2, 1)).antiderivative())   # int (1 - u)^2
+        1/3 (u^3 - 3u^2 + 3u)
+        """
+        return Polynomial((0, *(c / (j + 1) for j, c in enumerate(self.coefficients))))
+
+    def integral(self, a: ExactLike, b: ExactLike) -> Fraction:
+        """``int_a^b`` of the polynomial, exactly.
+
+        Examples
+        --------
+        >>> Polynomial((0, 2, 2)).integral(0, 1)   # int_0^1 2u + 2u^2
+        Fraction(5, 3)
+        """
+        f = self.antiderivative()
+        return f(as_exact(b, "b")) - f(as_exact(a, "a"))
+
     def shifted(self, a: ExactLike) -> Polynomial:
         """The polynomial ``t -> self(t + a)`` (a change of parameter ``u = t + a``).
 
@@ -1006,6 +1027,19 @@ class BasisFunction(_Renderable):
                 return piece(x)
         return Fraction(0)
 
+    def integral(self) -> Fraction:
+        """``int N_{i,p}``: the exact integrals of the pieces, summed.
+
+        It equals ``(u_{i+p+1} - u_i) / (p + 1)`` (de Boor, *A Practical Guide to
+        Splines*, ch. X), the weight of ``c_i`` in the antiderivative of a spline.
+
+        Examples
+        --------
+        >>> [f.integral() for f in basis_pieces([0, 0, 1, 2, 3, 3], 1)]
+        [Fraction(1, 2), Fraction(1, 1), Fraction(1, 1), Fraction(1, 2)]
+        """
+        return sum((pc.polynomial.integral(*pc.interval) for pc in self.pieces), start=Fraction(0))
+
     def _render(self, r: Renderer, notation: Notation) -> str:
         roots = sorted(set(self.knots))
         rows = [
@@ -1163,6 +1197,41 @@ class CurvePieces(_Renderable):
             if lo <= x < hi or (pc.closed and x == hi):
                 return tuple(w(x) for w in pc.weights)
         raise AssertionError("unreachable: the pieces cover the domain")
+
+    def integral(
+        self, a: ExactLike | None = None, b: ExactLike | None = None
+    ) -> tuple[Fraction, ...]:
+        """The exact ``int_a^b`` of each control point's weight, so ``int P = sum w_i p_i``.
+
+        ``a`` and ``b`` default to the ends of the domain and must lie in it; ``a > b``
+        gives the negatives. The integral of an exact piece is exact.
+
+        Examples
+        --------
+        >>> curve_pieces([0, 0, 0, 1, 1, 1], 2).integral()      # the quadratic Bezier
+        (Fraction(1, 3), Fraction(1, 3), Fraction(1, 3))
+        >>> curve_pieces([0, 0, 1, 2, 3, 3], 1).integral("1/2", 2)
+        (Fraction(1, 8), Fraction(7, 8), Fraction(1, 2), Fraction(0, 1))
+        """
+        lo, hi = self.domain
+        x = lo if a is None else as_exact(a, "a")
+        y = hi if b is None else as_exact(b, "b")
+        for name, v in (("a", x), ("b", y)):
+            if not lo <= v <= hi:
+                raise DomainError(
+                    f"{name} must lie in the domain [{_plain(lo)}, {_plain(hi)}], got {_plain(v)}",
+                    argument=name,
+                    rule="in_domain",
+                    value=_approx(v),
+                )
+        sign, x, y = (1, x, y) if x <= y else (-1, y, x)
+        total = [Fraction(0)] * self.n_control
+        for pc in self.pieces:
+            s, e = max(x, pc.interval[0]), min(y, pc.interval[1])
+            if s < e:
+                for i in pc.active:
+                    total[i] += pc.weights[i].integral(s, e)
+        return tuple(sign * w for w in total)
 
     def _render(self, r: Renderer, notation: Notation) -> str:
         n = self.n_control

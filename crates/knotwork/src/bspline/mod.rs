@@ -5,7 +5,8 @@
 //! - `insert`, `remove`: knot insertion, refinement and removal;
 //! - `decompose`: Bezier segments and back; `degree`: elevation and reduction;
 //! - `edit`: split, subcurve, join, reparametrisation, affine maps;
-//! - `periodic`: how closed curves take part in all of these.
+//! - `periodic`: how closed curves take part in all of these;
+//! - `integrate`: antiderivatives and definite integrals.
 
 mod decompose;
 mod degree;
@@ -14,6 +15,7 @@ mod edit;
 mod eval;
 mod fast;
 mod insert;
+mod integrate;
 mod periodic;
 mod remove;
 mod segments;
@@ -28,6 +30,7 @@ pub use decompose::BezierSegment;
 pub(crate) use edit::affine_points;
 pub(crate) use eval::for_chunks;
 pub use eval::{DeBoorNet, PARALLEL_MIN};
+pub use integrate::Extrapolate;
 pub use remove::Removal;
 
 /// A B-spline curve of degree `degree` in dimension `dim`: validated knots, control

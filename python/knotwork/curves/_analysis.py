@@ -1,0 +1,121 @@
+"""Analysis on splines: antiderivatives and definite integrals (:class:`SplineAnalysis`).
+
+The mathematics is in the Rust core (``crates/knotwork/src/bspline/integrate.rs``):
+the antiderivative by de Boor's knot-difference sum (*A Practical Guide to Splines*,
+ch. X), integrals as its differences, periodic ranges as whole periods plus the rest.
+Exact integrals of exact pieces are in :mod:`knotwork.notes.symbolic`.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Literal, TypeVar, Union
+
+import numpy as np
+
+from .._arrays import Floats, as_count, as_finite_scalar, frozen
+from ..errors import ParameterError
+
+__all__ = ["Extrapolation", "SplineAnalysis"]
+
+A = TypeVar("A", bound="SplineAnalysis")
+
+#: How an integral continues the curve outside its domain.
+Extrapolation = Union[bool, Literal["periodic"]]
+
+
+def _extrapolation(value: Any) -> str:
+    """``False`` / ``True`` / ``"periodic"`` as the core's ``"no"`` / ``"yes"`` / ``"periodic"``."""
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if value else "no"
+    if isinstance(value, str) and value == "periodic":
+        return "periodic"
+    raise ParameterError(
+        f"extrapolate must be False, True or 'periodic', got {value!r}",
+        argument="extrapolate",
+        rule="one_of",
+        value=value,
+    )
+
+
+class SplineAnalysis:
+    """Integrals of a B-spline; mixed into :class:`~knotwork.BSpline`."""
+
+    __slots__ = ()
+    _core: Any
+    _scalar: bool
+
+    if TYPE_CHECKING:  # provided by Curve
+
+        def _same(self: A, core: Any) -> A: ...
+
+    def antiderivative(self: A, order: int = 1) -> A:
+        """The ``order``-th antiderivative, a B-spline of degree ``degree + order``.
+
+        The knot-difference sum (de Boor, *A Practical Guide to Splines*, ch. X):
+        ``Q_0 = 0``, ``Q_{i+1} = Q_i + c_i (t_{i+p+1} - t_i) / (p + 1)`` on the knots
+        with one more copy of each end knot, the same curve as scipy's
+        ``BSpline.antiderivative``. It vanishes at the first knot and has the curve's
+        domain; the antiderivative of a closed curve is not closed.
+
+        Parameters
+        ----------
+        order : int, optional
+            How many times to integrate (``0``: the curve itself).
+
+        Returns
+        -------
+        BSpline
+
+        Examples
+        --------
+        >>> from knotwork import BSpline
+        >>> c = BSpline([0, 0, 1, 2, 3, 3], [1, 1, 1, 1], 1)   # the constant 1
+        >>> f = c.antiderivative()
+        >>> f.degree, f.control_points.tolist()
+        (2, [0.0, 0.5, 1.5, 2.5, 3.0])
+        >>> float(f(2.5))
+        2.5
+        """
+        return self._same(self._core.antiderivative(as_count(order, "order")))
+
+    def integrate(
+        self, a: float, b: float, *, extrapolate: Extrapolation = False
+    ) -> Floats | float:
+        """``int_a^b P(u) du``: one value per coordinate (a float for a scalar spline).
+
+        ``a > b`` gives ``-int_b^a``. The ends must lie in the domain unless
+        ``extrapolate`` says how to continue the curve outside it: ``True``, the end
+        spans' polynomials (as ``curve(u, extrapolate=True)``); ``"periodic"``, the
+        curve repeated with the period ``domain[1] - domain[0]`` (scipy's
+        ``extrapolate='periodic'``). A closed curve is periodic whatever
+        ``extrapolate`` says. (scipy clips the ends to the domain by default; knotwork
+        raises :class:`~knotwork.errors.DomainError` instead of changing the question.)
+
+        Parameters
+        ----------
+        a, b : float
+            The ends of the range.
+        extrapolate : bool or "periodic", optional
+
+        Returns
+        -------
+        ndarray of shape (dim,), read-only, or float
+
+        Examples
+        --------
+        >>> from knotwork import BSpline
+        >>> c = BSpline.clamped([0, 1, 4], 2)            # 2u + 2u^2 on [0, 1]
+        >>> round(c.integrate(0, 1), 15)                 # 1 + 2/3
+        1.666666666666667
+        >>> round(c.integrate(0, 2, extrapolate=True), 12)   # 4 + 16/3
+        9.333333333333
+        >>> wave = BSpline.closed([0, 1], 1)             # a triangle wave, period 2
+        >>> float(wave.integrate(-3, 7))                 # five periods of area 1
+        5.0
+        """
+        lo = as_finite_scalar(a, "a")
+        hi = as_finite_scalar(b, "b")
+        value = self._core.integral(lo, hi, _extrapolation(extrapolate))
+        if self._scalar:
+            return float(value[0])
+        return frozen(value)
