@@ -17,19 +17,16 @@ RandomSpline = Callable[[np.random.Generator, int, int], tuple[np.ndarray, np.nd
 
 
 def _multiplicities(rng: np.random.Generator, total: int, p: int) -> list[int]:
-    start = int(rng.integers(1, p + 2))
-    end = int(rng.integers(1, p + 2))
-    if rng.random() < 0.3:
-        start = end = p + 1
-    left = total - start - end
-    inner = []
-    repeat = rng.random()
-    while left > 0:
-        r = int(rng.integers(2, p + 2)) if p > 0 and rng.random() < repeat else 1
-        r = min(r, left)
-        inner.append(r)
-        left -= r
-    return [start, *inner, end]
+    """Knot multiplicities summing to ``total``: the ends 1..p+1 (both p+1, clamped,
+    three times in ten), inside simple or repeated up to p+1 at a random rate."""
+    ends = [p + 1, p + 1] if rng.random() < 0.3 else list(rng.integers(1, p + 2, size=2))
+    rate = rng.random()
+    inner: list[int] = []
+    while sum(inner) < total - sum(ends):
+        repeat = p > 0 and rng.random() < rate
+        inner.append(int(rng.integers(2, p + 2)) if repeat else 1)
+    inner[-1:] = [inner[-1] - (sum(inner) - (total - sum(ends)))] if inner else []
+    return [int(ends[0]), *[r for r in inner if r > 0], int(ends[1])]
 
 
 def random_spline(rng: np.random.Generator, p: int, dim: int) -> tuple[np.ndarray, np.ndarray]:
