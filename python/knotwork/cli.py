@@ -1,7 +1,10 @@
 """The ``knotwork`` command.
 
-``knotwork eval FILE.json --u 0 0.5 1`` prints one point per line;
-``knotwork info FILE.json`` describes a saved curve;
+``knotwork eval FILE --u 0 0.5 1`` prints one point per line;
+``knotwork info FILE`` describes the curves of a file;
+``knotwork convert IN OUT [--tol T]`` converts between file formats (by extension:
+.json, .dxf, .svg; see :mod:`knotwork.io`), ``--tol`` allowing an approximation where
+the target cannot hold a curve exactly;
 ``knotwork tour [--out DIR]`` writes the lecture notes, made executable, as one
 self-contained HTML page (``./knotwork-tour/index.html`` by default);
 ``knotwork explain basis|knots|de-casteljau ...`` prints a derivation step by step::
@@ -27,7 +30,7 @@ import numpy as np
 
 from . import __version__
 from .errors import CurveError
-from .io import load
+from .io import SkippedContentWarning, load, load_all, save
 
 if TYPE_CHECKING:
     from .notes.symbolic import Kind
@@ -55,12 +58,40 @@ def _eval(args: argparse.Namespace) -> int:
 
 
 def _info(args: argparse.Namespace) -> int:
-    curve = load(args.file)
-    print(repr(curve))
-    print("control_points:", np.asarray(curve.control_points).tolist())
-    knots = getattr(curve, "knots", None)
-    if knots is not None:
-        print("knots:", knots.tolist())
+    curves = _load_all(args.file)
+    for i, curve in enumerate(curves):
+        if len(curves) > 1:
+            print(f"# curve {i}")
+        print(repr(curve))
+        print("control_points:", np.asarray(curve.control_points).tolist())
+        knots = getattr(curve, "knots", None)
+        if knots is not None:
+            print("knots:", knots.tolist())
+        weights = getattr(curve, "weights", None)
+        if weights is not None:
+            print("weights:", weights.tolist())
+    return 0
+
+
+def _load_all(path: str) -> list[Any]:
+    """The file's curves, content it skipped reported on stderr as a warning."""
+    import warnings
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SkippedContentWarning)
+        curves = load_all(path)
+    for w in caught:
+        print(f"knotwork: warning: {w.message}", file=sys.stderr)
+    return curves
+
+
+def _convert(args: argparse.Namespace) -> int:
+    curves = _load_all(args.input)
+    if not curves:
+        raise _InputError(f"{args.input}: no curves to convert")
+    bound = save(curves, args.output, tol=args.tol)
+    note = "exactly" if bound == 0 else f"within {bound:.3g}"
+    print(f"{args.output}: {len(curves)} curve(s) written {note}")
     return 0
 
 
@@ -246,15 +277,34 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
 
     ev = sub.add_parser("eval", help="evaluate a saved curve at parameters u")
-    ev.add_argument("file", help="a curve in the knotwork JSON format")
+    ev.add_argument("file", help="a file of one curve (.json, .dxf, .svg...)")
     ev.add_argument("--u", type=float, nargs="+", required=True, help="parameters")
     ev.add_argument("--derivative", type=int, default=0, metavar="K", help="K-th derivative")
     ev.add_argument("--extrapolate", action="store_true", help="allow u outside the domain")
     ev.set_defaults(run=_eval)
 
-    info = sub.add_parser("info", help="describe a saved curve")
-    info.add_argument("file")
+    info = sub.add_parser("info", help="describe the curves of a file (any format)")
+    info.add_argument("file", help="a .json, .dxf or .svg file")
     info.set_defaults(run=_info)
+
+    conv = sub.add_parser(
+        "convert",
+        help="convert curves between file formats",
+        description="Read every curve of IN and write them to OUT, each format chosen by "
+        "its extension (.json holds one curve; .dxf and .svg many). Prints the error "
+        "bound when OUT cannot hold a curve exactly and --tol allowed an approximation.",
+    )
+    conv.add_argument("input", metavar="IN")
+    conv.add_argument("output", metavar="OUT")
+    conv.add_argument(
+        "--tol",
+        type=float,
+        default=None,
+        metavar="T",
+        help="approximate within T where OUT cannot hold a curve exactly (SVG: NURBS, "
+        "degree > 3); without it such a curve is an error",
+    )
+    conv.set_defaults(run=_convert)
 
     tour = sub.add_parser(
         "tour",
@@ -288,7 +338,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 0
-    except (CurveError, OSError, _InputError) as exc:
+    except (CurveError, OSError, _InputError, ImportError) as exc:
         print(f"knotwork: error: {exc}", file=sys.stderr)
         return 2
     return status

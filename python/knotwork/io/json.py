@@ -20,8 +20,8 @@ import os
 from importlib import resources
 from typing import Any, Union
 
-from .curves import NURBS, Bezier, BSpline
-from .errors import CurveError, FormatError
+from ..curves import NURBS, Bezier, BSpline
+from ..errors import CurveError, FormatError
 
 __all__ = ["Curve", "dumps", "from_dict", "load", "loads", "save", "schema", "to_dict"]
 
