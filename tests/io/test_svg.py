@@ -351,4 +351,3 @@ def test_a_million_nested_groups(tmp_path: Path) -> None:
 def test_missing_file(tmp_path: Path) -> None:
     with pytest.raises(FileNotFoundError, match=r"nope\.svg"):
         kw.io.load_all(tmp_path / "nope.svg")
-
