@@ -118,7 +118,10 @@ def _graph() -> dict[str, set[str]]:
 
 
 SUBPACKAGES = {m for m, p in MODULES.items() if p.name == "__init__.py" and m != FRONT_DOOR}
-LIBRARY_ROOMS = {"library", "knotwork.curves"}
+LIBRARY_ROOMS = {"library", "knotwork.curves", "knotwork.interop"}
+INTEROP = "knotwork.interop"
+# The other libraries whose curves knotwork.interop converts: optional extras.
+PEERS = {"scipy", "geomdl", "rhino3dm", "OCP"}
 
 
 def _room(module: str) -> str:
@@ -267,3 +270,42 @@ def test_the_map_names_every_room() -> None:
     rooms = {m.split(".")[1] for m in MODULES if m != FRONT_DOOR}
     missing = [room for room in sorted(rooms) if f"`{room}" not in text]
     assert missing == []
+
+
+def test_interop_never_imports_the_curves() -> None:
+    """The curve classes call into interop/, so interop/ imports none of curves/ (which
+    would be a cycle): it returns parts and reads curves through their properties."""
+    bad = [
+        f"{imp.importer}:{imp.line} imports {imp.target}"
+        for imp in IMPORTS
+        if imp.importer.startswith(INTEROP)
+        and any(m.startswith("knotwork.curves") for m in _needs(imp))
+    ]
+    assert bad == []
+
+
+def _peer_imports(path: Path) -> list[tuple[int, str, bool]]:
+    """``(line, peer, at_top_level)`` of each import of a peer library."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    top = {id(node) for node in tree.body}
+    found = []
+    for node in _runtime_nodes(tree):
+        names: list[str] = []
+        if isinstance(node, ast.Import):
+            names = [alias.name for alias in node.names]
+        elif isinstance(node, ast.ImportFrom) and not node.level and node.module:
+            names = [node.module]
+        for name in names:
+            if name.split(".")[0] in PEERS:
+                found.append((node.lineno, name.split(".")[0], id(node) in top))
+    return found
+
+
+def test_peers_are_imported_only_when_called_and_never_by_the_curves() -> None:
+    bad = []
+    for name, path in MODULES.items():
+        for line, peer, top in _peer_imports(path):
+            if top or name.startswith("knotwork.curves"):
+                bad.append(f"{name}:{line} imports {peer}")
+    assert bad == []
+    assert (PACKAGE / "interop" / "rhino.py").is_file()

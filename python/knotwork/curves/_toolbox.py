@@ -16,6 +16,7 @@ from numpy.typing import ArrayLike
 from .._arrays import Floats, as_affine, as_count, as_params, as_scalar, as_vector
 from ..errors import ControlPointError, KnotError
 from ..knots import KnotVector
+from ._peers import SplinePeerMixin
 from .base import Curve
 
 __all__ = ["Reduction", "SplineToolbox"]
@@ -38,7 +39,7 @@ def _fmt(x: float) -> str:
     return f"{x:g}"
 
 
-class SplineToolbox(Curve):
+class SplineToolbox(SplinePeerMixin, Curve):
     """Knot, degree, cut-and-join and affine operations; each returns a new curve."""
 
     __slots__ = ("_knots",)

@@ -17,6 +17,7 @@ from numpy.typing import ArrayLike
 from .._arrays import Floats, as_count, frozen
 from .._evaluation import check_out, derivatives, points
 from ._geometry import GeometryMixin
+from ._peers import PeerMixin
 from ._svg import curve_svg
 
 __all__ = ["Curve"]
@@ -24,7 +25,7 @@ __all__ = ["Curve"]
 C = TypeVar("C", bound="Curve")
 
 
-class Curve(GeometryMixin):
+class Curve(GeometryMixin, PeerMixin):
     """The base of the curve classes: evaluation and value semantics.
 
     Subclasses keep their compiled curve in ``_core``, whether it is scalar-valued in

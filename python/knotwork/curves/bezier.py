@@ -174,5 +174,55 @@ class Bezier(Curve):
         m, o = as_affine(matrix, offset, self.dim)
         return Bezier._wrap(self._core.transformed(m, o), self._scalar and m.shape[0] == 1)
 
+    # --- other libraries (knotwork.interop) ---------------------------------------------
+
+    def to_rhino(self, *, dimension: int | None = None) -> Any:
+        """The curve as a ``rhino3dm.BezierCurve``
+        (:func:`knotwork.interop.rhino.to_rhino_bezier`).
+
+        Examples
+        --------
+        >>> r = Bezier([[0, 0, 0], [1, 2, 0], [3, 0, 1]]).to_rhino()
+        >>> r.ControlVertexCount, r.PointAt(0.5)
+        (3, Point3d(1.25, 1, 0.25))
+        """
+        from ..interop import rhino
+
+        return rhino.to_rhino_bezier(self, dimension=dimension)
+
+    @classmethod
+    def from_rhino(cls, curve: Any) -> Bezier:
+        """A ``rhino3dm.BezierCurve``, or a ``NurbsCurve`` of one piece on ``[0, 1]``, as a
+        Bezier curve; a rational one is refused (:class:`~knotwork.WeightError`: use
+        ``NURBS.from_rhino``).
+
+        Examples
+        --------
+        >>> r = Bezier([[0, 0], [1, 2], [3, 0]]).to_rhino()
+        >>> Bezier.from_rhino(r).control_points.tolist()
+        [[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]]
+        """
+        from ..interop import rhino
+
+        source = "the rhino3dm curve"
+        return cls(rhino.from_rhino(curve).polynomial(source).bezier_points(source))
+
+    @classmethod
+    def from_occt(cls, curve: Any) -> Bezier:
+        """An OCCT ``Geom_BezierCurve`` (or ``Geom2d_``), or a B-spline one of one piece on
+        ``[0, 1]``, as a Bezier curve; a rational one is refused
+        (:class:`~knotwork.WeightError`: use ``NURBS.from_occt``).
+
+        Examples
+        --------
+        >>> g = Bezier([[0, 0, 0], [1, 2, 0], [3, 0, 1]]).to_occt()
+        >>> type(g).__name__, Bezier.from_occt(g)(0.5).tolist()
+        ('Geom_BezierCurve', [1.25, 1.0, 0.25])
+        """
+        from ..interop import occt
+
+        source = "the OCCT curve"
+        return cls(occt.from_occt(curve).polynomial(source).bezier_points(source))
+
     # The least-squares Bezier curve: knotwork.fit.fit_bezier itself (written once).
     fit = staticmethod(fitting.fit_bezier)

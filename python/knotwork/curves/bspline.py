@@ -29,6 +29,9 @@ from ._analysis import SplineAnalysis
 from ._toolbox import SplineToolbox
 from .bezier import Bezier
 
+if TYPE_CHECKING:
+    from ..interop import SplineParts
+
 __all__ = ["BSpline", "DeBoorNet"]
 
 
@@ -96,6 +99,13 @@ class BSpline(SplineToolbox, SplineAnalysis):
             "degree": self.degree,
             "periodic": self.periodic,
         }
+
+    @classmethod
+    def _from_parts(cls, parts: SplineParts, source: str) -> BSpline:
+        """A peer's curve (``from_scipy``, ``from_rhino``...); a rational one, unless all
+        its weights are equal, is refused (:class:`~knotwork.WeightError`)."""
+        p = parts.polynomial(source)
+        return cls(p.knots, p.control_points, p.degree, periodic=p.periodic)
 
     @classmethod
     def clamped(

@@ -10,7 +10,7 @@ lower degree, so there is :meth:`NURBS.derivatives` (A4.2) but no ``derivative()
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -32,6 +32,9 @@ from ..knots import KnotsLike, KnotVector
 from ._toolbox import SplineToolbox
 from .base import Curve
 from .bspline import BSpline
+
+if TYPE_CHECKING:
+    from ..interop import SplineParts
 
 __all__ = ["NURBS"]
 
@@ -157,6 +160,17 @@ class NURBS(SplineToolbox):
     _nu_values = Curve._last_derivative
 
     # --- construction -------------------------------------------------------------------
+
+    @classmethod
+    def _from_parts(cls, parts: SplineParts, source: str) -> NURBS:
+        """A peer's curve, rational or not (a polynomial one gets weights 1)."""
+        return cls(
+            parts.knots,
+            parts.control_points,
+            parts.degree,
+            weights=parts.weights,
+            periodic=parts.periodic,
+        )
 
     @classmethod
     def closed(
