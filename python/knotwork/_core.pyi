@@ -25,6 +25,7 @@ __all__ = [
     "fit_least_squares",
     "fit_parameters",
     "fit_smooth",
+    "fit_smooth_to_residual",
     "fit_tolerance",
     "get_num_threads",
     "set_num_threads",
@@ -145,6 +146,8 @@ class BSplineCore:
     # analysis (crates/knotwork-python/src/analysis.rs)
     def antiderivative(self, order: int) -> BSplineCore: ...
     def integral(self, a: float, b: float, extrapolate: str) -> _Floats: ...
+    def solve(self, value: float, coordinate: int) -> tuple[_Floats, list[int]]: ...
+    def extrema(self, coordinate: int) -> _Floats: ...
 
 @final
 class BezierCore:
@@ -334,3 +337,14 @@ def fit_bezier(
     weights: _Floats | None = None,
     fix_ends: bool = True,
 ) -> BezierCore: ...
+
+# Analysis (crates/knotwork-python/src/analysis.rs).
+def fit_smooth_to_residual(
+    points: _Floats,
+    degree: int,
+    s: float,
+    parametrization: str = "chord",
+    parameters: _Floats | None = None,
+    weights: _Floats | None = None,
+    max_knots: int | None = None,
+) -> tuple[BSplineCore, float, float, str]: ...

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 # Re-exported by name (``import x as x``): the names of knotwork.curves.fitting.__all__.
 from .curves.fitting import ParametrizationLike as ParametrizationLike
+from .curves.fitting import ResidualFit as ResidualFit
 from .curves.fitting import SmoothingFit as SmoothingFit
 from .curves.fitting import ToleranceFit as ToleranceFit
 from .curves.fitting import fit as fit
@@ -26,3 +27,4 @@ from .curves.fitting import fit_tolerance as fit_tolerance
 from .curves.fitting import interpolate as interpolate
 from .curves.fitting import parameters as parameters
 from .curves.fitting import smooth as smooth
+from .curves.fitting import smooth_to_residual as smooth_to_residual

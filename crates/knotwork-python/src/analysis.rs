@@ -1,12 +1,13 @@
-//! Binding of the core's analysis on splines: antiderivatives and integrals (more
-//! follow: roots, automatic-knot smoothing). The Python layer (`knotwork.curves.
+//! Binding of the core's analysis on splines: antiderivatives and integrals, roots and
+//! extrema, smoothing with automatic knots. The Python layer (`knotwork.curves.
 //! _analysis`) checks the arguments and resolves the string options; here the core
 //! runs and its result becomes numpy.
 
 use crate::convert::{array1, core_err, typed_err};
 use crate::{wrap_bspline, PyBSpline};
 use knotwork::bspline::Extrapolate;
-use numpy::PyArray1;
+use knotwork::fit::{self, AutoKnots, Reached};
+use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
 /// `"no"`, `"yes"` or `"periodic"` as the core's [`Extrapolate`].
@@ -48,4 +49,71 @@ impl PyBSpline {
             .map_err(|e| core_err(py, e))?;
         Ok(array1(py, v))
     }
+
+    /// `(u, multiplicities)` where coordinate `coordinate` equals `value`.
+    fn solve<'py>(
+        &self,
+        py: Python<'py>,
+        value: f64,
+        coordinate: usize,
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Vec<usize>)> {
+        let roots = py
+            .detach(|| self.inner.solve(value, coordinate))
+            .map_err(|e| core_err(py, e))?;
+        let u = roots.iter().map(|r| r.u).collect();
+        Ok((
+            array1(py, u),
+            roots.iter().map(|r| r.multiplicity).collect(),
+        ))
+    }
+
+    /// The parameters of the local extrema of coordinate `coordinate`.
+    fn extrema<'py>(
+        &self,
+        py: Python<'py>,
+        coordinate: usize,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let u = py
+            .detach(|| self.inner.extrema(coordinate))
+            .map_err(|e| core_err(py, e))?;
+        Ok(array1(py, u))
+    }
+}
+
+/// Smoothing with automatic knots to the residual `s`: `(curve, rss, p, reached)`.
+#[pyfunction]
+#[pyo3(signature = (points, degree, s, parametrization="chord", parameters=None, weights=None, max_knots=None))]
+#[allow(clippy::too_many_arguments)]
+fn fit_smooth_to_residual(
+    py: Python<'_>,
+    points: PyReadonlyArray2<'_, f64>,
+    degree: usize,
+    s: f64,
+    parametrization: &str,
+    parameters: Option<PyReadonlyArray1<'_, f64>>,
+    weights: Option<PyReadonlyArray1<'_, f64>>,
+    max_knots: Option<usize>,
+) -> PyResult<(PyBSpline, f64, f64, &'static str)> {
+    let (q, dim) = crate::fit::data(&points)?;
+    let options = AutoKnots {
+        parameters: crate::fit::parameters(py, parametrization, &parameters)?,
+        weights: crate::fit::vec1(&weights, "weights")?,
+        s,
+        max_knots,
+    };
+    let r = py
+        .detach(|| fit::smooth_to_residual(q, dim, degree, &options))
+        .map_err(|e| core_err(py, e))?;
+    let reached = match r.reached {
+        Reached::Residual => "residual",
+        Reached::Polynomial => "polynomial",
+        Reached::Interpolant => "interpolant",
+    };
+    Ok((PyBSpline { inner: r.curve }, r.rss, r.p, reached))
+}
+
+/// Registers the analysis functions on the `_core` module.
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(fit_smooth_to_residual, m)?)?;
+    Ok(())
 }

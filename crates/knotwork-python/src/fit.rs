@@ -13,20 +13,23 @@ use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods}
 use pyo3::prelude::*;
 
 /// A `(n, dim)` array as a borrowed flat slice and its dimension.
-fn data<'a>(a: &'a PyReadonlyArray2<'_, f64>) -> PyResult<(&'a [f64], usize)> {
+pub(crate) fn data<'a>(a: &'a PyReadonlyArray2<'_, f64>) -> PyResult<(&'a [f64], usize)> {
     let dim = a.shape()[1];
     let flat = a.as_slice().map_err(|_| shape_err(a.py(), "points"))?;
     Ok((flat, dim))
 }
 
-fn vec1(a: &Option<PyReadonlyArray1<'_, f64>>, argument: &str) -> PyResult<Option<Vec<f64>>> {
+pub(crate) fn vec1(
+    a: &Option<PyReadonlyArray1<'_, f64>>,
+    argument: &str,
+) -> PyResult<Option<Vec<f64>>> {
     a.as_ref()
         .map(|x| x.floats(argument).map(<[f64]>::to_vec))
         .transpose()
 }
 
 /// The parameters: `"chord"`, `"centripetal"`, `"uniform"`, or `"given"` with `values`.
-fn parameters(
+pub(crate) fn parameters(
     py: Python<'_>,
     method: &str,
     values: &Option<PyReadonlyArray1<'_, f64>>,

@@ -357,6 +357,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyBezier>()?;
     nurbs::register(m)?;
     fit::register(m)?;
+    analysis::register(m)?;
     package::register(m)?;
     kernels::register(m)?;
     m.add("PARALLEL_MIN", knotwork::bspline::PARALLEL_MIN)?;

@@ -777,6 +777,16 @@ pub enum Error {
         /// Its distance.
         distance: f64,
     },
+    /// Smoothing with automatic knots that cannot reach the residual `s`: the knots
+    /// allowed are too few, or the smoothing parameter's iteration failed.
+    ResidualNotReached {
+        /// The residual asked for.
+        s: f64,
+        /// The residual reached (NaN where no fit was made).
+        rss: f64,
+        /// The knots used.
+        knots: usize,
+    },
 }
 
 impl Error {
@@ -849,6 +859,7 @@ impl Error {
             | Error::CoincidentPoints { .. }
             | Error::MoreControlsThanPoints { .. }
             | Error::ToleranceNotReached { .. }
+            | Error::ResidualNotReached { .. }
             | Error::InvalidDomain { .. }
             | Error::IndexOutOfRange { .. }
             | Error::BelowRounding { .. } => ErrorKind::Parameter,
@@ -894,6 +905,7 @@ impl Error {
             | Error::IndexOutOfRange { argument, .. } => argument,
             Error::DegreeTooLow { argument, .. } => argument,
             Error::ReductionExceedsTol { .. } | Error::ToleranceNotReached { .. } => "tol",
+            Error::ResidualNotReached { .. } => "s",
             Error::Empty { argument, .. } => argument,
             Error::Incompatible { argument, .. } => argument,
             Error::Gap { argument, .. } => argument,
@@ -1028,7 +1040,7 @@ impl Error {
             Error::AllZeroWeights => "not_all_zero",
             Error::IllConditioned { .. } => "well_conditioned",
             Error::UnknownParametrization { .. } => "known_name",
-            Error::ToleranceNotReached { .. } => "reachable",
+            Error::ToleranceNotReached { .. } | Error::ResidualNotReached { .. } => "reachable",
             Error::Overflow { .. } => "finite_result",
             Error::Unsorted { strict: false, .. } => "non_decreasing",
             Error::Unsorted { strict: true, .. } => "increasing",
@@ -1104,6 +1116,7 @@ impl Error {
             Error::CoincidentPoints { point, .. } => Value::Floats(point.clone()),
             Error::MoreControlsThanPoints { n_control, .. } => Value::Count(*n_control),
             Error::ToleranceNotReached { distance, .. } => Value::Float(*distance),
+            Error::ResidualNotReached { s, .. } => Value::Float(*s),
             Error::Overflow { value, .. } => Value::Float(*value),
             Error::NonFinite { value, .. }
             | Error::Unsorted { value, .. }
@@ -1535,6 +1548,10 @@ impl fmt::Display for Error {
             Error::ToleranceNotReached { tol, index, distance } => {
                 write!(f, "tol = {tol} is not reached: the closest fit leaves point {index} at distance {distance:.6e} (repeated parameters with different points cannot be interpolated)")
             }
+            Error::ResidualNotReached { s, rss, knots } => write!(
+                f,
+                "s = {s:e} is not reached: with {knots} knots the residual is {rss:e} (allow more knots with max_knots, or ask for a larger s)"
+            ),
         }
     }
 }

@@ -1,16 +1,18 @@
-"""Analysis on splines: antiderivatives and definite integrals (:class:`SplineAnalysis`).
+"""Analysis on splines (:class:`SplineAnalysis`): integrals, roots, extrema.
 
 The mathematics is in the Rust core (``crates/knotwork/src/bspline/integrate.rs``):
 the antiderivative by de Boor's knot-difference sum (*A Practical Guide to Splines*,
 ch. X), integrals as its differences, periodic ranges as whole periods plus the rest.
-Exact integrals of exact pieces are in :mod:`knotwork.notes.symbolic`.
+Roots (``geometry/solve.rs``) by Bezier subdivision with multiplicities. Exact
+integrals and rational roots of exact pieces are in :mod:`knotwork.notes.symbolic`.
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Literal, TypeVar, Union
+from typing import TYPE_CHECKING, Any, Literal, TypeVar, Union, overload
 
 import numpy as np
+from numpy.typing import NDArray
 
 from .._arrays import Floats, as_count, as_finite_scalar, frozen
 from ..errors import ParameterError
@@ -38,7 +40,7 @@ def _extrapolation(value: Any) -> str:
 
 
 class SplineAnalysis:
-    """Integrals of a B-spline; mixed into :class:`~knotwork.BSpline`."""
+    """Integrals, roots and extrema of a B-spline; mixed into :class:`~knotwork.BSpline`."""
 
     __slots__ = ()
     _core: Any
@@ -119,3 +121,114 @@ class SplineAnalysis:
         if self._scalar:
             return float(value[0])
         return frozen(value)
+
+    def _coordinate(self, coordinate: int | None) -> int:
+        dim = int(self._core.dim)
+        if coordinate is None:
+            if dim != 1:
+                raise ParameterError(
+                    f"coordinate must be given for a curve of dimension {dim} (which "
+                    "coordinate takes the value?)",
+                    argument="coordinate",
+                    rule="given",
+                    value=None,
+                )
+            return 0
+        return as_count(coordinate, "coordinate")
+
+    @overload
+    def solve(
+        self,
+        value: float = ...,
+        coordinate: int | None = ...,
+        *,
+        multiplicity: Literal[False] = ...,
+    ) -> Floats: ...
+    @overload
+    def solve(
+        self, value: float = ..., coordinate: int | None = ..., *, multiplicity: Literal[True]
+    ) -> tuple[Floats, NDArray[np.int64]]: ...
+    def solve(
+        self, value: float = 0.0, coordinate: int | None = None, *, multiplicity: bool = False
+    ) -> Floats | tuple[Floats, NDArray[np.int64]]:
+        """The parameters in the domain where one coordinate equals ``value``.
+
+        scipy's ``PPoly.solve`` (and ``PPoly.roots`` for ``value = 0``), on the curve's
+        Bezier segments by subdivision (Lane & Riesenfeld), with multiplicities: a
+        root of multiplicity ``m`` is a simple root of the ``(m - 1)``-th derivative
+        where the lower ones vanish within rounding, so double and triple roots are
+        found once, where they touch, not as clusters. A knot where the spline jumps
+        across ``value`` is a root of multiplicity ``0`` (``PPoly.roots``'
+        ``discontinuity=True``). A coordinate equal to ``value`` on a whole span has
+        infinitely many roots: :class:`~knotwork.errors.CurveError` (rule
+        ``"finitely_many"``).
+
+        Parameters
+        ----------
+        value : float, optional
+        coordinate : int, optional
+            Which coordinate; a scalar spline's is ``0``, for a curve it must be given.
+        multiplicity : bool, optional
+            Also return each root's multiplicity.
+
+        Returns
+        -------
+        ndarray, read-only, or (ndarray, ndarray of int)
+
+        Examples
+        --------
+        >>> from knotwork import BSpline
+        >>> f = BSpline.clamped([1, -1, 1], 2)          # (1 - 2u)^2: a double root
+        >>> u, m = f.solve(multiplicity=True)
+        >>> u.tolist(), m.tolist()
+        ([0.5], [2])
+        >>> c = BSpline.clamped([[0, 0], [1, 2], [2, -2], [3, 0]], 3)
+        >>> [round(x, 12) for x in c.solve(0.5, 0).tolist()]   # where x = 0.5
+        [0.166666666667]
+        """
+        target = as_finite_scalar(value, "value")
+        u, mult = self._core.solve(target, self._coordinate(coordinate))
+        if multiplicity:
+            return frozen(u), np.asarray(mult, dtype=np.int64)
+        return frozen(u)
+
+    @overload
+    def roots(self, *, multiplicity: Literal[False] = ...) -> Floats: ...
+    @overload
+    def roots(self, *, multiplicity: Literal[True]) -> tuple[Floats, NDArray[np.int64]]: ...
+    def roots(self, *, multiplicity: bool = False) -> Floats | tuple[Floats, NDArray[np.int64]]:
+        """The roots of a scalar spline in its domain: :meth:`solve` of ``0``.
+
+        Examples
+        --------
+        >>> from knotwork import BSpline
+        >>> BSpline([0, 0, 1, 2, 3, 3], [-1, 1, -1, 1], 1).roots().tolist()
+        [0.5, 1.5, 2.5]
+        """
+        if int(self._core.dim) != 1:
+            raise ParameterError(
+                "roots needs a scalar spline; for a curve use solve(value, coordinate)",
+                argument="curve",
+                rule="scalar",
+                value=int(self._core.dim),
+            )
+        if multiplicity:
+            return self.solve(0.0, 0, multiplicity=True)
+        return self.solve(0.0, 0)
+
+    def extrema(self, coordinate: int | None = None) -> Floats:
+        """The parameters of the local extrema of one coordinate, ends included.
+
+        The domain's ends (a closed curve has none), the roots of the derivative
+        where it changes sign (odd multiplicity, or a jump across zero at a knot) and
+        the knots where the spline itself jumps, increasing. The global minimum and
+        maximum are among them (at a jump, on one side of it).
+
+        Examples
+        --------
+        >>> from knotwork import BSpline
+        >>> f = BSpline.clamped([0, 3, -3, 0], 3)        # 9u(1-u)(1-2u)... on [0, 1]
+        >>> [round(x, 12) for x in f.extrema().tolist()]
+        [0.0, 0.211324865405, 0.788675134595, 1.0]
+        """
+        return frozen(self._core.extrema(self._coordinate(coordinate)))

@@ -214,8 +214,10 @@ class BSpline(SplineToolbox, SplineAnalysis):
         fit = fitting.fit
         fit_tolerance = fitting.fit_tolerance
         smooth = fitting.smooth
+        smooth_to_residual = fitting.smooth_to_residual
     else:
         interpolate = staticmethod(fitting.interpolate)
         fit = staticmethod(fitting.fit)
         fit_tolerance = staticmethod(fitting.fit_tolerance)
         smooth = staticmethod(fitting.smooth)
+        smooth_to_residual = staticmethod(fitting.smooth_to_residual)

@@ -44,6 +44,7 @@ if TYPE_CHECKING:
     from .bspline import BSpline
 
 __all__ = [
+    "ResidualFit",
     "SmoothingFit",
     "ToleranceFit",
     "fit",
@@ -52,6 +53,7 @@ __all__ = [
     "interpolate",
     "parameters",
     "smooth",
+    "smooth_to_residual",
 ]
 
 ParametrizationLike = Union[Literal["chord", "centripetal", "uniform"], ArrayLike]
@@ -638,3 +640,117 @@ def fit_bezier(
         q, as_degree(degree), method, u, _weights(weights), as_flag(fix_ends, "fix_ends")
     )
     return cast("Bezier", Curve._wrap_as("Bezier", core, scalar))
+
+
+class ResidualFit(NamedTuple):
+    """The result of :func:`smooth_to_residual` with ``full_output=True``."""
+
+    curve: BSpline
+    """The curve."""
+    rss: float
+    """Its weighted residual sum of squares ``sum_k w_k |Q_k - C(u_k)|^2``."""
+    p: float
+    """The smoothing parameter of the last step (``inf`` for a least-squares spline)."""
+    reached: Literal["residual", "polynomial", "interpolant"]
+    """``"residual"``: ``rss`` is ``s`` within ``0.001 s``; ``"polynomial"``: the
+    least-squares polynomial already has ``rss <= s``; ``"interpolant"``: every point
+    is a knot (``s = 0``, or ``s`` below what fewer knots reach)."""
+
+
+@overload
+def smooth_to_residual(
+    points: ArrayLike,
+    s: float,
+    degree: int = ...,
+    *,
+    parametrization: ParametrizationLike = ...,
+    weights: ArrayLike | None = ...,
+    max_knots: int | None = ...,
+    full_output: Literal[False] = ...,
+) -> BSpline: ...
+@overload
+def smooth_to_residual(
+    points: ArrayLike,
+    s: float,
+    degree: int = ...,
+    *,
+    parametrization: ParametrizationLike = ...,
+    weights: ArrayLike | None = ...,
+    max_knots: int | None = ...,
+    full_output: Literal[True],
+) -> ResidualFit: ...
+def smooth_to_residual(
+    points: ArrayLike,
+    s: float,
+    degree: int = 3,
+    *,
+    parametrization: ParametrizationLike = "chord",
+    weights: ArrayLike | None = None,
+    max_knots: int | None = None,
+    full_output: bool = False,
+) -> BSpline | ResidualFit:
+    """A smoothing B-spline whose knots are chosen for a residual ``s``.
+
+    FITPACK's algorithm (Dierckx, *Curve and Surface Fitting with Splines*, 1993,
+    ch. 5; ``curfit`` / ``parcur``, scipy's ``splrep`` / ``splprep`` and
+    ``make_splrep`` / ``make_splprep`` with ``s > 0``) in knotwork's own code: knots
+    are added at data points where the least-squares residual is largest until it
+    falls below ``s``, then the spline on those knots with the least jumps of its
+    ``degree``-th derivative whose residual ``sum_k w_k |Q_k - C(u_k)|^2`` is ``s``
+    (within ``0.001 s``) is returned. ``s = 0`` interpolates. Weights multiply the
+    squared residuals: FITPACK's ``w`` is their square root.
+
+    Parameters
+    ----------
+    points : array_like, shape (n_points, dim) or (n_points,)
+    s : float
+        The residual sum of squares to reach, ``>= 0``. For noise of standard
+        deviation ``sigma``, ``n_points * sigma**2`` is the usual choice.
+    degree : int
+        ``>= 1``.
+    parametrization : {"chord", "centripetal", "uniform"} or array_like
+        Given parameters play the role of scipy's ``x`` (``splrep``) or ``u``
+        (``splprep``).
+    weights : array_like, shape (n_points,), optional
+    max_knots : int, optional
+        The most knots allowed (FITPACK's ``nest``); reaching it first is a
+        :class:`~knotwork.errors.ParameterError` (rule ``"reachable"``).
+    full_output : bool
+        Return a :class:`ResidualFit` ``(curve, rss, p, reached)``.
+
+    Returns
+    -------
+    BSpline or ResidualFit
+
+    Raises
+    ------
+    ParameterError
+        ``s`` negative or not finite, or not reached with ``max_knots`` knots.
+    KnotError
+        Parameters that leave a basis function without data (repeated parameters
+        with ``s`` small enough to need a knot between them).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> rng = np.random.default_rng(1)
+    >>> x = np.linspace(0, 1, 200)
+    >>> y = np.sin(6 * x) + rng.normal(scale=0.05, size=200)
+    >>> fit = smooth_to_residual(y, 200 * 0.05**2, parametrization=x, full_output=True)
+    >>> fit.reached, bool(abs(fit.rss - 0.5) <= 0.0005), len(fit.curve.knots) < 20
+    ('residual', True, True)
+    >>> bool(np.abs(fit.curve(x) - np.sin(6 * x)).max() < 0.05)
+    True
+    """
+    q, scalar = _data(points)
+    method, u = _parametrization(parametrization)
+    target = as_finite_scalar(s, "s")
+    nest = None if max_knots is None else as_count(max_knots, "max_knots")
+    core, rss, p, reached = _core.fit_smooth_to_residual(
+        q, as_degree(degree), target, method, u, _weights(weights), nest
+    )
+    curve = _bspline(core, scalar)
+    if full_output:
+        stop = cast('Literal["residual", "polynomial", "interpolant"]', reached)
+        return ResidualFit(curve, float(rss), float(p), stop)
+    return curve

@@ -776,6 +776,57 @@ class Polynomial(_Renderable):
             out = out * shift + c
         return out
 
+    def rational_roots(self) -> tuple[tuple[Fraction, int], ...]:
+        """The rational roots with their multiplicities, increasing, exactly.
+
+        By the rational root theorem on the integer multiple of the polynomial: every
+        rational root ``a/b`` in lowest terms has ``a`` dividing the lowest and ``b``
+        the highest non-zero coefficient; each is divided out as often as it divides.
+        Roots that are not rational (``u^2 - 2``) are not listed. Refused for the zero
+        polynomial (every number is a root) and for coefficients whose divisors are
+        too many to try (more than 10^6 candidates).
+
+        Examples
+        --------
+        >>> Polynomial((1, -4, 4)).rational_roots()           # (1 - 2u)^2
+        ((Fraction(1, 2), 2),)
+        >>> Polynomial((0, 0, -3, 1)).rational_roots()        # u^2 (u - 3)
+        ((Fraction(0, 1), 2), (Fraction(3, 1), 1))
+        """
+        if self.is_zero():
+            raise CurveError(
+                "the zero polynomial has every number as a root",
+                argument="polynomial",
+                rule="finitely_many",
+                value=None,
+            )
+        cs = list(self.coefficients)
+        found: list[tuple[Fraction, int]] = []
+        zeros = next(i for i, c in enumerate(cs) if c != 0)
+        if zeros:
+            found.append((Fraction(0), zeros))
+        rest = Polynomial(cs[zeros:])
+        scale = math.lcm(*(c.denominator for c in rest.coefficients))
+        ints = [int(c * scale) for c in rest.coefficients]
+        candidates = sorted(
+            {
+                Fraction(sign * a, b)
+                for a in _divisors(abs(ints[0]))
+                for b in _divisors(abs(ints[-1]))
+                for sign in (1, -1)
+            }
+        )
+        for r in candidates:
+            count = 0
+            while rest.degree >= 1:
+                quotient, remainder = rest._divide_linear(r)
+                if remainder != 0:
+                    break
+                rest, count = quotient, count + 1
+            if count:
+                found.append((r, count))
+        return tuple(sorted(found))
+
     def _divide_linear(self, root: Fraction) -> tuple[Polynomial, Fraction]:
         """Synthetic division by ``u - root``: ``(quotient, remainder)``."""
         cs = self.coefficients
@@ -838,6 +889,22 @@ class Polynomial(_Renderable):
         rs = tuple(as_exact(x, "roots") for x in roots)
         iv = None if interval is None else (as_exact(interval[0]), as_exact(interval[1]))
         return render_poly(self, r, rs, iv)
+
+
+def _divisors(n: int, limit: int = 1_000_000) -> list[int]:
+    """The positive divisors of ``n >= 1`` by trial division up to ``sqrt(n)``;
+    :class:`CurveError` if that takes more than ``limit`` trials."""
+    root = math.isqrt(n)
+    if root > limit:
+        raise CurveError(
+            f"the coefficients are too large for the rational root theorem: {n} has "
+            f"divisors up to {root} to try (limit {limit})",
+            argument="polynomial",
+            rule="size_limit",
+            value=n,
+        )
+    small = [d for d in range(1, root + 1) if n % d == 0]
+    return sorted({*small, *(n // d for d in small)})
 
 
 def _linear_factor(r: Renderer, root: Fraction, right: bool) -> str:

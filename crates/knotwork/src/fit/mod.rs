@@ -20,6 +20,8 @@
 //! - [`smooth`]: penalised least squares (P-splines or the integrated squared second
 //!   derivative), `lam` given or chosen by generalised cross-validation.
 //! - [`fit_bezier`]: a least-squares Bezier curve of a given degree.
+//! - [`smooth_to_residual`]: knots placed automatically until the residual reaches `s`
+//!   (Dierckx, *Curve and Surface Fitting with Splines*, ch. 5: FITPACK's `curfit`).
 //!
 //! ```
 //! use knotwork::fit::{interpolate, Interpolation};
@@ -33,6 +35,7 @@
 //! }
 //! ```
 
+mod auto_knots;
 pub mod banded;
 mod bezier;
 mod interpolate;
@@ -41,6 +44,7 @@ mod params;
 mod smooth;
 mod tolerance;
 
+pub use auto_knots::{smooth_to_residual, AutoKnots, AutoSmoothed, Reached};
 pub use bezier::{fit_bezier, BezierFit};
 pub use interpolate::{interpolate, EndCondition, Interpolation, Knots};
 pub use lsq::{least_squares, LeastSquares};

@@ -44,6 +44,7 @@ mod hull;
 mod intersect;
 mod piece;
 mod roots;
+mod solve;
 
 use std::ops::Range;
 
@@ -56,6 +57,7 @@ pub use flatten::Polyline;
 pub use hull::convex_hull_2d;
 pub use intersect::{CurveIntersection, LineIntersection, PlaneIntersection};
 pub use piece::Piece;
+pub use solve::Root;
 
 /// What a curve type provides so that every geometric query works on it.
 ///
