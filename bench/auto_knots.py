@@ -11,28 +11,29 @@ For each noisy test signal (200 points, noise 0.05) and each ``s`` (0.5, 1 and 2
 
 from __future__ import annotations
 
+import importlib.util
 import time
+from pathlib import Path
 
 import numpy as np
 from scipy.interpolate import make_splrep, splev, splrep
 
 import knotwork.fit
 
-SIGMA = 0.05
+SIGMA = 0.05  # as in the tests
 
 
-def signal(name: str, m: int = 200) -> tuple[np.ndarray, np.ndarray]:
-    """The test signals of tests/analysis/test_auto_knots.py."""
-    rng = np.random.default_rng([16, len(name), m])
-    x = np.sort(rng.uniform(0, 1, m))
-    x[0], x[-1] = 0.0, 1.0
-    clean = {
-        "sine": np.sin(6 * x),
-        "step": np.tanh(20 * (x - 0.5)),
-        "decay": np.exp(-5 * x) * np.cos(15 * x),
-        "runge": 1 / (1 + 25 * (2 * x - 1) ** 2),
-    }[name]
-    return x, clean + rng.normal(scale=SIGMA, size=m)
+def _load_signal():  # type: ignore[no-untyped-def]
+    """The test signals of tests/analysis/test_auto_knots.py, read from there."""
+    path = Path(__file__).resolve().parent.parent / "tests" / "analysis" / "test_auto_knots.py"
+    spec = importlib.util.spec_from_file_location("knotwork_tests_auto_knots", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module._signal
+
+
+signal = _load_signal()
 
 
 def best(f, repeat: int = 5) -> float:  # type: ignore[no-untyped-def]
