@@ -18,7 +18,10 @@
 //! points with `|C_1(s) - C_2(t)| <= tol` are kept, and two of them are one
 //! intersection when the curves stay within `tol` of each other along the straight
 //! path between their parameters (checked at three points): the duplicates of one
-//! crossing and the run of one touch merge, into the one with the smallest gap.
+//! crossing and the run of one touch merge, into the one with the smallest gap. Each
+//! refined point is compared only with the points kept in its own connected region of
+//! the search's leaf cells (see `contact`), so that the merge, like the search, costs
+//! `O(n log n)` for curves of `n` pieces that cross each other `O(n)` times.
 //! If the subdivision of one pair of pieces passes a budget of pairs, the curves
 //! coincide along a stretch there (infinitely many intersections) and the call fails.
 //!
@@ -37,6 +40,7 @@
 //! above.
 
 use super::boxtree::BoxTree;
+use super::contact::{self, Cell, Point, Tally};
 use super::piece::{bernstein_mul, Piece, PieceEval};
 use super::roots::{derivative, eval, sign_change_roots};
 use super::{check_dim, check_tol, dot, norm, ParamCurve};
@@ -250,6 +254,20 @@ where
     A: ParamCurve + ?Sized,
     B: ParamCurve + ?Sized,
 {
+    intersect_tallied(a, b, tol, &mut Tally::default())
+}
+
+/// [`intersect`], counting the merge's tests in `tally`.
+fn intersect_tallied<A, B>(
+    a: &A,
+    b: &B,
+    tol: f64,
+    tally: &mut Tally,
+) -> Result<Vec<CurveIntersection>>
+where
+    A: ParamCurve + ?Sized,
+    B: ParamCurve + ?Sized,
+{
     check_tol("tol", tol)?;
     let d = a.dim();
     if b.dim() != d {
@@ -271,14 +289,7 @@ where
     }
     let pa = a.pieces()?;
     let pb = b.pieces()?;
-    let mut search = Search::new(d, tol);
-    let mut near = Near::new(&pb, d);
-    for x in &pa {
-        for &j in near.of(x, tol) {
-            search.push(x.clone(), pb[j].clone());
-        }
-    }
-    search.run()?;
+    let search = searched(&pa, &pb, d, tol)?;
     let solver = Solver {
         a: &pa,
         b: &pb,
@@ -287,7 +298,21 @@ where
         d,
         tol,
     };
-    Ok(solver.solve(&search.leaves, None))
+    Ok(solver.solve(&search, None, tally))
+}
+
+/// The subdivision search over every pair of pieces of `pa` and `pb` whose boxes come
+/// within `tol`.
+fn searched(pa: &[Piece], pb: &[Piece], d: usize, tol: f64) -> Result<Search> {
+    let mut search = Search::new(d, tol);
+    let mut near = Near::new(pb, d);
+    for x in pa {
+        for &j in near.of(x, tol) {
+            search.push(x.clone(), pb[j].clone());
+        }
+    }
+    search.run()?;
+    Ok(search)
 }
 
 pub(crate) fn self_intersections<C: ParamCurve + ?Sized>(
@@ -297,8 +322,29 @@ pub(crate) fn self_intersections<C: ParamCurve + ?Sized>(
     check_dim("self_intersections", curve.dim(), &[2])?;
     check_tol("tol", tol)?;
     let pieces = curve.pieces()?;
+    let search = self_searched(&pieces, tol)?;
+    let domain = curve.domain();
+    let solver = Solver {
+        a: &pieces,
+        b: &pieces,
+        da: domain,
+        db: domain,
+        d: 2,
+        tol,
+    };
+    let period = if curve.is_closed() {
+        Some(domain.1 - domain.0)
+    } else {
+        None
+    };
+    Ok(solver.solve(&search, Some(period), &mut Tally::default()))
+}
+
+/// The subdivision search for self-intersections: pairs of distinct pieces whose boxes
+/// come within `tol`, and the halves of each piece that is not monotone.
+fn self_searched(pieces: &[Piece], tol: f64) -> Result<Search> {
     let mut search = Search::new(2, tol);
-    let mut near = Near::new(&pieces, 2);
+    let mut near = Near::new(pieces, 2);
     for (i, x) in pieces.iter().enumerate() {
         for &j in near.of(x, tol).iter().filter(|&&j| j > i) {
             search.push(x.clone(), pieces[j].clone());
@@ -315,21 +361,7 @@ pub(crate) fn self_intersections<C: ParamCurve + ?Sized>(
         }
     }
     search.run()?;
-    let domain = curve.domain();
-    let solver = Solver {
-        a: &pieces,
-        b: &pieces,
-        da: domain,
-        db: domain,
-        d: 2,
-        tol,
-    };
-    let period = if curve.is_closed() {
-        Some(domain.1 - domain.0)
-    } else {
-        None
-    };
-    Ok(solver.solve(&search.leaves, Some(period)))
+    Ok(search)
 }
 
 /// The pieces of a curve whose boxes come near a given piece's box.
@@ -396,6 +428,8 @@ struct Search {
     roots: Vec<(Piece, Piece)>,
     stack: Vec<(Piece, Piece, usize)>,
     leaves: Vec<(f64, f64)>,
+    /// The parameter rectangle of each leaf's pair of pieces.
+    cells: Vec<Cell>,
     lo: [Vec<f64>; 2],
     hi: [Vec<f64>; 2],
 }
@@ -408,6 +442,7 @@ impl Search {
             roots: Vec::new(),
             stack: Vec::new(),
             leaves: Vec::new(),
+            cells: Vec::new(),
             lo: [vec![0.0; d], vec![0.0; d]],
             hi: [vec![0.0; d], vec![0.0; d]],
         }
@@ -458,6 +493,7 @@ impl Search {
                 let (s, t, dist) = segments_closest(p1, q1, p2, q2);
                 if dist <= tol + fa + fb {
                     self.leaves.push((a.global(s), b.global(t)));
+                    self.cells.push([a.start, a.end, b.start, b.end]);
                 }
                 continue;
             }
@@ -581,17 +617,27 @@ impl Solver<'_> {
     /// solutions with `u = v` (mod the period) and order `u < v`.
     fn solve(
         &self,
-        leaves: &[(f64, f64)],
+        search: &Search,
         diagonal: Option<Option<f64>>,
+        tally: &mut Tally,
     ) -> Vec<CurveIntersection> {
-        let d = self.d;
+        let found = self.refined(&search.leaves, diagonal);
+        let mut kept = self.merge(&found, &search.cells, tally);
+        kept.sort_by(|x, y| x.0.total_cmp(&y.0));
         let mut ea = PieceEval::new(self.a);
-        let mut eb = PieceEval::new(self.b);
-        let mut pair = Pair {
-            ca: vec![0.0; 3 * d],
-            cb: vec![0.0; 3 * d],
-        };
-        let mut found: Vec<(f64, f64, f64)> = Vec::new();
+        kept.into_iter()
+            .map(|(u, v, _)| {
+                let mut point = vec![0.0; self.d];
+                ea.derivs(u, 0, &mut point);
+                CurveIntersection { u, v, point }
+            })
+            .collect()
+    }
+
+    /// The candidates refined, those within `tol` (off the diagonal), in order.
+    fn refined(&self, leaves: &[(f64, f64)], diagonal: Option<Option<f64>>) -> Vec<Point> {
+        let (mut ea, mut eb, mut pair) = self.evaluators();
+        let mut found: Vec<Point> = Vec::new();
         for &(s0, t0) in leaves {
             let Some((mut s, mut t, gap)) = self.refine(&mut ea, &mut eb, &mut pair, s0, t0) else {
                 continue;
@@ -623,42 +669,41 @@ impl Solver<'_> {
             found.push((s, t, gap));
         }
         found.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
-        let mut kept: Vec<(f64, f64, f64)> = Vec::new();
-        for (s, t, g) in found {
-            let mut merged = false;
-            for k in kept.iter_mut() {
-                let (s0, t0) = (k.0, k.1);
-                let same = (s == s0 && t == t0)
-                    || (1..=3).all(|j| {
-                        let w = j as f64 / 4.0;
-                        self.gap(
-                            &mut ea,
-                            &mut eb,
-                            s0 + w * (s - s0),
-                            t0 + w * (t - t0),
-                            &mut pair,
-                        ) <= self.tol
-                    });
-                if same {
-                    if g < k.2 {
-                        *k = (s, t, g);
-                    }
-                    merged = true;
-                    break;
-                }
-            }
-            if !merged {
-                kept.push((s, t, g));
-            }
-        }
-        kept.sort_by(|x, y| x.0.total_cmp(&y.0));
-        kept.into_iter()
-            .map(|(u, v, _)| {
-                let mut point = vec![0.0; d];
-                ea.derivs(u, 0, &mut point);
-                CurveIntersection { u, v, point }
+        found
+    }
+
+    /// Whether the curves stay within `tol` along the straight path from `(s0, t0)` to
+    /// `(s, t)` (at three points): one contact.
+    fn same_contact(&self, ev: &mut (PieceEval, PieceEval, Pair), k: Point, x: Point) -> bool {
+        let ((s0, t0, _), (s, t, _)) = (k, x);
+        let (ea, eb, pair) = ev;
+        (s == s0 && t == t0)
+            || (1..=3).all(|j| {
+                let w = j as f64 / 4.0;
+                self.gap(ea, eb, s0 + w * (s - s0), t0 + w * (t - t0), pair) <= self.tol
             })
-            .collect()
+    }
+
+    /// The contacts of the refined points `found` (see `contact`): the one with the
+    /// smallest gap of each.
+    fn merge(&self, found: &[Point], cells: &[Cell], tally: &mut Tally) -> Vec<Point> {
+        let region = contact::regions(cells, found);
+        let mut ev = self.evaluators();
+        contact::merge(found, &region, cells.len(), tally, |k, x| {
+            self.same_contact(&mut ev, k, x)
+        })
+    }
+
+    fn evaluators(&self) -> (PieceEval<'_>, PieceEval<'_>, Pair) {
+        let d = self.d;
+        (
+            PieceEval::new(self.a),
+            PieceEval::new(self.b),
+            Pair {
+                ca: vec![0.0; 3 * d],
+                cb: vec![0.0; 3 * d],
+            },
+        )
     }
 
     /// Whether the curve between `u` and `v` (the shorter way round a closed curve)
@@ -802,6 +847,157 @@ mod tests {
             segments_closest(&[0., 0., 0.], &[1., 0., 0.], &[2., 1., 0.], &[2., 2., 0.]);
         assert_eq!((s, t), (1.0, 0.0));
         assert!((d - 2f64.sqrt()).abs() < 1e-15);
+    }
+
+    /// The merge as it was: every point against every contact kept, in order.
+    fn merge_full_scan(solver: &Solver, found: &[Point]) -> Vec<Point> {
+        let mut ev = solver.evaluators();
+        let mut kept: Vec<Point> = Vec::new();
+        for &x in found {
+            match kept
+                .iter()
+                .position(|&k| solver.same_contact(&mut ev, k, x))
+            {
+                Some(i) if x.2 < kept[i].2 => kept[i] = x,
+                Some(_) => {}
+                None => kept.push(x),
+            }
+        }
+        kept
+    }
+
+    /// The clamped cubic through `(x_i, y_i)` as control points.
+    fn cubic(points: impl Iterator<Item = (f64, f64)>) -> crate::BSpline {
+        let pts: Vec<f64> = points.flat_map(|(x, y)| [x, y]).collect();
+        crate::BSpline::clamped(pts, 2, 3, None).unwrap()
+    }
+
+    /// The bench's wiggly band, `(i, sin(i / 7) + 0.3 sin(i / 3))`, scaled in y.
+    fn wiggle(n: usize, amplitude: f64) -> crate::BSpline {
+        cubic((0..n).map(|i| {
+            let x = i as f64;
+            (x, amplitude * ((x / 7.0).sin() + 0.3 * (x / 3.0).sin()))
+        }))
+    }
+
+    fn mirror(c: &crate::BSpline) -> crate::BSpline {
+        c.transformed(&[1.0, 0.0, 0.0, -1.0], 2, &[0.0, 0.0])
+            .unwrap()
+    }
+
+    /// The refined points, the merge by regions and the full scan of `a` with `b`
+    /// (`b = None`: of `a` with itself); the count of the merge's tests.
+    fn both_merges(
+        a: &crate::BSpline,
+        b: Option<&crate::BSpline>,
+        tol: f64,
+    ) -> (Vec<Point>, Vec<Point>, Vec<Point>, usize) {
+        let pa = a.pieces().unwrap();
+        let pb = b.map(|b| b.pieces().unwrap());
+        let search = match &pb {
+            Some(pb) => searched(&pa, pb, 2, tol).unwrap(),
+            None => self_searched(&pa, tol).unwrap(),
+        };
+        let solver = Solver {
+            a: &pa,
+            b: pb.as_deref().unwrap_or(&pa),
+            da: a.domain(),
+            db: b.unwrap_or(a).domain(),
+            d: 2,
+            tol,
+        };
+        let diagonal = b.is_none().then_some(None);
+        let found = solver.refined(&search.leaves, diagonal);
+        let mut tally = Tally::default();
+        let by_region = solver.merge(&found, &search.cells, &mut tally);
+        let full = merge_full_scan(&solver, &found);
+        (found, by_region, full, tally.tests)
+    }
+
+    #[test]
+    fn merge_by_regions_is_the_full_scan() {
+        // Crossings (the bench's curve and its mirror, at a fine and a coarse tol, where
+        // one crossing refines to many copies), curves within tol of each other all
+        // along (one contact through many crossings), near-touches, and loops.
+        let w = wiggle(400, 1.0);
+        // A chirp: its zeros are not equally spaced (see `crossings_apart_stay_apart`).
+        let chirp_of = |amplitude: f64| {
+            cubic((0..400).map(move |i| {
+                let x = i as f64;
+                (x, amplitude * (x.powf(1.3) / 9.0).sin())
+            }))
+        };
+        let (chirp, flat) = (chirp_of(1.0), chirp_of(1e-4));
+        let line = cubic((0..400).map(|i| (i as f64, 0.0)));
+        let lifted = cubic((0..400).map(|i| (i as f64, 1.0 + 1e-3 * (i as f64).cos())));
+        let dome = cubic((0..400).map(|i| (i as f64, 1.0 - ((i as f64 - 200.0) / 50.0).powi(2))));
+        // A prolate cycloid whose loops shrink: no two equally spaced in parameter.
+        let loops = cubic((0..300).map(|i| {
+            let t = i as f64 * 0.4 * (1.0 + i as f64 / 600.0);
+            (t - 2.0 * t.sin(), 2.0 * t.cos())
+        }));
+        let cases: [(&crate::BSpline, Option<&crate::BSpline>, f64); 8] = [
+            (&w, Some(&mirror(&w)), 1e-10),
+            (&chirp, Some(&mirror(&chirp)), 1e-3),
+            (&line, Some(&flat), 1e-3),
+            (&line, Some(&flat), 1e-6),
+            (&lifted, Some(&dome), 1e-3),
+            (&w, Some(&line), 1e-9),
+            (&loops, None, 1e-10),
+            (&loops, None, 1e-2),
+        ];
+        for (k, (a, b, tol)) in cases.into_iter().enumerate() {
+            let (found, by_region, full, _) = both_merges(a, b, tol);
+            assert!(!found.is_empty(), "case {k}: no candidates");
+            assert_eq!(by_region, full, "case {k}");
+        }
+    }
+
+    #[test]
+    fn crossings_apart_stay_apart() {
+        // The curve and its mirror cross at the zeros of y (found here by the line
+        // kernel). y = sin(x / 7) + 0.3 sin(x / 3) has the period P = 42 pi and
+        // y(x + P / 2) = -y(x): the quarter points of the path between the crossings at
+        // x and x + 2P are zeros too, so the full scan merged those two crossings (13 of
+        // the 19 were left at tol 1e-4). The curves separate between them, so the
+        // regions keep them apart.
+        let w = wiggle(400, 1.0);
+        let tol = 1e-4;
+        let (_, by_region, full, _) = both_merges(&w, Some(&mirror(&w)), tol);
+        let zeros = intersect_line(&w, &[0.0, 0.0], &[1.0, 0.0], 1e-12).unwrap();
+        assert_eq!(zeros.len(), 19);
+        assert!(full.len() < zeros.len());
+        assert_eq!(by_region.len(), zeros.len());
+        for (x, z) in by_region.iter().zip(&zeros) {
+            // Within tol: |2 y(s)| <= tol with |y'| > 0.05 at every zero.
+            assert!((x.0 - z.u).abs() <= 0.1 && x.1 == x.0, "{x:?} vs {}", z.u);
+        }
+    }
+
+    #[test]
+    fn merge_tests_grow_linearly() {
+        // 10 times the pieces, 10 times the crossings: at most about 10 times the tests
+        // (the full scan made about 100 times as many).
+        let tally = |n: usize| {
+            let w = wiggle(n, 1.0);
+            let (found, kept, _, tests) = both_merges(&w, Some(&mirror(&w)), 1e-9);
+            assert!(
+                kept.len() > n / 40,
+                "{} crossings for {n} points",
+                kept.len()
+            );
+            assert!(
+                tests <= 2 * found.len(),
+                "{tests} tests for {} points",
+                found.len()
+            );
+            tests
+        };
+        let (small, large) = (tally(300), tally(3000));
+        assert!(
+            large <= 12 * small,
+            "{small} tests at n = 300, {large} at n = 3000"
+        );
     }
 
     #[test]

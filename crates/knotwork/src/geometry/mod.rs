@@ -38,6 +38,7 @@ mod arclength;
 mod bounds;
 mod boxtree;
 mod closest;
+mod contact;
 mod flatten;
 mod frame;
 mod hull;
