@@ -43,10 +43,7 @@ EXAMPLES = int(os.environ.get("FUZZ_EXAMPLES", "80"))
 
 #: Findings whose fix another engineer owns, by entry point: (owner, what it is). A
 #: finding listed here does not fail the test; one that is gone must be removed.
-KNOWN: dict[str, tuple[str, str]] = {
-    "extrapolate": ("kernels", "NaN from a line extrapolated to u = 1e300"),
-    "basis": ("kernels", "NaN derivatives on knots 1e-200 apart"),
-}
+KNOWN: dict[str, tuple[str, str]] = {}
 
 
 #: The entry points, in the order they run (``_entries`` builds them in the child).
@@ -468,6 +465,75 @@ def test_fuzz_the_python_api() -> None:
         if name not in KNOWN:  # (a finding stops its entry point's run)
             assert counts["executions"] >= min(EXAMPLES, 10), (name, counts)
     assert summary["executions"] >= 25 * min(EXAMPLES, 10)
+
+
+def test_overflow_is_signed_inf_on_every_kernel() -> None:
+    """The fuzz's NaN findings (a line extrapolated to ``u = 1e300``, basis derivatives on
+    knots 1e-200 apart, Bezier curves far out): a value beyond float64 is ``±inf`` with
+    the exact value's sign on every kernel path, the same bits in a batch as alone
+    (docs/accuracy.md, "Overflow"). The closed form: control points ``(-1)^i`` on the
+    knots of one span ``[0, h]`` make ``P(u) = (1 - 2u/h)^p``, exactly evaluable in
+    Python's integers and fractions."""
+    from fractions import Fraction
+
+    import numpy as np
+
+    import knotwork as kw
+    from knotwork import _core
+
+    def exact(p: int, h: float, k: int, u: float) -> float:
+        if k > p:
+            return 0.0
+        falling = math.prod(range(p - k + 1, p + 1))
+        value = falling * Fraction(-2) ** k / Fraction(h) ** k
+        value *= (1 - 2 * Fraction(u) / Fraction(h)) ** (p - k)
+        try:
+            return float(value)
+        except OverflowError:
+            return math.inf if value > 0 else -math.inf
+
+    us = np.array([1e154, -1e154, 1e300, -1e300, -1e100, 0.25, 7.5])
+    for kernel in ("auto", "power", "bernstein", "deboor"):
+        for portable in (False, True):
+            _core._force_kernel(kernel, portable)
+            try:
+                for p in (1, 2, 3, 5):
+                    pts = [[(-1.0) ** i, 2 * (-1.0) ** i] for i in range(p + 1)]
+                    for curve in (
+                        kw.BSpline([0.0] * (p + 1) + [1.0] * (p + 1), pts, p),
+                        kw.Bezier(pts),
+                    ):
+                        got = curve.derivatives(us, 2, extrapolate=True)
+                        for k in range(3):
+                            for i, u in enumerate(us):
+                                want = exact(p, 1.0, k, float(u))
+                                for c, scale in enumerate((1, 2)):
+                                    g = got[k, i, c]
+                                    assert not math.isnan(g), (kernel, p, k, u)
+                                    if math.isinf(want * scale):
+                                        assert g == want * scale, (kernel, p, k, u, g)
+                                    else:
+                                        assert math.isclose(g, want * scale, rel_tol=1e-11), (
+                                            kernel,
+                                            p,
+                                            k,
+                                            u,
+                                            g,
+                                        )
+                            alone = np.array(
+                                [curve.derivatives(u, 2, extrapolate=True) for u in us]
+                            )
+                            assert np.array_equal(alone.transpose(1, 0, 2), got), (kernel, p)
+                h = 1e-200
+                knots = [0.0] * 4 + [h] * 4
+                got = kw.basis_derivatives(knots, 3, 0.0, 3)
+                assert np.array_equal(got[2], [math.inf, -math.inf, math.inf, 0.0])
+                curve = kw.BSpline(knots, [[1.0], [-1.0], [1.0], [-1.0]], 3)
+                d = curve.derivatives([0.0, 0.5 * h, h], 3)
+                assert np.array_equal(d[2, :, 0], [math.inf, 0.0, -math.inf]), kernel
+                assert np.array_equal(d[3, :, 0], [-math.inf] * 3), kernel
+            finally:
+                _core._force_kernel("auto", False)
 
 
 if __name__ == "__main__" and sys.argv[1:2] == ["--run"]:

@@ -305,7 +305,7 @@ TABLE: list[Row] = [
     # ---------------------------------------------------------------- fuzz findings (tests/test_fuzz_api.py): an answer without NaN, or a CurveError
     Row("kw.BSpline.clamped([[0, 0], [1, 1]], 1)(1e300, extrapolate=True)", "answer", None, None, kind=WRONG),
     # Bernstein on [0, h], h = 1e-200: N^(k)(0) = k! C(3, k) / h^k (-1)^(k-j) C(k, j); the second derivatives 6 / h^2 overflow to inf with their signs.
-    Row("kw.basis_derivatives([0, 0, 0, 0, 1e-200, 1e-200, 1e-200, 1e-200], 3, 0.0, 2)", "answer", None, None, owner="trust", kind=WRONG, expect="np.array_equal(result, [[1, 0, 0, 0], [-3 / 1e-200, 3 / 1e-200, 0, 0], [inf, -inf, inf, 0]])"),
+    Row("kw.basis_derivatives([0, 0, 0, 0, 1e-200, 1e-200, 1e-200, 1e-200], 3, 0.0, 2)", "answer", None, None, kind=WRONG, expect="np.array_equal(result, [[1, 0, 0, 0], [-3 / 1e-200, 3 / 1e-200, 0, 0], [inf, -inf, inf, 0]])"),
     Row("kw.Bezier([[0.0, 0.0]]).closest_point([[0.0, 1e300]], tol=1.0)", "answer", None, None, kind=WRONG),
     Row("kw.BSpline([0.0, 1.0], [[0.0, 0.0, 0.0]], 0, periodic=True).simplify(1.0)", "answer", None, None, kind=HANG),
     Row("kw.BSpline(list(range(13)), [[0.5, -5e-324], [-3.15, 7.5e-119], [5e-324, 0.5], [4.96, -9.24], [-3.28, 2.31], [0.447, -1e300], [1.13, 6.9e-306], [1.1e-90, 6.71]], 4).sample_equal_length(10)", "answer", None, None, kind=HANG),

@@ -432,8 +432,14 @@ fn entries() -> Vec<(&'static str, Entry)> {
         }),
         ("flatten", |g| {
             let c = g.bspline()?;
-            // Ordinary tolerances from 1e-8 (the output grows as tol^-1/2); hostile ones.
-            let tol = g.tol().max(if g.0.chance(0.8) { 1e-8 } else { 0.0 });
+            // Ordinary tolerances from 1e-8 (the output grows as tol^-1/2: 1e-12 gives
+            // 1e7 points, seconds of honest linear work, not a hang); hostile ones as drawn.
+            let tol = g.tol();
+            let tol = if tol.is_nan() || HOSTILE_TOLS.contains(&tol) {
+                tol
+            } else {
+                tol.max(1e-8)
+            };
             ok(c.flatten(tol), |p| [p.points, p.u].concat())
         }),
         ("curvature", |g| {

@@ -10,27 +10,35 @@
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::knots::{find_span, KnotVector};
+use crate::wide::{Real, Wide};
 
 /// Reusable work space for [`nonzero_into`] and [`derivatives_into`], so that a loop
-/// over many parameters allocates nothing per point.
+/// over many parameters allocates nothing per point (`T = f64`; the overflow fallback
+/// runs A2.3 on [`Wide`] numbers).
 #[derive(Debug, Clone)]
-pub struct BasisScratch {
-    left: Vec<f64>,
-    right: Vec<f64>,
-    ndu: Vec<f64>,
-    a: Vec<f64>,
+pub struct BasisScratch<T = f64> {
+    left: Vec<T>,
+    right: Vec<T>,
+    ndu: Vec<T>,
+    a: Vec<T>,
 }
 
 impl BasisScratch {
     /// Work space for degree `degree`.
     pub fn new(degree: usize) -> Self {
-        let q = degree + 1;
-        BasisScratch {
-            left: vec![0.0; q],
-            right: vec![0.0; q],
-            ndu: vec![0.0; q * q],
-            a: vec![0.0; 2 * q],
-        }
+        scratch(degree)
+    }
+}
+
+/// Work space for degree `degree` in the arithmetic `T`.
+fn scratch<T: Real>(degree: usize) -> BasisScratch<T> {
+    let q = degree + 1;
+    let zero = T::of(0.0);
+    BasisScratch {
+        left: vec![zero; q],
+        right: vec![zero; q],
+        ndu: vec![zero; q * q],
+        a: vec![zero; 2 * q],
     }
 }
 
@@ -68,6 +76,11 @@ pub fn nonzero_into(
 /// (The NURBS Book, A2.3, p. 72). `out` holds `(n + 1) * (degree + 1)` values, row
 /// `k` being the `k`-th derivatives of `N_{span-p..=span, p}`. Derivatives of order
 /// above `degree` are zero.
+///
+/// A derivative whose value exceeds `f64::MAX` (knots `1e-200` apart: `N''` is about
+/// `1e400`) is `±inf` with the exact value's sign, never NaN: where the `f64`
+/// recursion overflows (its coefficients `1 / h^k` do, `inf - inf` follows), the point
+/// is computed again in [`Wide`] arithmetic and rounded (docs/accuracy.md, "Overflow").
 pub fn derivatives_into(
     knots: &[f64],
     span: usize,
@@ -77,14 +90,38 @@ pub fn derivatives_into(
     out: &mut [f64],
     s: &mut BasisScratch,
 ) {
+    derivatives_with(knots, span, u, degree, n, out, s);
+    let len = (n + 1) * (degree + 1);
+    if out[..len].iter().all(|x| x.is_finite()) {
+        return;
+    }
+    let mut wide = vec![Wide::of(0.0); len];
+    derivatives_with(knots, span, u, degree, n, &mut wide, &mut scratch(degree));
+    for (o, w) in out.iter_mut().zip(wide) {
+        *o = w.to_f64();
+    }
+}
+
+/// A2.3 in the arithmetic `T`.
+fn derivatives_with<T: Real>(
+    knots: &[f64],
+    span: usize,
+    u: f64,
+    degree: usize,
+    n: usize,
+    out: &mut [T],
+    s: &mut BasisScratch<T>,
+) {
     let p = degree;
     let q = p + 1;
+    let (zero, one) = (T::of(0.0), T::of(1.0));
     let ndu = &mut s.ndu;
-    ndu[0] = 1.0;
+    ndu[0] = one;
     for j in 1..=p {
-        s.left[j] = u - knots[span + 1 - j];
-        s.right[j] = knots[span + j] - u;
-        let mut saved = 0.0;
+        // (In `Wide`, the differences themselves cannot overflow either.)
+        s.left[j] = T::of(u) - T::of(knots[span + 1 - j]);
+        s.right[j] = T::of(knots[span + j]) - T::of(u);
+        let mut saved = zero;
         for r in 0..j {
             // Lower triangle: knot differences; upper triangle: basis values.
             ndu[j * q + r] = s.right[r + 1] + s.left[j - r];
@@ -101,9 +138,9 @@ pub fn derivatives_into(
     for r in 0..=p {
         // a holds two rows of the coefficient table, alternated by s1/s2.
         let (mut s1, mut s2) = (0usize, 1usize);
-        s.a[0] = 1.0;
+        s.a[0] = one;
         for k in 1..=top {
-            let mut d = 0.0;
+            let mut d = zero;
             let rk = r as isize - k as isize;
             let pk = p - k;
             if r >= k {
@@ -120,11 +157,11 @@ pub fn derivatives_into(
             for j in j1..=j2 {
                 let idx = (rk + j as isize) as usize;
                 s.a[s2 * q + j] = (s.a[s1 * q + j] - s.a[s1 * q + j - 1]) / ndu[(pk + 1) * q + idx];
-                d += s.a[s2 * q + j] * ndu[idx * q + pk];
+                d = d + s.a[s2 * q + j] * ndu[idx * q + pk];
             }
             if r <= pk {
                 s.a[s2 * q + k] = -s.a[s1 * q + k - 1] / ndu[(pk + 1) * q + r];
-                d += s.a[s2 * q + k] * ndu[r * q + pk];
+                d = d + s.a[s2 * q + k] * ndu[r * q + pk];
             }
             out[k * q + r] = d;
             std::mem::swap(&mut s1, &mut s2);
@@ -134,12 +171,12 @@ pub fn derivatives_into(
     let mut factor = p as f64;
     for k in 1..=top {
         for j in 0..=p {
-            out[k * q + j] *= factor;
+            out[k * q + j] = out[k * q + j] * T::of(factor);
         }
         factor *= (p - k) as f64;
     }
     for v in out.iter_mut().take((n + 1) * q).skip((top + 1) * q) {
-        *v = 0.0;
+        *v = zero;
     }
 }
 

@@ -480,6 +480,16 @@ pub enum Error {
         /// `end - start`.
         sweep: f64,
     },
+    /// A differential quantity (tangent, curvature, frame) at a parameter where a
+    /// derivative of the curve overflows float64 (it evaluates to `±inf`).
+    DerivativeOverflow {
+        /// The parameter.
+        u: f64,
+        /// The order of the first derivative that overflows.
+        order: usize,
+        /// What was asked for, e.g. `"curvature"`.
+        what: &'static str,
+    },
     /// An extrapolated rational curve whose denominator reaches zero.
     PoleAt {
         /// The parameter.
@@ -849,6 +859,7 @@ impl Error {
             | Error::Coincide { .. }
             | Error::ZeroVector { .. }
             | Error::Degenerate { .. }
+            | Error::DerivativeOverflow { .. }
             | Error::TooManyEndDerivatives { .. }
             | Error::EndDerivativeOrder { .. }
             | Error::RepeatedPoint { .. }
@@ -912,7 +923,10 @@ impl Error {
             Error::ClosedUnsupported { .. } | Error::LiesAlong { .. } => "curve",
             Error::NotInside { argument, .. } => argument,
             Error::BadInterval { .. } => "(u0, u1)",
-            Error::NotAKnot { .. } | Error::PoleAt { .. } | Error::Degenerate { .. } => "u",
+            Error::NotAKnot { .. }
+            | Error::PoleAt { .. }
+            | Error::Degenerate { .. }
+            | Error::DerivativeOverflow { .. } => "u",
             Error::NotPositive { argument, .. } => argument,
             Error::Unrepresentable { argument, .. } | Error::BelowRounding { argument, .. } => {
                 argument
@@ -1006,6 +1020,7 @@ impl Error {
             },
             Error::BadSweep { .. } => "sweep",
             Error::PoleAt { .. } => "positive_weight",
+            Error::DerivativeOverflow { .. } => "finite_derivatives",
             Error::LiesAlong { .. } | Error::Coincide { .. } => "finitely_many",
             Error::ZeroVector { .. } => "non_zero",
             Error::Degenerate { curvature, .. } => {
@@ -1087,7 +1102,7 @@ impl Error {
             Error::DimensionMismatch { got, .. } => Value::Count(*got),
             Error::AxesDependent { y, .. } => Value::Floats(y.clone()),
             Error::BadSweep { sweep, .. } => Value::Float(*sweep),
-            Error::PoleAt { u, .. } => Value::Float(*u),
+            Error::PoleAt { u, .. } | Error::DerivativeOverflow { u, .. } => Value::Float(*u),
             Error::LiesAlong { start, end, .. } => Value::Pair(*start, *end),
             Error::Coincide { u, v, .. } => Value::Pair(*u, *v),
             Error::ZeroVector { value, .. } => Value::Floats(value.clone()),
@@ -1437,6 +1452,9 @@ impl fmt::Display for Error {
             }
             Error::BadSweep { start, end, sweep } => {
                 write!(f, "end must differ from start by a sweep 0 < |end - start| <= 2 pi, got start = {start}, end = {end} (sweep {sweep})")
+            }
+            Error::DerivativeOverflow { u, order, what } => {
+                write!(f, "u must be a parameter where the curve's derivatives fit in float64 to give its {what}: at u = {u:?} its derivative of order {order} overflows (beyond {:e}: knots this close together or coordinates this large)", f64::MAX)
             }
             Error::PoleAt { u, w } => {
                 write!(f, "u must give a positive weight w(u) to project the rational curve, got w({u}) = {w} (the extrapolated denominator reaches zero)")

@@ -36,6 +36,7 @@ mod points;
 mod span_lookup;
 pub mod threads;
 pub mod validate;
+mod wide;
 
 pub use bezier::Bezier;
 pub use bspline::{BSpline, DeBoorNet};

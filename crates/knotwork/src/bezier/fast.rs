@@ -22,6 +22,7 @@
 //! fused multiply-adds).
 
 use super::Bezier;
+use crate::wide::{Real, Wide};
 
 /// `x^n` by binary powering, inlined: `f64::powi` with an exponent not known at compile
 /// time becomes a call into the runtime library per point.
@@ -44,7 +45,7 @@ const LANES: usize = 4;
 /// One step of the triangle for one parameter: the point `u` of the way from `a` to
 /// `b`, from `a` with weight `w = u` (`u <= 1/2`) or from `b` with `w = u - 1`.
 #[inline(always)]
-fn step(a: f64, b: f64, upper: bool, w: f64) -> f64 {
+fn step<T: Real>(a: T, b: T, upper: bool, w: T) -> T {
     let base = if upper { b } else { a };
     base + w * (b - a)
 }
@@ -67,8 +68,40 @@ fn side(u: f64) -> (bool, f64) {
 }
 
 impl Bezier {
-    /// Evaluates every `u` into `out` by de Casteljau's triangle.
+    /// Evaluates every `u` into `out` by de Casteljau's triangle. A point whose `f64`
+    /// value is not finite (far extrapolation overflows, or `b - a` of coordinates near
+    /// `±f64::MAX`, whose `0 (b - a)` was NaN) is computed again in [`Wide`] arithmetic
+    /// by the same steps and rounded: `±inf` where the exact value overflows, its value
+    /// where only an intermediate did (docs/accuracy.md, "Overflow").
     pub(crate) fn de_casteljau_into(&self, us: &[f64], out: &mut [f64]) {
+        self.de_casteljau_f64(us, out);
+        for (&u, o) in us.iter().zip(out.chunks_exact_mut(self.dim)) {
+            if !o.iter().all(|x| x.is_finite()) {
+                self.wide_point(u, o);
+            }
+        }
+    }
+
+    /// The steps of [`Self::one_by_one`] at one `u`, in [`Wide`] arithmetic.
+    fn wide_point(&self, u: f64, o: &mut [f64]) {
+        let (n, d) = (self.degree(), self.dim);
+        let (upper, w) = side(u);
+        let w = Wide::of(w);
+        let mut work: Vec<Wide> = self.control.iter().map(|&x| Wide::of(x)).collect();
+        for level in 1..=n {
+            for i in 0..=n - level {
+                for c in 0..d {
+                    work[i * d + c] = step(work[i * d + c], work[(i + 1) * d + c], upper, w);
+                }
+            }
+        }
+        for (o, w) in o.iter_mut().zip(work) {
+            *o = w.to_f64();
+        }
+    }
+
+    /// [`Self::de_casteljau_into`] in `f64` only.
+    fn de_casteljau_f64(&self, us: &[f64], out: &mut [f64]) {
         #[cfg(target_arch = "x86_64")]
         if crate::force::use_avx2() {
             #[allow(unsafe_code)]

@@ -29,6 +29,7 @@ use crate::basis::{check_finite, check_len, check_params};
 use crate::error::Result;
 use crate::force::Kernel;
 use crate::knots::SpanCursor;
+use crate::wide::{Real, Wide};
 
 /// Number of points from which evaluation runs on several threads.
 pub const PARALLEL_MIN: usize = 1 << 14;
@@ -141,7 +142,10 @@ impl BSpline {
         self.check_parameters(us, extrapolate)
             .map_err(|e| e.offering_extrapolation(true))?;
         check_len("out", out.len(), us.len() * self.dim)?;
-        for_chunks(us, out, self.dim, |u, o| self.evaluate_chunk(u, o));
+        for_chunks(us, out, self.dim, |u, o| {
+            self.evaluate_chunk(u, o);
+            self.overflowed(u, 0, o);
+        });
         Ok(())
     }
 
@@ -270,17 +274,85 @@ impl BSpline {
             return Ok(());
         }
         let top = order.min(self.degree);
-        // Every derivative curve first, so that a failure leaves `out` untouched.
+        // Every derivative curve that `f64` holds (the others' control points overflow:
+        // knots 1e-200 apart, or coordinates near 1e300).
         let mut curves = vec![self];
-        for _ in 0..top {
-            let next = curves[curves.len() - 1].derived()?;
-            curves.push(next);
+        while curves.len() <= top {
+            match curves[curves.len() - 1].derived() {
+                Ok(next) => curves.push(next),
+                Err(_) => break,
+            }
         }
         out[(top + 1) * m * d..].fill(0.0);
-        for (curve, slab) in curves.iter().zip(out.chunks_mut(m * d)) {
-            for_chunks(us, slab, d, |u, o| curve.evaluate_chunk(u, o));
+        for (k, slab) in out.chunks_mut(m * d).take(top + 1).enumerate() {
+            match curves.get(k) {
+                Some(curve) => for_chunks(us, slab, d, |u, o| {
+                    curve.evaluate_chunk(u, o);
+                    self.overflowed(u, k, o);
+                }),
+                // No `f64` derivative curve: every point by the `Wide` path.
+                None => for_chunks(us, slab, d, |u, o| {
+                    o.fill(f64::NAN);
+                    self.overflowed(u, k, o);
+                }),
+            }
         }
         Ok(())
+    }
+
+    /// Computes again, in [`Wide`] arithmetic, the `k`-th derivative at each parameter
+    /// whose `f64` value (in `out`, `dim` per parameter) is not finite: `±inf` where the
+    /// exact value overflows `f64`, never `inf - inf = NaN`; the same computation
+    /// whichever kernel overflowed, so the answer is the same on every path
+    /// (docs/accuracy.md, "Overflow").
+    fn overflowed(&self, us: &[f64], k: usize, out: &mut [f64]) {
+        for (&u, o) in us.iter().zip(out.chunks_exact_mut(self.dim)) {
+            if !o.iter().all(|x| x.is_finite()) {
+                for (o, w) in o.iter_mut().zip(self.wide_derivative(u, k)) {
+                    *o = w.to_f64();
+                }
+            }
+        }
+    }
+
+    /// The `k`-th derivative at `u` (wrapped for a closed curve) in [`Wide`]
+    /// arithmetic: the span's control points of the derivative curve by eq. (3.8) (The
+    /// NURBS Book, A3.3), then de Boor's algorithm of degree `p - k` on them (eq. (5.8),
+    /// as [`Self::de_boor_point`]). Every denominator is a knot difference that covers
+    /// the span: positive.
+    pub(crate) fn wide_derivative(&self, u: f64, k: usize) -> Vec<Wide> {
+        let (p, d) = (self.degree, self.dim);
+        if k > p {
+            return vec![Wide::of(0.0); d];
+        }
+        let u = self.wrap(u);
+        let knots = self.knots.values();
+        let t = |i: usize| Wide::of(knots[i]);
+        let span = self.cursor().find(knots, u);
+        let first = span - p;
+        let control = &self.control[first * d..(span + 1) * d];
+        let mut work: Vec<Wide> = control.iter().map(|&x| Wide::of(x)).collect();
+        for j in 1..=k {
+            let scale = Wide::of((p - j + 1) as f64);
+            for i in 0..=p - j {
+                let den = t(first + i + p + 1) - t(first + i + j);
+                for c in 0..d {
+                    work[i * d + c] = scale * (work[(i + 1) * d + c] - work[i * d + c]) / den;
+                }
+            }
+        }
+        // De Boor on the derivative's knots `tau_i = t_{i+k}`, degree q, same `first`.
+        let (q, u, one) = (p - k, Wide::of(u), Wide::of(1.0));
+        for r in 1..=q {
+            for j in (r..=q).rev() {
+                let lo = t(first + j + k);
+                let a = (u - lo) / (t(first + j + q + 1 - r + k) - lo);
+                for c in 0..d {
+                    work[j * d + c] = (one - a) * work[(j - 1) * d + c] + a * work[j * d + c];
+                }
+            }
+        }
+        work.split_off(q * d)
     }
 
     /// Every level of de Boor's algorithm at `u` (The NURBS Book, eq. (5.8) applied

@@ -37,10 +37,26 @@ struct Frames {
 }
 
 impl Frames {
-    fn new<C: ParamCurve + ?Sized>(curve: &C, us: &[f64], order: usize) -> Result<Frames> {
+    fn new<C: ParamCurve + ?Sized>(
+        curve: &C,
+        us: &[f64],
+        order: usize,
+        what: &'static str,
+    ) -> Result<Frames> {
         let (m, d) = (us.len(), curve.dim());
         let mut ders = vec![0.0; (order + 1) * m * d];
         curve.eval_derivatives(us, order, &mut ders)?;
+        // A derivative beyond float64 is ±inf (docs/accuracy.md, "Overflow"), from which
+        // no frame follows (inf / inf): the typed error names the parameter instead.
+        for (k, slab) in ders.chunks_exact(m * d).enumerate() {
+            if let Some(i) = slab.iter().position(|x| !x.is_finite()) {
+                return Err(Error::DerivativeOverflow {
+                    u: us[i / d],
+                    order: k,
+                    what,
+                });
+            }
+        }
         let (a, b) = curve.domain();
         let length_ref = extent(curve.control_polygon(), d);
         Ok(Frames {
@@ -97,7 +113,7 @@ impl Frames {
 
 /// Unit tangents, `(us.len(), dim)` flat.
 pub(crate) fn tangent<C: ParamCurve + ?Sized>(curve: &C, us: &[f64]) -> Result<Vec<f64>> {
-    let f = Frames::new(curve, us, 1)?;
+    let f = Frames::new(curve, us, 1, "tangent")?;
     let mut out = vec![0.0; us.len() * f.d];
     for (row, o) in out.chunks_exact_mut(f.d).enumerate() {
         let v = f.speed(row, us[row], "tangent")?;
@@ -120,7 +136,7 @@ pub(crate) fn normal<C: ParamCurve + ?Sized>(curve: &C, us: &[f64]) -> Result<Ve
             kind: ErrorKind::Shape,
         });
     }
-    let f = Frames::new(curve, us, if d == 2 { 1 } else { 2 })?;
+    let f = Frames::new(curve, us, if d == 2 { 1 } else { 2 }, "normal")?;
     let mut out = vec![0.0; us.len() * d];
     for (row, o) in out.chunks_exact_mut(d).enumerate() {
         if d == 2 {
@@ -148,7 +164,7 @@ fn cross(a: &[f64], b: &[f64]) -> [f64; 3] {
 /// Binormals `T x N` of a 3-D curve.
 pub(crate) fn binormal<C: ParamCurve + ?Sized>(curve: &C, us: &[f64]) -> Result<Vec<f64>> {
     check_dim("a binormal", curve.dim(), &[3])?;
-    let f = Frames::new(curve, us, 2)?;
+    let f = Frames::new(curve, us, 2, "binormal")?;
     let mut out = vec![0.0; us.len() * 3];
     let mut perp = [0.0; 3];
     for (row, o) in out.chunks_exact_mut(3).enumerate() {
@@ -166,7 +182,7 @@ pub(crate) fn binormal<C: ParamCurve + ?Sized>(curve: &C, us: &[f64]) -> Result<
 /// Curvature, signed in 2-D.
 pub(crate) fn curvature<C: ParamCurve + ?Sized>(curve: &C, us: &[f64]) -> Result<Vec<f64>> {
     let d = curve.dim();
-    let f = Frames::new(curve, us, 2)?;
+    let f = Frames::new(curve, us, 2, "curvature")?;
     let mut perp = vec![0.0; d];
     let mut out = Vec::with_capacity(us.len());
     for (row, &u) in us.iter().enumerate() {
@@ -200,7 +216,7 @@ pub(crate) fn curvature<C: ParamCurve + ?Sized>(curve: &C, us: &[f64]) -> Result
 /// Torsion of a 3-D curve.
 pub(crate) fn torsion<C: ParamCurve + ?Sized>(curve: &C, us: &[f64]) -> Result<Vec<f64>> {
     check_dim("torsion", curve.dim(), &[3])?;
-    let f = Frames::new(curve, us, 3)?;
+    let f = Frames::new(curve, us, 3, "torsion")?;
     let mut perp = [0.0; 3];
     let mut out = Vec::with_capacity(us.len());
     for (row, &u) in us.iter().enumerate() {

@@ -111,11 +111,30 @@ pub(crate) fn intersect_line<C: ParamCurve + ?Sized>(
     Ok(hits
         .into_iter()
         .map(|(u, p)| {
-            let t =
-                (direction[0] * (p[0] - point[0]) + direction[1] * (p[1] - point[1])) / (len * len);
+            let t = line_parameter(point, direction, len, &p);
             LineIntersection { u, t, point: p }
         })
         .collect())
+}
+
+/// `t` with `p = point + t direction`: `d . (p - point) / |d|^2`. Where `|d|^2`
+/// overflows or underflows (a direction near `1e300` or `5e-324`: the quotient was
+/// `0`, `inf / inf` or `0 / 0`) or the quotient does, by the direction scaled to a
+/// largest component of 1, leaving out its zero components (`0 inf` is NaN): the terms
+/// have the sign of `t`, so only the exact value's overflow gives `±inf`.
+fn line_parameter(point: &[f64], d: &[f64], len: f64, p: &[f64]) -> f64 {
+    let sq = len * len;
+    let t = (d[0] * (p[0] - point[0]) + d[1] * (p[1] - point[1])) / sq;
+    if t.is_finite() && sq.is_finite() && sq >= f64::MIN_POSITIVE {
+        return t;
+    }
+    let s = d[0].abs().max(d[1].abs());
+    let e = [d[0] / s, d[1] / s];
+    let along: f64 = (0..2)
+        .filter(|&i| e[i] != 0.0)
+        .map(|i| e[i] * (p[i] - point[i]))
+        .sum();
+    along / dot(&e, &e) / s
 }
 
 pub(crate) fn intersect_plane<C: ParamCurve + ?Sized>(

@@ -4,6 +4,7 @@
 use super::Nurbs;
 use crate::basis::check_len;
 use crate::error::{Error, Result};
+use crate::wide::{Real, Wide};
 
 impl Nurbs {
     /// The point at `u` (in the domain; a closed curve wraps `u`).
@@ -23,10 +24,13 @@ impl Nurbs {
         let mut h = vec![0.0; us.len() * hd];
         self.homog.evaluate_into(us, &mut h, extrapolate)?;
         check_projectable(us, &h, hd)?;
-        for (o, p) in out.chunks_exact_mut(d).zip(h.chunks_exact(hd)) {
+        for ((o, p), &u) in out.chunks_exact_mut(d).zip(h.chunks_exact(hd)).zip(us) {
             let w = p[d];
             for (oc, &x) in o.iter_mut().zip(&p[..d]) {
                 *oc = x / w;
+            }
+            if !o.iter().all(|x| x.is_finite()) {
+                self.wide_row(u, 0, &binomials(0), o, 1);
             }
         }
         Ok(())
@@ -76,8 +80,46 @@ impl Nurbs {
                     *oc = vc / w0;
                 }
             }
+            let finite = (0..=order).all(|k| {
+                let o = &out[(k * m + row) * d..][..d];
+                o.iter().all(|x| x.is_finite())
+            });
+            if !finite {
+                self.wide_row(us[row], order, &binom, &mut out[row * d..], m);
+            }
         }
         Ok(())
+    }
+
+    /// A4.2 at one `u` in [`Wide`] arithmetic, from the homogeneous curve's
+    /// [`Wide`] derivatives, into `out` (`out[k * stride * d..][..d]` for order `k`):
+    /// where the `f64` quotients overflow (`inf - inf` was NaN), `±inf` with the exact
+    /// value's sign, or the finite value where only an intermediate overflowed.
+    fn wide_row(&self, u: f64, order: usize, binom: &[f64], out: &mut [f64], stride: usize) {
+        let d = self.dim();
+        let h: Vec<Vec<Wide>> = (0..=order)
+            .map(|k| self.homog.wide_derivative(u, k))
+            .collect();
+        let (w0, zero) = (h[0][d], Wide::of(0.0));
+        let mut ders: Vec<Vec<Wide>> = Vec::with_capacity(order + 1);
+        for k in 0..=order {
+            let mut v = h[k][..d].to_vec();
+            for i in 1..=k {
+                let wi = h[i][d];
+                if wi == zero {
+                    continue;
+                }
+                let c = Wide::of(binom[k * (order + 1) + i]) * wi;
+                for (vc, &pc) in v.iter_mut().zip(&ders[k - i]) {
+                    *vc = *vc - c * pc;
+                }
+            }
+            let o = &mut out[k * stride * d..][..d];
+            for (oc, &vc) in o.iter_mut().zip(&v) {
+                *oc = (vc / w0).to_f64();
+            }
+            ders.push(v.into_iter().map(|vc| vc / w0).collect());
+        }
     }
 
     /// The point and its derivatives up to `order` at one `u`: `order + 1` vectors.
