@@ -13,6 +13,13 @@ use knotwork::geometry::CurveGeometry;
 use knotwork::nurbs::Nurbs;
 use knotwork::{basis, BSpline, Bezier, ErrorKind, KnotVector};
 
+/// The kernel switch is global: the tests that force it, or compare bits, take turns.
+static SWITCH: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn turn() -> std::sync::MutexGuard<'static, ()> {
+    SWITCH.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 /// Every kernel, with and without the AVX2 lanes.
 fn kernels() -> impl Iterator<Item = (Kernel, bool)> {
     [
@@ -100,6 +107,7 @@ fn agrees(got: f64, want: f64, rel: f64) -> bool {
 /// `1e154`): `(1 - a) d + a d'` with both terms beyond `f64` was `inf - inf`.
 #[test]
 fn fuzz_bspline_extrapolation_overflows_to_signed_inf_on_every_kernel() {
+    let _turn = turn();
     for (kernel, portable) in kernels() {
         force::set(kernel, portable);
         for p in [1usize, 2, 3, 4, 6] {
@@ -150,6 +158,7 @@ fn fuzz_bspline_extrapolation_overflows_to_signed_inf_on_every_kernel() {
 /// shuffled batch is the point alone, bit for bit.
 #[test]
 fn overflowing_points_do_not_depend_on_the_batch() {
+    let _turn = turn();
     let c = alternating(5, 1.0, 3);
     let us = [0.25, 1e154, -3.0, 1e300, 0.5, -1e200, 1e60, 2.0];
     let mut batch = vec![0.0; 3 * us.len() * 3];
@@ -175,6 +184,7 @@ fn overflowing_points_do_not_depend_on_the_batch() {
 /// `±f64::MAX` in the domain (`b - a` overflowed, `0 (b - a)` was NaN at `u = 0`).
 #[test]
 fn fuzz_bezier_overflow_is_signed_inf_and_in_the_domain_exact() {
+    let _turn = turn();
     for portable in [false, true] {
         force::set(Kernel::Auto, portable);
         for n in 0..=8usize {
@@ -207,6 +217,7 @@ fn fuzz_bezier_overflow_is_signed_inf_and_in_the_domain_exact() {
 /// (-1)^(k - i) C(k, i)`.
 #[test]
 fn fuzz_basis_derivatives_on_knots_1e200_apart() {
+    let _turn = turn();
     let h = 1e-200;
     let kv = KnotVector::new(vec![0.0, 0.0, 0.0, 0.0, h, h, h, h]).unwrap();
     let mut out = vec![0.0; 4 * 2 * 4];
@@ -246,6 +257,7 @@ fn fuzz_basis_derivatives_on_knots_1e200_apart() {
 /// points nobody gave.
 #[test]
 fn derivatives_on_knots_1e200_apart_are_signed_inf() {
+    let _turn = turn();
     let h = 1e-200;
     let c = alternating(3, h, 2);
     let w = Nurbs::from_bspline(&c, Some(vec![2.0; 4])).unwrap();
@@ -282,6 +294,7 @@ fn derivatives_on_knots_1e200_apart_are_signed_inf() {
 /// from infinite derivatives was `inf / inf`; it is a typed error naming `u`.
 #[test]
 fn fuzz_curvature_with_overflowing_derivatives_is_a_typed_error() {
+    let _turn = turn();
     let c = alternating(3, 1e-200, 2);
     let e = c.curvature(&[0.3e-200]).unwrap_err();
     assert_eq!(e.kind(), ErrorKind::Parameter);
@@ -295,6 +308,7 @@ fn fuzz_curvature_with_overflowing_derivatives_is_a_typed_error() {
 /// `5e-324`) was `inf / inf` or `0 / 0`.
 #[test]
 fn fuzz_line_parameter_with_huge_and_tiny_directions() {
+    let _turn = turn();
     // The segment (0, 0) - (1, 1) crosses y = 0.5 at (0.5, 0.5): t = (0.5 - 0) / d_x.
     let seg = BSpline::new(
         KnotVector::new(vec![0.0, 0.0, 1.0, 1.0]).unwrap(),
