@@ -20,6 +20,7 @@ def _run(code: str) -> str:
 def test_importing_knotwork_and_interop_loads_no_peer() -> None:
     code = (
         "import sys, knotwork\n"
+        "import knotwork.interop.scipy, knotwork.interop.geomdl\n"
         "import knotwork.interop.rhino, knotwork.interop.occt\n"
         "c = knotwork.BSpline.clamped([[0, 0], [1, 1], [2, 0]], 2)\n"
         "c(0.5); c.insert_knot(0.5)\n"

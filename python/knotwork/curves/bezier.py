@@ -224,5 +224,37 @@ class Bezier(Curve):
         source = "the OCCT curve"
         return cls(occt.from_occt(curve).polynomial(source).bezier_points(source))
 
+    @classmethod
+    def from_bpoly(cls, bp: Any) -> Bezier:
+        """A ``scipy.interpolate.BPoly`` of one piece on ``[0, 1]`` as a Bezier curve: its
+        coefficients are the control points (:class:`~knotwork.DomainError` for another
+        interval: make a BSpline of it).
+
+        Examples
+        --------
+        >>> from scipy.interpolate import BPoly
+        >>> Bezier.from_bpoly(BPoly([[0.0], [2.0], [1.0]], [0, 1])).control_points.tolist()
+        [0.0, 2.0, 1.0]
+        """
+        from ..interop import scipy
+
+        source = "the BPoly"
+        return cls(scipy.from_bpoly(bp).bezier_points(source))
+
+    @classmethod
+    def from_ppoly(cls, pp: Any) -> Bezier:
+        """A ``scipy.interpolate.PPoly`` of one piece on ``[0, 1]`` as a Bezier curve
+        (scipy's change of basis, ``BPoly.from_power_basis``).
+
+        Examples
+        --------
+        >>> from scipy.interpolate import PPoly
+        >>> Bezier.from_ppoly(PPoly([[1.0], [0.0], [0.0]], [0, 1])).control_points.tolist()
+        [0.0, 0.0, 1.0]
+        """
+        from ..interop import scipy
+
+        return cls(scipy.from_ppoly(pp).bezier_points("the PPoly"))
+
     # The least-squares Bezier curve: knotwork.fit.fit_bezier itself (written once).
     fit = staticmethod(fitting.fit_bezier)
