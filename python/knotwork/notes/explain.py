@@ -190,12 +190,8 @@ def knots(kind: Kind, n_control: int, degree: int, notation: Notation = "degree"
         )
         count = f"{_m(r, f'n + 1 = {n1}')} control points, so {_m(r, f'n = {n}')}"
         blocks = [r.para(f"{setup}; {count}.")]
-        if kd == "clamped":
-            blocks += _build_clamped(r, order, n, p, values, u)
-        elif kd == "unclamped":
-            blocks += _build_unclamped(r, order, n, p, values, u)
-        else:
-            blocks += _build_closed(r, order, n, p, values, u)
+        builder = {"clamped": _build_clamped, "unclamped": _build_unclamped}.get(kd, _build_closed)
+        blocks += builder(_KnotRule(r, order, n, p, values, u))
         lo, hi = domain
         blocks.append(
             r.para(
@@ -246,14 +242,22 @@ def _result_line(
     )
 
 
-def _build_clamped(
-    r: Renderer,
-    order: bool,
-    n: int,
-    p: int,
-    values: Sequence[Fraction],
-    u: Callable[[int], str],
-) -> list[str]:
+@dataclass(frozen=True)
+class _KnotRule:
+    """What a knot-vector derivation (clamped, unclamped, closed) is written from: the
+    renderer, the notation (``order``: the notes' k), ``n`` and ``p``, the knot values
+    and the name of knot ``i``."""
+
+    r: Renderer
+    order: bool
+    n: int
+    p: int
+    values: Sequence[Fraction]
+    u: Callable[[int], str]
+
+
+def _build_clamped(spec: _KnotRule) -> list[str]:
+    r, order, n, p, values, u = spec.r, spec.order, spec.n, spec.p, spec.values, spec.u
     k = p + 1
     le = r.le
     if order:
@@ -303,14 +307,8 @@ def _build_clamped(
     return blocks
 
 
-def _build_unclamped(
-    r: Renderer,
-    order: bool,
-    n: int,
-    p: int,
-    values: Sequence[Fraction],
-    u: Callable[[int], str],
-) -> list[str]:
+def _build_unclamped(spec: _KnotRule) -> list[str]:
+    r, order, n, p, values, u = spec.r, spec.order, spec.n, spec.p, spec.values, spec.u
     k = p + 1
     kk = "k" if order else "(p + 1)"
     blocks = [_count_line(r, order, n, p, len(values))]
@@ -338,14 +336,8 @@ def _build_unclamped(
     return blocks
 
 
-def _build_closed(
-    r: Renderer,
-    order: bool,
-    n: int,
-    p: int,
-    values: Sequence[Fraction],
-    u: Callable[[int], str],
-) -> list[str]:
+def _build_closed(spec: _KnotRule) -> list[str]:
+    r, order, n, p, values, u = spec.r, spec.order, spec.n, spec.p, spec.values, spec.u
     n1 = n + 1
     kk = "k" if order else "p + 1"
     basis0 = r.sub("N", 0, "k" if order else "p")

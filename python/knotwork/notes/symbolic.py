@@ -60,7 +60,7 @@ import itertools
 import math
 import numbers
 import re
-from collections.abc import Iterable, Iterator, Sequence, Sized
+from collections.abc import Callable, Iterable, Iterator, Sequence, Sized
 from dataclasses import dataclass
 from decimal import Decimal
 from fractions import Fraction
@@ -245,15 +245,22 @@ def as_exact(value: object, name: str = "value", error: type[CurveError] = Curve
     )
 
 
+def _integral(value: object, argument: str, what: str) -> int:
+    """``value`` as an int, or a `DegreeError` (rule ``type``) saying that ``argument``
+    must be a ``what`` integer: a bool or a float is refused, never rounded."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise DegreeError(
+            f"{argument} must be a {what} integer, got {value!r}",
+            argument=argument,
+            rule="type",
+            value=repr(value),
+        )
+    return int(value)
+
+
 def check_degree(degree: object, limit: int | None = None, why: str = "") -> int:
     """``degree`` as an int, or a `DegreeError`: not an integer, negative, or over ``limit``."""
-    if isinstance(degree, bool) or not isinstance(degree, numbers.Integral):
-        raise DegreeError(
-            f"degree must be a non-negative integer, got {degree!r}",
-            argument="degree",
-            rule="type",
-            value=repr(degree),
-        )
+    degree = _integral(degree, "degree", "non-negative")
     if int(degree) < 0:
         raise DegreeError(
             f"degree must be a non-negative integer, got {int(degree)}",
@@ -310,14 +317,7 @@ def _check_exact_size(kv: Sequence[Fraction], degree: int) -> None:
 
 def check_count(n_control: object, degree: int) -> int:
     """``n_control`` as an int, or a `DegreeError` unless it is at least ``degree + 1``."""
-    if isinstance(n_control, bool) or not isinstance(n_control, numbers.Integral):
-        raise DegreeError(
-            f"n_control must be a positive integer, got {n_control!r}",
-            argument="n_control",
-            rule="type",
-            value=repr(n_control),
-        )
-    n = int(n_control)
+    n = _integral(n_control, "n_control", "positive")
     if n < degree + 1:
         raise DegreeError(
             f"degree {degree} needs at least degree + 1 = {degree + 1} control "
@@ -384,8 +384,16 @@ class Renderer:
     dots = ".."
     quad = "   "
 
+    #: What follows a fractional coefficient in front of a product.
+    coef_gap = " "
+    #: What separates a weight from the control point it multiplies.
+    product_gap = " "
+
     def num(self, q: Fraction) -> str:
-        return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
+        if q.denominator == 1:
+            return str(q.numerator)
+        sign = "-" if q < 0 else ""
+        return sign + self.frac(str(abs(q.numerator)), str(q.denominator))
 
     def pnum(self, q: Fraction) -> str:
         """``num`` in parentheses when negative, for ``u - (-1)``."""
@@ -399,7 +407,7 @@ class Renderer:
             return "-"
         if q.denominator == 1:
             return str(q.numerator)
-        return self.num(q) + " "
+        return self.num(q) + self.coef_gap
 
     def pow(self, base: str, e: int) -> str:
         return base if e == 1 else f"{base}^{e}"
@@ -482,19 +490,8 @@ class Latex(Renderer):
     times = r" \cdot "
     dots = r"\dots"
     quad = r"\quad "
-
-    def num(self, q: Fraction) -> str:
-        if q.denominator == 1:
-            return str(q.numerator)
-        sign = "-" if q < 0 else ""
-        return rf"{sign}\frac{{{abs(q.numerator)}}}{{{q.denominator}}}"
-
-    def coef(self, q: Fraction) -> str:
-        if q == 1:
-            return ""
-        if q == -1:
-            return "-"
-        return self.num(q)
+    coef_gap = ""
+    product_gap = r"\,"
 
     def pow(self, base: str, e: int) -> str:
         return base if e == 1 else f"{base}^{{{e}}}"
@@ -1124,8 +1121,9 @@ class BasisFunction(_Renderable):
         return r._cases(lhs, rows) if r.fmt == "latex" else r.cases(lhs, rows)
 
 
-class BasisFunctions(tuple[BasisFunction, ...]):
-    """The basis functions ``N_{0,p} .. N_{n,p}`` of a knot vector: a tuple that renders.
+class BasisFunctions(_Renderable, tuple[BasisFunction, ...]):
+    """The basis functions ``N_{0,p} .. N_{n,p}`` of a knot vector: a tuple that renders
+    (``to_text``, ``to_markdown``, ``to_latex``, ``str``).
 
     Attributes
     ----------
@@ -1149,21 +1147,6 @@ class BasisFunctions(tuple[BasisFunction, ...]):
 
     def __reduce__(self) -> tuple[object, ...]:
         return (BasisFunctions, (tuple(self), self.knots, self.degree))
-
-    def to_text(self, notation: Notation = "degree") -> str:
-        """Plain text; ``notation="order"`` writes the notes' ``N_{i,k}``."""
-        return self._render(RENDERERS["text"], check_notation(notation))
-
-    def to_markdown(self, notation: Notation = "degree") -> str:
-        """Markdown with ``$$...$$`` math; ``notation`` as in :meth:`to_text`."""
-        return self._render(RENDERERS["markdown"], check_notation(notation))
-
-    def to_latex(self, notation: Notation = "degree") -> str:
-        """A LaTeX (amsmath) fragment; ``notation`` as in :meth:`to_text`."""
-        return self._render(RENDERERS["latex"], check_notation(notation))
-
-    def __str__(self) -> str:
-        return self.to_text()
 
     def _render(self, r: Renderer, notation: Notation) -> str:
         head = (
@@ -1300,30 +1283,42 @@ class CurvePieces(_Renderable):
                     total[i] += pc.weights[i].integral(s, e)
         return tuple(sign * w for w in total)
 
-    def _render(self, r: Renderer, notation: Notation) -> str:
-        n = self.n_control
+    def heading(
+        self, notation: Notation = "degree", num: Callable[[Fraction], str] = _plain
+    ) -> str:
+        """The line above the equations: the kind, degree (or order), points and knots
+        (each written by ``num``)."""
         if self.kind == "bezier":
-            head = f"Bezier curve of degree n = {self.degree} in Bernstein form"
-        else:
-            what = "Closed B-spline curve" if self.kind == "closed" else "B-spline curve"
-            head = (
-                f"{what} of {_degree_words(self.degree, notation)}, {n} control points "
-                f"p_0 .. p_{n - 1}, knots {_vec(self.knots)}"
-            )
+            return f"Bezier curve of degree n = {self.degree} in Bernstein form"
+        n = self.n_control
+        what = "Closed B-spline curve" if self.kind == "closed" else "B-spline curve"
+        knots = ", ".join(num(x) for x in self.knots)
+        return (
+            f"{what} of {_degree_words(self.degree, notation)}, {n} control points "
+            f"p_0 .. p_{n - 1}, knots ({knots})"
+        )
+
+    def equations(self, r: Renderer, *, all_roots: bool = False) -> list[tuple[str, str]]:
+        """``P(u) = expr`` for ``cond``, one ``(expr, cond)`` per piece, in ``r``'s format.
+        Each weight is factored over the knots near its piece (every knot: ``all_roots``)."""
         roots = sorted(set(self.knots))
         rows = []
         for pc in self.pieces:
+            near = roots if all_roots else _near(roots, pc.interval, self.degree)
             terms = []
             for i in pc.active:
-                near = _near(roots, pc.interval, self.degree)
                 w = render_poly(pc.weights[i], r, near, pc.interval, standalone=False)
-                p = r.sub("p", i)
-                sep = "" if w in ("", "-") else (" " if r.fmt == "text" else r"\,")
-                terms.append(w + sep + p)
+                sep = "" if w in ("", "-") else r.product_gap
+                terms.append(w + sep + r.sub("p", i))
             expr = terms[0]
             for t in terms[1:]:
                 expr += f" - {t[1:]}" if t.startswith("-") else f" + {t}"
             rows.append((expr, r.for_cond(r.cond(*pc.interval, pc.closed))))
+        return rows
+
+    def _render(self, r: Renderer, notation: Notation) -> str:
+        head = self.heading(notation)
+        rows = self.equations(r)
         if r.fmt == "text":
             width = max(len(e) for e, _ in rows)
             lines = [f"P(u) = {e:<{width}}   {c}" for e, c in rows]
@@ -1973,10 +1968,12 @@ def uniform_matrix(degree: int) -> BasisMatrix:
     Parameters
     ----------
     degree : int
+        The degree ``p``, up to ``MAX_UNIFORM_MATRIX_DEGREE``.
 
     Returns
     -------
     BasisMatrix
+        ``kind == "uniform"``, in the local parameter of one span.
 
     Examples
     --------
@@ -1993,12 +1990,18 @@ def uniform_matrix(degree: int) -> BasisMatrix:
     )
     knots = tuple(Fraction(i) for i in range(2 * p + 2))
     tri = exact_triangle(knots, p)[p]
-    local = [tri[j][p].shifted(p).coefficients for j in range(p + 1)]
+    return _matrix_of_columns(p, [tri[j][p].shifted(p) for j in range(p + 1)], "uniform")
+
+
+def _matrix_of_columns(p: int, columns: Sequence[Polynomial], kind: str) -> BasisMatrix:
+    """The matrix whose column ``j`` holds ``columns[j]``'s coefficients, highest power
+    (``u^p``) in row 0."""
+    coefficients = [c.coefficients for c in columns]
     entries = tuple(
-        tuple(local[j][p - r] if p - r < len(local[j]) else Fraction(0) for j in range(p + 1))
+        tuple(col[p - r] if p - r < len(col) else Fraction(0) for col in coefficients)
         for r in range(p + 1)
     )
-    return BasisMatrix(p, entries, "uniform")
+    return BasisMatrix(p, entries, kind)
 
 
 def bezier_matrix(degree: int) -> BasisMatrix:
@@ -2009,10 +2012,12 @@ def bezier_matrix(degree: int) -> BasisMatrix:
     Parameters
     ----------
     degree : int
+        The Bezier degree ``n``, up to ``MAX_BEZIER_DEGREE``.
 
     Returns
     -------
     BasisMatrix
+        ``kind == "bezier"``.
 
     Examples
     --------
@@ -2020,9 +2025,4 @@ def bezier_matrix(degree: int) -> BasisMatrix:
     ((1, -2, 1), (-2, 2, 0), (1, 0, 0))
     """
     p = check_degree(degree, MAX_BEZIER_DEGREE, "the matrix has (degree + 1)^2 entries")
-    cols = [_bernstein(p, j).coefficients for j in range(p + 1)]
-    entries = tuple(
-        tuple(cols[j][p - r] if p - r < len(cols[j]) else Fraction(0) for j in range(p + 1))
-        for r in range(p + 1)
-    )
-    return BasisMatrix(p, entries, "bezier")
+    return _matrix_of_columns(p, [_bernstein(p, j) for j in range(p + 1)], "bezier")

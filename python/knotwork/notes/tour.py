@@ -63,6 +63,86 @@ DEFAULT_DIR = "knotwork-tour"
 Floats = np.ndarray[Any, np.dtype[np.float64]]
 Exact = Union[int, Fraction, str]
 
+# The figures of the tour, in page order: the caption (a section fills its ``{name}``
+# fields), the size in inches and the grid of axes that ``draw`` is given.
+_FIGURES: dict[str, tuple[str, tuple[float, float], tuple[int, int]]] = {
+    "bezier": (
+        "Bezier curves of degree 2 and 3 with their control polygons and convex hulls "
+        "(<code>knotwork.plot.bezier</code>).",
+        (8.0, 3.4),
+        (1, 2),
+    ),
+    "de-casteljau": (
+        "De Casteljau's construction at u = 0.25, 0.5 and 0.75, every level drawn "
+        "(<code>knotwork.plot.de_casteljau</code>).",
+        (10.0, 3.2),
+        (1, 3),
+    ),
+    "bezier-reversed": (
+        "The cubic in the convex hull of its control polygon, and the same curve from "
+        "the reversed points.",
+        (8.0, 3.2),
+        (1, 2),
+    ),
+    "neck": (
+        "Twelve points: the Bezier curve of degree 11 (left) and the cubic B-spline "
+        "(right, its polynomial segments coloured and knot points marked).",
+        (10.0, 3.8),
+        (1, 2),
+    ),
+    "modification": (
+        "Global modification (Bezier, left) and local modification (cubic B-spline, "
+        "right): P<sub>5</sub> moved up by 2 (<code>knotwork.plot.local_modification</code>).",
+        (10.0, 3.8),
+        (1, 2),
+    ),
+    "eight": (
+        "The cubic B-spline on 8 points: five Bezier segments, knot points "
+        "P(u<sub>i</sub>) marked (<code>knotwork.plot.bspline</code>).",
+        (7.0, 3.6),
+        (1, 1),
+    ),
+    "kinds": (
+        "Clamped, unclamped and closed cubic curves on the same six points "
+        "(<code>knotwork.plot.compare_kinds</code>).",
+        (7.0, 4.6),
+        (1, 1),
+    ),
+    "triangle": (
+        "The triangle drawn: the basis functions of every order k = 1 .. 4 (degree "
+        "k &minus; 1 = 0 .. 3, as the plot labels them) on the knots {knots} "
+        "(<code>knotwork.plot.basis</code>, all degrees).",
+        (7.0, 6.4),
+        (4, 1),
+    ),
+    "periodic": (
+        "The periodic uniform cubic basis on 0 .. 7 (all four act on [3, 4]), and the "
+        "closed cubic on six points.",
+        (10.0, 3.6),
+        (1, 2),
+    ),
+    "degrees": (
+        "Degrees 3, 5 and 7 on the same ten points: the lower the degree, the closer "
+        "the curve follows the control polygon.",
+        (7.0, 3.8),
+        (1, 1),
+    ),
+    "local": (
+        "Local modification: moving P<sub>2</sub> changes the cubic only on "
+        "[u<sub>2</sub>, u<sub>6</sub>).",
+        (7.0, 3.8),
+        (1, 1),
+    ),
+    "hull": (
+        "Strong convex hull: on the span [u<sub>{j}</sub>, u<sub>{j_next}</sub>) of "
+        "u = 2.5 the curve lies in the hull of the k = 4 control points "
+        "P<sub>{j_first}</sub>..P<sub>{j}</sub>.",
+        (7.0, 3.8),
+        (1, 1),
+    ),
+}
+
+
 # --------------------------------------------------------------------------------------
 # HTML rendering of the exact results and derivations
 # --------------------------------------------------------------------------------------
@@ -85,21 +165,7 @@ class _Html(Renderer):
     times = " \u00b7 "
     dots = "\u2026"
     quad = _tag("&emsp;")
-
-    def num(self, q: Fraction) -> str:
-        if q.denominator == 1:
-            return str(q.numerator)
-        sign = "-" if q < 0 else ""
-        return sign + self.frac(str(abs(q.numerator)), str(q.denominator))
-
-    def coef(self, q: Fraction) -> str:
-        if q == 1:
-            return ""
-        if q == -1:
-            return "-"
-        if q.denominator == 1:
-            return str(q.numerator)
-        return self.num(q) + _tag("&thinsp;")
+    coef_gap = product_gap = _tag("&thinsp;")
 
     def pow(self, base: str, e: int) -> str:
         return base if e == 1 else self.sup(base, e)
@@ -211,37 +277,15 @@ def _finish(s: str) -> str:
 
 def _curve_blocks(c: CurvePieces, notation: Notation) -> str:
     r = _HTML
-    n = c.n_control
-    if c.kind == "bezier":
-        head = f"Bezier curve of degree n = {c.degree} in Bernstein form"
-    else:
-        what = "Closed B-spline curve" if c.kind == "closed" else "B-spline curve"
-        words = (
-            f"order k = {c.degree + 1} (degree {c.degree})"
-            if notation == "order"
-            else f"degree p = {c.degree}"
-        )
-        knots = ", ".join(r.num(x) for x in c.knots)
-        head = f"{what} of {words}, {n} control points p_0 .. p_{n - 1}, knots ({knots})"
-    roots = sorted(set(c.knots))
-    body = []
-    for pc in c.pieces:
-        terms = []
-        for i in pc.active:
-            w = render_poly(pc.weights[i], r, roots, pc.interval, standalone=False)
-            sep = "" if w in ("", "-") else _tag("&thinsp;")
-            terms.append(w + sep + r.sub("p", i))
-        expr = terms[0]
-        for t in terms[1:]:
-            expr += f" - {t[1:]}" if t.startswith("-") else f" + {t}"
-        cond = r.for_cond(r.cond(*pc.interval, pc.closed))
-        body.append(
-            _tag('<tr><td class="l">P(u)</td><td>=</td><td>')
-            + expr
-            + _tag('</td><td class="c">')
-            + cond
-            + _tag("</td></tr>")
-        )
+    body = [
+        _tag('<tr><td class="l">P(u)</td><td>=</td><td>')
+        + expr
+        + _tag('</td><td class="c">')
+        + cond
+        + _tag("</td></tr>")
+        for expr, cond in c.equations(r, all_roots=True)
+    ]
+    head = c.heading(notation, r.num)
     return r.para(head) + _tag('<table class="eqs">') + "".join(body) + _tag("</table>")
 
 
@@ -438,15 +482,11 @@ class _Page:
         )
 
     # figures --------------------------------------------------------------------------
-    def figure(
-        self,
-        draw: Callable[[Any], object],
-        caption: str,
-        *,
-        size: tuple[float, float] = (7.0, 4.2),
-        grid: tuple[int, int] = (1, 1),
-    ) -> str:
-        """Draw with ``draw(axes)`` (one Axes, or an array for a grid), inline as SVG."""
+    def figure(self, name: str, draw: Callable[[Any], object], **fields: object) -> str:
+        """Figure ``name`` of :data:`_FIGURES`, drawn by ``draw(axes)`` (one Axes, or an
+        array for a grid), inline as SVG; ``fields`` fill its caption."""
+        template, size, grid = _FIGURES[name]
+        caption = template.format(**fields)
         import matplotlib
         from matplotlib.figure import Figure
 
@@ -673,15 +713,7 @@ def _section_bernstein(page: _Page) -> str:
         plot.bezier(Bezier(QUADRATIC), ax=axes[0])
         plot.bezier(Bezier(CUBIC), ax=axes[1])
 
-    out.append(
-        page.figure(
-            draw,
-            "Bezier curves of degree 2 and 3 with their control polygons and convex hulls "
-            "(<code>knotwork.plot.bezier</code>).",
-            size=(8.0, 3.4),
-            grid=(1, 2),
-        )
-    )
+    out.append(page.figure("bezier", draw))
     return "".join(out)
 
 
@@ -722,15 +754,7 @@ def _section_de_casteljau(page: _Page) -> str:
             plot.de_casteljau(curve, us=[u], ax=ax)
             ax.set_title(f"u = {u}")
 
-    out.append(
-        page.figure(
-            draw,
-            "De Casteljau's construction at u = 0.25, 0.5 and 0.75, every level drawn "
-            "(<code>knotwork.plot.de_casteljau</code>).",
-            size=(10.0, 3.2),
-            grid=(1, 3),
-        )
-    )
+    out.append(page.figure("de-casteljau", draw))
     return "".join(out)
 
 
@@ -802,15 +826,7 @@ def _section_bezier_properties(page: _Page) -> str:
         plot.bezier(rev, ax=axes[1])
         axes[1].set_title("the same curve, control points reversed")
 
-    out.append(
-        page.figure(
-            draw,
-            "The cubic in the convex hull of its control polygon, and the same curve from "
-            "the reversed points.",
-            size=(8.0, 3.2),
-            grid=(1, 2),
-        )
-    )
+    out.append(page.figure("bezier-reversed", draw))
     return "".join(out)
 
 
@@ -850,15 +866,7 @@ def _section_why(page: _Page) -> str:
         plot.bezier(bez, hull=False, ax=axes[0])
         plot.bspline(spl, ax=axes[1])
 
-    out.append(
-        page.figure(
-            draw_neck,
-            "Twelve points: the Bezier curve of degree 11 (left) and the cubic B-spline "
-            "(right, its polynomial segments coloured and knot points marked).",
-            size=(10.0, 3.8),
-            grid=(1, 2),
-        )
-    )
+    out.append(page.figure("neck", draw_neck))
     # Global versus local modification.
     new = pts[5] + (0.0, 2.0)
     moved = pts.copy()
@@ -897,15 +905,7 @@ def _section_why(page: _Page) -> str:
         plot.local_modification(bez, 5, new, ax=axes[0])
         plot.local_modification(spl, 5, new, ax=axes[1])
 
-    out.append(
-        page.figure(
-            draw_move,
-            "Global modification (Bezier, left) and local modification (cubic B-spline, "
-            "right): P<sub>5</sub> moved up by 2 (<code>knotwork.plot.local_modification</code>).",
-            size=(10.0, 3.8),
-            grid=(1, 2),
-        )
-    )
+    out.append(page.figure("modification", draw_move))
     eight = BSpline.clamped(EIGHT, 3)
     kv = eight.knot_vector
     lo8, hi8 = eight.domain
@@ -929,14 +929,7 @@ def _section_why(page: _Page) -> str:
     def draw_eight(ax: Any) -> None:
         plot.bspline(eight, ax=ax)
 
-    out.append(
-        page.figure(
-            draw_eight,
-            "The cubic B-spline on 8 points: five Bezier segments, knot points "
-            "P(u<sub>i</sub>) marked (<code>knotwork.plot.bspline</code>).",
-            size=(7.0, 3.6),
-        )
-    )
+    out.append(page.figure("eight", draw_eight))
     return "".join(out)
 
 
@@ -1081,14 +1074,7 @@ def _section_knot_types(page: _Page) -> str:
     def draw(ax: Any) -> None:
         plot.compare_kinds(pts, 3, ax=ax)
 
-    out.append(
-        page.figure(
-            draw,
-            "Clamped, unclamped and closed cubic curves on the same six points "
-            "(<code>knotwork.plot.compare_kinds</code>).",
-            size=(7.0, 4.6),
-        )
-    )
+    out.append(page.figure("kinds", draw))
     return "".join(out)
 
 
@@ -1154,16 +1140,7 @@ def _section_cox_de_boor(page: _Page) -> str:
     def draw(axes: Any) -> None:
         plot.basis(kv, 3, ax=list(axes), all_degrees=True)
 
-    out.append(
-        page.figure(
-            draw,
-            f"The triangle drawn: the basis functions of every order k = 1 .. 4 (degree "
-            f"k &minus; 1 = 0 .. 3, as the plot labels them) on the knots {_vec(kv)} "
-            "(<code>knotwork.plot.basis</code>, all degrees).",
-            size=(7.0, 6.4),
-            grid=(4, 1),
-        )
-    )
+    out.append(page.figure("triangle", draw, knots=_vec(kv)))
     return "".join(out)
 
 
@@ -1173,17 +1150,22 @@ def _num_html(q: Fraction) -> str:
 
 def _exercise(
     page: _Page,
-    anchor: str,
-    title: str,
+    kind: str,
     knots: Sequence[int],
     degree: int,
-    n_points: int,
-    notes_knots: Sequence[int] | None,
     expected: Sequence[tuple[tuple[int, int], dict[int, Polynomial]]] | None,
-    open_: bool,
+    *,
+    notes_knots: Sequence[int] | None = None,
+    open_: bool = False,
     extra: Callable[[], str] | None = None,
 ) -> str:
+    """One worked exercise of the notes (``kind``: "Example" or "Exercise"), solved and
+    checked; ``notes_knots`` is the vector the notes print where it is not ``knots``."""
     start = len(page.checks)
+    n_points = len(knots) - degree - 1
+    anchor = f"ex-degree{degree}-{n_points}points"
+    title = f"{kind}: degree {degree}, {n_points} control points"
+    notes_knots = knots if notes_knots is None else notes_knots
     out = []
     rule = symbolic.knot_vector("clamped", n_points, degree)
     k, n = degree + 1, n_points - 1
@@ -1202,13 +1184,9 @@ def _exercise(
                 + " knots"
                 + (
                     ", as the notes print it"
-                    if notes_knots is not None and list(notes_knots) == [int(x) for x in rule]
-                    else (
-                        "; the notes print " + _vec(notes_knots) + ": an "
-                        "<a href='#errata'>erratum</a>"
-                        if notes_knots is not None
-                        else ""
-                    )
+                    if list(notes_knots) == [int(x) for x in rule]
+                    else "; the notes print " + _vec(notes_knots) + ": an "
+                    "<a href='#errata'>erratum</a>"
                 )
             ),
         )
@@ -1277,59 +1255,32 @@ def _section_exercises(page: _Page) -> str:
         "float core at sample points.</p>",
         _exercise(
             page,
-            "ex-degree2-3points",
-            "Example: degree 2, 3 control points",
+            "Example",
             [0, 0, 0, 1, 1, 1],
             2,
-            3,
-            [0, 0, 0, 1, 1, 1],
             quadratic,
-            False,
-            lambda: page.exact(
+            extra=lambda: page.exact(
                 "the degree 2 B-spline on (0, 0, 0, 1, 1, 1) is the Bezier curve",
                 symbolic.curve_pieces([0, 0, 0, 1, 1, 1], 2)[0].weights
                 == symbolic.bezier_pieces(2)[0].weights,
                 "its weights against <code>symbolic.bezier_pieces(2)</code>",
             ),
         ),
+        _exercise(page, "Exercise", [0, 0, 1, 2, 3, 3], 1, linear4, open_=True),
         _exercise(
             page,
-            "ex-degree1-4points",
-            "Exercise: degree 1, 4 control points",
-            [0, 0, 1, 2, 3, 3],
-            1,
-            4,
-            [0, 0, 1, 2, 3, 3],
-            linear4,
-            True,
-        ),
-        _exercise(
-            page,
-            "ex-degree3-5points",
-            "Example: degree 3, 5 control points",
+            "Example",
             [0, 0, 0, 0, 1, 2, 2, 2, 2],
             3,
-            5,
-            [0, 0, 0, 0, 1, 2, 2, 2],
             None,
-            False,
-            lambda: page.exact(
+            notes_knots=[0, 0, 0, 0, 1, 2, 2, 2],
+            extra=lambda: page.exact(
                 "clamped: the curve starts at p<sub>0</sub> and ends at p<sub>4</sub>",
                 _ends_exact(symbolic.curve_pieces([0, 0, 0, 0, 1, 2, 2, 2, 2], 3)),
                 "the exact weights at u = 0 and u = 2: (1, 0, 0, 0, 0) and (0, 0, 0, 0, 1)",
             ),
         ),
-        _exercise(
-            page,
-            "ex-degree1-5points",
-            "Example: degree 1, 5 control points",
-            [0, 0, 1, 2, 3, 4, 4],
-            1,
-            5,
-            [0, 0, 1, 2, 3, 4, 4],
-            linear5,
-            False,
-        ),
+        _exercise(page, "Example", [0, 0, 1, 2, 3, 4, 4], 1, linear5),
     ]
     return "".join(parts)
 
@@ -1440,15 +1391,7 @@ def _section_periodic(page: _Page) -> str:
         plot.basis([float(x) for x in knots], 3, ax=axes[0])
         plot.bspline(closed, ax=axes[1])
 
-    out.append(
-        page.figure(
-            draw,
-            "The periodic uniform cubic basis on 0 .. 7 (all four act on [3, 4]), and the "
-            "closed cubic on six points.",
-            size=(10.0, 3.6),
-            grid=(1, 2),
-        )
-    )
+    out.append(page.figure("periodic", draw))
     return "".join(out)
 
 
@@ -1517,32 +1460,10 @@ def _section_bspline_properties(page: _Page) -> str:
     def draw_hull(ax: Any) -> None:
         plot.span_hull(curve, 2.5, ax=ax)
 
-    out.append(
-        page.figure(
-            draw_degrees,
-            "Degrees 3, 5 and 7 on the same ten points: the lower the degree, the closer "
-            "the curve follows the control polygon.",
-            size=(7.0, 3.8),
-        )
-    )
-    out.append(
-        page.figure(
-            draw_local,
-            "Local modification: moving P<sub>2</sub> changes the cubic only on "
-            "[u<sub>2</sub>, u<sub>6</sub>).",
-            size=(7.0, 3.8),
-        )
-    )
+    out.append(page.figure("degrees", draw_degrees))
+    out.append(page.figure("local", draw_local))
     j = curve.knot_vector.span(2.5, 3)
-    out.append(
-        page.figure(
-            draw_hull,
-            f"Strong convex hull: on the span [u<sub>{j}</sub>, u<sub>{j + 1}</sub>) of "
-            "u = 2.5 the curve lies in the hull of the k = 4 control points "
-            f"P<sub>{j - 3}</sub>..P<sub>{j}</sub>.",
-            size=(7.0, 3.8),
-        )
-    )
+    out.append(page.figure("hull", draw_hull, j=j, j_next=j + 1, j_first=j - 3))
     return "".join(out)
 
 
