@@ -22,8 +22,8 @@ so that a figure can be restyled, or tested, by role.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any, Literal, Union, cast, overload
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, Any, Literal, TypeVar, Union, cast, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -72,6 +72,28 @@ SAMPLES = 400
 
 
 # --------------------------------------------------------------------------- helpers
+
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+#: The parameter and the result every figure function shares, written once: inserted
+#: before the "Examples" section of each docstring by :func:`_draws_on_axes`.
+_AXES_DOC = """    ax : matplotlib Axes, optional
+        Where to draw; by default a new figure's Axes.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The Axes drawn on.
+
+"""
+
+
+def _draws_on_axes(function: F) -> F:
+    """Completes ``function``'s docstring with the ``ax`` parameter and the result."""
+    doc = function.__doc__ or ""
+    function.__doc__ = doc.replace("\n\n    Examples\n", "\n" + _AXES_DOC + "    Examples\n", 1)
+    return function
 
 
 def _new_axes(ax: Axes | None, figsize: tuple[float, float] = (7.0, 5.0)) -> Axes:
@@ -261,6 +283,20 @@ def _draw_curve(
     line.set_gid(gid)
 
 
+def _draw_whole(ax: Axes, curve: Curve, **style: Any) -> None:
+    """``curve`` over its whole domain, in the plane of its first two coordinates."""
+    plane = _planar(curve)
+    _draw_curve(ax, _sample(plane, *plane.domain), **style)
+
+
+def _plane_points(points: ArrayLike, who: str) -> Floats:
+    """``points`` as an ``(n, dim >= 2)`` float array, or the ValueError of ``who``."""
+    pts = np.asarray(points, dtype=np.float64)
+    if pts.ndim != 2 or pts.shape[1] < 2:
+        raise ValueError(f"{who} draws planar curves: points must be (n, dim >= 2)")
+    return pts
+
+
 def _draw_hull(
     ax: Axes, points: Floats, *, gid: str, label: str, colour: str = HULL, alpha: float = 0.25
 ) -> None:
@@ -289,6 +325,7 @@ def _fmt(x: float) -> str:
 # --------------------------------------------------------------------------- figures
 
 
+@_draws_on_axes
 def de_casteljau(
     curve: Curve, us: Sequence[float] = (0.25, 0.5, 0.75), ax: Axes | None = None
 ) -> Axes:
@@ -307,11 +344,6 @@ def de_casteljau(
     curve : Bezier, BSpline or NURBS
     us : sequence of float, optional
         The parameters, the notes' ``0.25, 0.5, 0.75`` by default.
-    ax : matplotlib Axes, optional
-
-    Returns
-    -------
-    matplotlib.axes.Axes
 
     Examples
     --------
@@ -390,6 +422,7 @@ def de_casteljau(
     return _finish(ax, graph, f"{name}'s construction at u = {', '.join(_fmt(u) for u in us)}")
 
 
+@_draws_on_axes
 def bezier(curve: Curve, hull: bool = True, ax: Axes | None = None) -> Axes:
     """The curve, its control polygon and the polygon's convex hull.
 
@@ -403,11 +436,6 @@ def bezier(curve: Curve, hull: bool = True, ax: Axes | None = None) -> Axes:
     curve : Bezier, BSpline or NURBS
     hull : bool, optional
         Shade the convex hull of the control points.
-    ax : matplotlib Axes, optional
-
-    Returns
-    -------
-    matplotlib.axes.Axes
 
     Examples
     --------
@@ -436,6 +464,7 @@ def bezier(curve: Curve, hull: bool = True, ax: Axes | None = None) -> Axes:
     return _finish(ax, _is_graph(curve), f"{kind}, {len(pts)} control points")
 
 
+@_draws_on_axes
 def bspline(
     curve: Curve, knot_points: bool = True, segments: bool = True, ax: Axes | None = None
 ) -> Axes:
@@ -455,11 +484,6 @@ def bspline(
     segments : bool, optional
         Colour each span's segment; otherwise draw the curve in one colour (gid
         ``"curve"``).
-    ax : matplotlib Axes, optional
-
-    Returns
-    -------
-    matplotlib.axes.Axes
 
     Examples
     --------
@@ -705,6 +729,7 @@ def basis(
     return axes
 
 
+@_draws_on_axes
 def compare_kinds(points: ArrayLike, degree: int, ax: Axes | None = None) -> Axes:
     """Clamped, unclamped and closed curves of one degree on the same control points.
 
@@ -717,11 +742,6 @@ def compare_kinds(points: ArrayLike, degree: int, ax: Axes | None = None) -> Axe
     ----------
     points : array_like, shape (n, dim)
     degree : int
-    ax : matplotlib Axes, optional
-
-    Returns
-    -------
-    matplotlib.axes.Axes
 
     Examples
     --------
@@ -734,9 +754,7 @@ def compare_kinds(points: ArrayLike, degree: int, ax: Axes | None = None) -> Axe
     >>> plt.close(ax.figure)
     """
     ax = _new_axes(ax)
-    pts = np.asarray(points, dtype=np.float64)
-    if pts.ndim != 2 or pts.shape[1] < 2:
-        raise ValueError("compare_kinds draws planar curves: points must be (n, dim >= 2)")
+    pts = _plane_points(points, "compare_kinds")
     # The unclamped curve is a part of the closed one (same uniform knots, the closed
     # one has the wrapped points too): the closed curve goes below, wide and light, the
     # unclamped one on top, so that both stay visible.
@@ -746,11 +764,10 @@ def compare_kinds(points: ArrayLike, degree: int, ax: Axes | None = None) -> Axe
         "closed": (BSpline.closed(pts, degree), PALETTE[2], 6.0, 0.35, 2),
     }
     for name, (curve, colour, width, alpha, zorder) in curves.items():
-        plane = _planar(curve)
-        a, b = plane.domain
-        _draw_curve(
+        a, b = curve.domain
+        _draw_whole(
             ax,
-            _sample(plane, a, b),
+            curve,
             label=f"{name} (domain [{_fmt(a)}, {_fmt(b)}])",
             colour=colour,
             gid=name,
@@ -769,6 +786,7 @@ def compare_kinds(points: ArrayLike, degree: int, ax: Axes | None = None) -> Axe
     return _finish(ax, False, f"Degree {degree} on {len(xy)} points: clamped, unclamped, closed")
 
 
+@_draws_on_axes
 def compare_degrees(
     points: ArrayLike, degrees: Sequence[int] = (3, 5, 7), ax: Axes | None = None
 ) -> Axes:
@@ -782,11 +800,6 @@ def compare_degrees(
     points : array_like, shape (n, dim)
         At least ``max(degrees) + 1`` points.
     degrees : sequence of int, optional
-    ax : matplotlib Axes, optional
-
-    Returns
-    -------
-    matplotlib.axes.Axes
 
     Examples
     --------
@@ -799,19 +812,11 @@ def compare_degrees(
     >>> plt.close(ax.figure)
     """
     ax = _new_axes(ax)
-    pts = np.asarray(points, dtype=np.float64)
-    if pts.ndim != 2 or pts.shape[1] < 2:
-        raise ValueError("compare_degrees draws planar curves: points must be (n, dim >= 2)")
+    pts = _plane_points(points, "compare_degrees")
     for k, d in enumerate(degrees):
-        curve = BSpline.clamped(pts, d)
-        plane = _planar(curve)
-        a, b = plane.domain
-        _draw_curve(
-            ax,
-            _sample(plane, a, b),
-            label=f"degree {d}",
-            colour=PALETTE[k % len(PALETTE)],
-            gid=f"degree-{d}",
+        colour = PALETTE[k % len(PALETTE)]
+        _draw_whole(
+            ax, BSpline.clamped(pts, d), label=f"degree {d}", colour=colour, gid=f"degree-{d}"
         )
     _draw_polygon(ax, pts[:, :2])
     ax.legend(fontsize=8, loc="best")
@@ -853,6 +858,7 @@ def _moved(curve: Curve, index: int, new_point: ArrayLike) -> Curve:
     return BSpline(curve.knots, new_pts, curve.degree, periodic=curve.periodic)
 
 
+@_draws_on_axes
 def local_modification(
     curve: Curve, index: int, new_point: ArrayLike, ax: Axes | None = None
 ) -> Axes:
@@ -873,11 +879,6 @@ def local_modification(
         Which control point moves.
     new_point : array_like
         Its new position (all coordinates, or the first two).
-    ax : matplotlib Axes, optional
-
-    Returns
-    -------
-    matplotlib.axes.Axes
 
     Examples
     --------
@@ -959,6 +960,7 @@ def local_modification(
     return _finish(ax, graph, title)
 
 
+@_draws_on_axes
 def span_hull(curve: Curve, u: float, ax: Axes | None = None) -> Axes:
     """The strong convex hull: the piece on the span of ``u`` lies in the hull of its points.
 
@@ -972,11 +974,6 @@ def span_hull(curve: Curve, u: float, ax: Axes | None = None) -> Axes:
     curve : BSpline, NURBS or Bezier
     u : float
         A parameter in the domain.
-    ax : matplotlib Axes, optional
-
-    Returns
-    -------
-    matplotlib.axes.Axes
 
     Examples
     --------
