@@ -64,69 +64,52 @@ fn flat2<'a>(a: &'a PyReadonlyArray2<'_, f64>, argument: &str) -> PyResult<(&'a 
     Ok((flat, dim))
 }
 
+/// `query(u)` with the interpreter released: `(len(u),)` when `columns == 0`, else
+/// `(len(u), columns)`.
+fn pointwise<'py>(
+    py: Python<'py>,
+    u: PyReadonlyArray1<'_, f64>,
+    columns: usize,
+    query: impl FnOnce(&[f64]) -> knotwork::Result<Vec<f64>> + Send,
+) -> PyResult<Bound<'py, PyAny>> {
+    let us = u.floats("u")?;
+    let out = py.detach(|| query(us)).map_err(|e| core_err(py, e))?;
+    if columns == 0 {
+        return Ok(array1(py, out).into_any());
+    }
+    Ok(array2(py, out, us.len(), columns)?.into_any())
+}
+
 macro_rules! geometry_methods {
     ($class:ty) => {
+        // The pointwise queries: name and the columns of its result (0: one value per u).
+        geometry_methods!(@impl $class;
+            /// Unit tangents `(len(u), dim)`.
+            tangent, |c| ParamCurve::dim(c);
+            /// Unit normals `(len(u), dim)`: left normal in 2-D, principal normal above.
+            normal, |c| ParamCurve::dim(c);
+            /// Binormals `(len(u), 3)` of a 3-D curve.
+            binormal, |_| 3;
+            /// Curvature `(len(u),)`, signed in 2-D.
+            curvature, |_| 0;
+            /// Torsion `(len(u),)` of a 3-D curve.
+            torsion, |_| 0;
+        );
+    };
+    (@impl $class:ty; $($(#[$doc:meta])* $name:ident, $columns:expr;)*) => {
         #[pymethods]
         impl $class {
-            /// Unit tangents `(len(u), dim)`.
-            fn tangent<'py>(
-                &self,
-                py: Python<'py>,
-                u: PyReadonlyArray1<'_, f64>,
-            ) -> PyResult<Arr2<'py>> {
-                let us = u.floats("u")?;
-                let c = &self.inner;
-                let out = py.detach(|| c.tangent(us)).map_err(|e| core_err(py, e))?;
-                array2(py, out, us.len(), ParamCurve::dim(c))
-            }
-
-            /// Unit normals `(len(u), dim)`: left normal in 2-D, principal normal above.
-            fn normal<'py>(
-                &self,
-                py: Python<'py>,
-                u: PyReadonlyArray1<'_, f64>,
-            ) -> PyResult<Arr2<'py>> {
-                let us = u.floats("u")?;
-                let c = &self.inner;
-                let out = py.detach(|| c.normal(us)).map_err(|e| core_err(py, e))?;
-                array2(py, out, us.len(), ParamCurve::dim(c))
-            }
-
-            /// Binormals `(len(u), 3)` of a 3-D curve.
-            fn binormal<'py>(
-                &self,
-                py: Python<'py>,
-                u: PyReadonlyArray1<'_, f64>,
-            ) -> PyResult<Arr2<'py>> {
-                let us = u.floats("u")?;
-                let c = &self.inner;
-                let out = py.detach(|| c.binormal(us)).map_err(|e| core_err(py, e))?;
-                array2(py, out, us.len(), 3)
-            }
-
-            /// Curvature `(len(u),)`, signed in 2-D.
-            fn curvature<'py>(
-                &self,
-                py: Python<'py>,
-                u: PyReadonlyArray1<'_, f64>,
-            ) -> PyResult<Arr1<'py>> {
-                let us = u.floats("u")?;
-                let c = &self.inner;
-                let out = py.detach(|| c.curvature(us)).map_err(|e| core_err(py, e))?;
-                Ok(array1(py, out))
-            }
-
-            /// Torsion `(len(u),)` of a 3-D curve.
-            fn torsion<'py>(
-                &self,
-                py: Python<'py>,
-                u: PyReadonlyArray1<'_, f64>,
-            ) -> PyResult<Arr1<'py>> {
-                let us = u.floats("u")?;
-                let c = &self.inner;
-                let out = py.detach(|| c.torsion(us)).map_err(|e| core_err(py, e))?;
-                Ok(array1(py, out))
-            }
+            $(
+                $(#[$doc])*
+                fn $name<'py>(
+                    &self,
+                    py: Python<'py>,
+                    u: PyReadonlyArray1<'_, f64>,
+                ) -> PyResult<Bound<'py, PyAny>> {
+                    let c = &self.inner;
+                    pointwise(py, u, ($columns)(c), |us| c.$name(us))
+                }
+            )*
 
             /// `(length, error_estimate)` over `[u0, u1]` (the domain's ends by default).
             #[pyo3(signature = (u0, u1, tol))]
