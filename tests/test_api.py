@@ -87,7 +87,7 @@ def test_basis_shapes() -> None:
     s = kw.basis_sparse(K9, 3, [0.5, 1.0, 1.5])
     assert s.values.shape == (3, 4)
     assert s.first.shape == (3,)
-    assert kw.basis_sparse(K9, 3, [0.5, 1.0], order=2).values.shape == (3, 2, 4)
+    assert kw.basis_sparse(K9, 3, [0.5, 1.0], nu=2).values.shape == (3, 2, 4)
 
 
 def test_construction_levels_have_the_shapes_of_the_triangle() -> None:
@@ -433,7 +433,7 @@ def test_sparse_basis_is_the_dense_basis() -> None:
     assert isinstance(csr, sparse.csr_array)
     assert csr.shape == (len(u), 8)
     np.testing.assert_array_equal(csr.toarray(), dense)
-    d = kw.basis_sparse(NURBS_U, 2, u, order=3)
+    d = kw.basis_sparse(NURBS_U, 2, u, nu=3)
     np.testing.assert_array_equal(d.to_dense(), kw.basis_derivatives(NURBS_U, 2, u, 3))
     np.testing.assert_array_equal(d.to_scipy().toarray(), dense)
 
@@ -918,3 +918,50 @@ def test_values_at_every_knot_match_scipy(seed: int) -> None:
     u = np.r_[np.unique(knots), np.linspace(0, 1, 15)]
     expected = interpolate.BSpline(knots, c, degree)(u)
     _close(curve(u), expected, atol=1e-13 * (np.abs(c).max() + 1))
+
+
+# --- the derivative count is `nu`; `order=` (the notes' word for degree + 1) is its old name
+QUADRATIC = [[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]]  # P'(u) = 2(1 - u)(1, 2) + 2u(2, -2)
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "expected"),
+    [
+        # P'(1/2) = (1, 2) + (2, -2) = (3, 0) and P''(u) = 2((2, -2) - (1, 2)) = (2, -8).
+        (lambda: Bezier(QUADRATIC).derivatives(0.5, order=2),
+         lambda: Bezier(QUADRATIC).derivatives(0.5, nu=2),
+         [[1.25, 1.0], [3.0, 0.0], [2.0, -8.0]]),
+        (lambda: Bezier(QUADRATIC).derivative(order=1)(0.5),
+         lambda: Bezier(QUADRATIC).derivative(nu=1)(0.5), [3.0, 0.0]),
+        # The clamped quadratic on three points is the same Bezier curve.
+        (lambda: BSpline.clamped(QUADRATIC, 2).derivative(order=2)(0.25),
+         lambda: BSpline.clamped(QUADRATIC, 2).derivative(nu=2)(0.25), [2.0, -8.0]),
+        # The NURBS Book Ex. 2.3 at u = 5/2: N_{2,2}, N_{3,2}, N_{4,2} = 1/8, 3/4, 1/8, and
+        # the derivatives -1/2, 0, 1/2 (N_{2,2} = (3 - u)^2 / 2, N_{4,2} = (u - 2)^2 / 2).
+        (lambda: kw.basis_derivatives(NURBS_U, 2, 2.5, order=1)[1][2:5],
+         lambda: kw.basis_derivatives(NURBS_U, 2, 2.5, nu=1)[1][2:5], [-0.5, 0.0, 0.5]),
+        (lambda: kw.basis_sparse(NURBS_U, 2, [2.5], order=1).values[1, 0],
+         lambda: kw.basis_sparse(NURBS_U, 2, [2.5], nu=1).values[1, 0], [-0.5, 0.0, 0.5]),
+    ],
+    ids=["derivatives", "bezier-derivative", "bspline-derivative", "basis-derivatives",
+         "basis-sparse"],
+)  # fmt: skip
+def test_order_keyword_still_works_and_warns(old: Any, new: Any, expected: Any) -> None:
+    with pytest.warns(DeprecationWarning, match=r"order=.*deprecated.*nu"):
+        before = old()
+    _close(before, expected)
+    np.testing.assert_array_equal(before, new())
+
+
+def test_nu_and_order_together_are_refused() -> None:
+    with pytest.raises(TypeError, match="nu= and its deprecated name order="):
+        Bezier(QUADRATIC).derivatives(0.5, nu=1, order=1)
+
+
+def test_the_derivative_count_is_named_nu_everywhere() -> None:
+    import inspect
+
+    for function in (kw.Bezier.derivatives, kw.NURBS.derivatives, kw.BSpline.derivative,
+                     kw.Bezier.derivative, kw.basis_derivatives, kw.basis_sparse):  # fmt: skip
+        params = inspect.signature(function).parameters
+        assert "nu" in params and "order" not in params, function

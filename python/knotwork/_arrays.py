@@ -7,9 +7,12 @@ argument, the rule and the values (the core checks the mathematics).
 
 from __future__ import annotations
 
+import functools
 import numbers
 import operator
-from typing import Any
+import warnings
+from collections.abc import Callable
+from typing import Any, TypeVar, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -168,7 +171,7 @@ def as_degree(value: Any, argument: str = "degree") -> int:
 
 
 def as_count(value: Any, argument: str, limit: int = _USIZE_MAX) -> int:
-    """A non-negative integer count (``order``, ``times``, ``n_control``...) up to
+    """A non-negative integer count (``nu``, ``times``, ``n_control``...) up to
     ``limit`` (by default the largest the core can count), else :class:`ParameterError`.
     """
     return _non_negative_integer(value, argument, ParameterError, limit)
@@ -262,3 +265,36 @@ def frozen(array: Floats) -> Floats:
     view = owner.view()
     view.flags.writeable = False
     return view
+
+
+_Function = TypeVar("_Function", bound=Callable[..., Any])
+
+
+def renamed_keyword(old: str, new: str) -> Callable[[_Function], _Function]:
+    """Let callers still pass the keyword ``old`` for ``new``, with a DeprecationWarning.
+
+    The derivative count was called ``order``, the word the notes use for
+    ``degree + 1``; it is ``nu`` now, as in ``curve(u, nu)`` and scipy. Passing both
+    names is a TypeError, as for any keyword given twice.
+    """
+
+    def rename(function: _Function) -> _Function:
+        @functools.wraps(function)
+        def call(*args: Any, **kwargs: Any) -> Any:
+            if old in kwargs:
+                if new in kwargs:
+                    raise TypeError(
+                        f"{function.__name__}() got {new}= and its deprecated name {old}="
+                    )
+                warnings.warn(
+                    f"{function.__name__}({old}=...) is deprecated: the derivative count is "
+                    f"called {new} ({old!r} means degree + 1 in the notes)",
+                    DeprecationWarning,
+                    stacklevel=2,
+                )
+                kwargs[new] = kwargs.pop(old)
+            return function(*args, **kwargs)
+
+        return cast(_Function, call)
+
+    return rename

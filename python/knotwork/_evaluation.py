@@ -30,8 +30,8 @@ class PointCore(Protocol):
 class DerivativeCore(PointCore, Protocol):
     """A core curve that also evaluates derivatives (``BSplineCore``, ``NURBSCore``)."""
 
-    def derivatives(self, u: Floats, order: int, extrapolate: bool) -> Floats: ...
-    def derivatives_into(self, u: Floats, order: int, out: Floats, extrapolate: bool) -> None: ...
+    def derivatives(self, u: Floats, nu: int, extrapolate: bool) -> Floats: ...
+    def derivatives_into(self, u: Floats, nu: int, out: Floats, extrapolate: bool) -> None: ...
 
 
 def check_out(out: Any, shape: tuple[int, ...]) -> None:
@@ -83,14 +83,14 @@ def points(
 def derivatives(
     core: DerivativeCore,
     u: ArrayLike,
-    order: int,
+    nu: int,
     scalar: bool,
     extrapolate: bool,
     out: Floats | None,
 ) -> Floats:
-    """Orders ``0 .. order`` of ``core`` at ``u``, ``(order + 1,) + u.shape + (dim,)``."""
+    """Derivatives ``0 .. nu`` of ``core`` at ``u``, ``(nu + 1,) + u.shape + (dim,)``."""
     flat, shape = as_params(u)
-    k = as_count(order, "order")
+    k = as_count(nu, "nu")
     dim = int(core.dim)
     dims = shape if scalar else (*shape, dim)
     if out is None:

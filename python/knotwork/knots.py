@@ -32,6 +32,7 @@ from ._arrays import (
     as_params,
     as_scalar,
     frozen,
+    renamed_keyword,
 )
 
 __all__ = [
@@ -273,12 +274,14 @@ def basis(knots: KnotsLike, degree: int, u: ArrayLike) -> Floats:
     return values
 
 
-def basis_derivatives(knots: KnotsLike, degree: int, u: ArrayLike, order: int) -> Floats:
-    """Basis functions and their derivatives up to ``order`` (The NURBS Book, A2.3).
+@renamed_keyword("order", "nu")
+def basis_derivatives(knots: KnotsLike, degree: int, u: ArrayLike, nu: int) -> Floats:
+    """Basis functions and their derivatives up to the ``nu``-th (The NURBS Book, A2.3).
 
-    Returns an array of shape ``(order + 1,) + u.shape + (n_basis,)``: entry ``k`` holds
-    the ``k``-th derivatives. Derivatives of order above ``degree`` are zero; at a knot
+    Returns an array of shape ``(nu + 1,) + u.shape + (n_basis,)``: entry ``k`` holds
+    the ``k``-th derivatives. Derivatives beyond the ``degree``-th are zero; at a knot
     the derivative is the one from the right (the left limit at the domain's end).
+    ``order=``, the old name of ``nu``, still works and warns (DeprecationWarning).
 
     Examples
     --------
@@ -288,7 +291,7 @@ def basis_derivatives(knots: KnotsLike, degree: int, u: ArrayLike, order: int) -
     """
     kv = _knots(knots)
     flat, shape = as_params(u)
-    out = kv._core.basis(as_degree(degree), flat, as_count(order, "order"))
+    out = kv._core.basis(as_degree(degree), flat, as_count(nu, "nu"))
     return out.reshape((out.shape[0], *shape, out.shape[2]))
 
 
@@ -326,14 +329,16 @@ class SparseBasis:
         )
 
 
+@renamed_keyword("order", "nu")
 def basis_sparse(
-    knots: KnotsLike, degree: int, u: ArrayLike, *, order: int | None = None
+    knots: KnotsLike, degree: int, u: ArrayLike, *, nu: int | None = None
 ) -> SparseBasis:
     """The ``degree + 1`` non-zero basis functions at each ``u`` of the domain.
 
     For large problems: memory ``O(len(u) * (degree + 1))`` instead of ``O(len(u) * n)``.
-    With ``order=None`` the values have shape ``(len(u), degree + 1)``; with an integer
-    ``order`` they have shape ``(order + 1, len(u), degree + 1)`` (derivatives).
+    With ``nu=None`` the values have shape ``(len(u), degree + 1)``; with an integer
+    ``nu`` they have shape ``(nu + 1, len(u), degree + 1)`` (the derivatives up to the
+    ``nu``-th). ``order=``, the old name of ``nu``, still works and warns.
 
     Examples
     --------
@@ -345,10 +350,10 @@ def basis_sparse(
     kv = _knots(knots)
     degree = as_degree(degree)
     flat, _ = as_params(u)
-    k = 0 if order is None else as_count(order, "order")
+    k = 0 if nu is None else as_count(nu, "nu")
     first, values = kv._core.basis_sparse(degree, flat, k)
     n = kv.n_basis(degree)
-    return SparseBasis(first, values[0] if order is None else values, n)
+    return SparseBasis(first, values[0] if nu is None else values, n)
 
 
 def basis_function(knots: KnotsLike, degree: int, index: int, u: ArrayLike) -> Floats:

@@ -363,7 +363,7 @@ def test_basis_derivatives(p: int) -> None:
     for case in CASES[p][:40]:
         u = _params(case, _rng(case))
         got = kw.basis_derivatives(case.knots, p, u, 3)
-        sparse = kw.basis_sparse(case.knots, p, u, order=3)
+        sparse = kw.basis_sparse(case.knots, p, u, nu=3)
         for nu in range(4):
             want = _eye(case, u, nu)
             size = np.maximum(np.sum(np.abs(want), axis=-1, keepdims=True), 1.0)

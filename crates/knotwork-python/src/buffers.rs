@@ -2,12 +2,12 @@
 //! each class (the crate enables pyo3's `multiple-pymethods`, so a class may have several
 //! `#[pymethods]` blocks): the `control_points`, `degree` and `dim` getters, evaluation
 //! into a new array or into the caller's numpy buffer (`out=` in Python) and, for the
-//! classes that have them, derivatives of every order up to `order`.
+//! classes that have them, derivatives up to the `nu`-th.
 
 /// The shared methods on `$class`, whose `inner` curve has `control_points()`,
 /// `n_control()`, `dim()`, `degree()` and `evaluate_into(&[f64], &mut [f64], bool)`;
-/// with `derivatives`, also `derivatives(u, order, extrapolate)` and
-/// `derivatives_into(u, order, out, extrapolate)` from its `derivatives_into`.
+/// with `derivatives`, also `derivatives(u, nu, extrapolate)` and
+/// `derivatives_into(u, nu, out, extrapolate)` from its `derivatives_into`.
 /// The GIL is released while the core computes.
 macro_rules! shared_methods {
     ($class:ty) => {
@@ -67,31 +67,31 @@ macro_rules! shared_methods {
 
         #[::pyo3::pymethods]
         impl $class {
-            /// Derivatives of orders `0 ..= order`, `(order + 1, len(u), dim)` (its size
+            /// Derivatives `0 ..= nu`, `(nu + 1, len(u), dim)` (its size
             /// checked before anything is allocated).
             fn derivatives<'py>(
                 &self,
                 py: ::pyo3::Python<'py>,
                 u: ::numpy::PyReadonlyArray1<'_, f64>,
-                order: usize,
+                nu: usize,
                 extrapolate: bool,
             ) -> ::pyo3::PyResult<::pyo3::Bound<'py, ::numpy::PyArray3<f64>>> {
                 use $crate::convert::Floats as _;
                 let us = u.floats("u")?;
                 let c = &self.inner;
-                let shape = $crate::convert::orders_shape(py, order, us.len(), c.dim())?;
+                let shape = $crate::convert::derivatives_shape(py, nu, us.len(), c.dim())?;
                 $crate::convert::computed(py, shape, |out| {
-                    c.derivatives_into(us, order, out, extrapolate)
+                    c.derivatives_into(us, nu, out, extrapolate)
                 })
             }
 
-            /// Derivatives up to `order` into the caller's `(order + 1, len(u), dim)`
+            /// Derivatives up to the `nu`-th into the caller's `(nu + 1, len(u), dim)`
             /// buffer.
             fn derivatives_into(
                 &self,
                 py: ::pyo3::Python<'_>,
                 u: ::numpy::PyReadonlyArray1<'_, f64>,
-                order: usize,
+                nu: usize,
                 mut out: ::numpy::PyReadwriteArray3<'_, f64>,
                 extrapolate: bool,
             ) -> ::pyo3::PyResult<()> {
@@ -99,7 +99,7 @@ macro_rules! shared_methods {
                 let us = u.floats("u")?;
                 let c = &self.inner;
                 $crate::convert::fill_into(py, &mut out, |o| {
-                    c.derivatives_into(us, order, o, extrapolate)
+                    c.derivatives_into(us, nu, o, extrapolate)
                 })
             }
         }

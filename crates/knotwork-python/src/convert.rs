@@ -63,20 +63,20 @@ pub(crate) fn shape_err(py: Python<'_>, argument: &str) -> PyErr {
     )
 }
 
-/// The shape `(order + 1, m, n)` of derivatives of orders `0 ..= order`, checked against
-/// the size limit before anything is allocated (no wrapped `order + 1`, no abort).
-pub(crate) fn orders_shape(
+/// The shape `(nu + 1, m, n)` of the derivatives `0 ..= nu`, checked against the size
+/// limit before anything is allocated (no wrapped `nu + 1`, no abort).
+pub(crate) fn derivatives_shape(
     py: Python<'_>,
-    order: usize,
+    nu: usize,
     m: usize,
     n: usize,
 ) -> PyResult<[usize; 3]> {
-    let k = order.saturating_add(1);
-    knotwork::validate::values_for("order", order, "the number of values", &[k, m, n])
+    let k = nu.saturating_add(1);
+    knotwork::validate::values_for("nu", nu, "the number of values", &[k, m, n])
         .map_err(|e| core_err(py, e))?;
     if k == usize::MAX {
         // Only reached when m * n == 0: no values, but a count that does not fit.
-        let e = knotwork::validate::values_for("order", order, "the number of values", &[k, 2]);
+        let e = knotwork::validate::values_for("nu", nu, "the number of values", &[k, 2]);
         return Err(core_err(py, e.unwrap_err()));
     }
     Ok([k, m, n])

@@ -18,7 +18,7 @@ mod nurbs;
 mod ops;
 mod package;
 
-use convert::{array1, array2, array3, computed, core_err, orders_shape, points, Floats};
+use convert::{array1, array2, array3, computed, core_err, derivatives_shape, points, Floats};
 use knotwork::{basis, BSpline, Bezier, KnotVector};
 use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
@@ -90,40 +90,40 @@ impl PyKnotVector {
             .map_err(|e| core_err(py, e))
     }
 
-    /// Dense basis functions and derivatives `(order + 1, len(u), n_basis)` anywhere
+    /// Dense basis functions and derivatives `(nu + 1, len(u), n_basis)` anywhere
     /// in the knot range.
     fn basis<'py>(
         &self,
         py: Python<'py>,
         degree: usize,
         u: PyReadonlyArray1<'_, f64>,
-        order: usize,
+        nu: usize,
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let us = u.floats("u")?;
         let n = self.inner.n_basis(degree).map_err(|e| core_err(py, e))?;
         let kv = &self.inner;
-        computed(py, orders_shape(py, order, us.len(), n)?, |out| {
-            basis::dense_derivatives_into(kv, degree, us, order, out)
+        computed(py, derivatives_shape(py, nu, us.len(), n)?, |out| {
+            basis::dense_derivatives_into(kv, degree, us, nu, out)
         })
     }
 
-    /// Sparse basis: first index `(len(u),)` and values `(order + 1, len(u), degree + 1)`.
+    /// Sparse basis: first index `(len(u),)` and values `(nu + 1, len(u), degree + 1)`.
     #[allow(clippy::type_complexity)]
     fn basis_sparse<'py>(
         &self,
         py: Python<'py>,
         degree: usize,
         u: PyReadonlyArray1<'_, f64>,
-        order: usize,
+        nu: usize,
     ) -> PyResult<(Bound<'py, PyArray1<usize>>, Bound<'py, PyArray3<f64>>)> {
         let us = u.floats("u")?;
         // The degree first (it bounds the row length), then the result's size.
         self.inner.n_basis(degree).map_err(|e| core_err(py, e))?;
-        let shape = orders_shape(py, order, us.len(), degree + 1)?;
+        let shape = derivatives_shape(py, nu, us.len(), degree + 1)?;
         let mut first = vec![0usize; us.len()];
         let mut values = vec![0.0; shape.iter().product()];
         let kv = &self.inner;
-        py.detach(|| basis::sparse_into(kv, degree, us, order, &mut first, &mut values))
+        py.detach(|| basis::sparse_into(kv, degree, us, nu, &mut first, &mut values))
             .map_err(|e| core_err(py, e))?;
         Ok((PyArray1::from_vec(py, first), array3(py, values, shape)?))
     }
@@ -243,8 +243,8 @@ impl PyBSpline {
         self.inner.domain()
     }
 
-    fn derivative(&self, py: Python<'_>, order: usize) -> PyResult<Self> {
-        wrap_bspline(py, self.inner.derivative(order))
+    fn derivative(&self, py: Python<'_>, nu: usize) -> PyResult<Self> {
+        wrap_bspline(py, self.inner.derivative(nu))
     }
 
     fn reversed(&self, py: Python<'_>) -> PyResult<Self> {
@@ -318,9 +318,9 @@ impl PyBezier {
         Ok((PyBezier { inner: a }, PyBezier { inner: b }))
     }
 
-    fn derivative(&self, order: usize) -> Self {
+    fn derivative(&self, nu: usize) -> Self {
         PyBezier {
-            inner: self.inner.derivative(order),
+            inner: self.inner.derivative(nu),
         }
     }
 

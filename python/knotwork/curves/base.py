@@ -14,7 +14,7 @@ from typing import Any, ClassVar, TypeVar, cast
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import Floats, as_count, frozen
+from .._arrays import Floats, as_count, frozen, renamed_keyword
 from .._evaluation import check_out, derivatives, points
 from ._geometry import GeometryMixin
 from ._peers import PeerMixin
@@ -154,20 +154,23 @@ class Curve(GeometryMixin, PeerMixin):
         out[...] = values
         return out
 
+    @renamed_keyword("order", "nu")
     def derivatives(
         self,
         u: ArrayLike,
-        order: int,
+        nu: int,
         *,
         extrapolate: bool = False,
         out: Floats | None = None,
     ) -> Floats:
-        """The point and its derivatives up to ``order`` in one pass (The NURBS Book, A3.2;
-        A4.2 for a rational curve; a Bezier curve's order ``k`` is ``curve(u, k)``).
+        """The point and its derivatives up to the ``nu``-th in one pass (The NURBS Book,
+        A3.2; A4.2 for a rational curve; a Bezier curve's ``k``-th is ``curve(u, k)``).
 
-        Returns ``(order + 1,) + u.shape + (dim,)`` (``dim`` dropped for a scalar curve);
+        Returns ``(nu + 1,) + u.shape + (dim,)`` (``dim`` dropped for a scalar curve);
         ``out``, a C-contiguous writeable float64 array of that shape, receives them
-        instead of a new array (and is returned).
+        instead of a new array (and is returned). The keyword ``order=``, this
+        argument's old name, still works and warns (DeprecationWarning): the notes'
+        order is ``degree + 1``.
 
         Examples
         --------
@@ -178,7 +181,7 @@ class Curve(GeometryMixin, PeerMixin):
         >>> Bezier([[0, 0], [1, 2], [3, 0]]).derivatives(1.0, 1).tolist()
         [[3.0, 0.0], [4.0, -4.0]]
         """
-        return self._all_orders(u, as_count(order, "order"), extrapolate, out)
+        return self._all_orders(u, as_count(nu, "nu"), extrapolate, out)
 
     def _all_orders(self, u: ArrayLike, k: int, extrapolate: bool, out: Floats | None) -> Floats:
         """:meth:`derivatives` by the core's one-pass kernel (A3.2, A4.2)."""

@@ -8,7 +8,15 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _core
-from .._arrays import Floats, as_affine, as_count, as_flag, as_points, as_scalar
+from .._arrays import (
+    Floats,
+    as_affine,
+    as_count,
+    as_flag,
+    as_points,
+    as_scalar,
+    renamed_keyword,
+)
 from .._evaluation import check_out
 from . import fitting
 from .base import Curve
@@ -106,8 +114,10 @@ class Bezier(Curve):
         a, b = self._core.split(as_scalar(u, "u"))
         return self._same(a), self._same(b)
 
-    def derivative(self, order: int = 1) -> Bezier:
-        """The ``order``-th derivative (the hodograph), a Bezier curve of degree ``n - order``.
+    @renamed_keyword("order", "nu")
+    def derivative(self, nu: int = 1) -> Bezier:
+        """The ``nu``-th derivative (the hodograph), a Bezier curve of degree ``n - nu``
+        (``order=``, the old name of ``nu``, warns).
 
         The end tangent is ``n (p_1 - p_0)`` (the notes print ``p_1 - p_0``: the direction
         is right, the length is not).
@@ -117,7 +127,7 @@ class Bezier(Curve):
         >>> Bezier([[0, 0], [1, 1], [2, 1], [3, 0]]).derivative()(0).tolist()
         [3.0, 3.0]
         """
-        return self._same(self._core.derivative(as_count(order, "order")))
+        return self._same(self._core.derivative(as_count(nu, "nu")))
 
     def reversed(self) -> Bezier:
         """The same curve traversed backwards: ``Q(u) = P(1 - u)``."""

@@ -21,6 +21,7 @@ from .._arrays import (
     as_flag,
     as_points,
     as_scalar,
+    renamed_keyword,
 )
 from .._core import BSplineCore as _BSplineCore
 from ..knots import KnotsLike, KnotVector
@@ -174,8 +175,10 @@ class BSpline(SplineToolbox, SplineAnalysis):
         points, scalar = as_points(control_points)
         return cls._wrap(_core.BSplineCore.closed(points, as_degree(degree)), scalar)
 
-    def derivative(self, order: int = 1) -> BSpline:
-        """The ``order``-th derivative as a B-spline of degree ``degree - order``.
+    @renamed_keyword("order", "nu")
+    def derivative(self, nu: int = 1) -> BSpline:
+        """The ``nu``-th derivative as a B-spline of degree ``degree - nu`` (``order=``, the
+        old name of ``nu``, warns).
 
         Examples
         --------
@@ -184,7 +187,7 @@ class BSpline(SplineToolbox, SplineAnalysis):
         >>> d.degree, d.control_points.tolist()
         (1, [2.0, 6.0])
         """
-        return self._same(self._core.derivative(as_count(order, "order")))
+        return self._same(self._core.derivative(as_count(nu, "nu")))
 
     def de_boor(self, u: float) -> DeBoorNet:
         """Every level of de Boor's algorithm at ``u`` (the B-spline de Casteljau)."""
