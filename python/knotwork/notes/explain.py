@@ -725,13 +725,7 @@ def _is_exact(x: object) -> bool:
 
 def _as_points(points: object) -> tuple[list[list[object]], bool]:
     """``(points as lists of coordinates, whether 1-D scalars were given)``."""
-    if isinstance(points, (str, bytes)) or not isinstance(points, Iterable):
-        raise ControlPointError(
-            f"points must be a sequence of points, got {points!r}",
-            argument="points",
-            rule="type",
-            value=type(points).__name__,
-        )
+    points = symbolic.check_sequence(points, "points", "points", ControlPointError)
     rows: list[list[object]] = []
     scalar = None
     for i, pt in enumerate(points):

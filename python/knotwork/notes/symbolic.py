@@ -71,7 +71,7 @@ from knotwork.knots import KnotVector
 
 # Beside __all__ (the API for readers of the notes), the public helpers the sibling
 # courseware modules (explain, tour, check, and the CLI) share: as_exact, check_degree,
-# check_count, check_notation, check_kind, Renderer, Latex, RENDERERS, basis_name,
+# check_count, check_notation, check_kind, check_sequence, Renderer, Latex, RENDERERS, basis_name,
 # render_poly, ERRATA, ERRATUM_INPUTS, last_nonempty, exact_triangle, basis_from.
 __all__ = [
     "BasisFunction",
@@ -256,6 +256,21 @@ def _integral(value: object, argument: str, what: str) -> int:
             value=repr(value),
         )
     return int(value)
+
+
+def check_sequence(
+    value: object, argument: str, what: str, error: type[CurveError]
+) -> Iterable[object]:
+    """``value``, refused unless it is an iterable other than a string: ``error`` (rule
+    ``type``) saying that ``argument`` must be a sequence of ``what``."""
+    if isinstance(value, (str, bytes)) or not isinstance(value, Iterable):
+        raise error(
+            f"{argument} must be a sequence of {what}, got {value!r}",
+            argument=argument,
+            rule="type",
+            value=type(value).__name__,
+        )
+    return value
 
 
 def check_degree(degree: object, limit: int | None = None, why: str = "") -> int:
@@ -1507,13 +1522,7 @@ def check_knots(
     (Fraction(0, 1), Fraction(1, 2), Fraction(1, 1))
     """
     p = check_degree(degree)
-    if isinstance(knots, (str, bytes)) or not isinstance(knots, Iterable):
-        raise KnotError(
-            f"knots must be a sequence of numbers, got {knots!r}",
-            argument="knots",
-            rule="type",
-            value=type(knots).__name__,
-        )
+    check_sequence(knots, "knots", "numbers", KnotError)
     if isinstance(knots, Sized):
         _check_knot_count(len(knots))
     taken = list(itertools.islice(knots, MAX_KNOTS + 1))
@@ -1923,18 +1932,27 @@ class BasisMatrix(_Renderable):
         """The entries as a list of lists."""
         return [list(row) for row in self.entries]
 
-    def _render(self, r: Renderer, notation: Notation) -> str:
+    def heading(self, notation: Notation = "degree") -> str:
+        """The line above the matrix equation: the kind, degree (or order) and range."""
+        if self.kind == "bezier":
+            return f"Bezier curve of degree n = {self.degree} (Bernstein), 0 <= u <= 1"
+        return (
+            f"Uniform B-spline of {_degree_words(self.degree, notation)}, one span, local "
+            "parameter 0 <= u <= 1"
+        )
+
+    def factors(self, r: Renderer) -> tuple[list[str], list[str]]:
+        """``P(u) = [monomials] M [points]^T``: the monomials ``u^p .. 1`` and the control
+        points (``p_i .. p_{i+p}`` of a span for the uniform B-spline), in ``r``'s markup."""
         p = self.degree
         mono = [r.pow("u", p - j) if p - j > 0 else "1" for j in range(p + 1)]
         if self.kind == "bezier":
-            pts = [r.sub("p", j) for j in range(p + 1)]
-            head = f"Bezier curve of degree n = {p} (Bernstein), 0 <= u <= 1"
-        else:
-            pts = [r.sub("p", "i" if j == 0 else f"i+{j}") for j in range(p + 1)]
-            head = (
-                f"Uniform B-spline of {_degree_words(p, notation)}, one span, local "
-                "parameter 0 <= u <= 1"
-            )
+            return mono, [r.sub("p", j) for j in range(p + 1)]
+        return mono, [r.sub("p", "i" if j == 0 else f"i+{j}") for j in range(p + 1)]
+
+    def _render(self, r: Renderer, notation: Notation) -> str:
+        head = self.heading(notation)
+        mono, pts = self.factors(r)
         d = self.denominator
         scale = "" if d == 1 else r.num(Fraction(1, d))
         rows = [[str(x) for x in row] for row in self.integer_entries]

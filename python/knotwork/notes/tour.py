@@ -291,15 +291,8 @@ def _curve_blocks(c: CurvePieces, notation: Notation) -> str:
 
 def _matrix_blocks(m: BasisMatrix, notation: Notation) -> str:
     r = _HTML
-    p = m.degree
-    mono = [r.pow("u", p - j) if p - j > 0 else "1" for j in range(p + 1)]
-    if m.kind == "bezier":
-        pts = [r.sub("p", j) for j in range(p + 1)]
-        head = f"Bezier curve of degree n = {p} (Bernstein), 0 <= u <= 1"
-    else:
-        pts = [r.sub("p", "i" if j == 0 else f"i+{j}") for j in range(p + 1)]
-        words = f"order k = {p + 1} (degree {p})" if notation == "order" else f"degree p = {p}"
-        head = f"Uniform B-spline of {words}, one span, local parameter 0 <= u <= 1"
+    head = m.heading(notation)
+    mono, pts = m.factors(r)
     d = m.denominator
     scale = "" if d == 1 else r.num(Fraction(1, d)) + _tag("&thinsp;")
     rows = [[str(x) for x in row] for row in m.integer_entries]
