@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+import refdata
 from scipy import interpolate, sparse, spatial
 
 import knotwork as kw
@@ -26,8 +27,10 @@ SVG_NS = "{http://www.w3.org/2000/svg}"
 # The notes' degree 3 exercise on five points with its corrected nine knots (errata).
 P5 = np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 2.0], [3.0, 0.0], [4.0, 1.0]])
 K9 = [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 2.0, 2.0, 2.0]
-# The NURBS Book, Ex. 2.3: U = {0,0,0,1,2,3,4,4,5,5,5}, degree 2.
-NURBS_U = [0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 5.0, 5.0, 5.0]
+# The NURBS Book, Ex. 2.3: U = {0,0,0,1,2,3,4,4,5,5,5}, degree 2 (tests/data/nurbs_book.json,
+# shared with the Rust tests).
+BOOK = refdata.load("nurbs_book")
+NURBS_U = [float(x) for x in BOOK["knots"]]
 # The README's minimal curve: the notes' degree 1 exercise on four points.
 P4 = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0], [3.0, 1.0]])
 SQUARE = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
@@ -379,6 +382,20 @@ def test_clamped_is_the_notes_equation_1_3(n_control: int, degree: int) -> None:
     assert len(kv) == n_control + degree + 1
 
 
+@pytest.mark.parametrize(
+    ("kind", "case"),
+    [(kind, case) for kind in ("clamped", "unclamped")
+     for case in refdata.load("notes")["knot_vectors"][kind]],
+)  # fmt: skip
+def test_the_notes_knot_vectors(kind: str, case: dict[str, Any]) -> None:
+    # Equation (1.3) and the periodic u_i = i (tests/data/notes.json); where the notes
+    # misprint the vector, knotwork's differs from the print.
+    kv = getattr(KnotVector, kind)(case["n_control"], case["degree"])
+    np.testing.assert_array_equal(kv.values, case["knots"])
+    if "notes_print" in case:
+        assert kv.values.tolist() != case["notes_print"]
+
+
 def test_generators_give_the_issue_examples() -> None:
     # The errata: degree 3 on five points has nine knots, not the notes' eight.
     np.testing.assert_array_equal(KnotVector.clamped(5, 3).values, [0, 0, 0, 0, 1, 2, 2, 2, 2])
@@ -498,21 +515,26 @@ def test_degree_3_on_five_points_matches_scipy() -> None:
     np.testing.assert_array_equal(BSpline(K9, P5, 3)([0.0, 2.0]), P5[[0, -1]])
 
 
+def _floats(values: list[Any]) -> list[float]:
+    return [float(refdata.exact(v)) for v in values]
+
+
 def test_nurbs_book_example_2_3() -> None:
     # U = {0,0,0,1,2,3,4,4,5,5,5}, p = 2, u = 5/2: span 4 and N_{2,2} = 1/8, N_{3,2} = 6/8,
     # N_{4,2} = 1/8; the lower degrees N_{4,0} = 1, N_{3,1} = N_{4,1} = 1/2.
-    row = kw.basis(NURBS_U, 2, 2.5)
-    np.testing.assert_array_equal(row, [0, 0, 1 / 8, 6 / 8, 1 / 8, 0, 0, 0])
-    tri = kw.basis_triangle(NURBS_U, 2, 2.5)
-    assert tri.span == 4
+    ex = BOOK["example_2_3"]
+    u, first, values = float(refdata.exact(ex["u"])), ex["first"], _floats(ex["values"])
+    row = kw.basis(NURBS_U, 2, u)
+    np.testing.assert_array_equal(row, [0.0] * first + values + [0.0] * (8 - first - 3))
+    tri = kw.basis_triangle(NURBS_U, 2, u)
+    assert tri.span == ex["span"]
     assert tri.u == 2.5
-    assert [first for first, _ in tri.rows] == [4, 3, 2]
-    np.testing.assert_array_equal(tri.rows[0][1], [1.0])
-    np.testing.assert_array_equal(tri.rows[1][1], [0.5, 0.5])
-    np.testing.assert_array_equal(tri.rows[2][1], [1 / 8, 6 / 8, 1 / 8])
-    s = kw.basis_sparse(NURBS_U, 2, [2.5])
-    assert s.first.tolist() == [2]
-    np.testing.assert_array_equal(s.values, [[1 / 8, 6 / 8, 1 / 8]])
+    assert [first for first, _ in tri.rows] == [r["first"] for r in ex["triangle"]]
+    for (_, got), want in zip(tri.rows, ex["triangle"]):
+        np.testing.assert_array_equal(got, _floats(want["values"]))
+    s = kw.basis_sparse(NURBS_U, 2, [u])
+    assert s.first.tolist() == [first]
+    np.testing.assert_array_equal(s.values, [values])
 
 
 def test_nurbs_book_example_2_4_derivatives() -> None:
@@ -520,14 +542,24 @@ def test_nurbs_book_example_2_4_derivatives() -> None:
     # Ex. 2.4: N'_{2,2} = u - 3, N'_{3,2} = 5 - 2u, N'_{4,2} = u - 2; second: 1, -2, 1.
     u = np.linspace(2, 3, 9)[:-1]
     d = kw.basis_derivatives(NURBS_U, 2, u, 3)
-    values = np.column_stack([(3 - u) ** 2 / 2, -11 / 2 + 5 * u - u**2, (u - 2) ** 2 / 2])
-    first = np.column_stack([u - 3, 5 - 2 * u, u - 2])
-    second = np.tile([1.0, -2.0, 1.0], (len(u), 1))
+    on_2_3 = [
+        next(p for p in f if p["interval"] == [2, 3])["coefficients"]
+        for f in BOOK["example_2_2"]["basis"][2:5]
+    ]
+    powers = np.polynomial.polynomial.polyval
+    c = [np.array(_floats(cs)) for cs in on_2_3]
+    values = np.column_stack([powers(u, ci) for ci in c])
+    first = np.column_stack([powers(u, np.polynomial.polynomial.polyder(ci)) for ci in c])
+    second = np.column_stack([powers(u, np.polynomial.polynomial.polyder(ci, 2)) for ci in c])
     # Different roundings of the same polynomial: a few ulps of the largest term (~6).
     _close(d[0][:, 2:5], values, atol=8 * EPS)
     _close(d[1][:, 2:5], first, atol=8 * EPS)
     _close(d[2][:, 2:5], second, atol=8 * EPS)
-    # Derivatives of order above the degree are zero.
+    # Ex. 2.4 itself at u = 5/2.
+    ex = BOOK["example_2_4"]
+    at = kw.basis_derivatives(NURBS_U, 2, float(refdata.exact(ex["u"])), 2)[:, 2:5]
+    _close(at, [_floats(row) for row in ex["derivatives"]], atol=8 * EPS)
+    # Derivatives beyond the degree-th are zero.
     np.testing.assert_array_equal(d[3], np.zeros((len(u), 8)))
     # Zero outside the span's p + 1 functions.
     np.testing.assert_array_equal(d[:, :, :2], 0.0)

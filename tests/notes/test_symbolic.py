@@ -15,6 +15,7 @@ from decimal import Decimal
 from fractions import Fraction as F
 
 import pytest
+import refdata
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -86,16 +87,47 @@ def value_from_right(fn, v):
 
 
 # --------------------------------------------------------------------------------------
-# The notes' worked exercises
+# The notes' worked exercises (their knots and pieces: tests/data/notes.json, shared with
+# the Rust tests)
 # --------------------------------------------------------------------------------------
+
+NOTES = refdata.load("notes")
+BOOK = refdata.load("nurbs_book")
+
+
+def exercise(degree, n_control):
+    """The notes' exercise of ``degree`` on ``n_control`` points, from the fixtures."""
+    return next(
+        c for c in NOTES["exercises"] if (c["degree"], c["n_control"]) == (degree, n_control)
+    )
+
+
+def expected_pieces(case, i):
+    """``[(interval, coefficients), ...]`` of basis function ``i`` of a fixture case."""
+    return refdata.pieces(case["basis"][i])
+
+
+@pytest.mark.parametrize(
+    "case",
+    [*NOTES["exercises"], {**BOOK["example_2_2"], "knots": BOOK["knots"], "degree": 2}],
+    ids=[*(c["name"] for c in NOTES["exercises"]), "nurbs-book-ex-2.2"],
+)
+def test_every_basis_piece_of_the_references(case):
+    # Every piece of every basis function, exactly: the notes' exercises and The NURBS
+    # Book's Ex. 2.2, as the shared fixtures hold them.
+    N = basis_pieces(case["knots"], case["degree"])
+    assert len(N) == len(case["basis"])
+    for i, fn in enumerate(N):
+        assert [(pc.interval, pc.coefficients) for pc in fn.pieces] == expected_pieces(case, i)
 
 
 def test_notes_degree2_three_points_is_bezier():
     # Notes, "Example ... degree = 2 and 3 control points": knots (0,0,0,1,1,1),
     # N_{0,3} = (1-u)^2, N_{1,3} = 2u(1-u), N_{2,3} = u^2 on 0 <= u <= 1.
-    N = basis_pieces([0, 0, 0, 1, 1, 1], 2)
+    case = exercise(2, 3)
+    N = basis_pieces(case["knots"], 2)
     assert len(N) == 3
-    expected = [fr(1, -2, 1), fr(0, 2, -2), fr(0, 0, 1)]
+    expected = [expected_pieces(case, i)[0][1] for i in range(3)]
     for i, coeffs in enumerate(expected):
         assert N[i].index == i and N[i].degree == 2
         assert len(N[i].pieces) == 1
@@ -131,15 +163,10 @@ def test_notes_degree1_four_points():
     assert "P(u) = (3 - u) p_2 + (u - 2) p_3" in text
     # The notes' intermediate results: N_{1,2} = u on [0,1), 2 - u on [1,2);
     # N_{2,2} = u - 1 on [1,2), 3 - u on [2,3).
-    N = basis_pieces([0, 0, 1, 2, 3, 3], 1)
-    assert [(pc.interval, pc.coefficients) for pc in N[1].pieces] == [
-        ((0, 1), fr(0, 1)),
-        ((1, 2), fr(2, -1)),
-    ]
-    assert [(pc.interval, pc.coefficients) for pc in N[2].pieces] == [
-        ((1, 2), fr(-1, 1)),
-        ((2, 3), fr(3, -1)),
-    ]
+    case = exercise(1, 4)
+    N = basis_pieces(case["knots"], 1)
+    assert [(pc.interval, pc.coefficients) for pc in N[1].pieces] == expected_pieces(case, 1)
+    assert [(pc.interval, pc.coefficients) for pc in N[2].pieces] == expected_pieces(case, 2)
 
 
 # Degree 3 on 5 points with the CORRECT nine knots (0,0,0,0,1,2,2,2,2) (the notes print
@@ -171,13 +198,11 @@ def test_notes_degree3_five_points_on_the_right_nine_knots():
     knots = [0, 0, 0, 0, 1, 2, 2, 2, 2]
     N = basis_pieces(knots, 3, n_control=5, kind="clamped")
     assert len(N) == 5
-    # The [0, 1) pieces, coefficients expanded from the closed forms above.
-    left = {
-        0: fr(1, -3, 3, -1),
-        1: fr(0, 3, F(-9, 2), F(7, 4)),
-        2: fr(0, 0, F(3, 2), -1),
-        3: fr(0, 0, 0, F(1, 4)),
-    }
+    # The [0, 1) pieces, coefficients expanded from the closed forms above (the
+    # fixture's, written from them).
+    case = exercise(3, 5)
+    assert case["knots"] == knots
+    left = {i: expected_pieces(case, i)[0][1] for i in range(4)}
     for i, coeffs in left.items():
         assert N[i].pieces[0].interval == (0, 1)
         assert N[i].pieces[0].coefficients == coeffs
@@ -205,12 +230,7 @@ def test_notes_degree1_five_points():
 
 # Notes, "Periodic uniform knot", cubic on 4 points normalised to 0 <= u <= 1:
 # N_0 = (1-u)^3/6, N_1 = (3u^3 - 6u^2 + 4)/6, N_2 = (-3u^3 + 3u^2 + 3u + 1)/6, N_3 = u^3/6.
-NOTES_PERIODIC = [
-    fr(F(1, 6), F(-1, 2), F(1, 2), F(-1, 6)),
-    fr(F(4, 6), 0, -1, F(1, 2)),
-    fr(F(1, 6), F(1, 2), F(1, 2), F(-1, 2)),
-    fr(0, 0, 0, F(1, 6)),
-]
+NOTES_PERIODIC = [refdata.exacts(c) for c in NOTES["periodic_uniform_cubic"]["basis"]]
 
 
 def test_notes_periodic_uniform_cubic_one_span():
@@ -309,22 +329,21 @@ def test_bernstein_closed_form_on_bezier_knots(p):
 def test_nurbs_book_example_2_3():
     # The NURBS Book, Ex. 2.3: U = {0,0,0,1,2,3,4,4,5,5,5}, p = 2, u = 5/2 lies in span 4;
     # the non-zero values are N_{2,2} = 1/8, N_{3,2} = 6/8, N_{4,2} = 1/8.
-    knots = [0, 0, 0, 1, 2, 3, 4, 4, 5, 5, 5]
+    knots = BOOK["knots"]
+    ex = BOOK["example_2_3"]
     N = basis_pieces(knots, 2)
-    values = [N[i]("5/2") for i in range(len(N))]
-    assert values == [0, 0, F(1, 8), F(6, 8), F(1, 8), 0, 0, 0]
+    values = [N[i](ex["u"]) for i in range(len(N))]
+    nonzero = [0] * ex["first"] + list(refdata.exacts(ex["values"]))
+    assert values == nonzero + [0] * (len(N) - len(nonzero))
     assert curve_pieces(knots, 2).weights_at(F(5, 2)) == tuple(values)
     # The NURBS Book, Ex. 2.2 (same knots): N_{3,2} = (u-1)^2/2 on [1,2),
     # -11/2 + 5u - u^2 on [2,3), (4-u)^2/2 on [3,4); N_{1,2} = 2u - 3u^2/2 on [0,1),
     # (2-u)^2/2 on [1,2); N_{7,2} = (u-4)^2 on [4,5].
-    assert [(pc.interval, pc.coefficients) for pc in N[3].pieces] == [
-        ((1, 2), fr(F(1, 2), -1, F(1, 2))),
-        ((2, 3), fr(F(-11, 2), 5, -1)),
-        ((3, 4), fr(8, -4, F(1, 2))),
-    ]
-    assert [pc.coefficients for pc in N[1].pieces] == [fr(0, 2, F(-3, 2)), fr(2, -2, F(1, 2))]
+    book = BOOK["example_2_2"]
+    assert [(pc.interval, pc.coefficients) for pc in N[3].pieces] == expected_pieces(book, 3)
+    assert [pc.coefficients for pc in N[1].pieces] == [c for _, c in expected_pieces(book, 1)]
     assert [(pc.interval, pc.coefficients, pc.closed) for pc in N[7].pieces] == [
-        ((4, 5), fr(16, -8, 1), True)
+        (*expected_pieces(book, 7)[0], True)
     ]
 
 
@@ -480,10 +499,11 @@ def test_agrees_with_the_float_core():
 def test_knot_vectors_of_the_notes():
     # Eq. (1.3): k=2, n=3 -> (0,0,1,2,3,3); degree 3 / 5 points -> 9 knots; degree 1 /
     # 5 points -> (0,0,1,2,3,4,4); periodic cubic on 4 points -> 0..7.
-    assert knot_vector("clamped", 4, 1) == fr(0, 0, 1, 2, 3, 3)
-    assert knot_vector("clamped", 5, 3) == fr(0, 0, 0, 0, 1, 2, 2, 2, 2)
-    assert knot_vector("clamped", 5, 1) == fr(0, 0, 1, 2, 3, 4, 4)
-    assert knot_vector("clamped", 3, 2) == fr(0, 0, 0, 1, 1, 1)
+    vectors = NOTES["knot_vectors"]
+    for kind in ("clamped", "unclamped"):
+        for case in vectors[kind]:
+            got = knot_vector(kind, case["n_control"], case["degree"])
+            assert got == refdata.exacts(case["knots"]), (kind, case)
     assert knot_vector("unclamped", 4, 3) == fr(*range(8))
     assert knot_vector("closed", 4, 2) == fr(*range(-2, 7))
 

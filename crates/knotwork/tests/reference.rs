@@ -10,8 +10,12 @@
 #[allow(dead_code)]
 mod naive;
 
+#[allow(dead_code)]
+mod fixtures;
+
 use knotwork::basis;
 use knotwork::{BSpline, Bezier, Error, ErrorKind, KnotVector};
+use serde_json::Value;
 
 /// Asserts `|got - want| <= n ulps of scale` (i.e. `n * eps * scale`), elementwise.
 fn ulps(got: &[f64], want: &[f64], n: f64, scale: f64, what: &str) {
@@ -52,21 +56,34 @@ fn all_basis(knots: &KnotVector, p: usize, u: f64) -> Vec<f64> {
 }
 
 // ---------------------------------------------------------------------------------
-// The notes' exercises.
+// The notes' exercises (their knots and basis pieces: tests/data/notes.json).
 // ---------------------------------------------------------------------------------
+
+/// The notes' exercise of `degree` on `n_control` points, from the shared fixtures,
+/// after checking that `KnotVector::clamped` gives its knots (equation (1.3)).
+fn exercise(degree: usize, n_control: usize) -> (Value, KnotVector) {
+    let notes = fixtures::load("notes");
+    let case = fixtures::list(&notes["exercises"])
+        .iter()
+        .find(|c| c["degree"] == degree && c["n_control"] == n_control)
+        .unwrap_or_else(|| panic!("no exercise of degree {degree} on {n_control} points"))
+        .clone();
+    let knots = KnotVector::clamped(n_control, degree).unwrap();
+    assert_eq!(knots.values(), fixtures::numbers(&case["knots"]).as_slice());
+    (case, knots)
+}
 
 /// Notes, exercise: degree 2 (order 3) with 3 control points, knots (0,0,0,1,1,1):
 /// `N_{0,3} = (1-u)^2, N_{1,3} = 2u(1-u), N_{2,3} = u^2`, i.e. the Bezier curve.
 #[test]
 fn notes_degree_2_three_points_is_the_bezier_curve() {
-    let knots = KnotVector::clamped(3, 2).unwrap();
-    assert_eq!(knots.values(), &[0., 0., 0., 1., 1., 1.]);
+    let (case, knots) = exercise(2, 3);
     let pts = vec![0., 0., 1., 2., 3., 0.];
     let spline = BSpline::new(knots.clone(), pts.clone(), 2, 2).unwrap();
     let bez = Bezier::new(pts.clone(), 2).unwrap();
     for j in 0..=16 {
         let u = j as f64 / 16.0;
-        let want = [(1. - u) * (1. - u), 2. * u * (1. - u), u * u];
+        let want = fixtures::all_basis_values(&case, u, 1.0, 0);
         ulps(&all_basis(&knots, 2, u), &want, 2.0, 1.0, "N_{i,3}");
         let point = [
             want[1] * 1. + want[2] * 3.,
@@ -82,8 +99,7 @@ fn notes_degree_2_three_points_is_the_bezier_curve() {
 /// `(3-u)p2 + (u-2)p3` on [2,3].
 #[test]
 fn notes_degree_1_four_points_piecewise_linear() {
-    let knots = KnotVector::clamped(4, 1).unwrap();
-    assert_eq!(knots.values(), &[0., 0., 1., 2., 3., 3.]);
+    let (case, knots) = exercise(1, 4);
     let p = [[0., 0.], [1., 1.], [2., 0.], [3., 1.]];
     let spline = BSpline::new(knots.clone(), p.concat(), 2, 1).unwrap();
     for j in 0..=24 {
@@ -103,6 +119,7 @@ fn notes_degree_1_four_points_piecewise_linear() {
         let mut n = [0.0; 4];
         n[lo] = a;
         n[lo + 1] = b;
+        assert_eq!(fixtures::all_basis_values(&case, u, 3.0, 0), n, "u = {u}");
         assert_eq!(all_basis(&knots, 1, u), n, "u = {u}");
     }
 }
@@ -111,8 +128,7 @@ fn notes_degree_1_four_points_piecewise_linear() {
 /// piecewise-linear curve `(i+1-u) p_i + (u-i) p_{i+1}` on `[i, i+1]`, `i = 0..3`.
 #[test]
 fn notes_degree_1_five_points_piecewise_linear() {
-    let knots = KnotVector::clamped(5, 1).unwrap();
-    assert_eq!(knots.values(), &[0., 0., 1., 2., 3., 4., 4.]);
+    let (case, knots) = exercise(1, 5);
     let p = [3., -1., 4., 1., -5.];
     let spline = BSpline::new(knots, p.to_vec(), 1, 1).unwrap();
     for j in 0..=32 {
@@ -120,6 +136,9 @@ fn notes_degree_1_five_points_piecewise_linear() {
         let i = (u.floor() as usize).min(3);
         let want = (i as f64 + 1. - u) * p[i] + (u - i as f64) * p[i + 1];
         assert_eq!(spline.point(u).unwrap(), vec![want], "u = {u}");
+        let n = fixtures::all_basis_values(&case, u, 4.0, 0);
+        let sum: f64 = n.iter().zip(&p).map(|(n, p)| n * p).sum();
+        assert_eq!(sum, want, "the notes' pieces at u = {u}");
     }
 }
 
@@ -130,27 +149,10 @@ fn notes_degree_1_five_points_piecewise_linear() {
 /// on [1,2]: `0, (2-u)^3/4, (u-2)^2(2u-1)/2, (2-u)(7u^2-10u+4)/4, (u-1)^3`.
 #[test]
 fn notes_degree_3_five_points() {
-    let knots = KnotVector::clamped(5, 3).unwrap();
-    assert_eq!(knots.values(), &[0., 0., 0., 0., 1., 2., 2., 2., 2.]);
+    let (case, knots) = exercise(3, 5);
     for j in 0..=32 {
         let u = j as f64 / 16.0;
-        let want = if u < 1. {
-            [
-                (1. - u).powi(3),
-                u * (7. * u * u - 18. * u + 12.) / 4.,
-                u * u * (3. - 2. * u) / 2.,
-                u.powi(3) / 4.,
-                0.,
-            ]
-        } else {
-            [
-                0.,
-                (2. - u).powi(3) / 4.,
-                (u - 2.).powi(2) * (2. * u - 1.) / 2.,
-                (2. - u) * (7. * u * u - 10. * u + 4.) / 4.,
-                (u - 1.).powi(3),
-            ]
-        };
+        let want = fixtures::all_basis_values(&case, u, 2.0, 0);
         // The closed forms and the recursion round differently: a few ulps of 1.
         ulps(
             &all_basis(&knots, 3, u),
@@ -178,20 +180,18 @@ fn notes_periodic_uniform_cubic_one_span() {
     // The notes' u_i = i - k: the knots -4 .. 3 give the same curve shifted by 4.
     let shifted_knots: Vec<f64> = (-4..=3).map(f64::from).collect();
     let shifted = BSpline::new(kv(&shifted_knots), pts.concat(), 2, 3).unwrap();
-    let m = [
-        [-1., 3., -3., 1.],
-        [3., -6., 3., 0.],
-        [-3., 0., 3., 0.],
-        [1., 4., 1., 0.],
-    ];
+    let periodic = &fixtures::load("notes")["periodic_uniform_cubic"];
+    let m: Vec<Vec<f64>> = fixtures::list(&periodic["matrix"])
+        .iter()
+        .map(fixtures::numbers)
+        .collect();
+    assert_eq!(fixtures::number(&periodic["matrix_denominator"]), 6.);
     for j in 0..=16 {
         let w = j as f64 / 16.0;
-        let n = [
-            (1. - w).powi(3) / 6.,
-            (3. * w.powi(3) - 6. * w * w + 4.) / 6.,
-            (-3. * w.powi(3) + 3. * w * w + 3. * w + 1.) / 6.,
-            w.powi(3) / 6.,
-        ];
+        let n: Vec<f64> = fixtures::list(&periodic["basis"])
+            .iter()
+            .map(|c| fixtures::polynomial(&fixtures::numbers(c), w)[0])
+            .collect();
         ulps(&all_basis(&knots, 3, 3. + w), &n, 8.0, 1.0, "N_i");
         let mono = [w.powi(3), w * w, w, 1.];
         let mut matrix_form = [0.0; 2];
@@ -298,33 +298,15 @@ fn closed_periodic_quadratic_closed_form() {
 // ---------------------------------------------------------------------------------
 
 fn ex_2_2_knots() -> KnotVector {
-    kv(&[0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.])
+    kv(&fixtures::numbers(&fixtures::load("nurbs_book")["knots"]))
 }
 
-/// The degree-2 functions of The NURBS Book Ex. 2.2 on each span (expanded), as
-/// `(value, first derivative, second derivative)` of `N_{i,2}` at `u`.
+/// The degree-2 functions of The NURBS Book Ex. 2.2 on each span (the fixture's
+/// expanded pieces), as `(value, first derivative, second derivative)` of `N_{i,2}`.
 fn ex_2_2(i: usize, u: f64) -> (f64, f64, f64) {
-    let s = if u >= 5. { 4 } else { u.floor() as usize }; // span [s, s+1), last closed
-                                                          // (c2, c1, c0): N = c2 u^2 + c1 u + c0.
-    let c: (f64, f64, f64) = match (i, s) {
-        (0, 0) => (1., -2., 1.),
-        (1, 0) => (-1.5, 2., 0.),
-        (1, 1) => (0.5, -2., 2.),
-        (2, 0) => (0.5, 0., 0.),
-        (2, 1) => (-1., 3., -1.5),
-        (2, 2) => (0.5, -3., 4.5),
-        (3, 1) => (0.5, -1., 0.5),
-        (3, 2) => (-1., 5., -5.5),
-        (3, 3) => (0.5, -4., 8.),
-        (4, 2) => (0.5, -2., 2.),
-        (4, 3) => (-1.5, 10., -16.),
-        (5, 3) => (1., -6., 9.),
-        (5, 4) => (1., -10., 25.),
-        (6, 4) => (-2., 18., -40.),
-        (7, 4) => (1., -8., 16.),
-        _ => (0., 0., 0.),
-    };
-    (c.0 * u * u + c.1 * u + c.2, 2. * c.0 * u + c.1, 2. * c.0)
+    let book = fixtures::load("nurbs_book");
+    let [n0, n1, n2] = fixtures::basis_value(&book["example_2_2"]["basis"][i], u, 5.0);
+    (n0, n1, n2)
 }
 
 /// The NURBS Book Ex. 2.3: u = 5/2 lies in span 4, and the non-zero functions there are
@@ -337,8 +319,11 @@ fn nurbs_book_example_2_3() {
     let mut first = [0usize];
     let mut values = [0.0; 3];
     basis::sparse_into(&knots, 2, &[2.5], 0, &mut first, &mut values).unwrap();
+    let ex = &fixtures::load("nurbs_book")["example_2_3"];
+    assert_eq!(fixtures::number(&ex["u"]), 2.5);
     assert_eq!(first, [2]);
-    assert_eq!(values, [1. / 8., 6. / 8., 1. / 8.]);
+    assert_eq!(first[0] as f64, fixtures::number(&ex["first"]));
+    assert_eq!(values.to_vec(), fixtures::numbers(&ex["values"]));
     let mut dense = [0.0; 8];
     basis::dense_into(&knots, 2, &[2.5], &mut dense).unwrap();
     assert_eq!(dense, [0., 0., 1. / 8., 6. / 8., 1. / 8., 0., 0., 0.]);
@@ -346,14 +331,13 @@ fn nurbs_book_example_2_3() {
         assert_eq!(basis::one(&knots, 2, i, 2.5).unwrap(), *want, "one({i})");
     }
     let (span, rows) = basis::triangle(&knots, 2, 2.5).unwrap();
-    assert_eq!(span, 4);
+    assert_eq!(span as f64, fixtures::number(&ex["span"]));
     // Degree 0: N_{4,0} = 1; degree 1: N_{3,1} = N_{4,1} = 1/2; degree 2: as above.
-    assert_eq!((rows[0].first, rows[0].values.clone()), (4, vec![1.0]));
-    assert_eq!((rows[1].first, rows[1].values.clone()), (3, vec![0.5, 0.5]));
-    assert_eq!(
-        (rows[2].first, rows[2].values.clone()),
-        (2, vec![0.125, 0.75, 0.125])
-    );
+    for (row, want) in rows.iter().zip(fixtures::list(&ex["triangle"])) {
+        assert_eq!(row.first as f64, fixtures::number(&want["first"]));
+        assert_eq!(row.values, fixtures::numbers(&want["values"]));
+    }
+    assert_eq!(rows.len(), 3);
     // The naive recursion gives the same values.
     for (i, want) in dense.iter().enumerate() {
         assert_eq!(naive::basis(knots.values(), i, 2, 2.5, 5.0), *want);
@@ -369,10 +353,15 @@ fn nurbs_book_example_2_4_derivatives() {
     let mut first = [0usize];
     let mut values = [0.0; 9];
     basis::sparse_into(&knots, 2, &[2.5], 2, &mut first, &mut values).unwrap();
-    assert_eq!(first, [2]);
-    ulps(&values[0..3], &[0.125, 0.75, 0.125], 1.0, 1.0, "N");
-    ulps(&values[3..6], &[-0.5, 0.0, 0.5], 4.0, 1.0, "N'");
-    ulps(&values[6..9], &[1.0, -2.0, 1.0], 4.0, 2.0, "N''");
+    let ex = &fixtures::load("nurbs_book")["example_2_4"];
+    assert_eq!(first[0] as f64, fixtures::number(&ex["first"]));
+    let want: Vec<Vec<f64>> = fixtures::list(&ex["derivatives"])
+        .iter()
+        .map(fixtures::numbers)
+        .collect();
+    ulps(&values[0..3], &want[0], 1.0, 1.0, "N");
+    ulps(&values[3..6], &want[1], 4.0, 1.0, "N'");
+    ulps(&values[6..9], &want[2], 4.0, 2.0, "N''");
 
     let us: Vec<f64> = (0..=40).map(|j| j as f64 / 8.0).collect();
     let mut dense = vec![0.0; 3 * us.len() * 8];
@@ -523,6 +512,34 @@ fn bezier_is_a_clamped_bspline() {
             4.0,
             "to_bspline",
         );
+    }
+}
+
+/// The notes' knot vectors (equation (1.3), the periodic `u_i = i`), from the shared
+/// fixtures, with the misprinted ones the notes show refused where they are wrong.
+#[test]
+fn notes_knot_vectors() {
+    let vectors = &fixtures::load("notes")["knot_vectors"];
+    for (kind, make) in [
+        (
+            "clamped",
+            KnotVector::clamped as fn(usize, usize) -> knotwork::Result<KnotVector>,
+        ),
+        ("unclamped", KnotVector::unclamped),
+    ] {
+        for case in fixtures::list(&vectors[kind]) {
+            let n = case["n_control"].as_u64().unwrap() as usize;
+            let p = case["degree"].as_u64().unwrap() as usize;
+            let knots = make(n, p).unwrap();
+            assert_eq!(knots.values(), fixtures::numbers(&case["knots"]).as_slice());
+            assert_eq!(knots.len(), n + p + 1, "{kind}({n}, {p})");
+            if !case["notes_print"].is_null() {
+                assert_ne!(
+                    knots.values(),
+                    fixtures::numbers(&case["notes_print"]).as_slice()
+                );
+            }
+        }
     }
 }
 
