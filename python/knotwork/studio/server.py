@@ -371,15 +371,13 @@ def create_app(
     async def on_curve_error(request: Request, exc: CurveError) -> JSONResponse:
         return _curve_error(exc)
 
+    # A request the models refuse (FastAPI's RequestValidationError) and a model built
+    # inside a handler that pydantic refuses (ValidationError) answer alike: 422.
     @app.exception_handler(RequestValidationError)
-    async def on_invalid(request: Request, exc: RequestValidationError) -> JSONResponse:
-        errors = exc.errors()
-        message, field = _validation_message(errors)
-        body = _error_body(message, "ValidationError", field, _jsonable(errors))
-        return JSONResponse(body, status_code=422)
-
     @app.exception_handler(ValidationError)
-    async def on_model_error(request: Request, exc: ValidationError) -> JSONResponse:
+    async def on_invalid(
+        request: Request, exc: RequestValidationError | ValidationError
+    ) -> JSONResponse:
         errors = exc.errors()
         message, field = _validation_message(errors)
         body = _error_body(message, "ValidationError", field, _jsonable(errors))
