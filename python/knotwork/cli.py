@@ -3,8 +3,8 @@
 ``knotwork eval FILE --u 0 0.5 1`` prints one point per line;
 ``knotwork info FILE`` describes the curves of a file;
 ``knotwork convert IN OUT [--tol T]`` converts between file formats (by extension:
-.json, .dxf, .svg; see :mod:`knotwork.io`), ``--tol`` allowing an approximation where
-the target cannot hold a curve exactly;
+.json, .dxf, .svg, .3dm, .step/.stp, .iges/.igs; see :mod:`knotwork.io`), ``--tol``
+allowing an approximation where the target cannot hold a curve exactly;
 ``knotwork tour [--out DIR]`` writes the lecture notes, made executable, as one
 self-contained HTML page (``./knotwork-tour/index.html`` by default);
 ``knotwork explain basis|knots|de-casteljau ...`` prints a derivation step by step::
@@ -284,15 +284,16 @@ def build_parser() -> argparse.ArgumentParser:
     ev.set_defaults(run=_eval)
 
     info = sub.add_parser("info", help="describe the curves of a file (any format)")
-    info.add_argument("file", help="a .json, .dxf or .svg file")
+    info.add_argument("file", help="a .json, .dxf, .svg, .3dm, .step or .igs file")
     info.set_defaults(run=_info)
 
     conv = sub.add_parser(
         "convert",
         help="convert curves between file formats",
         description="Read every curve of IN and write them to OUT, each format chosen by "
-        "its extension (.json holds one curve; .dxf and .svg many). Prints the error "
-        "bound when OUT cannot hold a curve exactly and --tol allowed an approximation.",
+        "its extension (.json holds one curve; .dxf, .svg, .3dm, .step, .igs many). Prints "
+        "the error bound when OUT cannot hold a curve exactly and --tol allowed an "
+        "approximation.",
     )
     conv.add_argument("input", metavar="IN")
     conv.add_argument("output", metavar="OUT")

@@ -62,14 +62,23 @@ def test_missing_library_says_which_extra(tmp_path: Path, monkeypatch: Any) -> N
     monkeypatch.setitem(sys.modules, "svgelements", None)
     with pytest.raises(ImportError, match=r"knotwork\[svg\]"):
         kw.io.load_all(tmp_path / "a.svg")
+    monkeypatch.setitem(sys.modules, "rhino3dm", None)
+    with pytest.raises(ImportError, match=r"knotwork\[rhino\]"):
+        kw.io.load_all(tmp_path / "a.3dm")
+    for key in [k for k in sys.modules if k == "OCP" or k.startswith("OCP.")] + ["OCP"]:
+        monkeypatch.setitem(sys.modules, key, None)  # OCCT's modules loaded earlier too
+    for ext in ("step", "stp", "iges", "igs"):
+        with pytest.raises(ImportError, match=r"knotwork\[cad\]"):
+            kw.io.save(kw.Bezier([[0, 0], [1, 1]]), tmp_path / f"a.{ext}")
 
 
 def test_peer_libraries_are_imported_only_when_used() -> None:
     import subprocess
 
     code = (
-        "import sys, knotwork, knotwork.io, knotwork.io.dxf, knotwork.io.svg; "
-        "print(sorted(m for m in ('ezdxf', 'svgelements') if m in sys.modules))"
+        "import sys, knotwork, knotwork.io, knotwork.io.dxf, knotwork.io.svg, "
+        "knotwork.io.rhino, knotwork.io.step, knotwork.io.iges; "
+        "print(sorted(m for m in ('ezdxf', 'svgelements', 'rhino3dm', 'OCP') if m in sys.modules))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr

@@ -9,6 +9,9 @@ extension       module                              needs
 ``.json``       :mod:`knotwork.io.json`             nothing
 ``.dxf``        :mod:`knotwork.io.dxf`              ``pip install knotwork[dxf]``
 ``.svg``        :mod:`knotwork.io.svg`              ``pip install knotwork[svg]``
+``.3dm``        :mod:`knotwork.io.rhino`            ``pip install knotwork[rhino]``
+``.step .stp``  :mod:`knotwork.io.step`             ``pip install knotwork[cad]``
+``.iges .igs``  :mod:`knotwork.io.iges`             ``pip install knotwork[cad]``
 =============== =================================== ===============================
 
 Each peer library is imported only when its format is used. Content a reader does not
@@ -59,6 +62,11 @@ FORMATS: dict[str, str] = {
     ".json": "json",
     ".dxf": "dxf",
     ".svg": "svg",
+    ".3dm": "rhino",
+    ".step": "step",
+    ".stp": "step",
+    ".iges": "iges",
+    ".igs": "iges",
 }
 
 

@@ -161,3 +161,19 @@ def clamped_form(curve: Curve) -> tuple[int, np.ndarray, np.ndarray, np.ndarray 
         return p, np.array([0.0] * (p + 1) + [1.0] * (p + 1)), curve.control_points, None
     weights = curve.weights if isinstance(curve, NURBS) and curve.is_rational else None
     return curve.degree, curve.knots, curve.control_points, weights
+
+
+def from_parts(parts: Any) -> Curve:
+    """The curve of a peer's :class:`knotwork.interop.SplineParts` (2-D when every z is
+    0): a NURBS curve when the peer stores weights, else a B-spline."""
+    points = np.asarray(parts.control_points, dtype=float)
+    pts = planar(points) if points.ndim == 2 else points
+    if parts.weights is None:
+        return BSpline(parts.knots, pts, parts.degree, periodic=parts.periodic)
+    return NURBS(parts.knots, pts, parts.degree, weights=parts.weights, periodic=parts.periodic)
+
+
+def peer_curve_fault(name: str, where: str, exc: Exception) -> FormatError:
+    """A FormatError at ``where`` for a curve the peer holds that knotwork cannot."""
+    rule = exc.rule if isinstance(exc, CurveError) and exc.rule else "peer_curve"
+    return fault(name, where, f"{type(exc).__name__}: {exc}", rule)
