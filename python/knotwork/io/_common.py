@@ -177,3 +177,20 @@ def peer_curve_fault(name: str, where: str, exc: Exception) -> FormatError:
     """A FormatError at ``where`` for a curve the peer holds that knotwork cannot."""
     rule = exc.rule if isinstance(exc, CurveError) and exc.rule else "peer_curve"
     return fault(name, where, f"{type(exc).__name__}: {exc}", rule)
+
+
+def converted(curves: Sequence[Curve], convert: Callable[[Curve], Any]) -> list[Any]:
+    """Each curve through a peer converter; a curve the peer cannot hold is a
+    FormatError naming its index (``curve_or_curves[i]``) and the converter's rule."""
+    out = []
+    for i, c in enumerate(curves):
+        try:
+            out.append(convert(c))
+        except CurveError as exc:
+            raise FormatError(
+                f"curve_or_curves[{i}]: {exc}",
+                argument="curve_or_curves",
+                rule=exc.rule or "peer_curve",
+                value=i,
+            ) from exc
+    return out

@@ -19,6 +19,7 @@ from ..errors import CurveError, FormatError
 from ._common import (
     Curve,
     check_readable,
+    converted,
     fault,
     from_parts,
     need_dims,
@@ -179,16 +180,7 @@ def compound_of(curves: Sequence[Curve], fmt: str) -> Any:
     builder = ocp("BRep", fmt).BRep_Builder()
     compound = ocp("TopoDS", fmt).TopoDS_Compound()
     builder.MakeCompound(compound)
-    for i, c in enumerate(curves):
-        try:
-            geom = to_occt(c, dimension=3)
-        except CurveError as exc:
-            raise FormatError(
-                f"curve_or_curves[{i}]: {exc}",
-                argument="curve_or_curves",
-                rule=exc.rule or "peer_curve",
-                value=i,
-            ) from exc
+    for geom in converted(curves, lambda c: to_occt(c, dimension=3)):
         builder.Add(compound, make_edge(geom).Edge())
     return compound
 

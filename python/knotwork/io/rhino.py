@@ -15,10 +15,11 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-from ..errors import CurveError, FormatError
+from ..errors import CurveError
 from ._common import (
     Curve,
     check_readable,
+    converted,
     fault,
     from_parts,
     need_dims,
@@ -108,16 +109,7 @@ def write(curves: Sequence[Curve], path: Any, *, tol: float | None = None) -> fl
 
     need_dims(curves, (2, 3), "3dm")
     model = rh.File3dm()
-    for i, c in enumerate(curves):
-        try:
-            peer = to_rhino(c, dimension=3)
-        except CurveError as exc:
-            raise FormatError(
-                f"curve_or_curves[{i}]: {exc}",
-                argument="curve_or_curves",
-                rule=exc.rule or "peer_curve",
-                value=i,
-            ) from exc
+    for peer in converted(curves, lambda c: to_rhino(c, dimension=3)):
         model.Objects.AddCurve(peer)
 
     def save(tmp: str) -> None:
