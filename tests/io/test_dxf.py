@@ -169,6 +169,22 @@ def test_fit_point_splines_match_ezdxf_cad_interpolation(
         assert close(d1 / np.linalg.norm(d1), np.array([0.0, -1.0]))
 
 
+def test_closed_fit_point_spline_is_the_closed_interpolant(tmp_path: Path, close: Any) -> None:
+    """ezdxf draws no closed fit-point spline; knotwork reads the closed cubic through
+    the points (the repeated last point dropped): periodic, through every point."""
+    fit = [(0, 0), (4, 0), (5, 3), (1, 4), (0, 0)]
+
+    def add(msp: Any) -> None:
+        s = msp.add_spline(fit)
+        s.closed = True
+
+    (c,) = _read(tmp_path, _doc_with(add))
+    q = np.array(fit[:-1], dtype=float)
+    assert c.periodic and c.degree == 3
+    u = kw.fit.parameters(q, closed=True)
+    assert close(c(u[:-1] * (c.domain[1] - c.domain[0]) + c.domain[0]), q)
+
+
 def _on_bulge_arcs(curve: Any, xy: np.ndarray, bulges: list[float], close: Any) -> None:
     """Each segment's points on ezdxf's arc (bulge_to_arc) or on the chord."""
     for i, b in enumerate(bulges[: len(xy) - 1]):
