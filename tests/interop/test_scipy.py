@@ -178,3 +178,14 @@ def test_refusals_of_what_knotwork_cannot_hold() -> None:
     assert (domain.value.rule, domain.value.value) == ("unit_interval", (2.0, 5.0))
     with pytest.raises(TypeError):
         kw.BSpline.from_scipy(si.PPoly(np.ones((2, 1)), [0.0, 1.0]))
+
+
+def test_coefficients_scipy_ignores_are_dropped_and_axis_is_read() -> None:
+    t = [0, 0, 0, 0.5, 1, 1, 1]
+    c = np.array([[0.0, 1.0], [1.0, 3.0], [2.0, -1.0], [3.0, 0.0]])
+    spl = si.BSpline(t, c, 2)
+    longer = si.BSpline(t, np.vstack([c, [[9.0, 9.0]]]), 2)  # scipy: c of shape (>= n, ...)
+    assert kw.BSpline.from_scipy(longer) == kw.BSpline.from_scipy(spl)
+    across = si.BSpline(t, c.T, 2, axis=1)  # scipy keeps c with the spline axis first
+    np.testing.assert_array_equal(across(0.3), spl(0.3))
+    assert kw.BSpline.from_scipy(across) == kw.BSpline.from_scipy(spl)

@@ -33,7 +33,14 @@ from ..errors import DomainError, KnotError, ShapeError, WeightError
 if TYPE_CHECKING:
     from ..curves.base import Curve
 
-__all__ = ["SplineParts", "check_no_jump", "curve_parts", "peer_module", "points_in"]
+__all__ = [
+    "SplineParts",
+    "check_no_jump",
+    "check_weights",
+    "curve_parts",
+    "peer_module",
+    "points_in",
+]
 
 
 class SplineParts(NamedTuple):
@@ -153,4 +160,18 @@ def check_no_jump(knots: Floats, p: int, peer: str) -> None:
             argument="knots",
             rule="peer_multiplicity",
             value=float(values[i]),
+        )
+
+
+def check_weights(w: Floats, where: str) -> None:
+    """Refuses (:class:`~knotwork.WeightError`) a peer's weight that is not finite and
+    positive before the points are divided by it; ``where`` names it, ``{}`` its index."""
+    bad = np.flatnonzero(~(np.isfinite(w) & (w > 0)))
+    if bad.size:
+        i = int(bad[0])
+        raise WeightError(
+            f"weights must be finite and positive: {where.format(i)} = {w[i]!r}",
+            argument="weights",
+            rule="positive",
+            value=float(w[i]),
         )

@@ -9,7 +9,7 @@ points (those of ``NURBS.homogeneous``) there, so geomdl evaluates the very curv
 coming back, the Cartesian points are divided by the weights (within an ulp of
 knotwork's). geomdl has no closed curves: a periodic curve goes out as its knots and
 points (geomdl evaluates it on the domain) and :func:`from_geomdl` takes ``periodic``.
-geomdl holds degree 1 and above.
+geomdl holds degree 1 and above, dimension 2 and above.
 
 Examples
 --------
@@ -31,8 +31,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..errors import DegreeError
-from . import SplineParts, curve_parts, peer_module
+from ..errors import DegreeError, ShapeError
+from . import SplineParts, check_weights, curve_parts, peer_module
 
 if TYPE_CHECKING:
     from ..curves.base import Curve
@@ -52,6 +52,7 @@ def from_geomdl(curve: Any, *, periodic: bool = False) -> SplineParts:
     if curve.rational:
         pw = np.asarray(curve.ctrlptsw, dtype=float)
         w = pw[:, -1]
+        check_weights(w, "the geomdl curve's ctrlptsw[{}][-1]")
         points, weights = pw[:, :-1] / w[:, None], w
     else:
         points, weights = np.asarray(curve.ctrlpts, dtype=float), None
@@ -61,7 +62,7 @@ def from_geomdl(curve: Any, *, periodic: bool = False) -> SplineParts:
 def to_geomdl(curve: Curve) -> Any:
     """The curve as a geomdl curve: a ``NURBS.Curve`` for a NURBS curve (weights even if
     equal), a ``BSpline.Curve`` for the others, knots as they are
-    (``normalize_kv=False``); a scalar curve has 1-element points."""
+    (``normalize_kv=False``); geomdl holds dimensions 2 and more."""
     parts = curve_parts(curve)
     if parts.degree < 1:
         raise DegreeError(
@@ -71,6 +72,14 @@ def to_geomdl(curve: Curve) -> Any:
             value=parts.degree,
         )
     points = parts.control_points.reshape(len(parts.control_points), -1)
+    if points.shape[1] < 2:
+        raise ShapeError(
+            "geomdl curves have dimension 2 or more: a scalar (dimension-1) curve cannot be "
+            "held (to_geomdl of curve.transform([[1], [0]]) writes it as a plane curve)",
+            argument="dimension",
+            rule="peer_dimension",
+            value=points.shape[1],
+        )
     if parts.weights is None:
         out = peer_module("geomdl.BSpline", "geomdl").Curve(normalize_kv=False)
         out.degree = parts.degree

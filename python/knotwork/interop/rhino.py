@@ -32,8 +32,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .._arrays import Floats
-from ..errors import DegreeError, KnotError, WeightError
-from . import SplineParts, check_no_jump, curve_parts, peer_module, points_in
+from ..errors import DegreeError, KnotError
+from . import SplineParts, check_no_jump, check_weights, curve_parts, peer_module, points_in
 
 if TYPE_CHECKING:
     from ..curves.base import Curve
@@ -65,7 +65,7 @@ def from_rhino(curve: Any) -> SplineParts:
     points_in(np.zeros((1, dim)), _DIMS, "rhino3dm's Point4d", None)  # refuses dim > 3
     cv = np.array([[q.X, q.Y, q.Z, q.W] for q in (curve.Points[i] for i in range(n))])
     w = cv[:, 3]
-    _check_weights(w)
+    check_weights(w, "the rhino3dm curve's Points[{}].W")
     points = cv[:, :dim] / w[:, None]
     inner = np.array([curve.Knots[i] for i in range(len(curve.Knots))], dtype=float)
     periodic = bool(curve.IsPeriodic)
@@ -74,18 +74,6 @@ def from_rhino(curve: Any) -> SplineParts:
     return SplineParts(
         knots, points[:, 0] if dim == 1 else points, p, w if rational else None, periodic
     )
-
-
-def _check_weights(w: Floats) -> None:
-    bad = np.flatnonzero(~(np.isfinite(w) & (w > 0)))
-    if bad.size:
-        i = int(bad[0])
-        raise WeightError(
-            f"weights must be finite and positive: the rhino3dm curve's Points[{i}].W = {w[i]!r}",
-            argument="weights",
-            rule="positive",
-            value=float(w[i]),
-        )
 
 
 def _whole_knots(inner: Floats, p: int, n: int, periodic: bool) -> Floats:

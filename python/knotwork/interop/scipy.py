@@ -39,7 +39,7 @@ from typing import TYPE_CHECKING, Any, Literal, Union
 
 import numpy as np
 
-from .._arrays import Floats
+from .._arrays import Floats, as_degree, as_vector
 from ..errors import KnotError, ParameterError, ShapeError
 from . import SplineParts, curve_parts, peer_module
 
@@ -105,10 +105,19 @@ def from_tck(tck: Any, *, periodic: bool = False) -> SplineParts:
             rule="triple",
             value=repr(tck)[:80],
         ) from None
-    t = np.asarray(t, dtype=float)
-    if isinstance(c, (list, tuple)):  # splprep: one coefficient array per coordinate
-        c = np.stack([np.asarray(ci, dtype=float)[: len(t) - int(k) - 1] for ci in c], axis=1)
-    return SplineParts(t, _coefficients(c, len(t) - int(k) - 1, "the tck"), int(k), None, periodic)
+    k = as_degree(k, "k")
+    t = as_vector(t, "t", KnotError)
+    n = len(t) - k - 1
+    if n < k + 1:
+        raise KnotError(
+            f"the tck's t must hold at least 2 k + 2 = {2 * k + 2} knots, got {len(t)}",
+            argument="t",
+            rule="knot_count",
+            value=len(t),
+        )
+    if isinstance(c, (list, tuple)) and c and np.ndim(c[0]) == 1:  # splprep's: per axis
+        c = np.stack([_coefficients(as_vector(ci, "c", ShapeError), n, "the tck") for ci in c], 1)
+    return SplineParts(t, _coefficients(c, n, "the tck"), k, None, periodic)
 
 
 def _polynomial(curve: Curve) -> SplineParts:
@@ -119,6 +128,14 @@ def to_scipy(curve: Curve, *, extrapolate: Extrapolate = None) -> Any:
     """The curve as a ``scipy.interpolate.BSpline``; ``extrapolate`` is ``'periodic'``
     for a closed curve and True for the others unless given (``'periodic'`` needs a
     closed curve: :class:`~knotwork.ParameterError`)."""
+    if not (extrapolate is None or isinstance(extrapolate, bool) or extrapolate == "periodic"):
+        # scipy's constructor would read any other value as a bool
+        raise ParameterError(
+            f"extrapolate must be None, True, False or 'periodic', got {extrapolate!r}",
+            argument="extrapolate",
+            rule="one_of",
+            value=repr(extrapolate),
+        )
     parts = _polynomial(curve)
     if extrapolate is None:
         extrapolate = "periodic" if parts.periodic else True
