@@ -179,18 +179,23 @@ def test_authority_host_reads_a_url_authority() -> None:
 # --------------------------------------------------------------------------------------
 
 
+def _answers_on_127_0_0_2(port: int) -> bool:
+    """Whether ``port`` accepts a connection at 127.0.0.2: this machine too, which a
+    socket bound to 127.0.0.1 does not answer."""
+    probe = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    probe.settimeout(2)
+    try:
+        return probe.connect_ex(("127.0.0.2", port)) == 0
+    finally:
+        probe.close()
+
+
 def test_listens_on_loopback_only() -> None:
     sock = listen()
     try:
         host, port = sock.getsockname()
         assert host == "127.0.0.1" and port > 0
-        # 127.0.0.2 is this machine too; a socket bound to 127.0.0.1 does not answer it
-        probe = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-        probe.settimeout(2)
-        try:
-            assert probe.connect_ex(("127.0.0.2", port)) != 0
-        finally:
-            probe.close()
+        assert not _answers_on_127_0_0_2(port)
     finally:
         sock.close()
 
@@ -224,13 +229,7 @@ def test_no_environment_variable_moves_the_address() -> None:
         line = proc.stdout.readline()
         match = re.search(r"http://127\.0\.0\.1:(\d+)/", line)
         assert match, line
-        port = int(match.group(1))
-        probe = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-        probe.settimeout(2)
-        try:
-            assert probe.connect_ex(("127.0.0.2", port)) != 0
-        finally:
-            probe.close()
+        assert not _answers_on_127_0_0_2(int(match.group(1)))
     finally:
         proc.terminate()
         proc.communicate(timeout=10)
