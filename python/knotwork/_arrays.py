@@ -86,19 +86,31 @@ def _objects_as_floats(array: NDArray[Any], argument: str, error: type[CurveErro
     return array.astype(np.float64)
 
 
-def as_points(value: ArrayLike, argument: str = "control_points") -> tuple[Floats, bool]:
-    """Control points as a ``(n, dim)`` array, and whether they were scalars ``(n,)``."""
-    array = as_float_array(value, argument, ControlPointError)
+def shape_error(
+    argument: str, wanted: str, shape: tuple[int, ...], rule: str = "shape"
+) -> ShapeError:
+    """The :class:`ShapeError` of ``argument``, an array of ``shape`` where ``wanted``
+    (``"one-dimensional"``, ``"a scalar"``, ``"(n, 2) for a plane hull"``) was needed."""
+    return ShapeError(
+        f"{argument} must be {wanted}, got an array of shape {shape}",
+        argument=argument,
+        rule=rule,
+        value=shape,
+    )
+
+
+def as_points(
+    value: ArrayLike,
+    argument: str = "control_points",
+    error: type[CurveError] = ControlPointError,
+) -> tuple[Floats, bool]:
+    """Points (control points; data points with ``error=ParameterError``) as a
+    ``(n, dim)`` array, and whether they were scalars ``(n,)``."""
+    array = as_float_array(value, argument, error)
     if array.ndim == 1:
         return np.ascontiguousarray(array.reshape(-1, 1)), True
     if array.ndim != 2:
-        raise ShapeError(
-            f"{argument} must be (n_points, dim) or (n_points,), got an array of shape "
-            f"{array.shape}",
-            argument=argument,
-            rule="shape",
-            value=array.shape,
-        )
+        raise shape_error(argument, "(n_points, dim) or (n_points,)", array.shape)
     return array, False
 
 
@@ -112,12 +124,7 @@ def as_vector(value: ArrayLike, argument: str, error: type[CurveError]) -> Float
     flattened matrix: another rank is a :class:`ShapeError`."""
     array = as_float_array(value, argument, error)
     if array.ndim != 1:
-        raise ShapeError(
-            f"{argument} must be one-dimensional, got an array of shape {array.shape}",
-            argument=argument,
-            rule="shape",
-            value=array.shape,
-        )
+        raise shape_error(argument, "one-dimensional", array.shape)
     return array
 
 
@@ -195,12 +202,7 @@ def as_scalar(value: Any, argument: str) -> float:
     """A real scalar, else :class:`ParameterError`."""
     array = as_float_array(value, argument, ParameterError)
     if array.ndim != 0:
-        raise ShapeError(
-            f"{argument} must be a scalar, got an array of shape {array.shape}",
-            argument=argument,
-            rule="scalar",
-            value=array.shape,
-        )
+        raise shape_error(argument, "a scalar", array.shape, rule="scalar")
     return float(array)
 
 

@@ -93,17 +93,6 @@ impl Floats for PyReadonlyArray1<'_, f64> {
     }
 }
 
-/// The length of axis `axis` of an array.
-pub(crate) trait ShapeOf {
-    fn shape_of(&self, axis: usize) -> usize;
-}
-
-impl ShapeOf for PyReadonlyArray2<'_, f64> {
-    fn shape_of(&self, axis: usize) -> usize {
-        self.shape()[axis]
-    }
-}
-
 /// A `(n, dim)` array as a flat row-major vector and its dimension.
 pub(crate) fn points(a: &PyReadonlyArray2<'_, f64>) -> PyResult<(Vec<f64>, usize)> {
     let dim = a.shape()[1];
@@ -111,6 +100,18 @@ pub(crate) fn points(a: &PyReadonlyArray2<'_, f64>) -> PyResult<(Vec<f64>, usize
         .as_slice()
         .map_err(|_| shape_err(a.py(), "control_points"))?;
     Ok((flat.to_vec(), dim))
+}
+
+/// The affine map `x -> matrix x + offset` of `transformed`: the matrix row-major with
+/// its row count (the result's dimension), and the offset.
+pub(crate) fn affine<'a>(
+    matrix: &'a PyReadonlyArray2<'_, f64>,
+    offset: &'a PyReadonlyArray1<'_, f64>,
+) -> PyResult<(&'a [f64], usize, &'a [f64])> {
+    let m = matrix
+        .as_slice()
+        .map_err(|_| shape_err(matrix.py(), "matrix"))?;
+    Ok((m, matrix.shape()[0], offset.floats("offset")?))
 }
 
 pub(crate) fn array1(py: Python<'_>, v: Vec<f64>) -> Bound<'_, PyArray1<f64>> {

@@ -4,7 +4,7 @@ use crate::convert::{array1, core_err, points, Floats};
 use crate::{wrap_bspline, PyBSpline, PyKnotVector};
 use knotwork::nurbs::{Nurbs, RationalBezier};
 use knotwork::{Error, ErrorKind};
-use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
 /// A NURBS curve (see `knotwork.NURBS`).
@@ -334,11 +334,7 @@ impl PyNurbs {
         matrix: PyReadonlyArray2<'_, f64>,
         offset: PyReadonlyArray1<'_, f64>,
     ) -> PyResult<Self> {
-        let out_dim = matrix.shape()[0];
-        let m = matrix
-            .as_slice()
-            .map_err(|_| crate::convert::shape_err(py, "matrix"))?;
-        let off = offset.floats("offset")?;
+        let (m, out_dim, off) = crate::convert::affine(&matrix, &offset)?;
         wrap(py, self.inner.transformed(m, out_dim, off))
     }
 

@@ -1,6 +1,6 @@
 //! Binding of the toolbox operations: knots, degree, split, join, transforms.
 
-use crate::convert::{core_err, points, Floats, ShapeOf};
+use crate::convert::{affine, core_err, Floats};
 use crate::{wrap_bspline, PyBSpline, PyBezier};
 use knotwork::bspline::Removal;
 use knotwork::{BSpline, Bezier};
@@ -107,10 +107,8 @@ impl PyBSpline {
         matrix: PyReadonlyArray2<'_, f64>,
         offset: PyReadonlyArray1<'_, f64>,
     ) -> PyResult<Self> {
-        let (m, _) = points(&matrix)?;
-        let out_dim = matrix.shape_of(0);
-        let o = offset.floats("offset")?;
-        wrap_bspline(py, self.inner.transformed(&m, out_dim, o))
+        let (m, out_dim, o) = affine(&matrix, &offset)?;
+        wrap_bspline(py, self.inner.transformed(m, out_dim, o))
     }
 }
 
@@ -134,11 +132,9 @@ impl PyBezier {
         matrix: PyReadonlyArray2<'_, f64>,
         offset: PyReadonlyArray1<'_, f64>,
     ) -> PyResult<Self> {
-        let (m, _) = points(&matrix)?;
-        let out_dim = matrix.shape_of(0);
-        let o = offset.floats("offset")?;
+        let (m, out_dim, o) = affine(&matrix, &offset)?;
         self.inner
-            .transformed(&m, out_dim, o)
+            .transformed(m, out_dim, o)
             .map(|inner| PyBezier { inner })
             .map_err(|e| core_err(py, e))
     }

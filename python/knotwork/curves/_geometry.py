@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import _core as _core_module
-from .._arrays import Floats, as_count, as_float_array, as_params, as_scalar
+from .._arrays import Floats, as_count, as_float_array, as_params, as_scalar, shape_error
 from ..errors import ParameterError, ShapeError
 
 __all__ = [
@@ -102,12 +102,7 @@ def convex_hull_2d(points: ArrayLike) -> Indices:
     """
     array = as_float_array(points, "points", ShapeError)
     if array.ndim != 2 or array.shape[1] != 2:
-        raise ShapeError(
-            f"points must be (n, 2) for a plane hull, got an array of shape {array.shape}",
-            argument="points",
-            rule="shape",
-            value=array.shape,
-        )
+        raise shape_error("points", "(n, 2) for a plane hull", array.shape)
     if not np.isfinite(array).all():
         raise ParameterError(
             "points must be finite for a convex hull",

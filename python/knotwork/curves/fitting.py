@@ -32,6 +32,7 @@ from .._arrays import (
     as_finite_scalar,
     as_flag,
     as_float_array,
+    as_points,
     as_vector,
 )
 from ..errors import DegreeError, ParameterError, ShapeError
@@ -92,17 +93,7 @@ class SmoothingFit(NamedTuple):
 
 def _data(points: ArrayLike) -> tuple[Floats, bool]:
     """Data points as ``(n, dim)`` float64, and whether they were scalars ``(n,)``."""
-    array = as_float_array(points, "points", ParameterError)
-    if array.ndim == 1:
-        return np.ascontiguousarray(array.reshape(-1, 1)), True
-    if array.ndim != 2:
-        raise ShapeError(
-            f"points must be (n_points, dim) or (n_points,), got an array of shape {array.shape}",
-            argument="points",
-            rule="shape",
-            value=array.shape,
-        )
-    return array, False
+    return as_points(points, "points", ParameterError)
 
 
 def _parametrization(value: ParametrizationLike) -> tuple[str, Floats | None]:
