@@ -42,7 +42,19 @@ __all__ = ["from_geomdl", "to_geomdl"]
 
 def from_geomdl(curve: Any, *, periodic: bool = False) -> SplineParts:
     """The parts of a geomdl ``BSpline.Curve`` or ``NURBS.Curve`` (weights from its
-    ``ctrlptsw``); ``periodic=True`` marks a closed curve (knotwork checks it wraps)."""
+    ``ctrlptsw``); ``periodic=True`` marks a closed curve (knotwork checks it wraps).
+
+    Returns
+    -------
+    SplineParts
+
+    Raises
+    ------
+    WeightError
+        A weight that is not finite and positive (rule ``positive``).
+    TypeError
+        Another object.
+    """
     bspline = peer_module("geomdl.BSpline", "geomdl")
     if not isinstance(curve, bspline.Curve):
         raise TypeError(
@@ -62,7 +74,15 @@ def from_geomdl(curve: Any, *, periodic: bool = False) -> SplineParts:
 def to_geomdl(curve: Curve) -> Any:
     """The curve as a geomdl curve: a ``NURBS.Curve`` for a NURBS curve (weights even if
     equal), a ``BSpline.Curve`` for the others, knots as they are
-    (``normalize_kv=False``); geomdl holds dimensions 2 and more."""
+    (``normalize_kv=False``).
+
+    Raises
+    ------
+    DegreeError
+        Degree 0 (rule ``peer_degree``).
+    ShapeError
+        Dimension 1 (rule ``peer_dimension``: geomdl's curves are 2-D or more).
+    """
     parts = curve_parts(curve)
     if parts.degree < 1:
         raise DegreeError(

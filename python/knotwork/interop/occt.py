@@ -59,7 +59,24 @@ def _ocp(module: str) -> Any:
 
 def from_occt(curve: Any) -> SplineParts:
     """The parts of a ``Geom_BSplineCurve``, ``Geom_BezierCurve``, ``Geom2d_BSplineCurve``
-    or ``Geom2d_BezierCurve`` (read pole by pole, knot by knot)."""
+    or ``Geom2d_BezierCurve`` (read pole by pole, knot by knot).
+
+    Parameters
+    ----------
+    curve : Geom_BSplineCurve, Geom_BezierCurve, Geom2d_BSplineCurve or Geom2d_BezierCurve
+
+    Returns
+    -------
+    SplineParts
+        The flat knot vector (a periodic curve's continued by the period on both sides,
+        its first ``degree`` poles repeated at the end), Cartesian points (2-D from
+        ``Geom2d``), the weights of a rational curve (None otherwise).
+
+    Raises
+    ------
+    TypeError
+        Another object (``GeomConvert.CurveToBSplineCurve_s`` makes B-splines of others).
+    """
     geom, geom2d = _ocp("Geom"), _ocp("Geom2d")
     bezier = isinstance(curve, (geom.Geom_BezierCurve, geom2d.Geom2d_BezierCurve))
     if not bezier and not isinstance(curve, (geom.Geom_BSplineCurve, geom2d.Geom2d_BSplineCurve)):
@@ -118,9 +135,20 @@ def to_occt(curve: Curve, *, dimension: int | None = None) -> Any:
         The OCCT curve's dimension, the curve's own by default; 3 makes a plane curve a
         ``Geom_`` one with zero ``z`` (what STEP and IGES writers take).
 
-    Refusals name what OCCT cannot hold: :class:`~knotwork.DegreeError`,
-    :class:`~knotwork.ShapeError` (dimension), :class:`~knotwork.KnotError`
-    (multiplicity, or knots OCCT finds too close: its own message).
+    Returns
+    -------
+    Geom_BezierCurve, Geom_BSplineCurve, Geom2d_BezierCurve or Geom2d_BSplineCurve
+        Rational where the curve has weights that differ (OCCT drops equal ones).
+
+    Raises
+    ------
+    DegreeError
+        Degree 0 or above :data:`MAX_DEGREE` (rule ``peer_degree``).
+    ShapeError
+        A dimension other than 2 and 3 (rule ``peer_dimension``).
+    KnotError
+        An interior knot of multiplicity ``degree + 1`` (``peer_multiplicity``), or knots
+        OCCT finds too close (``peer_construction``, OCCT's own message).
     """
     parts = curve_parts(curve)
     p = parts.degree

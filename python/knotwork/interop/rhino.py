@@ -51,7 +51,27 @@ def from_rhino(curve: Any) -> SplineParts:
     """The parts of a ``rhino3dm.NurbsCurve`` or ``rhino3dm.BezierCurve``.
 
     Weights are read off the homogeneous points (``Point4d.W``) and the points divided
-    by them; a non-positive weight raises :class:`~knotwork.WeightError`.
+    by them.
+
+    Parameters
+    ----------
+    curve : rhino3dm.NurbsCurve or rhino3dm.BezierCurve
+        Of dimension 1 to 3.
+
+    Returns
+    -------
+    SplineParts
+        The whole knot vector (the two end knots put back), Cartesian points, the weights
+        of a rational curve (None otherwise), ``IsPeriodic``.
+
+    Raises
+    ------
+    WeightError
+        A weight that is not finite and positive (rule ``positive``).
+    ShapeError
+        A dimension above 3 (rule ``peer_dimension``).
+    TypeError
+        Another object (a rhino3dm ``Curve`` converts with ``ToNurbsCurve()``).
     """
     rh = _rhino()
     if isinstance(curve, rh.BezierCurve):
@@ -100,8 +120,22 @@ def to_rhino(curve: Curve, *, dimension: int | None = None) -> Any:
         The rhino curve's dimension, the curve's own by default; a larger one (at most 3)
         adds zero coordinates (a plane curve as a 3-D one, which a ``File3dm`` expects).
 
-    A NURBS curve becomes a rational one (even with equal weights), the others not;
-    periodic curves are periodic ones (``IsPeriodic``).
+    Returns
+    -------
+    rhino3dm.NurbsCurve
+        Rational for a NURBS curve (even with equal weights), periodic (``IsPeriodic``)
+        for a closed curve of degree 2 or more.
+
+    Raises
+    ------
+    DegreeError
+        Degree 0 (rule ``peer_degree``).
+    ShapeError
+        A dimension OpenNURBS's ``Point4d`` cannot carry (rule ``peer_dimension``).
+    KnotError
+        An interior knot of multiplicity ``degree + 1`` (``peer_multiplicity``), an empty
+        first or last span: a closed curve's multiple seam knot (``peer_end_span``), or
+        anything else OpenNURBS finds invalid (``peer_construction``, its log).
     """
     rh = _rhino()
     parts = curve_parts(curve)

@@ -81,7 +81,25 @@ def _coefficients(c: Any, n: int, source: str) -> Floats:
 def from_scipy(spl: Any) -> SplineParts:
     """The parts of a ``scipy.interpolate.BSpline`` (``make_interp_spline``,
     ``make_lsq_spline``, ``make_smoothing_spline`` give one); ``extrapolate='periodic'``
-    makes a closed curve."""
+    makes a closed curve.
+
+    Parameters
+    ----------
+    spl : scipy.interpolate.BSpline
+        Coefficients ``(n,)`` (a scalar curve) or ``(n, dim)``; those past ``n``, which
+        scipy ignores, are dropped.
+
+    Returns
+    -------
+    SplineParts
+
+    Raises
+    ------
+    ShapeError
+        Coefficients of more axes (rule ``peer_shape``).
+    TypeError
+        Another object.
+    """
     si = _interpolate()
     if not isinstance(spl, si.BSpline):
         raise TypeError(f"spl must be a scipy.interpolate.BSpline, got {type(spl).__name__}")
@@ -94,7 +112,25 @@ def from_tck(tck: Any, *, periodic: bool = False) -> SplineParts:
     """The parts of a tck tuple: ``splrep``'s ``(t, c, k)`` (``c`` padded to ``len(t)``)
     or ``splprep``'s ``(t, [c_x, c_y, ...], k)``, a curve of that many coordinates.
 
-    ``periodic=True`` makes the closed curve of ``splrep(..., per=True)``'s tck.
+    Parameters
+    ----------
+    tck : tuple
+        ``(t, c, k)``.
+    periodic : bool, optional
+        Mark the curve closed: ``splrep(..., per=True)``'s tck is one (a tck has no flag).
+
+    Returns
+    -------
+    SplineParts
+
+    Raises
+    ------
+    ShapeError
+        Not a triple (rule ``triple``), or coefficients of another shape (``peer_shape``).
+    DegreeError
+        ``k`` is no non-negative integer (argument ``k``).
+    KnotError
+        ``t`` too short for ``k`` (rule ``knot_count``).
     """
     try:
         t, c, k = tck
@@ -126,8 +162,26 @@ def _polynomial(curve: Curve) -> SplineParts:
 
 def to_scipy(curve: Curve, *, extrapolate: Extrapolate = None) -> Any:
     """The curve as a ``scipy.interpolate.BSpline``; ``extrapolate`` is ``'periodic'``
-    for a closed curve and True for the others unless given (``'periodic'`` needs a
-    closed curve: :class:`~knotwork.ParameterError`)."""
+    for a closed curve and True for the others unless given.
+
+    Parameters
+    ----------
+    curve : Bezier, BSpline or NURBS
+        A polynomial curve (a NURBS curve with all weights equal converts).
+    extrapolate : bool or 'periodic', optional
+
+    Returns
+    -------
+    scipy.interpolate.BSpline
+
+    Raises
+    ------
+    WeightError
+        A rational curve (rule ``polynomial``: scipy holds no weights).
+    ParameterError
+        ``'periodic'`` for an open curve (``periodic_curve``), or another value
+        (``one_of``).
+    """
     if not (extrapolate is None or isinstance(extrapolate, bool) or extrapolate == "periodic"):
         # scipy's constructor would read any other value as a bool
         raise ParameterError(
