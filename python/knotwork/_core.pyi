@@ -22,6 +22,7 @@ __all__ = [
     "_forced_kernel",
     "convex_hull_2d",
     "fit_bezier",
+    "fit_hermite",
     "fit_interpolate",
     "fit_least_squares",
     "fit_parameters",
@@ -267,6 +268,12 @@ def fit_bezier(
 ) -> BezierCore: ...
 
 # Analysis (crates/knotwork-python/src/analysis.rs).
+def fit_hermite(
+    points: _Floats,
+    derivatives: _Floats,
+    parametrization: str = "chord",
+    parameters: _Floats | None = None,
+) -> BSplineCore: ...
 def fit_smooth_to_residual(
     points: _Floats,
     degree: int,

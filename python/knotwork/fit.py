@@ -24,6 +24,7 @@ from .curves.fitting import ToleranceFit as ToleranceFit
 from .curves.fitting import fit as fit
 from .curves.fitting import fit_bezier as fit_bezier
 from .curves.fitting import fit_tolerance as fit_tolerance
+from .curves.fitting import hermite as hermite
 from .curves.fitting import interpolate as interpolate
 from .curves.fitting import parameters as parameters
 from .curves.fitting import smooth as smooth

@@ -349,8 +349,10 @@ def test_errors_name_the_cause() -> None:
         interpolate(np.vstack([q, q[:1]]), closed=True)
     with pytest.raises(DegreeError, match="too few for degree 5"):
         interpolate(q[:4], 5)
-    with pytest.raises(DegreeError, match="at least 4"):
-        interpolate(q[:3], 3, closed=True)
+    # A closed curve needs two distinct points; fewer than degree + 1 is fine (issue 16:
+    # the basis functions wrap around the period, tests/analysis/test_interpolation_ends.py).
+    with pytest.raises(DegreeError, match="at least 2"):
+        interpolate(q[:1], 3, closed=True)
     bad = q.copy()
     bad[3, 1] = np.nan
     for f in (interpolate, lambda p: fit(p, 5), lambda p: smooth(p), fit_tolerance_1):

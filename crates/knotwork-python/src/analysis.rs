@@ -112,8 +112,25 @@ fn fit_smooth_to_residual(
     Ok((PyBSpline { inner: r.curve }, r.rss, r.p, reached))
 }
 
+/// The cubic Hermite interpolant: a first derivative at every point.
+#[pyfunction]
+#[pyo3(signature = (points, derivatives, parametrization="chord", parameters=None))]
+fn fit_hermite(
+    py: Python<'_>,
+    points: PyReadonlyArray2<'_, f64>,
+    derivatives: PyReadonlyArray2<'_, f64>,
+    parametrization: &str,
+    parameters: Option<PyReadonlyArray1<'_, f64>>,
+) -> PyResult<PyBSpline> {
+    let (q, dim) = crate::fit::data(&points)?;
+    let (d, _) = crate::fit::data(&derivatives)?;
+    let params = crate::fit::parameters(py, parametrization, &parameters)?;
+    wrap_bspline(py, py.detach(|| fit::hermite(q, dim, d, &params)))
+}
+
 /// Registers the analysis functions on the `_core` module.
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(fit_hermite, m)?)?;
     m.add_function(wrap_pyfunction!(fit_smooth_to_residual, m)?)?;
     Ok(())
 }

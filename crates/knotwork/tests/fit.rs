@@ -388,10 +388,11 @@ fn interpolation_errors_name_the_cause() {
         ErrorKind::Degree,
         "too few for degree 3",
     );
+    // A closed curve needs two distinct points (fewer than degree + 1 is fine: issue 16).
     expect_kind(
-        interpolate(&sq[..6], 2, 3, &closed),
+        interpolate(&sq[..2], 2, 3, &closed),
         ErrorKind::Degree,
-        "at least 4",
+        "at least 2",
     );
     // Non-finite data.
     expect_kind(

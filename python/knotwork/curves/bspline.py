@@ -218,9 +218,11 @@ class BSpline(SplineToolbox, SplineAnalysis):
         fit_tolerance = fitting.fit_tolerance
         smooth = fitting.smooth
         smooth_to_residual = fitting.smooth_to_residual
+        hermite = fitting.hermite
     else:
         interpolate = staticmethod(fitting.interpolate)
         fit = staticmethod(fitting.fit)
         fit_tolerance = staticmethod(fitting.fit_tolerance)
         smooth = staticmethod(fitting.smooth)
         smooth_to_residual = staticmethod(fitting.smooth_to_residual)
+        hermite = staticmethod(fitting.hermite)

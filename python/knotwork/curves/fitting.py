@@ -19,6 +19,7 @@ True
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any, Literal, NamedTuple, Union, cast, overload
 
 import numpy as np
@@ -51,6 +52,7 @@ __all__ = [
     "fit",
     "fit_bezier",
     "fit_tolerance",
+    "hermite",
     "interpolate",
     "parameters",
     "smooth",
@@ -213,7 +215,7 @@ def interpolate(
     parametrization: ParametrizationLike = "chord",
     knots: Literal["average", "not-a-knot"] | ArrayLike | None = None,
     end_derivatives: tuple[ArrayLike | None, ArrayLike | None] | None = None,
-    bc_type: Literal["natural", "clamped"] | None = None,
+    bc_type: BcType | tuple[BcEnd, BcEnd] | None = None,
     closed: bool = False,
 ) -> BSpline:
     """The B-spline of degree ``degree`` through every point: ``C(u_k) = Q_k``.
@@ -228,14 +230,16 @@ def interpolate(
         The data. Consecutive equal points are an error with ``"chord"`` and
         ``"centripetal"`` parameters (they would get the same parameter).
     degree : int
-        Any degree ``>= 1``; ``n_points + n_end_derivatives >= degree + 1``.
+        Any degree ``>= 0``; ``n_points + n_end_derivatives >= degree + 1`` for an open
+        curve; a closed one takes any degree on two or more points.
     parametrization : {"chord", "centripetal", "uniform"} or array_like
         How parameters are assigned, or the parameters themselves (strictly
         increasing; for a closed curve one more, where it returns to the first point).
     knots : None, "average", "not-a-knot" or array_like
         ``None``: averaging (eq. 9.8), except that the classic spline with knots at the
-        data is used when ``bc_type`` is given or when an odd degree gets
-        ``(degree - 1) / 2`` derivatives at each end (the complete cubic of A9.2).
+        data is used when the end conditions number ``degree - 1``, split evenly
+        between the ends (the complete cubic of A9.2; scipy's knots). Degree 0: the
+        knots at the midpoints between parameters (the nearest-neighbour interpolant).
         ``"average"``: eq. 9.8 always (with end derivatives over the parameters with
         each end repeated once per derivative, section 9.2.2). ``"not-a-knot"``: de
         Boor's not-a-knot knots (scipy's default). An array: these knots, which must
@@ -244,9 +248,15 @@ def interpolate(
         Each ``None``, the first derivative ``(dim,)`` (a number for a scalar curve), or
         the derivatives of orders ``1 .. k`` as ``(k, dim)`` (``(k,)``), with respect to
         the curve's parameter. With automatic knots at most ``degree - 1`` per end.
-    bc_type : {"natural", "clamped"}, optional
-        For cubics: zero second derivatives (``"natural"``) or zero first derivatives
-        (``"clamped"``) at both ends, as in scipy.
+    bc_type : {"natural", "clamped"} or (start, end), optional
+        A name for both ends (cubics): zero second derivatives (``"natural"``) or zero
+        first derivatives (``"clamped"``), as in scipy. Or one condition per end, as
+        scipy's ``make_interp_spline`` takes them, for any degree: each ``None``,
+        ``"natural"``, ``"clamped"`` or a list of ``(order, value)`` pairs (``value`` a
+        number for a scalar curve, else ``(dim,)``), e.g. ``("natural", [(1, 0.0)])``.
+        When the conditions number ``degree - 1`` in all, split evenly between the
+        ends (at most one more at one of them), the knots are at the data (scipy's
+        choice), so the curve is scipy's; otherwise the averaged knots.
     closed : bool
         A closed (periodic) curve through the points and back to the first, ``C^(p-1)``
         everywhere; its knots follow the cyclic parameters, so a cyclic shift of the
@@ -289,13 +299,15 @@ def interpolate(
     kind, t = _knots(knots)
     start: list[Any] = []
     end: list[Any] = []
-    if bc_type is not None:
-        if end_derivatives is not None:
-            raise ParameterError(
-                "pass either bc_type or end_derivatives, not both",
-                argument="bc_type",
-                rule="exclusive",
-            )
+    if bc_type is not None and end_derivatives is not None:
+        raise ParameterError(
+            "pass either bc_type or end_derivatives, not both",
+            argument="bc_type",
+            rule="exclusive",
+        )
+    if isinstance(bc_type, (tuple, list)):
+        start, end = (_bc_end(side, dim, scalar) for side in _pair(bc_type, "bc_type"))
+    elif bc_type is not None:
         if bc_type not in ("natural", "clamped"):
             raise ParameterError(
                 f'bc_type must be "natural", "clamped" or None, got {bc_type!r}',
@@ -306,7 +318,7 @@ def interpolate(
         if p != 3:
             raise DegreeError(
                 f"bc_type={bc_type!r} is for cubics (degree 3), got degree {p}; pass "
-                "end_derivatives for other degrees",
+                "end_derivatives or one condition per end, bc_type=(start, end)",
                 argument="bc_type",
                 rule="cubic",
                 value=p,
@@ -318,6 +330,33 @@ def interpolate(
         start, end = _end_conditions(end_derivatives, dim, scalar)
     core = _core.fit_interpolate(q, p, method, u, kind, t, start, end, as_flag(closed, "closed"))
     return _bspline(core, scalar)
+
+
+#: A name for the end conditions of both ends of a cubic interpolant.
+BcType = Literal["natural", "clamped"]
+#: One end's conditions: a name, ``None`` or ``[(order, value), ...]``.
+BcEnd = Union[Literal["natural", "clamped"], Sequence[tuple[int, ArrayLike]], None]
+
+
+def _bc_end(side: Any, dim: int, scalar: bool) -> list[Any]:
+    """One end of a ``bc_type`` pair as the core's ``[(order, value), ...]``."""
+    if side is None:
+        return []
+    if isinstance(side, str):
+        if side not in ("natural", "clamped"):
+            raise ParameterError(
+                f'each end of bc_type must be "natural", "clamped", None or a list of '
+                f"(order, value) pairs, got {side!r}",
+                argument="bc_type",
+                rule="choice",
+                value=repr(side),
+            )
+        return [(2 if side == "natural" else 1, np.zeros(dim))]
+    out = []
+    for item in side:
+        order, value = _pair(item, "bc_type")
+        out.append((as_count(order, "bc_type"), _vector(value, dim, scalar, "bc_type")))
+    return out
 
 
 def _knots(value: Any) -> tuple[str, Floats | None]:
@@ -745,3 +784,50 @@ def smooth_to_residual(
         stop = cast('Literal["residual", "polynomial", "interpolant"]', reached)
         return ResidualFit(curve, float(rss), float(p), stop)
     return curve
+
+
+def hermite(
+    points: ArrayLike,
+    derivatives: ArrayLike,
+    *,
+    parametrization: ParametrizationLike = "chord",
+) -> BSpline:
+    """The cubic Hermite interpolant: ``C(u_k) = Q_k`` and ``C'(u_k) = D_k`` at every point.
+
+    Each span is the cubic of its two ends' points and derivatives (de Boor, *A
+    Practical Guide to Splines*, ch. IV; scipy's ``CubicHermiteSpline``), so the curve
+    is ``C^1``: a B-spline of degree 3 with every interior parameter a double knot.
+
+    Parameters
+    ----------
+    points : array_like, shape (n_points, dim) or (n_points,)
+    derivatives : array_like, the shape of ``points``
+        The first derivative at each point, with respect to the curve's parameter.
+    parametrization : {"chord", "centripetal", "uniform"} or array_like
+        Given parameters (strictly increasing) play the role of scipy's ``x``.
+
+    Returns
+    -------
+    BSpline
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> x = np.array([0.0, 1.0, 2.0])
+    >>> c = hermite(x**3, 3 * x**2, parametrization=x)   # exact for a cubic
+    >>> float(c(1.5)), float(c(1.5, 1))
+    (3.375, 6.75)
+    """
+    q, scalar = _data(points)
+    d = as_float_array(derivatives, "derivatives", ParameterError)
+    want = (q.shape[0],) if scalar else q.shape
+    if d.shape != want:
+        raise ShapeError(
+            f"derivatives must have the shape of the points {want}, got {d.shape}",
+            argument="derivatives",
+            rule="shape",
+            value=d.shape,
+        )
+    method, u = _parametrization(parametrization)
+    core = _core.fit_hermite(q, np.ascontiguousarray(d.reshape(q.shape)), method, u)
+    return _bspline(core, scalar)

@@ -41,11 +41,12 @@ impl EndCondition {
 /// Which knots an interpolant gets.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub enum Knots {
-    /// Averaging (eq. (9.8)); with end conditions of orders `1 ..= (p-1)/2` at both
-    /// ends of an odd degree (e.g. a cubic's first or second derivatives), the knots at
-    /// the data of the classic complete / natural / clamped spline (A9.2). A closed
-    /// curve of odd degree gets knots at the parameters, of even degree at their
-    /// midpoints.
+    /// Averaging (eq. (9.8)); with `p - 1` end conditions in all, split evenly between
+    /// the ends (e.g. a cubic's first or second derivatives, one at each end), the
+    /// knots at the data of the classic complete / natural / clamped spline (A9.2;
+    /// scipy's `make_interp_spline` knots). A closed curve of odd degree gets knots at
+    /// the parameters, of even degree at their midpoints; degree 0 knots at the
+    /// midpoints between parameters.
     #[default]
     Auto,
     /// Averaging, eq. (9.8), over the parameters with each end repeated once per end
@@ -123,12 +124,15 @@ pub fn interpolate(
     options: &Interpolation,
 ) -> Result<BSpline> {
     let n = check_data(points, dim)?;
+    if degree == 0 && !options.closed {
+        return interpolate_constant(points, dim, n, options);
+    }
     if degree == 0 {
         return Err(Error::DegreeTooLow {
             argument: "degree",
             degree: 0,
             min: 1,
-            purpose: "for interpolation",
+            purpose: "for closed interpolation",
         });
     }
     if options.closed {
@@ -138,15 +142,7 @@ pub fn interpolate(
     let start = check_ends("start", &options.start, p, dim)?;
     let end = check_ends("end", &options.end, p, dim)?;
     let (kl, kr) = (start.len(), end.len());
-    if n < 2 {
-        return Err(Error::TooFew {
-            argument: "points",
-            min: 2,
-            got: n,
-            purpose: "for an open interpolant",
-            kind: ErrorKind::Degree,
-        });
-    }
+    super::two_points(n, "for an open interpolant")?;
     let n_control = n + kl + kr;
     if n_control < p + 1 {
         return Err(Error::TooFewConditions {
@@ -167,9 +163,10 @@ pub fn interpolate(
         check_no_repeats(points, dim, n, false, m)?;
     }
     let t = match &options.knots {
-        Knots::Auto if kl + kr > 0 && p % 2 == 1 && kl == kr && kl == (p - 1) / 2 => {
-            data_knots(&u, p)
-        }
+        // degree - 1 end conditions in all, split evenly between the ends (any degree):
+        // the knots at the data, as scipy's make_interp_spline puts them (_augknt). A
+        // lopsided split (all at one end) is better conditioned on averaged knots.
+        Knots::Auto if kl + kr > 0 && kl + kr + 1 == p && kl.abs_diff(kr) <= 1 => data_knots(&u, p),
         Knots::Auto | Knots::Average => averaged_knots(&augmented(&u, kl, kr), p),
         Knots::NotAKnot => {
             if kl + kr > 0 {
@@ -419,10 +416,10 @@ fn interpolate_closed(
     if matches!(options.knots, Knots::NotAKnot | Knots::Given(_)) {
         return Err(Error::OptionConflict { argument: "knots", reason: "of a closed interpolant must be automatic or \"average\" (they follow the cyclic parameters)", kind: ErrorKind::Knot });
     }
-    if n < p + 1 {
+    if n < 2 {
         return Err(Error::TooFewForDegree {
             degree: p,
-            min: p + 1,
+            min: 2,
             got: n,
             what: "a closed curve",
             noun: "distinct points",
@@ -484,24 +481,38 @@ fn interpolate_closed(
         })
         .collect();
     order.sort_by(|x, y| x.0.cmp(&y.0).then(x.1.total_cmp(&y.1)));
-    let mut rows = SparseRows::new(n, p);
+    // Column of basis function span - p + j: (unrolled c, reduced mod n) renumbered.
+    let column = |span: usize, j: usize| ((span - p + j) % n + n - p % n) % n;
     let mut rhs = Vec::with_capacity(n * dim);
-    for &(span, w, k) in &order {
-        nonzero_into(t, span, w, p, &mut vals, &mut s);
-        rows.push((0..=p).map(|j| {
-            let cm = (span - p + j) % n;
-            ((cm + n - p) % n, vals[j])
-        }));
-        rhs.extend_from_slice(&points[k * dim..(k + 1) * dim]);
-    }
+    let factored = if n > p {
+        let mut rows = SparseRows::new(n, p);
+        for &(span, w, k) in &order {
+            nonzero_into(t, span, w, p, &mut vals, &mut s);
+            rows.push((0..=p).map(|j| (column(span, j), vals[j])));
+            rhs.extend_from_slice(&points[k * dim..(k + 1) * dim]);
+        }
+        rows.factor()
+    } else {
+        // degree >= n: a basis function wraps around the period more than once, so
+        // several of its pieces meet a row in the same column (their values add); the
+        // system is n x n and dense.
+        let mut dense = BandBuilder::new(n, 0, n - 1, n - 1);
+        for (r, &(span, w, k)) in order.iter().enumerate() {
+            nonzero_into(t, span, w, p, &mut vals, &mut s);
+            for (j, &v) in vals.iter().enumerate() {
+                dense.add(r, column(span, j), v);
+            }
+            rhs.extend_from_slice(&points[k * dim..(k + 1) * dim]);
+        }
+        dense.factor()
+    };
     let cause = || {
         let mut sorted = u.clone();
         sorted.sort_by(f64::total_cmp);
         closest_parameters(&sorted)
     };
-    let lu = rows
-        .factor()
-        .map_err(|_| ill_conditioned("closed interpolation", f64::INFINITY, &cause()))?;
+    let lu =
+        factored.map_err(|_| ill_conditioned("closed interpolation", f64::INFINITY, &cause()))?;
     let cond = lu.condition();
     if !well_conditioned(cond) {
         return Err(ill_conditioned("closed interpolation", cond, &cause()));
@@ -509,8 +520,108 @@ fn interpolate_closed(
     lu.solve(&mut rhs, dim);
     let mut control = Vec::with_capacity((n + p) * dim);
     for j in 0..n + p {
-        let new = (j % n + n - p) % n;
+        let new = (j % n + n - p % n) % n;
         control.extend_from_slice(&rhs[new * dim..(new + 1) * dim]);
     }
     BSpline::new_periodic(knots, control, dim, p)
+}
+
+/// Degree 0: the piecewise constant curve through the points, each point's value on
+/// the span around its parameter, the knots at the midpoints between parameters (the
+/// nearest-neighbour interpolant; the averaged knots of eq. (9.8) for `p = 0`).
+fn interpolate_constant(
+    points: &[f64],
+    dim: usize,
+    n: usize,
+    options: &Interpolation,
+) -> Result<BSpline> {
+    if !options.start.is_empty() || !options.end.is_empty() {
+        return Err(Error::DegreeTooLow {
+            argument: "degree",
+            degree: 0,
+            min: 1,
+            purpose: "for end derivatives",
+        });
+    }
+    super::two_points(n, "for an open interpolant")?;
+    let u = open_parameters(points, dim, n, &options.parameters, true)?;
+    if let Parameters::Method(m) = options.parameters {
+        check_no_repeats(points, dim, n, false, m)?;
+    }
+    let t: Vec<f64> = match &options.knots {
+        Knots::Given(t) => check_user_knots(t, n, 0, &u)?.values().to_vec(),
+        Knots::NotAKnot => {
+            return Err(Error::DegreeTooLow {
+                argument: "degree",
+                degree: 0,
+                min: 1,
+                purpose: "for not-a-knot knots",
+            })
+        }
+        Knots::Auto | Knots::Average => {
+            let mut t = Vec::with_capacity(n + 1);
+            t.push(u[0]);
+            t.extend(u.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+            t.push(u[n - 1]);
+            t
+        }
+    };
+    let knots = KnotVector::new(t)?;
+    if matches!(options.knots, Knots::Given(_)) {
+        check_interpolation_sw(knots.values(), 0, &u, 0, 0)?;
+    }
+    BSpline::new(knots, points.to_vec(), dim, 0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{interpolate, EndCondition, Interpolation};
+    use crate::fit::Parameters;
+
+    #[test]
+    fn degree_zero_takes_each_value_around_its_parameter() {
+        let opts = Interpolation {
+            parameters: Parameters::Given(vec![0.0, 1.0, 3.0]),
+            ..Default::default()
+        };
+        let c = interpolate(&[5.0, 7.0, 2.0], 1, 0, &opts).unwrap();
+        assert_eq!(c.knots().values(), &[0.0, 0.5, 2.0, 3.0]);
+        for (u, v) in [(0.0, 5.0), (0.49, 5.0), (1.0, 7.0), (1.99, 7.0), (3.0, 2.0)] {
+            assert_eq!(c.point(u).unwrap(), vec![v]);
+        }
+    }
+
+    #[test]
+    fn closed_with_degree_above_the_point_count() {
+        // Two points, degree 3: the closed curve through both, C^2 across the seam.
+        let opts = Interpolation {
+            parameters: Parameters::Given(vec![0.0, 0.4, 1.0]),
+            closed: true,
+            ..Default::default()
+        };
+        let c = interpolate(&[0.0, 0.0, 1.0, 2.0], 2, 3, &opts).unwrap();
+        assert!(c.is_periodic());
+        for (u, q) in [(0.0, [0.0, 0.0]), (0.4, [1.0, 2.0]), (1.0, [0.0, 0.0])] {
+            let p = c.point(u).unwrap();
+            assert!(
+                (p[0] - q[0]).abs() < 1e-12 && (p[1] - q[1]).abs() < 1e-12,
+                "{u}: {p:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn mixed_end_conditions_hold() {
+        // Quadratic, one second-derivative condition at the start: knots at the data.
+        let opts = Interpolation {
+            parameters: Parameters::Given(vec![0.0, 0.5, 1.0, 2.0]),
+            start: vec![EndCondition::new(2, vec![3.0])],
+            ..Default::default()
+        };
+        let c = interpolate(&[0.0, 1.0, 0.0, 2.0], 1, 2, &opts).unwrap();
+        assert_eq!(c.knots().values(), &[0., 0., 0., 0.5, 1., 2., 2., 2.]);
+        let mut d = vec![0.0; 3];
+        c.derivatives_into(&[0.0], 2, &mut d, false).unwrap();
+        assert!((d[2] - 3.0).abs() < 1e-12, "{d:?}");
+    }
 }

@@ -81,15 +81,7 @@ pub fn least_squares(
     options: &LeastSquares,
 ) -> Result<BSpline> {
     let m = check_data(points, dim)?;
-    if m < 2 {
-        return Err(Error::TooFew {
-            argument: "points",
-            min: 2,
-            got: m,
-            purpose: "for a least-squares fit",
-            kind: ErrorKind::Degree,
-        });
-    }
+    super::two_points(m, "for a least-squares fit")?;
     if n_control < degree + 1 {
         return Err(Error::DegreeTooHigh { degree, n_control });
     }

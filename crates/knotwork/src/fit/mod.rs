@@ -20,6 +20,7 @@
 //! - [`smooth`]: penalised least squares (P-splines or the integrated squared second
 //!   derivative), `lam` given or chosen by generalised cross-validation.
 //! - [`fit_bezier`]: a least-squares Bezier curve of a given degree.
+//! - [`hermite`]: the `C^1` cubic with a first derivative given at every point.
 //! - [`smooth_to_residual`]: knots placed automatically until the residual reaches `s`
 //!   (Dierckx, *Curve and Surface Fitting with Splines*, ch. 5: FITPACK's `curfit`).
 //!
@@ -38,6 +39,7 @@
 mod auto_knots;
 pub mod banded;
 mod bezier;
+mod hermite;
 mod interpolate;
 mod lsq;
 mod params;
@@ -46,6 +48,7 @@ mod tolerance;
 
 pub use auto_knots::{smooth_to_residual, AutoKnots, AutoSmoothed, Reached};
 pub use bezier::{fit_bezier, BezierFit};
+pub use hermite::hermite;
 pub use interpolate::{interpolate, EndCondition, Interpolation, Knots};
 pub use lsq::{least_squares, LeastSquares};
 pub use params::{
@@ -117,6 +120,20 @@ pub(crate) fn check_data(points: &[f64], dim: usize) -> Result<usize> {
         });
     }
     Ok(points.len() / dim)
+}
+
+/// At least two points, else [`Error::TooFew`] saying what they are for.
+pub(crate) fn two_points(m: usize, purpose: &'static str) -> Result<()> {
+    if m < 2 {
+        return Err(Error::TooFew {
+            argument: "points",
+            min: 2,
+            got: m,
+            purpose,
+            kind: ErrorKind::Degree,
+        });
+    }
+    Ok(())
 }
 
 /// Checks finite values of a named argument.
