@@ -293,8 +293,8 @@ def _line() -> kw.BSpline:
             "one_of",
             "yes",
         ),
-        (lambda c: c.antiderivative(-1), ParameterError, "order", None, -1),
-        (lambda c: c.antiderivative(10**12), DegreeError, "order", "size_limit", 10**12),
+        (lambda c: c.antiderivative(-1), ParameterError, "nu", None, -1),
+        (lambda c: c.antiderivative(10**12), DegreeError, "nu", "size_limit", 10**12),
     ],
 )
 def test_bad_input(call, error, argument, rule, value):  # type: ignore[no-untyped-def]

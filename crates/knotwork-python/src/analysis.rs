@@ -29,9 +29,9 @@ fn extrapolation(py: Python<'_>, name: &str) -> PyResult<Extrapolate> {
 
 #[pymethods]
 impl PyBSpline {
-    /// The `order`-th antiderivative (de Boor's knot-difference sum).
-    fn antiderivative(&self, py: Python<'_>, order: usize) -> PyResult<Self> {
-        wrap_bspline(py, self.inner.antiderivative(order))
+    /// The `nu`-th antiderivative (de Boor's knot-difference sum).
+    fn antiderivative(&self, py: Python<'_>, nu: usize) -> PyResult<Self> {
+        wrap_bspline(py, self.inner.antiderivative(nu))
     }
 
     /// `int_a^b P(u) du`, one value per coordinate.

@@ -50,8 +50,8 @@ class SplineAnalysis:
 
         def _same(self: A, core: Any) -> A: ...
 
-    def antiderivative(self: A, order: int = 1) -> A:
-        """The ``order``-th antiderivative, a B-spline of degree ``degree + order``.
+    def antiderivative(self: A, nu: int = 1) -> A:
+        """The ``nu``-th antiderivative, a B-spline of degree ``degree + nu``.
 
         The knot-difference sum (de Boor, *A Practical Guide to Splines*, ch. X):
         ``Q_0 = 0``, ``Q_{i+1} = Q_i + c_i (t_{i+p+1} - t_i) / (p + 1)`` on the knots
@@ -61,8 +61,8 @@ class SplineAnalysis:
 
         Parameters
         ----------
-        order : int, optional
-            How many times to integrate (``0``: the curve itself).
+        nu : int, optional
+            How many times to integrate (``0``: the curve itself), as scipy's ``nu``.
 
         Returns
         -------
@@ -78,7 +78,7 @@ class SplineAnalysis:
         >>> float(f(2.5))
         2.5
         """
-        return self._same(self._core.antiderivative(as_count(order, "order")))
+        return self._same(self._core.antiderivative(as_count(nu, "nu")))
 
     def integrate(
         self, a: float, b: float, *, extrapolate: Extrapolation = False

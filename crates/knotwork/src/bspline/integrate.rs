@@ -30,24 +30,24 @@ pub enum Extrapolate {
 }
 
 impl BSpline {
-    /// The `order`-th antiderivative, of degree `degree + order`, on the knots with
-    /// `order` more copies of each end knot; it vanishes at the first knot (de Boor,
+    /// The `nu`-th antiderivative, of degree `degree + nu`, on the knots with
+    /// `nu` more copies of each end knot; it vanishes at the first knot (de Boor,
     /// *A Practical Guide to Splines*, ch. X, eq. (31)). Its domain is the curve's; a
     /// closed curve's antiderivative is not closed (it grows by the integral over a
-    /// period each period). `order = 0` is the curve itself.
-    pub fn antiderivative(&self, order: usize) -> Result<BSpline> {
-        validate::max_degree("order", order, self.degree.saturating_add(order))?;
+    /// period each period). `nu = 0` is the curve itself.
+    pub fn antiderivative(&self, nu: usize) -> Result<BSpline> {
+        validate::max_degree("nu", nu, self.degree.saturating_add(nu))?;
         validate::sum(
-            "order",
-            order,
+            "nu",
+            nu,
             "the number of knots",
-            &[self.knots.len(), order.saturating_mul(2)],
+            &[self.knots.len(), nu.saturating_mul(2)],
         )?;
-        if order == 0 {
+        if nu == 0 {
             return Ok(self.clone());
         }
         let mut curve = self.one_antiderivative()?;
-        for _ in 1..order {
+        for _ in 1..nu {
             curve = curve.one_antiderivative()?;
         }
         Ok(curve)
