@@ -219,10 +219,10 @@ def test_continuity_order_is_p_minus_r(degree: int, r: int) -> None:
     report = check(kw.BSpline(knots, pts, degree))
     item = report.item("continuity at u = 1")
     assert item.details["multiplicity"] == r
-    assert item.details["order"] == degree - r  # generic points: exactly C^(p-r)
+    assert item.details["continuity"] == degree - r  # generic points: exactly C^(p-r)
     assert item.passed
     simple = report.item("continuity at u = 2")
-    assert simple.details["order"] == degree - 1
+    assert simple.details["continuity"] == degree - 1
 
 
 def test_continuity_of_one_polynomial_split_by_a_knot() -> None:
@@ -231,7 +231,7 @@ def test_continuity_of_one_polynomial_split_by_a_knot() -> None:
     q = np.array([p[0], (p[0] + p[1]) / 2, (p[1] + p[2]) / 2, (p[2] + p[3]) / 2, p[3]])
     curve = kw.BSpline([0, 0, 0, 0, 0.5, 1, 1, 1, 1], q, 3)
     item = check(curve).item("continuity at u = 0.5")
-    assert item.details["order"] == 3
+    assert item.details["continuity"] == 3
     assert item.measured == "C^3+"
     assert item.passed
 
@@ -251,7 +251,7 @@ def test_continuity_fails_on_a_hidden_kink() -> None:
     report = check(curve)
     item = report.item("continuity at u = 2")
     assert item.status == "FAIL"
-    assert item.details["order"] == 1 and item.details["expected"] == 2
+    assert item.details["continuity"] == 1 and item.details["expected"] == 2
     assert report.item("continuity at u = 1").passed
     assert not report.passed
 
@@ -259,7 +259,7 @@ def test_continuity_fails_on_a_hidden_kink() -> None:
 def test_continuity_at_the_seam_of_a_closed_curve() -> None:
     report = check(kw.BSpline.closed(EIGHT[:6], 3))
     seam = report.select("continuity at the seam")
-    assert len(seam) == 1 and seam[0].details["order"] == 2
+    assert len(seam) == 1 and seam[0].details["continuity"] == 2
 
 
 def test_bezier_has_no_interior_knot() -> None:
@@ -471,3 +471,19 @@ def test_a_nurbs_curve_with_the_polynomial_tangent_fails_the_end_tangent_item() 
     good = kw.NURBS(kw.KnotVector.clamped(5, 3), EIGHT[:5], 3, weights=W5)
     bad = UnweightedTangents._wrap(good._core, False)
     assert not check(bad).item("end tangents").passed
+
+
+def test_continuity_was_called_order() -> None:
+    # The notes' order is degree + 1: the continuity C^k is details["continuity"]; the
+    # old key reads the same value, with a DeprecationWarning.
+    item = check(kw.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0], [5, 1]], 3)).item(
+        "continuity at u = 1"
+    )
+    assert item.details["continuity"] == 2  # a cubic at a simple knot: C^2
+    with pytest.warns(DeprecationWarning, match=r'details\["continuity"\]'):
+        assert item.details["order"] == 2
+    with pytest.warns(DeprecationWarning):
+        assert item.details.get("order") == 2
+    with pytest.raises(KeyError):
+        item.details["degree"]
+    assert item.details.get("degree") is None

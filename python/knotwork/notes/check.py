@@ -42,7 +42,7 @@ Examples
 True
 >>> report.item("end tangents").passed
 True
->>> report.item("continuity at u = 1").details["order"]
+>>> report.item("continuity at u = 1").details["continuity"]  # C^2
 2
 """
 
@@ -50,6 +50,7 @@ from __future__ import annotations
 
 import html
 import math
+import warnings
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Union
@@ -599,14 +600,36 @@ def _continuity_item(
         f"multiplicity {multiplicity}, the notes' C^(p-r) = {exp_text}; {note} "
         f"(relative, tolerance {tol:g})",
         tolerance=tol,
-        details={
-            "knot": t,
-            "multiplicity": multiplicity,
-            "order": order,
-            "expected": expected,
-            "jumps": tuple(jumps),
-        },
+        details=_Details(
+            knot=t,
+            multiplicity=multiplicity,
+            continuity=order,
+            expected=expected,
+            jumps=tuple(jumps),
+        ),
     )
+
+
+class _Details(dict[str, Any]):
+    """A continuity item's ``details``: ``continuity`` (the ``k`` of ``C^k``) was called
+    ``order``, the notes' word for degree + 1; the old key still reads, and warns."""
+
+    def __missing__(self, key: str) -> Any:
+        if key != "order":
+            raise KeyError(key)
+        warnings.warn(
+            'details["order"] is deprecated: the continuity C^k is details["continuity"] '
+            "(the notes' order is degree + 1)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return self["continuity"]
+
+    def get(self, key: str, default: Any = None) -> Any:  # through __missing__ too
+        try:
+            return self[key]
+        except KeyError:
+            return default
 
 
 def _continuity(curve: Curve, spline: Spline, extent: float, tol: float) -> list[CheckItem]:

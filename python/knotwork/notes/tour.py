@@ -1544,7 +1544,7 @@ def _section_errata(page: _Page) -> str:
         "(C<sup>3&minus;2</sup>), not C<sup>2</sup>.</p>"
         + page.verdict(
             "continuity at the double knot",
-            item.passed and item.details.get("order") == 1,
+            item.passed and item.details.get("continuity") == 1,
             _text(item.measured_text()),
             _text(item.explanation),
         )
