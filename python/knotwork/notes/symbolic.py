@@ -829,15 +829,21 @@ class Polynomial(_Renderable):
             }
         )
         for r in candidates:
-            count = 0
-            while rest.degree >= 1:
-                quotient, remainder = rest._divide_linear(r)
-                if remainder != 0:
-                    break
-                rest, count = quotient, count + 1
+            rest, count = rest.divide_out(r)
             if count:
                 found.append((r, count))
         return tuple(sorted(found))
+
+    def divide_out(self, root: Fraction) -> tuple[Polynomial, int]:
+        """``(q, m)``: ``self = (u - root)^m q`` with ``m`` as large as it goes (a
+        constant ``q`` ends it), by repeated exact division."""
+        q, m = self, 0
+        while q.degree >= 1:
+            quotient, remainder = q._divide_linear(root)
+            if remainder != 0:
+                break
+            q, m = quotient, m + 1
+        return q, m
 
     def _divide_linear(self, root: Fraction) -> tuple[Polynomial, Fraction]:
         """Synthetic division by ``u - root``: ``(quotient, remainder)``."""
@@ -977,12 +983,7 @@ def render_poly(
     q = poly
     found: list[tuple[Fraction, int]] = []
     for root in sorted(set(roots)):
-        mult = 0
-        while q.degree >= 1:
-            quotient, rem = q._divide_linear(root)
-            if rem != 0:
-                break
-            q, mult = quotient, mult + 1
+        q, mult = q.divide_out(root)
         if mult:
             found.append((root, mult))
     sign = 1
