@@ -28,6 +28,7 @@ from ._arrays import (
     as_degree,
     as_domain,
     as_finite_scalar,
+    as_flag,
     as_knots,
     as_params,
     as_scalar,
@@ -331,14 +332,23 @@ class SparseBasis:
 
 @renamed_keyword("order", "nu")
 def basis_sparse(
-    knots: KnotsLike, degree: int, u: ArrayLike, *, nu: int | None = None
+    knots: KnotsLike,
+    degree: int,
+    u: ArrayLike,
+    *,
+    nu: int | None = None,
+    extrapolate: bool = False,
 ) -> SparseBasis:
     """The ``degree + 1`` non-zero basis functions at each ``u`` of the domain.
 
     For large problems: memory ``O(len(u) * (degree + 1))`` instead of ``O(len(u) * n)``.
     With ``nu=None`` the values have shape ``(len(u), degree + 1)``; with an integer
     ``nu`` they have shape ``(nu + 1, len(u), degree + 1)`` (the derivatives up to the
-    ``nu``-th). ``order=``, the old name of ``nu``, still works and warns.
+    ``nu``-th). ``order=``, the old name of ``nu``, still works and warns. With
+    ``extrapolate=True`` any finite ``u`` is taken: outside the domain the polynomials
+    of its first and last non-empty spans continue (scipy's
+    ``BSpline.design_matrix(..., extrapolate=True)``; what ``curve(u, extrapolate=True)``
+    evaluates), else ``u`` outside the domain is a :class:`~knotwork.errors.DomainError`.
 
     Examples
     --------
@@ -351,7 +361,7 @@ def basis_sparse(
     degree = as_degree(degree)
     flat, _ = as_params(u)
     k = 0 if nu is None else as_count(nu, "nu")
-    first, values = kv._core.basis_sparse(degree, flat, k)
+    first, values = kv._core.basis_sparse(degree, flat, k, as_flag(extrapolate, "extrapolate"))
     n = kv.n_basis(degree)
     return SparseBasis(first, values[0] if nu is None else values, n)
 

@@ -3,7 +3,8 @@
 //! _analysis`) checks the arguments and resolves the string options; here the core
 //! runs and its result becomes numpy.
 
-use crate::convert::{array1, core_err, typed_err};
+use crate::convert::{array1, core_err, typed_err, Floats};
+use crate::nurbs::PyNurbs;
 use crate::{wrap_bspline, PyBSpline};
 use knotwork::bspline::Extrapolate;
 use knotwork::fit::{self, AutoKnots, Reached};
@@ -133,4 +134,21 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fit_hermite, m)?)?;
     m.add_function(wrap_pyfunction!(fit_smooth_to_residual, m)?)?;
     Ok(())
+}
+
+#[pymethods]
+impl PyNurbs {
+    /// The circular arc from `p0` through `p1` to `p2`.
+    #[staticmethod]
+    fn arc_through(
+        py: Python<'_>,
+        p0: PyReadonlyArray1<'_, f64>,
+        p1: PyReadonlyArray1<'_, f64>,
+        p2: PyReadonlyArray1<'_, f64>,
+    ) -> PyResult<Self> {
+        let (a, b, c) = (p0.floats("p0")?, p1.floats("p1")?, p2.floats("p2")?);
+        knotwork::nurbs::Nurbs::arc_through(a, b, c)
+            .map(|inner| PyNurbs { inner })
+            .map_err(|e| core_err(py, e))
+    }
 }

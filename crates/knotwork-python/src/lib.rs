@@ -107,14 +107,17 @@ impl PyKnotVector {
         })
     }
 
-    /// Sparse basis: first index `(len(u),)` and values `(nu + 1, len(u), degree + 1)`.
+    /// Sparse basis: first index `(len(u),)` and values `(nu + 1, len(u), degree + 1)`;
+    /// with `extrapolate`, the end spans continue outside the domain.
     #[allow(clippy::type_complexity)]
+    #[pyo3(signature = (degree, u, nu, extrapolate=false))]
     fn basis_sparse<'py>(
         &self,
         py: Python<'py>,
         degree: usize,
         u: PyReadonlyArray1<'_, f64>,
         nu: usize,
+        extrapolate: bool,
     ) -> PyResult<(Bound<'py, PyArray1<usize>>, Bound<'py, PyArray3<f64>>)> {
         let us = u.floats("u")?;
         // The degree first (it bounds the row length), then the result's size.
@@ -123,7 +126,12 @@ impl PyKnotVector {
         let mut first = vec![0usize; us.len()];
         let mut values = vec![0.0; shape.iter().product()];
         let kv = &self.inner;
-        py.detach(|| basis::sparse_into(kv, degree, us, nu, &mut first, &mut values))
+        let rows = if extrapolate {
+            basis::sparse_extrapolated_into
+        } else {
+            basis::sparse_into
+        };
+        py.detach(|| rows(kv, degree, us, nu, &mut first, &mut values))
             .map_err(|e| core_err(py, e))?;
         Ok((PyArray1::from_vec(py, first), array3(py, values, shape)?))
     }

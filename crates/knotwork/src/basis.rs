@@ -376,6 +376,34 @@ pub fn sparse_into(
 ) -> Result<()> {
     let (a, b) = knots.domain(degree)?;
     check_params(us, a, b)?;
+    sparse_rows(knots, degree, us, order, first, values)
+}
+
+/// [`sparse_into`] for any finite `u`: outside the domain the polynomials of its first
+/// and last non-empty spans continue (scipy's `design_matrix(..., extrapolate=True)`,
+/// and what `evaluate_into(.., extrapolate = true)` evaluates).
+pub fn sparse_extrapolated_into(
+    knots: &KnotVector,
+    degree: usize,
+    us: &[f64],
+    order: usize,
+    first: &mut [usize],
+    values: &mut [f64],
+) -> Result<()> {
+    knots.domain(degree)?;
+    check_finite(us)?;
+    sparse_rows(knots, degree, us, order, first, values)
+}
+
+/// The rows of [`sparse_into`], for checked parameters.
+fn sparse_rows(
+    knots: &KnotVector,
+    degree: usize,
+    us: &[f64],
+    order: usize,
+    first: &mut [usize],
+    values: &mut [f64],
+) -> Result<()> {
     let q = degree + 1;
     check_len("first", first.len(), us.len())?;
     check_len("values", values.len(), (order + 1) * us.len() * q)?;

@@ -787,6 +787,11 @@ pub enum Error {
         /// Its distance.
         distance: f64,
     },
+    /// Three points on one line (or two of them equal): no circle passes through them.
+    Collinear {
+        /// The middle point.
+        point: Vec<f64>,
+    },
     /// Smoothing with automatic knots that cannot reach the residual `s`: the knots
     /// allowed are too few, or the smoothing parameter's iteration failed.
     ResidualNotReached {
@@ -871,6 +876,7 @@ impl Error {
             | Error::MoreControlsThanPoints { .. }
             | Error::ToleranceNotReached { .. }
             | Error::ResidualNotReached { .. }
+            | Error::Collinear { .. }
             | Error::InvalidDomain { .. }
             | Error::IndexOutOfRange { .. }
             | Error::BelowRounding { .. } => ErrorKind::Parameter,
@@ -917,6 +923,7 @@ impl Error {
             Error::DegreeTooLow { argument, .. } => argument,
             Error::ReductionExceedsTol { .. } | Error::ToleranceNotReached { .. } => "tol",
             Error::ResidualNotReached { .. } => "s",
+            Error::Collinear { .. } => "p1",
             Error::Empty { argument, .. } => argument,
             Error::Incompatible { argument, .. } => argument,
             Error::Gap { argument, .. } => argument,
@@ -1056,6 +1063,7 @@ impl Error {
             Error::IllConditioned { .. } => "well_conditioned",
             Error::UnknownParametrization { .. } => "known_name",
             Error::ToleranceNotReached { .. } | Error::ResidualNotReached { .. } => "reachable",
+            Error::Collinear { .. } => "not_collinear",
             Error::Overflow { .. } => "finite_result",
             Error::Unsorted { strict: false, .. } => "non_decreasing",
             Error::Unsorted { strict: true, .. } => "increasing",
@@ -1132,6 +1140,7 @@ impl Error {
             Error::MoreControlsThanPoints { n_control, .. } => Value::Count(*n_control),
             Error::ToleranceNotReached { distance, .. } => Value::Float(*distance),
             Error::ResidualNotReached { s, .. } => Value::Float(*s),
+            Error::Collinear { point } => Value::Floats(point.clone()),
             Error::Overflow { value, .. } => Value::Float(*value),
             Error::NonFinite { value, .. }
             | Error::Unsorted { value, .. }
@@ -1566,6 +1575,10 @@ impl fmt::Display for Error {
             Error::ToleranceNotReached { tol, index, distance } => {
                 write!(f, "tol = {tol} is not reached: the closest fit leaves point {index} at distance {distance:.6e} (repeated parameters with different points cannot be interpolated)")
             }
+            Error::Collinear { point } => write!(
+                f,
+                "p0, p1 = {point:?} and p2 must not lie on one line (no circle passes through them)"
+            ),
             Error::ResidualNotReached { s, rss, knots } => write!(
                 f,
                 "s = {s:e} is not reached: with {knots} knots the residual is {rss:e} (allow more knots with max_knots, or ask for a larger s)"

@@ -289,6 +289,24 @@ class NURBS(SplineToolbox):
         return cls._wrap(core)
 
     @classmethod
+    def arc_through(cls, p0: ArrayLike, p1: ArrayLike, p2: ArrayLike) -> NURBS:
+        """The circular arc from ``p0`` through ``p1`` to ``p2``, exactly (any dimension).
+
+        The centre is the points' circumcentre; the arc is :meth:`arc` in the plane they
+        span, starting at ``p0`` and turning towards ``p1``, on the domain ``[0, 1]``.
+        Three points on one line (or two equal) are a
+        :class:`~knotwork.errors.ParameterError` (rule ``"not_collinear"``).
+
+        Examples
+        --------
+        >>> a = NURBS.arc_through([1, 0], [0, 1], [-1, 0])   # the upper half circle
+        >>> a(0.5).round(12).tolist(), a(1).round(12).tolist()
+        ([0.0, 1.0], [-1.0, 0.0])
+        """
+        points = [_as_vector(p, name) for p, name in ((p0, "p0"), (p1, "p1"), (p2, "p2"))]
+        return cls._wrap(_core.NURBSCore.arc_through(*points))
+
+    @classmethod
     def ellipse(cls, center: ArrayLike, major_axis: ArrayLike, minor: ArrayLike) -> NURBS:
         """The whole ellipse ``C(theta) = center + cos(theta) A + sin(theta) B``, exactly.
 

@@ -19,6 +19,7 @@
 //! weights; the homogeneous curve is derived from them (`w_i * P_i`), so that two
 //! curves with the same knots, points and weights are equal and evaluate identically.
 
+mod arc_through;
 mod bezier;
 mod conics;
 mod curve;
