@@ -75,3 +75,19 @@ def test_basis_sparse_extrapolated_matches_scipy(p):  # type: ignore[no-untyped-
     np.testing.assert_allclose(ours, ref, rtol=0, atol=1e-12 * np.abs(ref).max())
     with pytest.raises(DomainError):
         kw.basis_sparse(t, p, u)
+
+
+@pytest.mark.parametrize(("p", "u"), [(1, 0.3), (2, 2.5), (3, 1.0), (3, 3.75), (4, -0.6)])
+def test_open_at_traces_the_closed_curve(p, u):  # type: ignore[no-untyped-def]
+    rng = np.random.default_rng([16, 10, p])
+    points = rng.normal(size=(6, 2))
+    ring = kw.BSpline.closed(points, p)
+    a, b = ring.domain
+    line = ring.open_at(u)
+    assert not line.periodic
+    assert line.domain == pytest.approx((u, u + (b - a)), abs=1e-15)
+    s = np.linspace(u, u + (b - a), 301)
+    # The closed curve wraps any parameter: the reference needs no unrolling.
+    np.testing.assert_allclose(line(s), ring(s), rtol=0, atol=1e-12)
+    with pytest.raises(ParameterError):
+        line.open_at(u)

@@ -232,3 +232,41 @@ class SplineAnalysis:
         [0.0, 0.211324865405, 0.788675134595, 1.0]
         """
         return frozen(self._core.extrema(self._coordinate(coordinate)))
+
+    def open_at(self: A, u: float) -> A:
+        """A closed curve opened at ``u``: the same points on ``[u, u + period]``, not closed.
+
+        The closed curve in clamped form, split at ``u`` (wrapped into the domain), and
+        its two pieces joined the other way round (knot insertion, A5.1, and the
+        toolbox's ``split`` / ``join``). The seam at ``u`` becomes the two clamped ends;
+        the old seam is a knot of multiplicity ``degree`` inside.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from knotwork import BSpline
+        >>> ring = BSpline.closed([[1, 0], [0, 1], [-1, 0], [0, -1]], 3)
+        >>> line = ring.open_at(1.5)
+        >>> line.periodic, line.domain
+        (False, (1.5, 5.5))
+        >>> bool(np.allclose(line([1.5, 3.0, 5.0]), ring([1.5, 3.0, 1.0]), atol=1e-14))
+        True
+        """
+        if not self._core.periodic:
+            raise ParameterError(
+                "open_at needs a closed (periodic) curve; this one is open",
+                argument="curve",
+                rule="closed",
+                value=None,
+            )
+        x = as_finite_scalar(u, "u")
+        a, b = (float(v) for v in self._core.domain)
+        w = a + (x - a) % (b - a)
+        opened = self._same(self._core.clamped_form())
+        if w == a or w >= b:
+            return opened.reparametrize(x, x + (b - a))  # type: ignore[attr-defined, no-any-return]
+        left, right = opened.split(w)  # type: ignore[attr-defined]
+        joined = right.join(
+            left, tol=1e-9 * max(1.0, float(np.abs(self._core.control_points).max()))
+        )
+        return joined.reparametrize(x, x + (b - a))  # type: ignore[no-any-return]
