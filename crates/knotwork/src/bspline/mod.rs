@@ -19,7 +19,7 @@ mod integrate;
 mod periodic;
 mod remove;
 mod segments;
-mod sweep;
+pub(crate) mod sweep;
 
 use crate::error::{Error, Result};
 use crate::knots::KnotVector;

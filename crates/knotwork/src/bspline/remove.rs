@@ -86,7 +86,7 @@ impl BSpline {
     }
 
     /// A5.8 on a non-periodic curve.
-    pub(super) fn remove_open(&self, u: f64, num: usize, tol: f64) -> Result<Removal> {
+    pub(crate) fn remove_open(&self, u: f64, num: usize, tol: f64) -> Result<Removal> {
         let (p, d) = (self.degree, self.dim);
         let t = self.knots.values();
         let s = self.knots.multiplicity(u);

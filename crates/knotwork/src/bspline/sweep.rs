@@ -10,13 +10,77 @@
 //! from the cursor, runs A5.8 on that window as a curve of its own, and pushes the
 //! result back; moving the cursor moves one knot and one point. Every removal then
 //! computes exactly what it computes on the whole curve.
+//!
+//! A sweep over a homogeneous (NURBS) curve also keeps, for each side of the gap, the
+//! running maximum of the Cartesian norms `|P_i|` and minimum of the weights of its
+//! points from the far end inwards, so that the extremes of the whole curve and of
+//! everything outside a window are known in `O(1)` (the rational removal test scales
+//! its tolerance by them).
 
 use super::BSpline;
 use crate::error::Result;
 use crate::knots::KnotVector;
 
+/// The extremes of a run of homogeneous points `(w P, w)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Extremes {
+    /// The largest `|P|` (0 for no point), with `P = (w P) / w` as
+    /// [`crate::nurbs::Nurbs::from_homogeneous`] divides.
+    pub(crate) norm: f64,
+    /// The index (in the curve) of a point with that norm, for the points before the
+    /// cursor.
+    pub(crate) at: usize,
+    /// The smallest weight (infinity for no point).
+    pub(crate) weight: f64,
+    /// How many points have a weight that is not finite and positive, or a non-finite
+    /// Cartesian coordinate (the new curve would be refused).
+    pub(crate) bad: usize,
+}
+
+impl Extremes {
+    const NONE: Extremes = Extremes {
+        norm: 0.0,
+        at: 0,
+        weight: f64::INFINITY,
+        bad: 0,
+    };
+
+    /// The extremes of one homogeneous point, index `at`.
+    pub(crate) fn of(h: &[f64], at: usize) -> Extremes {
+        let d = h.len() - 1;
+        let w = h[d];
+        let mut finite = true;
+        let norm = h[..d]
+            .iter()
+            .map(|&x| {
+                let c = x / w;
+                finite &= c.is_finite();
+                c * c
+            })
+            .sum::<f64>()
+            .sqrt();
+        let ok = finite && w.is_finite() && w > 0.0;
+        Extremes {
+            norm,
+            at,
+            weight: w,
+            bad: usize::from(!ok),
+        }
+    }
+
+    /// Of the union of two runs (the first's point on a tie of norms).
+    pub(crate) fn and(self, o: Extremes) -> Extremes {
+        Extremes {
+            norm: self.norm.max(o.norm),
+            at: if o.norm > self.norm { o.at } else { self.at },
+            weight: self.weight.min(o.weight),
+            bad: self.bad + o.bad,
+        }
+    }
+}
+
 /// A non-periodic B-spline being edited by knot removals (see the module docs).
-pub(super) struct Sweep {
+pub(crate) struct Sweep {
     p: usize,
     d: usize,
     /// Knots `0 .. k` and control points `0 .. k` (`k` the cursor).
@@ -25,35 +89,57 @@ pub(super) struct Sweep {
     /// Knots `k ..` and control points `k ..`, reversed by knot / by point.
     rt: Vec<f64>,
     rc: Vec<f64>,
+    /// For a homogeneous curve: the extremes of `lc[..=i]` and of `rc[..=i]` (points).
+    tracked: bool,
+    le: Vec<Extremes>,
+    re: Vec<Extremes>,
+    /// The knot and point counts of the window last taken.
+    window: (usize, usize),
 }
 
 impl Sweep {
     /// The sweep over `curve` (non-periodic), cursor at the start.
-    pub(super) fn new(curve: &BSpline) -> Sweep {
+    pub(crate) fn new(curve: &BSpline) -> Sweep {
         let d = curve.dim;
         let mut rt = curve.knots.values().to_vec();
         rt.reverse();
-        let mut rc = Vec::with_capacity(curve.control.len());
-        for pt in curve.control.chunks_exact(d).rev() {
-            rc.extend_from_slice(pt);
-        }
-        Sweep {
+        let mut sweep = Sweep {
             p: curve.degree,
             d,
             lt: Vec::with_capacity(rt.len()),
-            lc: Vec::with_capacity(rc.len()),
+            lc: Vec::with_capacity(curve.control.len()),
             rt,
-            rc,
-        }
+            rc: Vec::with_capacity(curve.control.len()),
+            tracked: false,
+            le: Vec::new(),
+            re: Vec::new(),
+            window: (0, 0),
+        };
+        sweep.push_right(curve.control.chunks_exact(d).rev());
+        sweep
+    }
+
+    /// The sweep over the homogeneous curve of a NURBS curve, keeping [`Extremes`].
+    pub(crate) fn tracked(homogeneous: &BSpline) -> Sweep {
+        let mut sweep = Sweep::new(homogeneous);
+        sweep.tracked = true;
+        let pts = std::mem::take(&mut sweep.rc);
+        sweep.push_right(pts.chunks_exact(sweep.d));
+        sweep
     }
 
     /// The number of knots.
-    pub(super) fn n_knots(&self) -> usize {
+    pub(crate) fn n_knots(&self) -> usize {
         self.lt.len() + self.rt.len()
     }
 
+    /// The degree.
+    pub(crate) fn degree(&self) -> usize {
+        self.p
+    }
+
     /// Knot `i`.
-    pub(super) fn knot(&self, i: usize) -> f64 {
+    pub(crate) fn knot(&self, i: usize) -> f64 {
         let k = self.lt.len();
         if i < k {
             self.lt[i]
@@ -63,7 +149,7 @@ impl Sweep {
     }
 
     /// The index of the last copy of the knot at index `i`.
-    pub(super) fn last_copy(&self, i: usize) -> usize {
+    pub(crate) fn last_copy(&self, i: usize) -> usize {
         let (u, m) = (self.knot(i), self.n_knots());
         let mut r = i;
         while r + 1 < m && self.knot(r + 1) == u {
@@ -73,13 +159,53 @@ impl Sweep {
     }
 
     /// The index of the first copy of the knot at index `i`.
-    pub(super) fn first_copy(&self, i: usize) -> usize {
+    pub(crate) fn first_copy(&self, i: usize) -> usize {
         let u = self.knot(i);
         let mut f = i;
         while f > 0 && self.knot(f - 1) == u {
             f -= 1;
         }
         f
+    }
+
+    /// Pushes points onto the right side (the first given ends deepest).
+    fn push_right<'a>(&mut self, pts: impl Iterator<Item = &'a [f64]>) {
+        for pt in pts {
+            self.rc.extend_from_slice(pt);
+            if self.tracked {
+                // Points on the right count from the curve's end.
+                let e = Extremes::of(pt, usize::MAX);
+                let run = self.re.last().map_or(e, |r| r.and(e));
+                self.re.push(run);
+            }
+        }
+    }
+
+    fn pop_right(&mut self) -> Vec<f64> {
+        let at = self.rc.len() - self.d;
+        let pt = self.rc.split_off(at);
+        if self.tracked {
+            self.re.pop();
+        }
+        pt
+    }
+
+    fn push_left(&mut self, pt: &[f64]) {
+        self.lc.extend_from_slice(pt);
+        if self.tracked {
+            let e = Extremes::of(pt, self.lc.len() / self.d - 1);
+            let run = self.le.last().map_or(e, |l| l.and(e));
+            self.le.push(run);
+        }
+    }
+
+    fn pop_left(&mut self) -> Vec<f64> {
+        let at = self.lc.len() - self.d;
+        let pt = self.lc.split_off(at);
+        if self.tracked {
+            self.le.pop();
+        }
+        pt
     }
 
     /// Moves the cursor to knot `k` (a control point moves with its knot while there is
@@ -89,29 +215,25 @@ impl Sweep {
         while self.lt.len() < k {
             self.lt.push(self.rt.pop().expect("seek within the knots"));
             if !self.rc.is_empty() {
-                let at = self.rc.len() - d;
-                self.lc.extend_from_slice(&self.rc[at..]);
-                self.rc.truncate(at);
+                let pt = self.pop_right();
+                self.push_left(&pt);
             }
         }
         while self.lt.len() > k {
             self.rt.push(self.lt.pop().expect("seek within the knots"));
             if self.lc.len() / d > self.lt.len() {
-                let at = self.lc.len() - d;
-                self.rc.extend_from_slice(&self.lc[at..]);
-                self.lc.truncate(at);
+                let pt = self.pop_left();
+                self.push_right(std::iter::once(&pt[..]));
             }
         }
     }
 
-    /// Removes the knot whose last copy is at index `r` up to `times` times within `tol`
-    /// (A5.8, [`BSpline::remove_knot`]'s test); returns how many copies went and the
-    /// bound of the removal. The knot must be interior to the domain.
-    pub(super) fn remove(&mut self, r: usize, times: usize, tol: f64) -> Result<(usize, f64)> {
+    /// The window around the knot whose last copy is at index `r` as a curve of its
+    /// own: from `2p + 3` knots before `r` to `2p + 3` after (or the curve's ends),
+    /// enough for every index A5.8 touches (see the module docs). The cursor moves to
+    /// its start.
+    pub(crate) fn take_window(&mut self, r: usize) -> Result<BSpline> {
         let (p, d) = (self.p, self.d);
-        let u = self.knot(r);
-        // The window: from 2p + 3 knots before r to 2p + 3 after (or the curve's ends),
-        // enough for every index A5.8 touches (see the module docs).
         let start = r.saturating_sub(2 * p + 3);
         self.seek(start);
         let len = (r - start + 2 * p + 4).min(self.rt.len());
@@ -125,20 +247,85 @@ impl Sweep {
         for pt in self.rc[self.rc.len() - n_local * d..].chunks_exact(d).rev() {
             control.extend_from_slice(pt);
         }
-        let local = BSpline::new(KnotVector::new(knots)?, control, d, p)?;
-        let removal = local.remove_open(u, times, tol)?;
+        self.window = (len, n_local);
+        BSpline::new(KnotVector::new(knots)?, control, d, p)
+    }
+
+    /// Puts the knots and points of the window last taken, edited, in its place.
+    pub(crate) fn put_window(&mut self, knots: &[f64], points: &[f64]) {
+        let (len, n_local) = self.window;
         self.rt.truncate(self.rt.len() - len);
-        self.rc.truncate(self.rc.len() - n_local * d);
-        let c = removal.curve;
-        self.rt.extend(c.knots.values().iter().rev());
-        for pt in c.control.chunks_exact(d).rev() {
-            self.rc.extend_from_slice(pt);
+        for _ in 0..n_local {
+            self.pop_right();
+        }
+        self.rt.extend(knots.iter().rev());
+        self.push_right(points.chunks_exact(self.d).rev());
+        self.window = (knots.len(), points.len() / self.d);
+    }
+
+    /// The index in the curve of the window's first point.
+    pub(crate) fn window_start(&self) -> usize {
+        self.lc.len() / self.d
+    }
+
+    /// The extremes of the whole curve (a tracked sweep).
+    pub(crate) fn extremes(&self) -> Extremes {
+        self.before_window().and(self.after_window(0))
+    }
+
+    /// The extremes of the points before the window (its cursor).
+    pub(crate) fn before_window(&self) -> Extremes {
+        self.le.last().copied().unwrap_or(Extremes::NONE)
+    }
+
+    /// The extremes of the points after the first `window_points` at the cursor (`at`
+    /// is not set for them).
+    pub(crate) fn after_window(&self, window_points: usize) -> Extremes {
+        let below = self.re.len().saturating_sub(window_points);
+        below.checked_sub(1).map_or(Extremes::NONE, |i| self.re[i])
+    }
+
+    /// The largest norm of the points outside the `count` points from index `start`
+    /// (a scan of the whole curve).
+    pub(crate) fn norm_outside(&self, start: usize, count: usize) -> f64 {
+        let d = self.d;
+        let n_left = self.lc.len() / d;
+        let n = n_left + self.rc.len() / d;
+        let point = |i: usize| {
+            if i < n_left {
+                &self.lc[i * d..(i + 1) * d]
+            } else {
+                let k = n - 1 - i;
+                &self.rc[k * d..(k + 1) * d]
+            }
+        };
+        (0..n)
+            .filter(|&i| i < start || i >= start + count)
+            .map(|i| Extremes::of(point(i), i).norm)
+            .fold(0.0, f64::max)
+    }
+
+    /// The extremes of the points outside the window last taken.
+    pub(crate) fn outside_window(&self) -> Extremes {
+        self.before_window().and(self.after_window(self.window.1))
+    }
+
+    /// Removes the knot whose last copy is at index `r` up to `times` times within `tol`
+    /// (A5.8, [`BSpline::remove_knot`]'s test); returns how many copies went and the
+    /// bound of the removal. The knot must be interior to the domain.
+    pub(crate) fn remove(&mut self, r: usize, times: usize, tol: f64) -> Result<(usize, f64)> {
+        let u = self.knot(r);
+        let local = self.take_window(r)?;
+        let removal = local.remove_open(u, times, tol)?;
+        if removal.removed > 0 {
+            let c = &removal.curve;
+            self.put_window(c.knots.values(), &c.control);
         }
         Ok((removal.removed, removal.bound))
     }
 
     /// The curve.
-    pub(super) fn finish(mut self) -> Result<BSpline> {
+    pub(crate) fn finish(mut self) -> Result<BSpline> {
         let (p, d) = (self.p, self.d);
         self.seek(self.n_knots());
         BSpline::new(KnotVector::new(self.lt)?, self.lc, d, p)

@@ -25,6 +25,7 @@ mod conics;
 mod curve;
 mod eval;
 mod ops;
+mod simplify;
 
 pub use bezier::{RationalBezier, RationalBezierSegment};
 pub use ops::NurbsRemoval;

@@ -56,9 +56,23 @@ impl Nurbs {
         })
     }
 
-    /// Removes every knot that can go while the curve moves by at most `tol` in all.
+    /// Removes every knot that can go while the curve moves by at most `tol` in all:
+    /// again and again the first interior knot that [`Self::remove_knot`] removes with
+    /// the tolerance left, as often as it can. An open curve is simplified in one sweep
+    /// (`O(n p^2)`; see `simplify`) with the same removals.
     pub fn simplify(&self, tol: f64) -> Result<NurbsRemoval> {
         check_tol(tol)?;
+        if !self.is_periodic() {
+            if let Some(r) = super::simplify::simplify_open(self, tol)? {
+                return Ok(r);
+            }
+        }
+        self.simplify_restarting(tol)
+    }
+
+    /// [`Self::simplify`] as the definition reads: after each removal, every knot is
+    /// tried again from the first (`O(n)` tests per removal).
+    pub(super) fn simplify_restarting(&self, tol: f64) -> Result<NurbsRemoval> {
         let mut curve = self.clone();
         let mut removed = 0;
         let mut bound = 0.0;
