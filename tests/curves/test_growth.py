@@ -71,3 +71,68 @@ def test_intersections_are_those_of_the_pieces_taken_pair_by_pair() -> None:
     assert len(hits.u) == len(naive)
     np.testing.assert_allclose(hits.u, [p[0] for p in naive], atol=1e-9)
     np.testing.assert_allclose(hits.v, [p[1] for p in naive], atol=1e-9)
+
+
+def test_to_beziers_pieces_are_the_curve_on_its_spans() -> None:
+    # Each piece, on [0, 1], is the B-spline on its span as scipy evaluates it; each is
+    # an immutable curve of its own, equal to the one its control points construct.
+    c = wiggle(500)
+    pieces = c.to_beziers()
+    ks = c.breakpoints
+    assert isinstance(pieces, list) and len(pieces) == len(ks) - 1
+    ref = interpolate.BSpline(c.knots, c.control_points, c.degree)
+    s = np.linspace(0.0, 1.0, 7)
+    for i in (0, 1, 250, len(pieces) - 1):
+        piece = pieces[i]
+        assert isinstance(piece, kw.Bezier) and piece.degree == 3
+        np.testing.assert_allclose(piece(s), ref(ks[i] + s * (ks[i + 1] - ks[i])), atol=1e-12)
+        assert piece == kw.Bezier(piece.control_points)
+        with pytest.raises(ValueError):
+            piece.control_points.setflags(write=True)
+        with pytest.raises(ValueError):
+            piece.control_points[0, 0] = 1.0
+    # Joints are shared: a piece ends where the next starts, bit for bit.
+    assert all(
+        np.array_equal(a.control_points[-1], b.control_points[0])
+        for a, b in zip(pieces, pieces[1:])
+    )
+    # A scalar curve's pieces are scalar.
+    scalar = kw.BSpline.clamped(np.sin(np.arange(20.0)), 3).to_beziers()
+    assert scalar[3].control_points.shape == (4,)
+
+
+def simplify_one_at_a_time(c: kw.NURBS, tol: float) -> tuple[kw.NURBS, int, float]:
+    """simplify as its definition reads, through the public ``remove_knot``: the first
+    interior knot that can go with the tolerance left goes, as often as it can, and the
+    knots are tried again from the first."""
+    removed, bound = 0, 0.0
+    while True:
+        a, b = c.domain
+        for u in np.unique(c.knots):
+            if a < u < b:
+                r = c.remove_knot(
+                    float(u), c.degree + 1, tol=max(tol - bound, 0.0), full_output=True
+                )
+                if r.removed > 0:
+                    removed, bound, c = removed + r.removed, bound + r.bound, r.curve
+                    break
+        else:
+            return c, removed, bound
+
+
+@pytest.mark.parametrize("tol", [1e-7, 1e-4, 1e-2, 1.0])
+def test_nurbs_simplify_is_the_removals_one_at_a_time(tol: float) -> None:
+    # A NURBS band refined with knots that can go again, its points then moved a little
+    # (so that some removals pass and others do not), weights varying.
+    i = np.arange(30, dtype=float)
+    points = np.column_stack([i, np.sin(i / 3)])
+    base = kw.NURBS(kw.KnotVector.clamped(30, 3), points, 3, weights=1 + 0.4 * np.sin(i / 2))
+    a, b = base.domain
+    fine = base.refine(a + (b - a) * (np.arange(120) + 0.5) / 120)
+    moved = fine.control_points + 1e-8 * np.sin(1.7 * np.arange(len(fine.control_points)))[:, None]
+    c = kw.NURBS(fine.knots, moved, 3, weights=fine.weights)
+    got = c.simplify(tol, full_output=True)
+    want, removed, bound = simplify_one_at_a_time(c, tol)
+    assert removed >= 6
+    assert got.curve == want
+    assert (got.removed, got.bound) == (removed, bound)

@@ -1,10 +1,10 @@
 //! Binding of the toolbox operations: knots, degree, split, join, transforms.
 
-use crate::convert::{affine, core_err, Floats};
+use crate::convert::{affine, array3, core_err, Floats};
 use crate::{wrap_bspline, PyBSpline, PyBezier};
 use knotwork::bspline::Removal;
 use knotwork::{BSpline, Bezier};
-use numpy::{PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{PyArray3, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
 /// `(curve, removed, bound)` of a removal.
@@ -45,12 +45,25 @@ impl PyBSpline {
             .map_err(|e| core_err(py, e))
     }
 
-    fn to_beziers(&self, py: Python<'_>) -> PyResult<Vec<(f64, f64, PyBezier)>> {
+    /// The Bezier pieces, and all their control points in one array
+    /// `(pieces, degree + 1, dim)`: the Python curves share it (one array instead of one
+    /// per piece, the cost of a million pieces).
+    fn to_beziers<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Vec<PyBezier>, Bound<'py, PyArray3<f64>>)> {
         let segments = self.inner.to_beziers().map_err(|e| core_err(py, e))?;
-        Ok(segments
+        let shape = [segments.len(), self.inner.degree() + 1, self.inner.dim()];
+        let mut all = Vec::with_capacity(shape.iter().product());
+        for s in &segments {
+            all.extend_from_slice(s.curve.control_points());
+        }
+        let control = array3(py, all, shape)?;
+        let pieces = segments
             .into_iter()
-            .map(|s| (s.start, s.end, PyBezier { inner: s.curve }))
-            .collect())
+            .map(|s| PyBezier { inner: s.curve })
+            .collect();
+        Ok((pieces, control))
     }
 
     #[staticmethod]

@@ -9,6 +9,7 @@ rebuild it. :class:`~knotwork.Bezier`, :class:`~knotwork.BSpline` and
 
 from __future__ import annotations
 
+import gc
 from typing import Any, ClassVar, TypeVar, cast
 
 import numpy as np
@@ -61,6 +62,30 @@ class Curve(GeometryMixin, PeerMixin):
         curve = cls.__new__(cls)
         curve._init(core, scalar)
         return curve
+
+    @classmethod
+    def _wrap_all(cls: type[C], cores: list[Any], control: Floats, scalar: bool) -> list[C]:
+        """Curves of this class around ``cores``, whose control points are the rows of
+        ``control`` (made by the core with them): one read-only copy for all, each curve
+        holding a read-only view of its row, instead of a copy per curve."""
+        rows = frozen(control)
+        curves = []
+        # The collector would scan the growing list again and again (two thirds of the
+        # time for a million pieces); none of these objects can form a cycle.
+        collecting = gc.isenabled()
+        gc.disable()
+        try:
+            for core, row in zip(cores, rows, strict=True):
+                curve = cls.__new__(cls)
+                curve._core = core
+                curve._scalar = scalar
+                curve._control = row
+                curve._derived = {}
+                curves.append(curve)
+        finally:
+            if collecting:
+                gc.enable()
+        return curves
 
     @staticmethod
     def _wrap_as(kind: str, core: Any, scalar: bool) -> Any:

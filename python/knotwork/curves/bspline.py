@@ -205,7 +205,8 @@ class BSpline(SplineToolbox, SplineAnalysis):
         >>> len(BSpline.clamped(pts, 3).to_beziers())
         5
         """
-        return [Bezier._wrap(b, self._scalar) for _, _, b in self._core.to_beziers()]
+        cores, control = self._core.to_beziers()
+        return Bezier._wrap_all(cores, control, self._scalar)
 
     # --- fitting: curves through and near data (knotwork.fit) ---------------------------
     # The module's functions themselves, so that each is written (and documented) once.
