@@ -3,14 +3,16 @@
 Each operation the core documents as linear in the control points (The NURBS Book's
 A5.4 refinement, A5.6 decomposition, and everything built on the Bezier pieces:
 bounds, arc length, closest point, degree elevation, flattening, intersection, knot
-removal) is timed on clamped cubics of ``n`` control points for a few ``n`` between
-1e3 and 1e6, and the exponent ``k`` of ``time ~ n^k`` is fitted by least squares on
-``log time`` against ``log n``. Linear operations fit ``k`` near 1; a quadratic one
-near 2. This is a benchmark, not a test: it asserts nothing, it reports.
+removal for B-splines and for NURBS curves) is timed on clamped cubics of ``n``
+control points for a few ``n`` between 1e3 and 1e6, and the exponent ``k`` of
+``time ~ n^k`` is fitted by least squares on ``log time`` against ``log n``. Linear
+operations fit ``k`` near 1; a quadratic one near 2. This is a benchmark, not a test:
+it asserts nothing, it reports.
 
     python bench/growth.py                 # a markdown table (about a minute)
     python bench/growth.py --json          # the same as JSON (read by scripts/reliability.py)
     python bench/growth.py --sizes 1e3,1e4 --only length,refine
+    python bench/growth.py --quick         # 1e3 to 1e5 only (seconds)
 
 The curve: the 2-D clamped cubic with control points ``(i, sin(i / 7) + 0.3 sin(i / 3))``
 (a wiggly band, so that every span bends and flattening and arc length have work), on
@@ -26,6 +28,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import platform
 import sys
 import time
@@ -72,6 +75,12 @@ def operations() -> dict[str, Callable[[kw.BSpline, int], Callable[[], Any]]]:
         o = _mirror(c)
         return lambda: c.intersect(o, tol=1e-9)
 
+    def simplify_nurbs(c: kw.BSpline, n: int) -> Callable[[], Any]:
+        # The same points with weights 1 + 0.3 sin(i / 5).
+        w = 1.0 + 0.3 * np.sin(np.arange(n) / 5.0)
+        r = kw.NURBS(c.knots, c.control_points, c.degree, weights=w)
+        return lambda: r.simplify(1e-9)
+
     return {
         "to_beziers": lambda c, n: c.to_beziers,
         "bounding_box": lambda c, n: c.bounding_box,
@@ -82,16 +91,20 @@ def operations() -> dict[str, Callable[[kw.BSpline, int], Callable[[], Any]]]:
         "refine": refine,
         "intersect": intersect,
         "simplify": lambda c, n: lambda: c.simplify(1e-9),
+        "simplify_nurbs": simplify_nurbs,
     }
 
 
-def timed(call: Callable[[], Any], repeat: int) -> float:
-    best = math.inf
+def timed(call: Callable[[], Any], repeat: int) -> tuple[float, float]:
+    """The best wall-clock and the best CPU time of ``repeat`` calls (on a shared
+    machine the CPU time of this process is the steadier measure)."""
+    wall, cpu = math.inf, math.inf
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         call()
-        best = min(best, time.perf_counter() - t0)
-    return best
+        wall = min(wall, time.perf_counter() - t0)
+        cpu = min(cpu, time.process_time() - c0)
+    return wall, cpu
 
 
 def exponent(sizes: list[int], seconds: list[float]) -> float | None:
@@ -113,11 +126,14 @@ def run(sizes: list[int], only: list[str] | None, repeat: int) -> dict[str, Any]
     for name in names:
         factory = ops[name]
         factory(curves[sizes[0]], sizes[0])()  # warm-up
-        secs = [timed(factory(curves[n], n), repeat) for n in sizes]
+        times = [timed(factory(curves[n], n), repeat) for n in sizes]
+        secs, cpu = [t[0] for t in times], [t[1] for t in times]
         results[name] = {
             "sizes": sizes,
             "seconds": secs,
             "exponent": exponent(sizes, secs),
+            "cpu_seconds": cpu,
+            "cpu_exponent": exponent(sizes, cpu),
         }
         print(f"{name}: " + ", ".join(f"{t:.3g}s" for t in secs), file=sys.stderr)
     return {
@@ -126,6 +142,7 @@ def run(sizes: list[int], only: list[str] | None, repeat: int) -> dict[str, Any]
         "machine": platform.machine(),
         "python": platform.python_version(),
         "repeat": repeat,
+        "load_average": os.getloadavg()[0],
         "operations": results,
     }
 
@@ -133,14 +150,19 @@ def run(sizes: list[int], only: list[str] | None, repeat: int) -> dict[str, Any]
 def markdown(report: dict[str, Any]) -> str:
     ops = report["operations"]
     sizes = next(iter(ops.values()))["sizes"] if ops else []
-    head = "| operation | " + " | ".join(f"n = {n:.0e}" for n in sizes) + " | exponent |"
-    rule = "|---|" + "---:|" * (len(sizes) + 1)
-    rows = [head, rule]
+    head = "| operation | " + " | ".join(f"n = {n:.0e}" for n in sizes)
+    rows = [head + " | exponent | CPU exponent |", "|---|" + "---:|" * (len(sizes) + 2)]
+
+    def k(x: float | None) -> str:
+        return "-" if x is None else f"{x:.2f}"
+
     for name, r in ops.items():
-        k = r["exponent"]
-        cells = " | ".join(f"{t:.3g} s" for t in r["seconds"])
-        rows.append(f"| `{name}` | {cells} | {'-' if k is None else f'{k:.2f}'} |")
-    return "\n".join(rows)
+        cells = " | ".join(
+            f"{t:.3g} s ({c:.3g} s CPU)" for t, c in zip(r["seconds"], r["cpu_seconds"])
+        )
+        rows.append(f"| `{name}` | {cells} | {k(r['exponent'])} | {k(r['cpu_exponent'])} |")
+    load = report.get("load_average")
+    return "\n".join(rows) + ("" if load is None else f"\n\nLoad average: {load:.1f}.")
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -151,10 +173,11 @@ def main(argv: list[str] | None = None) -> None:
         default=",".join(str(n) for n in SIZES),
         help="comma-separated control-point counts (default 1e3,1e4,1e5,1e6)",
     )
+    ap.add_argument("--quick", action="store_true", help="sizes 1e3,1e4,1e5 (overrides --sizes)")
     ap.add_argument("--only", default=None, help="comma-separated operation names")
     ap.add_argument("--repeat", type=int, default=1, help="runs per size, best kept")
     args = ap.parse_args(argv)
-    sizes = [int(float(s)) for s in args.sizes.split(",")]
+    sizes = [int(float(s)) for s in ("1e3,1e4,1e5" if args.quick else args.sizes).split(",")]
     only = args.only.split(",") if args.only else None
     report = run(sizes, only, args.repeat)
     print(json.dumps(report, indent=2) if args.json else markdown(report))
