@@ -170,42 +170,24 @@ impl Sweep {
 
     /// Pushes points onto the right side (the first given ends deepest).
     fn push_right<'a>(&mut self, pts: impl Iterator<Item = &'a [f64]>) {
+        // Points on the right count from the curve's end: no index kept.
+        let at = self.tracked.then_some(usize::MAX);
         for pt in pts {
-            self.rc.extend_from_slice(pt);
-            if self.tracked {
-                // Points on the right count from the curve's end.
-                let e = Extremes::of(pt, usize::MAX);
-                let run = self.re.last().map_or(e, |r| r.and(e));
-                self.re.push(run);
-            }
+            push_point(&mut self.rc, &mut self.re, pt, at);
         }
     }
 
     fn pop_right(&mut self) -> Vec<f64> {
-        let at = self.rc.len() - self.d;
-        let pt = self.rc.split_off(at);
-        if self.tracked {
-            self.re.pop();
-        }
-        pt
+        pop_point(&mut self.rc, &mut self.re, self.d)
     }
 
     fn push_left(&mut self, pt: &[f64]) {
-        self.lc.extend_from_slice(pt);
-        if self.tracked {
-            let e = Extremes::of(pt, self.lc.len() / self.d - 1);
-            let run = self.le.last().map_or(e, |l| l.and(e));
-            self.le.push(run);
-        }
+        let at = self.tracked.then_some(self.lc.len() / self.d);
+        push_point(&mut self.lc, &mut self.le, pt, at);
     }
 
     fn pop_left(&mut self) -> Vec<f64> {
-        let at = self.lc.len() - self.d;
-        let pt = self.lc.split_off(at);
-        if self.tracked {
-            self.le.pop();
-        }
-        pt
+        pop_point(&mut self.lc, &mut self.le, self.d)
     }
 
     /// Moves the cursor to knot `k` (a control point moves with its knot while there is
@@ -330,4 +312,19 @@ impl Sweep {
         self.seek(self.n_knots());
         BSpline::new(KnotVector::new(self.lt)?, self.lc, d, p)
     }
+}
+
+/// Pushes `pt` onto one side, and its running extremes if tracked (`at` its index).
+fn push_point(points: &mut Vec<f64>, runs: &mut Vec<Extremes>, pt: &[f64], at: Option<usize>) {
+    points.extend_from_slice(pt);
+    if let Some(at) = at {
+        let e = Extremes::of(pt, at);
+        runs.push(runs.last().map_or(e, |r| r.and(e)));
+    }
+}
+
+/// Pops the last point of one side (and its running extremes, if tracked).
+fn pop_point(points: &mut Vec<f64>, runs: &mut Vec<Extremes>, d: usize) -> Vec<f64> {
+    runs.pop();
+    points.split_off(points.len() - d)
 }
