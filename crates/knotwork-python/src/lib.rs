@@ -291,7 +291,7 @@ pub(crate) struct PyBezier {
     pub(crate) inner: Bezier,
 }
 
-buffers::shared_methods!(PyBezier);
+buffers::shared_methods!(PyBezier, derivatives);
 
 #[pymethods]
 impl PyBezier {

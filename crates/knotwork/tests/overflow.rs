@@ -207,6 +207,25 @@ fn fuzz_bezier_overflow_is_signed_inf_and_in_the_domain_exact() {
         b.evaluate_into(&[0.0, 0.25, 0.5, 1.0], &mut out, false)
             .unwrap();
         assert_eq!(out, [m, -m, m / 2.0, -m / 2.0, 0.0, 0.0, -m, m]);
+        // Its hodograph overflows f64 (x: -m - m): P(u) = (m (1 - 2u), -m (1 - 2u)),
+        // so the first derivative is (-2m, 2m) = (-inf, inf), the second zero.
+        let us = [0.0, 0.5, 1.0];
+        let mut ders = vec![0.0; 3 * 3 * 2];
+        b.derivatives_into(&us, 2, &mut ders, false).unwrap();
+        let inf = f64::INFINITY;
+        let x: Vec<f64> = ders.iter().step_by(2).copied().collect();
+        assert_eq!(x, [m, 0.0, -m, -inf, -inf, -inf, 0.0, 0.0, 0.0]);
+        let y: Vec<f64> = ders.iter().skip(1).step_by(2).copied().collect();
+        assert_eq!(y, x.iter().map(|v| -v).collect::<Vec<_>>());
+        // A cubic with (-1)^i m: m (1 - 2u)^3, whose derivatives are -6m (1 - 2u)^2,
+        // 24m (1 - 2u) and -48m: infinite except where (1 - 2u) vanishes.
+        let cubic = Bezier::new(vec![m, -m, m, -m], 1).unwrap();
+        let mut ders = vec![0.0; 4 * 3];
+        cubic.derivatives_into(&us, 3, &mut ders, false).unwrap();
+        assert_eq!(
+            ders,
+            [m, 0.0, -m, -inf, 0.0, -inf, inf, 0.0, -inf, -inf, -inf, -inf]
+        );
     }
     force::set(Kernel::Auto, false);
 }

@@ -17,7 +17,6 @@ from .._arrays import (
     as_scalar,
     renamed_keyword,
 )
-from .._evaluation import check_out
 from . import fitting
 from .base import Curve
 
@@ -67,18 +66,13 @@ class Bezier(Curve):
     def _state(self) -> dict[str, Any]:
         return {"control_points": self.control_points.tolist()}
 
-    def _all_orders(self, u: ArrayLike, k: int, extrapolate: bool, out: Floats | None) -> Floats:
-        """``derivatives(u, k)`` of a Bezier curve: order ``j`` is ``curve(u, j)``, its
-        hodograph's value, bit for bit (the curve has no one-pass kernel of its own)."""
-        first = self(u, extrapolate=extrapolate)
-        if out is None:
-            out = np.empty((k + 1, *first.shape))
-        else:
-            check_out(out, (k + 1, *first.shape))
-        out[0] = first
-        for j in range(1, k + 1):
-            self(u, j, extrapolate=extrapolate, out=out[j])
-        return out
+    def _nu_values(self, u: ArrayLike, k: int, extrapolate: bool, out: Floats | None) -> Floats:
+        """``curve(u, k)``: the last order of :meth:`derivatives` (the core's; order ``k``
+        is the ``k``-th hodograph's value, bit for bit, or ``±inf`` where that overflows
+        float64, docs/accuracy.md); past the degree the zero curve's value, at once."""
+        if k > self.degree:
+            return super()._nu_values(u, k, extrapolate, out)
+        return self._last_derivative(u, k, extrapolate, out)
 
     @property
     def domain(self) -> tuple[float, float]:

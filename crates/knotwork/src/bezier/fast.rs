@@ -67,6 +67,23 @@ fn side(u: f64) -> (bool, f64) {
     (upper, if upper { -(1.0 - u) } else { u })
 }
 
+/// De Casteljau's steps ([`step`]) at `u` on `work` (`dim` values per point) in
+/// [`Wide`] arithmetic: the point, `dim` values.
+fn wide_de_casteljau(mut work: Vec<Wide>, dim: usize, u: f64) -> Vec<Wide> {
+    let n = work.len() / dim - 1;
+    let (upper, w) = side(u);
+    let w = Wide::of(w);
+    for level in 1..=n {
+        for i in 0..=n - level {
+            for c in 0..dim {
+                work[i * dim + c] = step(work[i * dim + c], work[(i + 1) * dim + c], upper, w);
+            }
+        }
+    }
+    work.truncate(dim);
+    work
+}
+
 impl Bezier {
     /// Evaluates every `u` into `out` by de Casteljau's triangle. A point whose `f64`
     /// value is not finite (far extrapolation overflows, or `b - a` of coordinates near
@@ -84,20 +101,50 @@ impl Bezier {
 
     /// The steps of [`Self::one_by_one`] at one `u`, in [`Wide`] arithmetic.
     fn wide_point(&self, u: f64, o: &mut [f64]) {
-        let (n, d) = (self.degree(), self.dim);
-        let (upper, w) = side(u);
-        let w = Wide::of(w);
-        let mut work: Vec<Wide> = self.control.iter().map(|&x| Wide::of(x)).collect();
-        for level in 1..=n {
-            for i in 0..=n - level {
-                for c in 0..d {
-                    work[i * d + c] = step(work[i * d + c], work[(i + 1) * d + c], upper, w);
-                }
-            }
-        }
-        for (o, w) in o.iter_mut().zip(work) {
+        let work: Vec<Wide> = self.control.iter().map(|&x| Wide::of(x)).collect();
+        for (o, w) in o.iter_mut().zip(wide_de_casteljau(work, self.dim, u)) {
             *o = w.to_f64();
         }
+    }
+
+    /// The `k`-th derivatives at every `u` (checked) into `out` (`dim` per `u`), given
+    /// the `k`-th hodograph `hodograph`: its value by [`Self::de_casteljau_into`], bit
+    /// for bit; where its control points overflow `f64` (`n (p_{i+1} - p_i)` of
+    /// coordinates near `±f64::MAX`), the [`Wide`] hodograph's de Casteljau at every
+    /// `u`, `±inf` where the exact value overflows (docs/accuracy.md, "Overflow").
+    pub(crate) fn derivative_chunk(
+        &self,
+        hodograph: &Bezier,
+        k: usize,
+        us: &[f64],
+        out: &mut [f64],
+    ) {
+        if hodograph.control.iter().all(|x| x.is_finite()) {
+            return hodograph.de_casteljau_into(us, out);
+        }
+        for (&u, o) in us.iter().zip(out.chunks_exact_mut(self.dim)) {
+            for (o, w) in o.iter_mut().zip(self.wide_derivative(u, k)) {
+                *o = w.to_f64();
+            }
+        }
+    }
+
+    /// The `k`-th derivative at `u` in [`Wide`] arithmetic: the hodograph's differences
+    /// `k` times, then de Casteljau's steps.
+    fn wide_derivative(&self, u: f64, k: usize) -> Vec<Wide> {
+        let (n, d) = (self.degree(), self.dim);
+        if k > n {
+            return vec![Wide::of(0.0); d];
+        }
+        let mut work: Vec<Wide> = self.control.iter().map(|&x| Wide::of(x)).collect();
+        for j in 0..k {
+            let factor = Wide::of((n - j) as f64);
+            for i in 0..(n - j) * d {
+                work[i] = factor * (work[i + d] - work[i]);
+            }
+            work.truncate((n - j) * d);
+        }
+        wide_de_casteljau(work, d, u)
     }
 
     /// [`Self::de_casteljau_into`] in `f64` only.

@@ -75,6 +75,36 @@ impl Bezier {
         Ok(())
     }
 
+    /// Points and derivatives up to `order` at every `u` into `out`, laid out
+    /// `(order + 1, us.len(), dim)`: order `k` is the `k`-th hodograph's value
+    /// ([`Self::derivative`]), bit for bit, or `±inf` where it overflows `f64`
+    /// (docs/accuracy.md, "Overflow"). `u` must lie in `[0, 1]` unless `extrapolate`.
+    /// On error `out` is untouched.
+    pub fn derivatives_into(
+        &self,
+        us: &[f64],
+        order: usize,
+        out: &mut [f64],
+        extrapolate: bool,
+    ) -> Result<()> {
+        check_parameters(us, extrapolate).map_err(|e| e.offering_extrapolation(true))?;
+        let (m, d) = (us.len(), self.dim);
+        crate::basis::check_len("out", out.len(), (order + 1) * m * d)?;
+        if m == 0 {
+            return Ok(());
+        }
+        // Orders past the degree are zero.
+        let top = order.min(self.degree());
+        out[(top + 1) * m * d..].fill(0.0);
+        let mut hodograph = self.clone();
+        for (k, slab) in out.chunks_exact_mut(m * d).take(top + 1).enumerate() {
+            let h = &hodograph;
+            crate::bspline::for_chunks(us, slab, d, |u, o| self.derivative_chunk(h, k, u, o));
+            hodograph = hodograph.derivative(1);
+        }
+        Ok(())
+    }
+
     /// Every level of de Casteljau's construction at `u`: level 0 is the control
     /// polygon, level `n` the single point `P(u)` (the notes draw these at
     /// `u = 0.25, 0.5, 0.75`). `u` must lie in `[0, 1]` unless `extrapolate`.

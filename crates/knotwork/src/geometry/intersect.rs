@@ -786,6 +786,11 @@ impl Solver<'_> {
             // Levenberg-Marquardt damping keeps the step finite at a tangency.
             let mu = 1e-14 * (aa + bb) + f64::MIN_POSITIVE;
             let det = (aa + mu) * (bb + mu) - ab * ab;
+            if !(det > 0.0 && det.is_finite()) {
+                // Constant pieces (degree 0: J = 0, mu^2 underflows) or derivatives beyond
+                // float64: no Newton step (0 / 0 was NaN); the start is the answer.
+                break;
+            }
             let ds = -((bb + mu) * ar - ab * br) / det;
             let dt = -((aa + mu) * br - ab * ar) / det;
             let ns = (s + ds).clamp(self.da.0, self.da.1);

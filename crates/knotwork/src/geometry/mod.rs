@@ -163,15 +163,7 @@ impl ParamCurve for Bezier {
     /// The `k`-th derivative is the `k`-th hodograph, evaluated by de Casteljau
     /// (Farin, *Curves and Surfaces for CAGD*, 5th ed., 4.3 and 5.3).
     fn eval_derivatives(&self, us: &[f64], order: usize, out: &mut [f64]) -> Result<()> {
-        let (m, d) = (us.len(), Bezier::dim(self));
-        crate::basis::check_len("out", out.len(), (order + 1) * m * d)?;
-        crate::basis::check_params(us, 0.0, 1.0)?;
-        let mut curve = self.clone();
-        for k in 0..=order {
-            curve.evaluate_into(us, &mut out[k * m * d..(k + 1) * m * d], false)?;
-            curve = curve.derivative(1);
-        }
-        Ok(())
+        self.derivatives_into(us, order, out, false)
     }
 
     fn pieces(&self) -> Result<Vec<Piece>> {
