@@ -11,7 +11,8 @@ made up. The sources:
   are deterministic: tests/test_hostile.py checks that the committed page shows them);
 - the studio's attacks, the test ids of tests/studio/test_attacks.py;
 - the Python fuzz, ``run_fuzz()`` of tests/test_fuzz_api.py (hypothesis);
-- the Rust fuzz, the JSON summary of ``cargo run --release -p knotwork --example fuzz``;
+- the Rust fuzz, the JSON summary of ``cargo run --profile release -p knotwork --example fuzz``
+  (``--rust-profile dev-release`` where an LTO build is too slow);
 - the kernels, ``scripts/kernel_report.py --json`` (paths forced, references, worst error);
 - the growth exponents, ``bench/growth.py --json``.
 """
@@ -170,17 +171,19 @@ def python_fuzz(examples: int | None) -> dict[str, Any]:
     return summary
 
 
-def rust_fuzz(seconds: int) -> dict[str, Any] | None:
-    """The core harness's JSON summary (crates/knotwork/examples/fuzz.rs), if it exists."""
+def rust_fuzz(seconds: int, profile: str = "release") -> dict[str, Any] | None:
+    """The core harness's JSON summary (crates/knotwork/examples/fuzz.rs), if it exists,
+    built with the cargo ``profile`` (``dev-release`` where an LTO build is too slow)."""
     if not (ROOT / "crates" / "knotwork" / "examples" / "fuzz.rs").exists():
         return None
-    cmd = ["cargo", "run", "--quiet", "--release", "-p", "knotwork", "--example", "fuzz"]
-    cmd += ["--", "--seconds", str(seconds), "--seed", "1"]
+    cmd = ["cargo", "run", "--quiet", "--profile", profile, "-p", "knotwork"]
+    cmd += ["--example", "fuzz", "--", "--seconds", str(seconds), "--seed", "1"]
     proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=1800)
     text = proc.stdout
     if "{" not in text:
         return {"error": proc.stderr[-500:]}
     summary: dict[str, Any] = json.loads(text[text.index("{") : text.rindex("}") + 1])
+    summary["profile"] = profile
     return summary
 
 
@@ -305,7 +308,8 @@ def fuzz_section(py: dict[str, Any] | None, rust: dict[str, Any] | None) -> str:
         lines.append(f"_Rust fuzz harness: it did not run: {rust['error']}_\n")
     else:
         lines += [
-            f"**Core, Rust harness** (seed {rust.get('seed')}): {rust.get('executions')} "
+            f"**Core, Rust harness** (seed {rust.get('seed')}, cargo profile "
+            f"{rust.get('profile', 'release')}): {rust.get('executions')} "
             f"calls in {rust.get('seconds')} s, {rust.get('findings')} findings.",
             "",
             "| entry point | calls | findings |",
@@ -365,6 +369,7 @@ def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="a short fuzz, growth to 1e5 only")
     ap.add_argument("--rust-seconds", type=int, default=60, help="the Rust fuzz's budget")
+    ap.add_argument("--rust-profile", default="release", help="cargo profile of the fuzz")
     ap.add_argument("--out", default=str(DOC), help="where to write (default docs/...)")
     args = ap.parse_args(argv)
     sections = [
@@ -373,7 +378,7 @@ def main(argv: list[str] | None = None) -> None:
         studio_section(studio_attacks()),
         fuzz_section(
             python_fuzz(20 if args.quick else None),
-            rust_fuzz(10 if args.quick else args.rust_seconds),
+            rust_fuzz(10 if args.quick else args.rust_seconds, args.rust_profile),
         ),
         kernels_section(kernel_report()),
         growth_section(growth(args.quick)),

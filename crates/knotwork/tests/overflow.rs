@@ -351,3 +351,39 @@ fn fuzz_line_parameter_with_huge_and_tiny_directions() {
         );
     }
 }
+
+/// The fuzz finding `intersect 17030487221535443064`: two degree-0 (constant-piece)
+/// curves with a tolerance wider than both: Newton's system is zero, its damping
+/// `mu^2` underflows, and `0 / 0` made `u = v = NaN`. Every answer lies in the domains
+/// and is the first curve's point there.
+#[test]
+fn fuzz_intersect_of_constant_pieces_with_a_huge_tol() {
+    let _turn = turn();
+    let a = BSpline::new(
+        KnotVector::new(vec![0.0, 0.86, 1.6, 1.85, 2.46, 2.97, 3.9]).unwrap(),
+        vec![
+            -4.7, 0.27, 4.25, -0.76, 4.78, -1.65, 0.0, 5.68, 4.85, 10.0, 0.0, -3.96,
+        ],
+        2,
+        0,
+    )
+    .unwrap();
+    let b = BSpline::new(
+        KnotVector::new(vec![0.0, 1.0]).unwrap(),
+        vec![-6.7, -4.0],
+        2,
+        0,
+    )
+    .unwrap();
+    for tol in [1e20, 1e300] {
+        let hits = a.intersect(&b, tol).unwrap();
+        assert!(!hits.is_empty(), "every point is within {tol:e}");
+        for h in hits {
+            assert!(
+                (0.0..=3.9).contains(&h.u) && (0.0..=1.0).contains(&h.v),
+                "{h:?}"
+            );
+            assert_eq!(h.point, a.point(h.u).unwrap());
+        }
+    }
+}
