@@ -6,12 +6,17 @@ import subprocess
 import sys
 from pathlib import Path
 
-PYTHON = Path(__file__).resolve().parents[2] / "python"
+import knotwork
+
+# The folder that holds the knotwork this test imported: the source tree in the quick
+# loop (scripts/dev.sh), site-packages when the wheel is installed (CI), whose source
+# tree has no compiled _core.
+PACKAGE_ROOT = Path(knotwork.__file__).resolve().parents[1]
 
 
 def _run(code: str) -> str:
-    """What ``code`` prints in a fresh interpreter that finds this checkout's knotwork."""
-    env = {"PYTHONPATH": str(PYTHON)}
+    """What ``code`` prints in a fresh interpreter that imports the knotwork under test."""
+    env = {"PYTHONPATH": str(PACKAGE_ROOT)}
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     assert out.returncode == 0, out.stderr
     return out.stdout
