@@ -424,6 +424,62 @@ fn closest_point_on_a_parabola_vs_brute_force() {
     }
 }
 
+/// A quadratic that turns back within one twelfth of its parameter (the points nearly
+/// collinear: `C'` vanishes at `t ~ 0.069`): a point of the return path, `C(0.125)`, lies
+/// between the samples `1/12` and `2/12` of a sampled search, neither of which is a
+/// discrete minimum, and the search answered `C(0)`, 0.0117 away (found through a
+/// periodic cubic read back from DXF). Brute force: the best of 20001 samples of the
+/// power form, refined by golden section.
+#[test]
+fn closest_point_finds_a_minimum_where_the_curve_folds_back() {
+    let p = [
+        3.032_736_78,
+        7.617_116_17,
+        3.509_468_57,
+        7.948_648_44,
+        -2.933_182_98,
+        3.222_571_96,
+    ];
+    let b = Bezier::new(p.to_vec(), 2).unwrap();
+    let at = |t: f64| {
+        let (a, m, c) = ((1.0 - t) * (1.0 - t), 2.0 * t * (1.0 - t), t * t);
+        [
+            a * p[0] + m * p[2] + c * p[4],
+            a * p[1] + m * p[3] + c * p[5],
+        ]
+    };
+    let mut queries = Vec::new();
+    for k in 0..=40 {
+        let [x, y] = at(k as f64 / 160.0);
+        // On the curve, and a little off it to either side of the fold.
+        queries.extend_from_slice(&[x, y, x + 1e-3, y - 2e-3, x - 2e-3, y + 1e-3]);
+    }
+    let r = b.closest_points(&queries, 1e-12).unwrap();
+    for (i, q) in queries.chunks(2).enumerate() {
+        let d2 = |t: f64| {
+            let c = at(t);
+            (c[0] - q[0]).powi(2) + (c[1] - q[1]).powi(2)
+        };
+        let n = 20_000;
+        let k = (0..=n)
+            .min_by(|&a, &c| d2(a as f64 / n as f64).total_cmp(&d2(c as f64 / n as f64)))
+            .unwrap();
+        let lo = (k as f64 - 1.0).max(0.0) / n as f64;
+        let hi = (k as f64 + 1.0).min(n as f64) / n as f64;
+        let best = d2(golden(lo, hi, d2)).sqrt();
+        assert!(
+            (r.distance[i] - best).abs() <= 1e-12,
+            "{q:?}: {} vs brute force {best}",
+            r.distance[i]
+        );
+    }
+    let on = b.closest_points(&at(0.125), 1e-12).unwrap();
+    assert!(
+        (on.u[0] - 0.125).abs() < 1e-9 && on.distance[0] < 1e-14,
+        "{on:?}"
+    );
+}
+
 #[test]
 fn closest_point_is_vectorised_and_parallel_consistent() {
     let c = cubic_bspline();

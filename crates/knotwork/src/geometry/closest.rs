@@ -6,23 +6,20 @@
 //! the piece, by the convex hull property), and a piece is skipped once that bound
 //! exceeds the best distance found; a box tree hands the pieces out in that order
 //! lazily, so that a query on a long curve visits `O(log n)` nodes, not all pieces.
-//! In each visited piece the curve is sampled at
-//! `4 (p + 1) + 1` parameters (the book's "evaluate at n equally spaced values" step,
-//! per piece), and every discrete local minimum of the distance is refined.
-//!
-//! Local step: Newton's iteration for `g(u) = C'(u) . (C(u) - P) = 0`,
-//! `u <- u - g / (C'' . (C - P) + |C'|^2)` (eq. (6.3)), kept inside the bracket of
-//! samples around the minimum where `g` changes sign (a step outside it, or a
-//! non-positive `g'`, is replaced by bisection), which clamps it to the domain as the
-//! book's step (6.5) does. Convergence test: the point moves by at most `tol`,
-//! `|u_{i+1} - u_i| |C'(u_i)| <= tol` (the book's (6.4) first criterion, on the step).
-//! A minimum at a piece end (`g` does not change sign there) is the end itself.
+//! In each visited piece the candidates are the piece's ends and the roots of
+//! `g(u) = C'(u) . (C(u) - P)` (the book's eq. (6.3) condition) where `g` changes sign,
+//! all of them, found in Bernstein form by subdivision (`roots.rs`), to a few ulps of
+//! the parameter: the book's "evaluate at n equally spaced values, then Newton" start
+//! misses a minimum that lies between two samples where the curve folds back, and
+//! then answers a farther point. The closest candidate wins; `tol` is met with room
+//! to spare (the point is exact to the rounding of the root).
 
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
 use super::boxtree::BoxTree;
-use super::piece::{Piece, Work};
+use super::piece::{bernstein_mul, Piece, Work};
+use super::roots::sign_change_roots;
 use super::{check_tol, ParamCurve};
 use crate::error::{Error, Result};
 
@@ -40,12 +37,6 @@ pub struct ClosestPoint {
 /// Queries per parallel task.
 #[cfg(feature = "parallel")]
 const CHUNK: usize = 256;
-
-/// A piece and its samples `(u, point)`, `dim + 1` per sample.
-struct Sampled<'a> {
-    piece: &'a Piece,
-    samples: &'a [f64],
-}
 
 pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
     curve: &C,
@@ -92,7 +83,7 @@ pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
         distance: vec![0.0; n],
     };
     let run = |q: &[f64], u: &mut [f64], p: &mut [f64], dist: &mut [f64]| {
-        let mut finder = Finder::new(&pieces, &tree, d, tol);
+        let mut finder = Finder::new(&pieces, &tree, d);
         for (i, qi) in q.chunks_exact(d).enumerate() {
             let (ui, di) = finder.query(qi, &mut p[i * d..(i + 1) * d]);
             u[i] = ui;
@@ -123,42 +114,95 @@ pub(crate) fn closest_points<C: ParamCurve + ?Sized>(
     Ok(out)
 }
 
-/// The `4 (p + 1) + 1` samples of a piece, `(u, point)` each, into `samples`.
-fn sample(piece: &Piece, work: &mut Work, pt: &mut [f64], samples: &mut Vec<f64>) {
-    let m = 4 * (piece.degree() + 1);
-    samples.clear();
-    for k in 0..=m {
-        let t = k as f64 / m as f64;
-        piece.point(t, work, pt);
-        samples.push(piece.global(t));
-        samples.extend_from_slice(pt);
+/// Where the distance from `q` can be least on a piece, as local parameters in
+/// increasing order: the piece's ends and every root of
+/// `g(t) = C'(t) . (C(t) - q)` (half the derivative of the squared distance) where `g`
+/// changes sign. `g` is found in Bernstein form through its numerator,
+/// `sum_c num(x_c') (X_c - q_c W)` (the sign of `g` times the positive `W^3`; for a
+/// polynomial piece `W = 1`), and its roots by [`sign_change_roots`]: every interior
+/// minimum of the distance is a sign change of `g` from negative to positive, so none
+/// is missed however sharply the curve turns between two parameters (a sampled search
+/// misses a minimum between samples where the curve folds back).
+fn candidates(piece: &Piece, q: &[f64], work: &mut Numerators, out: &mut Vec<f64>) {
+    let d = q.len();
+    out.clear();
+    out.push(0.0);
+    let Numerators { unit, dn, af, g } = work;
+    dn.clear();
+    af.clear();
+    unit.clear();
+    unit.resize(d, 0.0);
+    for c in 0..d {
+        let mut v = Vec::new();
+        piece.derivative_numerator(c, &mut v);
+        dn.push(v);
+        unit[c] = 1.0;
+        let mut v = Vec::new();
+        piece.affine_numerator(unit, -q[c], &mut v);
+        af.push(v);
+        unit[c] = 0.0;
     }
+    // Exact powers of two bring both factors to magnitude about 1, so that the
+    // products cannot overflow; a positive factor keeps every sign of `g`.
+    let (f1, f2) = (unit_scale(dn), unit_scale(af));
+    if let (Some(f1), Some(f2)) = (f1, f2) {
+        g.clear();
+        for (a, b) in dn.iter().zip(af.iter()) {
+            let a: Vec<f64> = a.iter().map(|x| x * f1).collect();
+            let b: Vec<f64> = b.iter().map(|x| x * f2).collect();
+            let term = bernstein_mul(&a, &b);
+            if g.is_empty() {
+                g.resize(term.len(), 0.0);
+            }
+            for (gi, ti) in g.iter_mut().zip(&term) {
+                *gi += ti;
+            }
+        }
+        // `Vanishes`: `g` is zero everywhere (a constant piece, or an arc about `q`):
+        // every parameter is as close as the ends.
+        let _ = sign_change_roots(g, out);
+    }
+    out.push(1.0);
+}
+
+/// A power of two that brings the largest magnitude among `v` to `[1, 2)`; `None`
+/// where every entry is zero (a constant piece: no interior candidate) or one is not
+/// finite.
+fn unit_scale(v: &[Vec<f64>]) -> Option<f64> {
+    let m = v.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    if m == 0.0 || !m.is_finite() {
+        return None;
+    }
+    Some(2f64.powi(-(m.log2().floor() as i32)))
+}
+
+/// Scratch space of [`candidates`].
+#[derive(Default)]
+struct Numerators {
+    unit: Vec<f64>,
+    dn: Vec<Vec<f64>>,
+    af: Vec<Vec<f64>>,
+    g: Vec<f64>,
 }
 
 struct Finder<'a> {
     pieces: &'a [Piece],
     tree: &'a BoxTree,
-    d: usize,
-    tol: f64,
     work: Work,
-    ders: Vec<f64>,
-    samples: Vec<f64>,
+    numerators: Numerators,
+    ts: Vec<f64>,
     pt: Vec<f64>,
-    d2: Vec<f64>,
 }
 
 impl<'a> Finder<'a> {
-    fn new(pieces: &'a [Piece], tree: &'a BoxTree, d: usize, tol: f64) -> Self {
+    fn new(pieces: &'a [Piece], tree: &'a BoxTree, d: usize) -> Self {
         Finder {
             pieces,
             tree,
-            d,
-            tol,
             work: Work::default(),
-            ders: vec![0.0; 3 * d],
-            samples: Vec::new(),
+            numerators: Numerators::default(),
+            ts: Vec::new(),
             pt: vec![0.0; d],
-            d2: Vec::new(),
         }
     }
 
@@ -166,113 +210,29 @@ impl<'a> Finder<'a> {
     /// Pieces come in increasing order of their box's distance (ties by index) from
     /// the box tree, and the search stops at the first whose box is farther than the
     /// best point found: the order and the stop of a sort of every piece's bound.
+    /// Within a piece the candidates come in increasing order, and a tie keeps the
+    /// first.
     fn query(&mut self, q: &[f64], best_point: &mut [f64]) -> (f64, f64) {
-        let d = self.d;
         let (mut best_u, mut best_d2) = (f64::NAN, f64::INFINITY);
-        let mut samples = std::mem::take(&mut self.samples);
+        let mut ts = std::mem::take(&mut self.ts);
         for (lb, i) in self.tree.nearest_first(q) {
             if lb > best_d2 {
                 break;
             }
             let piece = &self.pieces[i];
-            sample(piece, &mut self.work, &mut self.pt, &mut samples);
-            let s = Sampled {
-                piece,
-                samples: &samples,
-            };
-            let stride = d + 1;
-            let m = s.samples.len() / stride;
-            self.d2.clear();
-            for k in 0..m {
-                let p = &s.samples[k * stride + 1..(k + 1) * stride];
-                self.d2.push(dist2(p, q));
-            }
-            for k in 0..m {
-                let here = self.d2[k];
-                let left = if k > 0 { self.d2[k - 1] } else { f64::INFINITY };
-                let right = if k + 1 < m {
-                    self.d2[k + 1]
-                } else {
-                    f64::INFINITY
-                };
-                if here > left || here > right {
-                    continue;
-                }
-                let (u, d2) = self.refine(&s, k, q);
+            candidates(piece, q, &mut self.numerators, &mut ts);
+            for &t in &ts {
+                piece.point(t, &mut self.work, &mut self.pt);
+                let d2 = dist2(&self.pt, q);
                 if d2 < best_d2 {
                     best_d2 = d2;
-                    best_u = u;
-                    best_point.copy_from_slice(&self.ders[..d]);
+                    best_u = piece.global(t);
+                    best_point.copy_from_slice(&self.pt);
                 }
             }
         }
-        self.samples = samples;
+        self.ts = ts;
         (best_u, best_d2.sqrt())
-    }
-
-    /// `g(u)` and `g'(u)`, leaving the point in `ders[..d]` and `C'` in `ders[d..2d]`.
-    fn g(&mut self, piece: &Piece, u: f64, q: &[f64]) -> (f64, f64, f64) {
-        let d = self.d;
-        piece.derivs(piece.local(u), 2, &mut self.work, &mut self.ders);
-        let (mut g, mut gp, mut v2) = (0.0, 0.0, 0.0);
-        for (c, &qc) in q.iter().enumerate() {
-            let r = self.ders[c] - qc;
-            let d1 = self.ders[d + c];
-            g += d1 * r;
-            gp += self.ders[2 * d + c] * r + d1 * d1;
-            v2 += d1 * d1;
-        }
-        (g, gp, v2.sqrt())
-    }
-
-    /// Refines the local minimum at sample `k`; returns `(u, distance^2)` with the point
-    /// in `ders[..d]`.
-    fn refine(&mut self, s: &Sampled<'_>, k: usize, q: &[f64]) -> (f64, f64) {
-        let stride = self.d + 1;
-        let m = s.samples.len() / stride;
-        let uk = s.samples[k * stride];
-        let (gk, _, _) = self.g(s.piece, uk, q);
-        let bracket = if gk > 0.0 && k > 0 {
-            Some((s.samples[(k - 1) * stride], uk))
-        } else if gk < 0.0 && k + 1 < m {
-            Some((uk, s.samples[(k + 1) * stride]))
-        } else {
-            None
-        };
-        let Some((mut lo, mut hi)) = bracket else {
-            let d2 = dist2(&self.ders[..self.d], q);
-            return (uk, d2);
-        };
-        let (glo, _, _) = self.g(s.piece, lo, q);
-        let (ghi, _, _) = self.g(s.piece, hi, q);
-        if glo > 0.0 || ghi < 0.0 {
-            // No sign change: the minimum of the bracket is at the sample.
-            self.g(s.piece, uk, q);
-            return (uk, dist2(&self.ders[..self.d], q));
-        }
-        let mut u = uk;
-        for _ in 0..100 {
-            let (g, gp, speed) = self.g(s.piece, u, q);
-            if g == 0.0 {
-                break;
-            }
-            if g < 0.0 {
-                lo = lo.max(u);
-            } else {
-                hi = hi.min(u);
-            }
-            let mut next = if gp > 0.0 { u - g / gp } else { f64::NAN };
-            if !(next >= lo && next <= hi) {
-                next = 0.5 * (lo + hi);
-            }
-            let step = (next - u).abs() * speed;
-            u = next;
-            if step <= self.tol || hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()) {
-                break;
-            }
-        }
-        self.g(s.piece, u, q);
-        (u, dist2(&self.ders[..self.d], q))
     }
 }
 
