@@ -43,7 +43,7 @@ macro_rules! shared_methods {
                 let us = u.floats("u")?;
                 let c = &self.inner;
                 $crate::convert::computed(py, [us.len(), c.dim()], |out| {
-                    c.evaluate_into(us, out, extrapolate)
+                    c.evaluate_into(us, out, extrapolate.into())
                 })
             }
 
@@ -58,7 +58,9 @@ macro_rules! shared_methods {
                 use $crate::convert::Floats as _;
                 let us = u.floats("u")?;
                 let c = &self.inner;
-                $crate::convert::fill_into(py, &mut out, |o| c.evaluate_into(us, o, extrapolate))
+                $crate::convert::fill_into(py, &mut out, |o| {
+                    c.evaluate_into(us, o, extrapolate.into())
+                })
             }
         }
     };
@@ -81,7 +83,7 @@ macro_rules! shared_methods {
                 let c = &self.inner;
                 let shape = $crate::convert::derivatives_shape(py, nu, us.len(), c.dim())?;
                 $crate::convert::computed(py, shape, |out| {
-                    c.derivatives_into(us, nu, out, extrapolate)
+                    c.derivatives_into(us, nu, out, extrapolate.into())
                 })
             }
 
@@ -99,7 +101,7 @@ macro_rules! shared_methods {
                 let us = u.floats("u")?;
                 let c = &self.inner;
                 $crate::convert::fill_into(py, &mut out, |o| {
-                    c.derivatives_into(us, nu, o, extrapolate)
+                    c.derivatives_into(us, nu, o, extrapolate.into())
                 })
             }
         }

@@ -122,9 +122,9 @@ macro_rules! geometry_methods {
             ) -> PyResult<(f64, f64)> {
                 let c = &self.inner;
                 let (a, b) = ParamCurve::domain(c);
-                let range = (u0.unwrap_or(a), u1.unwrap_or(b));
+                let range = ::knotwork::ParamRange::Between(u0.unwrap_or(a), u1.unwrap_or(b));
                 let r = py
-                    .detach(|| c.length(Some(range), tol))
+                    .detach(|| c.length(range, tol))
                     .map_err(|e| core_err(py, e))?;
                 Ok((r.value, r.error))
             }

@@ -19,7 +19,7 @@ mod ops;
 mod package;
 
 use convert::{array1, array2, array3, computed, core_err, derivatives_shape, points, Floats};
-use knotwork::{basis, BSpline, Bezier, KnotVector};
+use knotwork::{basis, BSpline, Bezier, KnotDomain, KnotVector};
 use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
@@ -209,7 +209,10 @@ impl PyBSpline {
         domain: Option<(f64, f64)>,
     ) -> PyResult<Self> {
         let (control, dim) = points(&control_points)?;
-        wrap_bspline(py, BSpline::clamped(control, dim, degree, domain))
+        wrap_bspline(
+            py,
+            BSpline::clamped(control, dim, degree, knot_domain(domain)),
+        )
     }
 
     #[staticmethod]
@@ -221,7 +224,10 @@ impl PyBSpline {
         domain: Option<(f64, f64)>,
     ) -> PyResult<Self> {
         let (control, dim) = points(&control_points)?;
-        wrap_bspline(py, BSpline::unclamped(control, dim, degree, domain))
+        wrap_bspline(
+            py,
+            BSpline::unclamped(control, dim, degree, knot_domain(domain)),
+        )
     }
 
     #[staticmethod]
@@ -280,6 +286,11 @@ impl PyBSpline {
     }
 }
 
+/// The Python keyword `domain=(start, end)` (or `None`) as the core's option.
+fn knot_domain(domain: Option<(f64, f64)>) -> KnotDomain {
+    domain.map_or(KnotDomain::Standard, |(a, b)| KnotDomain::Interval(a, b))
+}
+
 pub(crate) fn wrap_bspline(py: Python<'_>, r: knotwork::Result<BSpline>) -> PyResult<PyBSpline> {
     r.map(|inner| PyBSpline { inner })
         .map_err(|e| core_err(py, e))
@@ -311,7 +322,7 @@ impl PyBezier {
     ) -> PyResult<Vec<Bound<'py, PyArray2<f64>>>> {
         let d = self.inner.dim();
         self.inner
-            .de_casteljau(u, extrapolate)
+            .de_casteljau(u, extrapolate.into())
             .map_err(|e| core_err(py, e))?
             .into_iter()
             .map(|l| {

@@ -3,7 +3,7 @@
 use crate::convert::{array1, core_err, points, Floats};
 use crate::{wrap_bspline, PyBSpline, PyKnotVector};
 use knotwork::nurbs::{Nurbs, RationalBezier};
-use knotwork::{Error, ErrorKind};
+use knotwork::{Breaks, Error, ErrorKind, Weights};
 use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
@@ -102,8 +102,8 @@ impl PyNurbs {
         weights: Option<PyReadonlyArray1<'_, f64>>,
     ) -> PyResult<Self> {
         let w = match weights {
-            Some(w) => Some(w.floats("weights")?.to_vec()),
-            None => None,
+            Some(w) => Weights::Given(w.floats("weights")?.to_vec()),
+            None => Weights::Ones,
         };
         wrap(py, Nurbs::from_bspline(&bspline.inner, w))
     }
@@ -296,8 +296,8 @@ impl PyNurbs {
             beziers.push(segments.remove(0).curve);
         }
         let b = match &breaks {
-            Some(b) => Some(b.floats("breaks")?),
-            None => None,
+            Some(b) => Breaks::At(b.floats("breaks")?),
+            None => Breaks::Uniform,
         };
         wrap(py, Nurbs::from_beziers(&beziers, b, tol))
     }

@@ -3,7 +3,7 @@
 use crate::convert::{affine, array3, core_err, Floats};
 use crate::{wrap_bspline, PyBSpline, PyBezier};
 use knotwork::bspline::Removal;
-use knotwork::{BSpline, Bezier};
+use knotwork::{BSpline, Bezier, Breaks};
 use numpy::{PyArray3, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
@@ -76,8 +76,8 @@ impl PyBSpline {
     ) -> PyResult<Self> {
         let beziers: Vec<Bezier> = curves.iter().map(|c| c.inner.clone()).collect();
         let b = match &breaks {
-            Some(a) => Some(a.floats("breaks")?),
-            None => None,
+            Some(a) => Breaks::At(a.floats("breaks")?),
+            None => Breaks::Uniform,
         };
         wrap_bspline(py, BSpline::from_beziers(&beziers, b, tol))
     }

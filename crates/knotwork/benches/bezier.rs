@@ -10,7 +10,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use knotwork::Bezier;
+use knotwork::{Bezier, Extrapolate};
 
 mod common;
 use common::Lcg;
@@ -32,7 +32,13 @@ fn bezier(c: &mut Criterion) {
             g.bench_with_input(
                 BenchmarkId::new(format!("degree{degree}"), m),
                 &us,
-                |b, us| b.iter(|| curve.evaluate_into(black_box(us), &mut out, false).unwrap()),
+                |b, us| {
+                    b.iter(|| {
+                        curve
+                            .evaluate_into(black_box(us), &mut out, Extrapolate::No)
+                            .unwrap()
+                    })
+                },
             );
         }
     }

@@ -13,7 +13,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use knotwork::{BSpline, KnotVector};
+use knotwork::{BSpline, Extrapolate, KnotVector};
 
 mod common;
 use common::Lcg;
@@ -64,13 +64,21 @@ fn eval(c: &mut Criterion) {
             g.bench_with_input(
                 BenchmarkId::new(format!("{order}/1thread"), m),
                 us,
-                |b, us| b.iter(|| cu.evaluate_into(black_box(us), &mut out, false).unwrap()),
+                |b, us| {
+                    b.iter(|| {
+                        cu.evaluate_into(black_box(us), &mut out, Extrapolate::No)
+                            .unwrap()
+                    })
+                },
             );
         }
         if m >= knotwork::bspline::PARALLEL_MIN {
             knotwork::threads::set_num_threads(2);
             g.bench_with_input(BenchmarkId::new("sorted/2threads", m), &sorted, |b, us| {
-                b.iter(|| cu.evaluate_into(black_box(us), &mut out, false).unwrap())
+                b.iter(|| {
+                    cu.evaluate_into(black_box(us), &mut out, Extrapolate::No)
+                        .unwrap()
+                })
             });
         }
     }
@@ -94,7 +102,7 @@ fn derivatives(c: &mut Criterion) {
                 us,
                 |b, us| {
                     b.iter(|| {
-                        cu.derivatives_into(black_box(us), order, &mut out, false)
+                        cu.derivatives_into(black_box(us), order, &mut out, Extrapolate::No)
                             .unwrap()
                     })
                 },

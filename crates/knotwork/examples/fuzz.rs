@@ -47,7 +47,7 @@ use std::time::{Duration, Instant};
 use knotwork::fit::{self, LeastSquares, Parameters, Parametrization, Penalty, Smoothing};
 use knotwork::geometry::CurveGeometry;
 use knotwork::nurbs::Nurbs;
-use knotwork::{BSpline, Bezier, KnotVector};
+use knotwork::{BSpline, Bezier, Breaks, Extrapolate, KnotDomain, KnotVector, ParamRange, Weights};
 
 /// SplitMix64 (Steele, Lea & Flood, OOPSLA 2014): a seeded, splittable stream.
 struct Rng(u64);
@@ -205,8 +205,8 @@ impl Gen {
         let n = p + 1 + self.0.below(10);
         let pts = self.floats(n * dim);
         match self.0.below(4) {
-            0 => BSpline::clamped(pts, dim, p, None).ok(),
-            1 => BSpline::unclamped(pts, dim, p, None).ok(),
+            0 => BSpline::clamped(pts, dim, p, KnotDomain::Standard).ok(),
+            1 => BSpline::unclamped(pts, dim, p, KnotDomain::Standard).ok(),
             2 => BSpline::closed(pts, dim, p).ok(),
             _ => {
                 let t = self.knots(n, p);
@@ -229,7 +229,7 @@ impl Gen {
         if c.is_periodic() {
             return None;
         }
-        Nurbs::from_bspline(&c, Some(w)).ok()
+        Nurbs::from_bspline(&c, Weights::Given(w)).ok()
     }
 }
 
@@ -264,7 +264,7 @@ fn eval_bspline(c: &BSpline, g: &mut Gen) -> Outcome {
         eprintln!("us {us:?} order {order} extrapolate {extrapolate}");
     }
     ok(
-        c.derivatives_into(&us, order, &mut out, extrapolate),
+        c.derivatives_into(&us, order, &mut out, extrapolate.into()),
         |_| out,
     )
 }
@@ -291,14 +291,17 @@ fn entries() -> Vec<(&'static str, Entry)> {
             let mut out = vec![0.0; us.len() * b.dim()];
             let ex = g.0.chance(0.3);
             show(&(&us, ex));
-            ok(b.evaluate_into(&us, &mut out, ex), |_| out)
+            ok(b.evaluate_into(&us, &mut out, ex.into()), |_| out)
         }),
         ("nurbs_eval", |g| {
             let c = g.nurbs()?;
             let us = g.params(c.domain());
             let order = g.0.below(3);
             let mut out = vec![0.0; (order + 1) * us.len() * c.dim()];
-            ok(c.derivatives_into(&us, order, &mut out, false), |_| out)
+            ok(
+                c.derivatives_into(&us, order, &mut out, Extrapolate::No),
+                |_| out,
+            )
         }),
         ("basis_dense", |g| {
             let p = g.0.below(6);
@@ -341,7 +344,10 @@ fn entries() -> Vec<(&'static str, Entry)> {
             let c = g.bspline()?;
             let segs = c.to_beziers().ok()?;
             let beziers: Vec<Bezier> = segs.into_iter().map(|s| s.curve).collect();
-            ok(BSpline::from_beziers(&beziers, None, g.tol()), bs)
+            ok(
+                BSpline::from_beziers(&beziers, Breaks::Uniform, g.tol()),
+                bs,
+            )
         }),
         ("elevate", |g| {
             let times = g.size();
@@ -402,7 +408,9 @@ fn entries() -> Vec<(&'static str, Entry)> {
         }),
         ("length", |g| {
             let c = g.bspline()?;
-            ok(c.length(None, g.tol()), |l| vec![l.value, l.error])
+            ok(c.length(ParamRange::Domain, g.tol()), |l| {
+                vec![l.value, l.error]
+            })
         }),
         ("sample_equal_length", |g| {
             let c = g.bspline()?;

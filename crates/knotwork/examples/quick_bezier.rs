@@ -2,7 +2,7 @@
 //! parameters, into a reused buffer. `cargo run --release -p knotwork --example
 //! quick_bezier` (a quick look without Python; `benches/bezier.rs` is the careful one).
 
-use knotwork::Bezier;
+use knotwork::{Bezier, Extrapolate};
 use std::time::Instant;
 
 fn main() {
@@ -28,7 +28,8 @@ fn main() {
             let mut best = f64::MAX;
             for _ in 0..9 {
                 let t0 = Instant::now();
-                b.evaluate_into(u, &mut out, false).expect("in [0, 1]");
+                b.evaluate_into(u, &mut out, Extrapolate::No)
+                    .expect("in [0, 1]");
                 best = best.min(t0.elapsed().as_secs_f64());
             }
             println!("degree {degree} {name}: {:.2} ns/pt", best * 1e9 / m as f64);

@@ -2,7 +2,7 @@
 //! `cargo run --release -p knotwork --example quick_eval` (the criterion benches in
 //! `benches/` are the careful measurement; this is a quick look without Python).
 
-use knotwork::BSpline;
+use knotwork::{BSpline, Extrapolate, KnotDomain};
 use std::time::Instant;
 
 fn main() {
@@ -10,7 +10,7 @@ fn main() {
     let pts: Vec<f64> = (0..n * 3)
         .map(|i| ((i * 7919) % 101) as f64 / 50.0)
         .collect();
-    let c = BSpline::clamped(pts, 3, 3, None).expect("valid curve");
+    let c = BSpline::clamped(pts, 3, 3, KnotDomain::Standard).expect("valid curve");
     let (a, b) = c.domain();
     let m: usize = std::env::args()
         .nth(1)
@@ -36,7 +36,8 @@ fn main() {
             let mut best = f64::MAX;
             for _ in 0..runs {
                 let t0 = Instant::now();
-                c.evaluate_into(u, &mut out, false).expect("in domain");
+                c.evaluate_into(u, &mut out, Extrapolate::No)
+                    .expect("in domain");
                 best = best.min(t0.elapsed().as_secs_f64());
             }
             println!(

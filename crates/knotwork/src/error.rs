@@ -805,10 +805,20 @@ pub enum Error {
 }
 
 impl Error {
-    /// This error as raised by a call that takes `extrapolate` (`offered`) or not: an
-    /// out-of-domain parameter's message names the way out only where there is one.
-    /// Other errors are unchanged.
-    pub fn offering_extrapolation(self, offered: bool) -> Error {
+    /// This error as raised by a call that takes `extrapolate`: an out-of-domain
+    /// parameter's message names that way out. Other errors are unchanged.
+    pub fn offering_extrapolation(self) -> Error {
+        self.with_extrapolation_offered(true)
+    }
+
+    /// This error as raised by a call that takes no `extrapolate` (the geometric
+    /// queries): an out-of-domain parameter's message offers no way out. Other errors
+    /// are unchanged.
+    pub fn without_extrapolation(self) -> Error {
+        self.with_extrapolation_offered(false)
+    }
+
+    fn with_extrapolation_offered(self, offered: bool) -> Error {
         match self {
             Error::OutOfDomain {
                 argument,

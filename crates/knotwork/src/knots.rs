@@ -28,7 +28,12 @@ impl KnotVector {
     /// ```
     pub fn new(values: Vec<f64>) -> Result<Self> {
         validate::finite("knots", ErrorKind::Knot, &values)?;
-        validate::sorted("knots", ErrorKind::Knot, &values, false)?;
+        validate::sorted(
+            "knots",
+            ErrorKind::Knot,
+            &values,
+            validate::Order::NonDecreasing,
+        )?;
         if values.is_empty() || values[0] == values[values.len() - 1] {
             return Err(Error::TooFewDistinctKnots { len: values.len() });
         }

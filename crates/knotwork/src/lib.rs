@@ -9,7 +9,7 @@
 //!
 //! // A clamped cubic on five points (knots 0,0,0,0,1,2,2,2,2: the notes' eq. (1.3)).
 //! let curve = BSpline::clamped(
-//!     vec![0., 0., 1., 2., 2., 2., 3., 0., 4., 1.], 2, 3, None,
+//!     vec![0., 0., 1., 2., 2., 2., 3., 0., 4., 1.], 2, 3, KnotDomain::Standard,
 //! )?;
 //! assert_eq!(curve.knots().values(), &[0., 0., 0., 0., 1., 2., 2., 2., 2.]);
 //! // Clamped curves interpolate their end points, also at the last knot.
@@ -17,7 +17,7 @@
 //!
 //! // Bezier curves, and every level of de Casteljau's construction.
 //! let bez = Bezier::new(vec![0., 0., 1., 2., 3., 0.], 2)?;
-//! let levels = bez.de_casteljau(0.25, false)?;
+//! let levels = bez.de_casteljau(0.25, Extrapolate::No)?;
 //! assert_eq!(levels.len(), 3);
 //! # Ok::<(), knotwork::Error>(())
 //! ```
@@ -32,20 +32,30 @@ pub mod force;
 pub mod geometry;
 pub mod knots;
 pub mod nurbs;
+pub mod options;
 mod points;
 mod span_lookup;
 pub mod threads;
 pub mod validate;
 mod wide;
 
+/// The crate's README, whose examples run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
+
 pub use bezier::Bezier;
 pub use bspline::{BSpline, DeBoorNet};
 pub use error::{Error, ErrorKind, Result, Value};
 pub use knots::KnotVector;
+pub use options::{Breaks, Extrapolate, KnotDomain, ParamRange, Weights};
 
 /// One import for the common types: `use knotwork::prelude::*;`.
 pub mod prelude {
     pub use crate::geometry::{CurveGeometry, ParamCurve};
     pub use crate::nurbs::Nurbs;
-    pub use crate::{BSpline, Bezier, Error, KnotVector, Result};
+    pub use crate::{
+        BSpline, Bezier, Breaks, Error, Extrapolate, KnotDomain, KnotVector, ParamRange, Result,
+        Weights,
+    };
 }

@@ -37,8 +37,18 @@ pub fn finite(argument: &'static str, kind: ErrorKind, values: &[f64]) -> Result
     })
 }
 
-/// The values of `argument` are non-decreasing (strictly increasing if `strict`).
-pub fn sorted(argument: &'static str, kind: ErrorKind, values: &[f64], strict: bool) -> Result<()> {
+/// How sorted values must be.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Order {
+    /// Each value at least the one before (knots, which may repeat).
+    NonDecreasing,
+    /// Each value above the one before (breaks, parameters that must not repeat).
+    Increasing,
+}
+
+/// The values of `argument` are in `order`.
+pub fn sorted(argument: &'static str, kind: ErrorKind, values: &[f64], order: Order) -> Result<()> {
+    let strict = order == Order::Increasing;
     let bad = |i: &usize| {
         let (a, b) = (values[*i - 1], values[*i]);
         if strict {
@@ -188,11 +198,20 @@ pub fn in_domain(argument: &'static str, u: f64, a: f64, b: f64) -> Result<()> {
     Ok(())
 }
 
-/// An absolute tolerance `tol`: `>= 0`, and finite unless `infinite_ok` (a join that
-/// accepts any gap). A NaN would compare false with every distance and so accept
+/// Whether a tolerance may be infinite.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Infinite {
+    /// `tol = inf` is accepted (a join that accepts any gap).
+    Allowed,
+    /// `tol` must be finite.
+    Refused,
+}
+
+/// An absolute tolerance `tol`: `>= 0`, and finite unless `infinite` is
+/// [`Infinite::Allowed`]. A NaN would compare false with every distance and so accept
 /// anything: it is refused.
-pub fn tolerance(tol: f64, infinite_ok: bool) -> Result<()> {
-    if !(tol >= 0.0 && (infinite_ok || tol.is_finite())) {
+pub fn tolerance(tol: f64, infinite: Infinite) -> Result<()> {
+    if !(tol >= 0.0 && (infinite == Infinite::Allowed || tol.is_finite())) {
         return Err(Error::NotPositive {
             argument: "tol",
             value: tol,
@@ -253,7 +272,13 @@ mod tests {
 
     #[test]
     fn each_rule_names_its_argument_and_value() {
-        let e = sorted("breaks", ErrorKind::Knot, &[0.0, 1.0, 1.0], true).unwrap_err();
+        let e = sorted(
+            "breaks",
+            ErrorKind::Knot,
+            &[0.0, 1.0, 1.0],
+            Order::Increasing,
+        )
+        .unwrap_err();
         assert_eq!(
             e.to_string(),
             "breaks must be strictly increasing: breaks[2] = 1 = breaks[1] = 1"

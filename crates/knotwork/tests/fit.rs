@@ -15,7 +15,7 @@ use knotwork::fit::{
     EndCondition, Interpolation, Knots, LeastSquares, Parameters, Parametrization, Penalty,
     Smoothing,
 };
-use knotwork::{BSpline, ErrorKind, KnotVector};
+use knotwork::{BSpline, ErrorKind, Extrapolate, KnotVector};
 
 /// A deterministic uniform generator on `[0, 1)` (xorshift64*).
 struct Rng(u64);
@@ -49,13 +49,14 @@ fn walk(n: usize, dim: usize, seed: u64) -> Vec<f64> {
 
 fn eval(c: &BSpline, us: &[f64]) -> Vec<f64> {
     let mut out = vec![0.0; us.len() * c.dim()];
-    c.evaluate_into(us, &mut out, false).unwrap();
+    c.evaluate_into(us, &mut out, Extrapolate::No).unwrap();
     out
 }
 
 fn ders(c: &BSpline, u: f64, order: usize) -> Vec<f64> {
     let mut out = vec![0.0; (order + 1) * c.dim()];
-    c.derivatives_into(&[u], order, &mut out, false).unwrap();
+    c.derivatives_into(&[u], order, &mut out, Extrapolate::No)
+        .unwrap();
     out
 }
 
@@ -892,7 +893,7 @@ fn bezier_fits() {
     let b = knotwork::Bezier::new(vec![0., 0., 1., 3., 4., 3., 5., 0.], 2).unwrap();
     let u: Vec<f64> = (0..30).map(|k| (k as f64 / 29.0).powf(0.8)).collect();
     let mut pts = vec![0.0; 60];
-    b.evaluate_into(&u, &mut pts, false).unwrap();
+    b.evaluate_into(&u, &mut pts, Extrapolate::No).unwrap();
     for fix_ends in [true, false] {
         let opts = BezierFit {
             parameters: Parameters::Given(u.clone()),
@@ -908,7 +909,7 @@ fn bezier_fits() {
     let truth: Vec<f64> = (0..16).map(|i| ((i * 7) % 5) as f64).collect();
     let b = knotwork::Bezier::new(truth.clone(), 1).unwrap();
     let mut pts = vec![0.0; 200];
-    b.evaluate_into(&u, &mut pts, false).unwrap();
+    b.evaluate_into(&u, &mut pts, Extrapolate::No).unwrap();
     let opts = BezierFit {
         parameters: Parameters::Given(u),
         fix_ends: false,

@@ -6,7 +6,7 @@
 //! or brute-force sampling refined by golden-section search.
 
 use knotwork::geometry::{convex_hull_2d, CurveGeometry, ParamCurve, Piece};
-use knotwork::{BSpline, Bezier, ErrorKind, KnotVector};
+use knotwork::{BSpline, Bezier, ErrorKind, KnotDomain, KnotVector, ParamRange};
 
 const EPS: f64 = f64::EPSILON;
 
@@ -272,13 +272,19 @@ fn undefined_frames_are_errors_naming_u() {
 fn length_of_a_straight_segment() {
     // Non-uniform speed along a line: (0,0) -> (3,4), control points unevenly spaced.
     let b = Bezier::new(vec![0., 0., 0.3, 0.4, 2.7, 3.6, 3., 4.], 2).unwrap();
-    let l = b.length(None, 1e-12).unwrap();
+    let l = b.length(ParamRange::Domain, 1e-12).unwrap();
     assert!((l.value - 5.0).abs() <= 1e-14, "{}", l.value - 5.0);
     assert!(l.error <= 1e-12);
-    let part = b.length(Some((0.0, 0.5)), 1e-12).unwrap().value;
+    let part = b
+        .length(ParamRange::Between(0.0, 0.5), 1e-12)
+        .unwrap()
+        .value;
     let expect = dist(&[0.0, 0.0], &point(&b, 0.5));
     assert!((part - expect).abs() <= 1e-14);
-    let back = b.length(Some((0.5, 0.0)), 1e-12).unwrap().value;
+    let back = b
+        .length(ParamRange::Between(0.5, 0.0), 1e-12)
+        .unwrap()
+        .value;
     assert_eq!(back, -part);
 }
 
@@ -286,20 +292,23 @@ fn length_of_a_straight_segment() {
 fn length_of_a_parabola_closed_form() {
     let b = parabola01();
     let exact = parabola_length(1.0);
-    let l = b.length(None, 1e-12).unwrap();
+    let l = b.length(ParamRange::Domain, 1e-12).unwrap();
     assert!((l.value - exact).abs() <= 1e-12, "{:e}", l.value - exact);
     assert!(l.error <= 1e-12, "{:e}", l.error);
     // y = x^2 on [-2, 3] as a B-spline of 4 spans (refined), and a part of it.
     let big = graph(&[0., 0., 1.], -2.0, 3.0, 2).to_bspline();
     let big = big.refine(&[0.1, 0.45, 0.8]).unwrap();
     let exact = parabola_length(3.0) + parabola_length(2.0);
-    let l = big.length(None, 1e-12).unwrap();
+    let l = big.length(ParamRange::Domain, 1e-12).unwrap();
     assert!((l.value - exact).abs() <= 1e-12, "{:e}", l.value - exact);
     // u = 0.4 is x = 0: the length from x = -2 to 0.
-    let part = big.length(Some((0.0, 0.4)), 1e-12).unwrap().value;
+    let part = big
+        .length(ParamRange::Between(0.0, 0.4), 1e-12)
+        .unwrap()
+        .value;
     assert!((part - parabola_length(2.0)).abs() <= 1e-12);
     // A coarse tol is met too, and reported.
-    let coarse = b.length(None, 1e-4).unwrap();
+    let coarse = b.length(ParamRange::Domain, 1e-4).unwrap();
     assert!((coarse.value - parabola_length(1.0)).abs() <= 1e-4);
 }
 
@@ -310,20 +319,20 @@ fn length_through_a_cusp_converges() {
     // is (2^(3/2) - 1) / 2 (substitute w = 1 - 2u), the whole twice that.
     let cusp = Bezier::new(vec![0., 0., 1., 1., 0., 1., 1., 0.], 2).unwrap();
     let exact = 2f64.powf(1.5) - 1.0;
-    let l = cusp.length(None, 1e-12).unwrap();
+    let l = cusp.length(ParamRange::Domain, 1e-12).unwrap();
     assert!((l.value - exact).abs() <= 1e-12, "{:e}", l.value - exact);
 }
 
 #[test]
 fn param_at_length_inverts_length() {
     let c = cubic_bspline();
-    let total = c.length(None, 1e-13).unwrap().value;
+    let total = c.length(ParamRange::Domain, 1e-13).unwrap().value;
     let s: Vec<f64> = (0..=20).map(|k| total * k as f64 / 20.0).collect();
     let us = c.param_at_length(&s, 1e-12).unwrap();
     let (a, b) = ParamCurve::domain(&c);
     assert_eq!((us[0], us[20]), (a, b));
     for (&si, &ui) in s.iter().zip(&us) {
-        let back = c.length(Some((a, ui)), 1e-13).unwrap().value;
+        let back = c.length(ParamRange::Between(a, ui), 1e-13).unwrap().value;
         assert!((back - si).abs() <= 1e-12, "s = {si}: {:e}", back - si);
     }
     // On the parabola, invert the closed form: s(X) = parabola_length(X).
@@ -340,9 +349,12 @@ fn param_at_length_inverts_length() {
 fn equal_length_samples() {
     let c = cubic_bspline();
     let us = c.sample_equal_length(11, 1e-12).unwrap();
-    let total = c.length(None, 1e-13).unwrap().value;
+    let total = c.length(ParamRange::Domain, 1e-13).unwrap().value;
     for w in us.windows(2) {
-        let l = c.length(Some((w[0], w[1])), 1e-13).unwrap().value;
+        let l = c
+            .length(ParamRange::Between(w[0], w[1]), 1e-13)
+            .unwrap()
+            .value;
         assert!((l - total / 10.0).abs() <= 2e-12, "{:e}", l - total / 10.0);
     }
     assert!(c.sample_equal_length(1, 1e-12).is_err());
@@ -352,9 +364,12 @@ fn equal_length_samples() {
 fn closed_curve_length_and_box() {
     // A closed cubic on a square's corners: symmetric, so its box is centred.
     let c = BSpline::closed(vec![0., 0., 1., 0., 1., 1., 0., 1.], 2, 3).unwrap();
-    let l = c.length(None, 1e-12).unwrap();
+    let l = c.length(ParamRange::Domain, 1e-12).unwrap();
     // Four congruent spans: the first span's length times 4.
-    let span = c.length(Some((0.0, 1.0)), 1e-13).unwrap().value;
+    let span = c
+        .length(ParamRange::Between(0.0, 1.0), 1e-13)
+        .unwrap()
+        .value;
     assert!((l.value - 4.0 * span).abs() <= 1e-12);
     let (lo, hi) = c.bounding_box().unwrap();
     assert!((lo[0] + hi[0] - 1.0).abs() < 1e-15 && (lo[1] + hi[1] - 1.0).abs() < 1e-15);
@@ -609,7 +624,7 @@ fn rational_piece_box_of_a_quarter_circle() {
         assert!((hi[k] - want_hi[k]).abs() < 1e-15, "{hi:?}");
     }
     // Arc length of the rational piece: a quarter of 2 pi.
-    let l = arc.length(None, 1e-13).unwrap();
+    let l = arc.length(ParamRange::Domain, 1e-13).unwrap();
     assert!(
         (l.value - std::f64::consts::FRAC_PI_2).abs() < 1e-13,
         "{:e}",
@@ -1039,7 +1054,7 @@ fn intersection_errors_are_typed() {
         assert_eq!(e.kind(), ErrorKind::Parameter);
         assert!(e.to_string().starts_with("tol must be positive"), "{e}");
         assert_eq!(
-            a.length(None, tol).unwrap_err().kind(),
+            a.length(ParamRange::Domain, tol).unwrap_err().kind(),
             ErrorKind::Parameter
         );
     }
@@ -1060,7 +1075,7 @@ fn long_wiggle(n: usize) -> BSpline {
     let pts: Vec<f64> = (0..n)
         .flat_map(|i| [i as f64, (i as f64 / 3.0).sin()])
         .collect();
-    BSpline::clamped(pts, 2, 3, None).unwrap()
+    BSpline::clamped(pts, 2, 3, KnotDomain::Standard).unwrap()
 }
 
 #[test]
@@ -1134,7 +1149,7 @@ fn huge_coordinates_measure_and_flatten_without_hanging() {
     // Issue 10: |C'|^2 overflowed to inf near 1e300, the error estimates became NaN
     // and the subdivision ran to its depth limit (2^48 intervals).
     let c = scaled_segment(1e300);
-    let l = c.length(None, 1e-6).unwrap();
+    let l = c.length(ParamRange::Domain, 1e-6).unwrap();
     assert!((l.value - 5e300).abs() <= 1e-13 * 5e300, "{}", l.value);
     let u = c.sample_equal_length(5, 1e-6).unwrap();
     for (k, v) in u.iter().enumerate() {
@@ -1149,7 +1164,7 @@ fn huge_coordinates_measure_and_flatten_without_hanging() {
     assert!(e.to_string().contains("must be at least"), "{e}");
     // Tiny coordinates: squares underflow to 0, the norms must not.
     let t = scaled_segment(1e-300);
-    let l = t.length(None, 1e-310).unwrap();
+    let l = t.length(ParamRange::Domain, 1e-310).unwrap();
     assert!((l.value - 5e-300).abs() <= 1e-13 * 5e-300, "{}", l.value);
 }
 
@@ -1172,7 +1187,7 @@ fn length_below_rounding_reports_the_accuracy_it_reached() {
     // bounds the true error and is at least the rounding of the value.
     let b = parabola01();
     let exact = parabola_length(1.0);
-    let l = b.length(None, 1e-300).unwrap();
+    let l = b.length(ParamRange::Domain, 1e-300).unwrap();
     assert!(
         l.error >= f64::EPSILON * l.value,
         "estimate {} claims too much",
@@ -1190,7 +1205,7 @@ fn length_below_rounding_reports_the_accuracy_it_reached() {
 fn an_overflowing_length_is_an_error_not_inf() {
     // Control points up to 1.6e308, length 2e308.
     let c = scaled_segment(4e307);
-    let e = c.length(None, 1e300).unwrap_err();
+    let e = c.length(ParamRange::Domain, 1e300).unwrap_err();
     assert!(e.to_string().contains("float64"), "{e}");
 }
 
@@ -1218,7 +1233,7 @@ fn fuzz_length_through_cusps_at_1e300_terminates() {
     let c = BSpline::new(kv, pts.clone(), 1, 3).unwrap();
     let polygon: f64 = pts.windows(2).map(|w| (w[1] - w[0]).abs()).sum();
     for tol in [1e-3, 1e-12, 1e290] {
-        let l = c.length(None, tol).unwrap();
+        let l = c.length(ParamRange::Domain, tol).unwrap();
         assert!(l.value > 0.0 && l.value <= polygon * (1.0 + 1e-12), "{l:?}");
         assert!(l.error.is_finite());
     }
@@ -1228,7 +1243,7 @@ fn fuzz_length_through_cusps_at_1e300_terminates() {
 fn fuzz_closest_point_with_huge_and_mixed_coordinates() {
     // `--replay closest_point 7159328670391257150` / `9596221828864072584`: squared
     // distances overflowed to inf and the result was NaN.
-    let c = BSpline::clamped(vec![0.0, 0.0, 3e300, 4e300], 2, 1, None).unwrap();
+    let c = BSpline::clamped(vec![0.0, 0.0, 3e300, 4e300], 2, 1, KnotDomain::Standard).unwrap();
     let r = c.closest_points(&[3e300, 4e300, 0.0, 5e300], 1e-6).unwrap();
     assert_eq!(r.u[0], 1.0);
     assert_eq!(r.distance[0], 0.0);
@@ -1240,7 +1255,7 @@ fn fuzz_closest_point_with_huge_and_mixed_coordinates() {
         r.distance[1]
     );
     // A small curve beside a huge query keeps its small distances exact.
-    let s = BSpline::clamped(vec![0.0, 0.0, 3.0, 4.0], 2, 1, None).unwrap();
+    let s = BSpline::clamped(vec![0.0, 0.0, 3.0, 4.0], 2, 1, KnotDomain::Standard).unwrap();
     let r = s.closest_points(&[f64::MAX, 0.0, 3.0, 0.0], 1e-12).unwrap();
     assert!(r.distance.iter().all(|d| d.is_finite()));
     assert!((r.distance[1] - 2.4).abs() <= 1e-14, "{}", r.distance[1]);

@@ -5,7 +5,7 @@
 #[allow(dead_code)]
 mod naive;
 
-use knotwork::{BSpline, KnotVector};
+use knotwork::{BSpline, Extrapolate, KnotVector};
 
 /// A deterministic pseudo-random sequence in [0, 1).
 fn lcg(seed: &mut u64) -> f64 {
@@ -59,7 +59,8 @@ fn first_derivative_one_ulp_below_a_c0_corner() {
                 let unsorted: Vec<f64> = (0..400).map(|_| lcg(&mut seed)).chain([u]).collect();
                 for (us, i) in [(vec![u], 0), (sorted, at), (unsorted, 400)] {
                     let mut out = vec![0.0; 2 * us.len() * 2];
-                    c.derivatives_into(&us, 1, &mut out, false).unwrap();
+                    c.derivatives_into(&us, 1, &mut out, Extrapolate::No)
+                        .unwrap();
                     let got = &out[(us.len() + i) * 2..][..2];
                     for k in 0..2 {
                         let tol = 1e-12 * (1.0 + scale[k]);
@@ -146,7 +147,7 @@ fn every_forced_kernel_against_the_naive_sum_and_itself() {
             for (kernel, portable) in configs {
                 force::set(kernel, portable);
                 let mut got = vec![0.0; us.len() * 2];
-                c.evaluate_into(&us, &mut got, false).unwrap();
+                c.evaluate_into(&us, &mut got, Extrapolate::No).unwrap();
                 for (i, &u) in us.iter().enumerate() {
                     let want = naive::curve_point(&t, p, &control, 2, u);
                     for k in 0..2 {
@@ -162,9 +163,9 @@ fn every_forced_kernel_against_the_naive_sum_and_itself() {
                 let mut one = vec![0.0; big.len() * 2];
                 let mut four = vec![0.0; big.len() * 2];
                 knotwork::threads::set_num_threads(1);
-                c.evaluate_into(&big, &mut one, false).unwrap();
+                c.evaluate_into(&big, &mut one, Extrapolate::No).unwrap();
                 knotwork::threads::set_num_threads(4);
-                c.evaluate_into(&big, &mut four, false).unwrap();
+                c.evaluate_into(&big, &mut four, Extrapolate::No).unwrap();
                 knotwork::threads::set_num_threads(0);
                 assert_eq!(one, four, "{kernel:?} p={p}: threads");
                 for (i, &u) in big.iter().enumerate().step_by(97) {

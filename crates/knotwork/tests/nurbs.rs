@@ -9,7 +9,9 @@
 use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI, SQRT_2, TAU};
 
 use knotwork::nurbs::{Nurbs, RationalBezier};
-use knotwork::{BSpline, ErrorKind, KnotVector};
+use knotwork::{
+    BSpline, Breaks, ErrorKind, Extrapolate, KnotDomain, KnotVector, ParamRange, Weights,
+};
 
 fn params(c: &Nurbs, n: usize) -> Vec<f64> {
     let (a, b) = c.domain();
@@ -19,7 +21,7 @@ fn params(c: &Nurbs, n: usize) -> Vec<f64> {
 fn sample(c: &Nurbs, n: usize) -> Vec<f64> {
     let us = params(c, n);
     let mut out = vec![0.0; us.len() * c.dim()];
-    c.evaluate_into(&us, &mut out, false).unwrap();
+    c.evaluate_into(&us, &mut out, Extrapolate::No).unwrap();
     out
 }
 
@@ -262,7 +264,8 @@ fn circle_derivatives_are_perpendicular_to_the_radius() {
         let us = params(&c, 1000);
         let m = us.len();
         let mut out = vec![0.0; 3 * m * 2];
-        c.derivatives_into(&us, 2, &mut out, false).unwrap();
+        c.derivatives_into(&us, 2, &mut out, Extrapolate::No)
+            .unwrap();
         for j in 0..m {
             let p = &out[j * 2..][..2];
             let d1 = &out[(m + j) * 2..][..2];
@@ -381,7 +384,7 @@ fn bezier_decomposition_keeps_the_curve() {
         // And back: the segments joined again are the (clamped) curve.
         let curves: Vec<RationalBezier> = segs.iter().map(|s| s.curve.clone()).collect();
         let breaks: Vec<f64> = segs.iter().map(|s| s.start).chain([b]).collect();
-        let back = Nurbs::from_beziers(&curves, Some(&breaks), 1e-12).unwrap();
+        let back = Nurbs::from_beziers(&curves, Breaks::At(&breaks), 1e-12).unwrap();
         assert_same(&c.clamped_form().unwrap(), &back, 1e-13);
     }
     // The circle is four rational quadratic quarter arcs with weights (1, sqrt(2)/2, 1).
@@ -441,14 +444,20 @@ fn removal_bound_holds_and_scales_the_tolerance() {
 
 #[test]
 fn equal_weights_are_the_bspline() {
-    let b = BSpline::clamped(vec![0., 0., 1., 2., 3., 2., 4., 0., 5., 1.], 2, 3, None).unwrap();
+    let b = BSpline::clamped(
+        vec![0., 0., 1., 2., 3., 2., 4., 0., 5., 1.],
+        2,
+        3,
+        KnotDomain::Standard,
+    )
+    .unwrap();
     for w in [1.0, 2.5] {
-        let n = Nurbs::from_bspline(&b, Some(vec![w; 5])).unwrap();
+        let n = Nurbs::from_bspline(&b, Weights::Given(vec![w; 5])).unwrap();
         assert!(n.is_polynomial());
         let us: Vec<f64> = (0..=500).map(|i| 2.0 * i as f64 / 500.0).collect();
         let (mut x, mut y) = (vec![0.0; 1002], vec![0.0; 1002]);
-        n.evaluate_into(&us, &mut x, false).unwrap();
-        b.evaluate_into(&us, &mut y, false).unwrap();
+        n.evaluate_into(&us, &mut x, Extrapolate::No).unwrap();
+        b.evaluate_into(&us, &mut y, Extrapolate::No).unwrap();
         // Points up to 5 in size: a few ulps of them (w x / w rounds twice).
         assert!(
             max_diff(&x, &y) <= 4.0 * f64::EPSILON * 5.0,
@@ -456,13 +465,15 @@ fn equal_weights_are_the_bspline() {
             max_diff(&x, &y)
         );
         let (mut dx, mut dy) = (vec![0.0; 3 * 1002], vec![0.0; 3 * 1002]);
-        n.derivatives_into(&us, 2, &mut dx, false).unwrap();
-        b.derivatives_into(&us, 2, &mut dy, false).unwrap();
+        n.derivatives_into(&us, 2, &mut dx, Extrapolate::No)
+            .unwrap();
+        b.derivatives_into(&us, 2, &mut dy, Extrapolate::No)
+            .unwrap();
         assert!(max_diff(&dx, &dy) <= 1e-13);
         assert_eq!(n.to_bspline().unwrap(), b);
     }
     let closed_b = BSpline::closed(vec![0., 0., 1., 0., 1., 1., 0., 1.], 2, 2).unwrap();
-    let n = Nurbs::from_bspline(&closed_b, None).unwrap();
+    let n = Nurbs::from_bspline(&closed_b, Weights::Ones).unwrap();
     assert!(n.is_periodic());
     assert_eq!(n.to_bspline().unwrap(), closed_b);
     let e = closed().to_bspline().unwrap_err();
@@ -549,10 +560,12 @@ fn extrapolation_refuses_a_vanishing_denominator() {
     let kv = KnotVector::new(vec![0., 0., 0., 1., 1., 1.]).unwrap();
     let c = Nurbs::new(kv, vec![0., 0., 1., 1., 2., 0.], 2, vec![1.0, 10.0, 1.0], 2).unwrap();
     let mut out = vec![0.0; 2];
-    assert!(c.evaluate_into(&[1.02], &mut out, true).is_ok());
-    let e = c.evaluate_into(&[-1.0], &mut out, true).unwrap_err();
+    assert!(c.evaluate_into(&[1.02], &mut out, Extrapolate::Yes).is_ok());
+    let e = c
+        .evaluate_into(&[-1.0], &mut out, Extrapolate::Yes)
+        .unwrap_err();
     assert!(e.to_string().contains("positive weight"), "{e}");
-    assert!(c.evaluate_into(&[1.02], &mut out, false).is_err());
+    assert!(c.evaluate_into(&[1.02], &mut out, Extrapolate::No).is_err());
 }
 
 #[test]
@@ -566,7 +579,7 @@ fn geometric_queries_work_on_nurbs() {
     for k in c.curvature(&us).unwrap() {
         assert!((k - 1.0 / r).abs() <= 1e-14, "{k}");
     }
-    let length = c.length(None, 1e-13).unwrap();
+    let length = c.length(ParamRange::Domain, 1e-13).unwrap();
     assert!((length.value - TAU * r).abs() <= 1e-12, "{}", length.value);
     let (lo, hi) = c.bounding_box().unwrap();
     for i in 0..2 {

@@ -1,13 +1,13 @@
 //! The toolbox operations leave the curve unchanged where they should (issue 3):
 //! insertion, refinement, decomposition, elevation, split, removal after insertion.
 
-use knotwork::{BSpline, Bezier, KnotVector};
+use knotwork::{BSpline, Bezier, Breaks, Extrapolate, KnotDomain, KnotVector};
 
 fn sample(c: &BSpline, n: usize) -> Vec<f64> {
     let (a, b) = c.domain();
     let us: Vec<f64> = (0..=n).map(|i| a + (b - a) * i as f64 / n as f64).collect();
     let mut out = vec![0.0; us.len() * c.dim()];
-    c.evaluate_into(&us, &mut out, false).unwrap();
+    c.evaluate_into(&us, &mut out, Extrapolate::No).unwrap();
     out
 }
 
@@ -35,7 +35,7 @@ fn unclamped() -> BSpline {
         vec![0., 0., 1., 2., 2., 3., 3., 1., 4., 0., 5., 2.],
         2,
         3,
-        None,
+        KnotDomain::Standard,
     )
     .unwrap()
 }
@@ -93,7 +93,7 @@ fn refinement_equals_repeated_insertion() {
 fn notes_cubic_on_eight_points_is_five_beziers() {
     // The notes: a degree 3 B-spline on 8 points is five cubic Bezier segments.
     let pts: Vec<f64> = (0..8).flat_map(|i| [i as f64, (i % 3) as f64]).collect();
-    let c = BSpline::clamped(pts, 2, 3, None).unwrap();
+    let c = BSpline::clamped(pts, 2, 3, KnotDomain::Standard).unwrap();
     let segs = c.to_beziers().unwrap();
     assert_eq!(segs.len(), 5);
     for s in &segs {
@@ -106,7 +106,7 @@ fn notes_cubic_on_eight_points_is_five_beziers() {
     }
     let back = BSpline::from_beziers(
         &segs.iter().map(|s| s.curve.clone()).collect::<Vec<_>>(),
-        Some(&[0., 1., 2., 3., 4., 5.]),
+        Breaks::At(&[0., 1., 2., 3., 4., 5.]),
         1e-12,
     )
     .unwrap();
@@ -279,7 +279,13 @@ fn simplify_equals_removal_one_knot_at_a_time() {
 
 #[test]
 fn simplify_refuses_a_nan_tolerance_even_without_interior_knots() {
-    let c = BSpline::clamped(vec![0., 0., 1., 1., 2., 0., 3., 1.], 2, 3, None).unwrap();
+    let c = BSpline::clamped(
+        vec![0., 0., 1., 1., 2., 0., 3., 1.],
+        2,
+        3,
+        KnotDomain::Standard,
+    )
+    .unwrap();
     assert!(c.simplify(f64::NAN).is_err());
     assert!(c.simplify(-1.0).is_err());
 }
@@ -386,8 +392,8 @@ fn nan_tolerances_are_refused() {
     assert!(c.join(&c, -1.0).is_err());
     let seg = c.to_beziers().unwrap();
     let beziers: Vec<Bezier> = seg.iter().map(|s| s.curve.clone()).collect();
-    assert!(BSpline::from_beziers(&beziers, None, nan).is_err());
-    assert!(BSpline::from_beziers(&beziers, None, f64::INFINITY).is_ok());
+    assert!(BSpline::from_beziers(&beziers, Breaks::Uniform, nan).is_err());
+    assert!(BSpline::from_beziers(&beziers, Breaks::Uniform, f64::INFINITY).is_ok());
     assert!(beziers[0].reduce(nan).is_err());
     let n = knotwork::nurbs::Nurbs::new(
         c.knots().clone(),

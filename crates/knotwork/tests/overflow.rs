@@ -11,7 +11,7 @@
 use knotwork::force::{self, Kernel};
 use knotwork::geometry::CurveGeometry;
 use knotwork::nurbs::Nurbs;
-use knotwork::{basis, BSpline, Bezier, ErrorKind, KnotVector};
+use knotwork::{basis, BSpline, Bezier, ErrorKind, Extrapolate, KnotVector, Weights};
 
 /// The kernel switch is global: the tests that force it, or compare bits, take turns.
 static SWITCH: std::sync::Mutex<()> = std::sync::Mutex::new(());
@@ -114,7 +114,8 @@ fn fuzz_bspline_extrapolation_overflows_to_signed_inf_on_every_kernel() {
             let c = alternating(p, 1.0, 2);
             for u in [1e154, -1e154, 1e300, -1e300, 2f64.powi(150), -1e100, 7.5] {
                 let mut out = vec![0.0; (p + 2) * 2];
-                c.derivatives_into(&[u], p + 1, &mut out, true).unwrap();
+                c.derivatives_into(&[u], p + 1, &mut out, Extrapolate::Yes)
+                    .unwrap();
                 for k in 0..=p + 1 {
                     let want = closed_form(p, 1.0, k, u);
                     // The documented bound, relative to |x|^q: 3^q (4q + 8) u per level.
@@ -143,7 +144,8 @@ fn fuzz_bspline_extrapolation_overflows_to_signed_inf_on_every_kernel() {
         ];
         let c = BSpline::new(kv, [p0, p1].concat(), 3, 1).unwrap();
         let mut out = vec![0.0; 6];
-        c.derivatives_into(&[1e300], 1, &mut out, true).unwrap();
+        c.derivatives_into(&[1e300], 1, &mut out, Extrapolate::Yes)
+            .unwrap();
         assert_eq!(
             &out[..3],
             &[f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY]
@@ -162,10 +164,12 @@ fn overflowing_points_do_not_depend_on_the_batch() {
     let c = alternating(5, 1.0, 3);
     let us = [0.25, 1e154, -3.0, 1e300, 0.5, -1e200, 1e60, 2.0];
     let mut batch = vec![0.0; 3 * us.len() * 3];
-    c.derivatives_into(&us, 2, &mut batch, true).unwrap();
+    c.derivatives_into(&us, 2, &mut batch, Extrapolate::Yes)
+        .unwrap();
     for (i, &u) in us.iter().enumerate() {
         let mut one = vec![0.0; 9];
-        c.derivatives_into(&[u], 2, &mut one, true).unwrap();
+        c.derivatives_into(&[u], 2, &mut one, Extrapolate::Yes)
+            .unwrap();
         for k in 0..3 {
             let b = &batch[(k * us.len() + i) * 3..][..3];
             assert_eq!(
@@ -194,7 +198,7 @@ fn fuzz_bezier_overflow_is_signed_inf_and_in_the_domain_exact() {
             let b = Bezier::new(control, 1).unwrap();
             let us = [1e154, -1e154, 1e300, -1e300, 1e30, 0.75];
             let mut out = vec![0.0; us.len()];
-            b.evaluate_into(&us, &mut out, true).unwrap();
+            b.evaluate_into(&us, &mut out, Extrapolate::Yes).unwrap();
             for (&u, &got) in us.iter().zip(&out) {
                 let want = closed_form(n, 1.0, 0, u);
                 let rel = 2.0 * n as f64 * f64::EPSILON * 3f64.powi(n as i32);
@@ -204,14 +208,15 @@ fn fuzz_bezier_overflow_is_signed_inf_and_in_the_domain_exact() {
         let m = f64::MAX;
         let b = Bezier::new(vec![m, -m, -m, m], 2).unwrap();
         let mut out = vec![0.0; 8];
-        b.evaluate_into(&[0.0, 0.25, 0.5, 1.0], &mut out, false)
+        b.evaluate_into(&[0.0, 0.25, 0.5, 1.0], &mut out, Extrapolate::No)
             .unwrap();
         assert_eq!(out, [m, -m, m / 2.0, -m / 2.0, 0.0, 0.0, -m, m]);
         // Its hodograph overflows f64 (x: -m - m): P(u) = (m (1 - 2u), -m (1 - 2u)),
         // so the first derivative is (-2m, 2m) = (-inf, inf), the second zero.
         let us = [0.0, 0.5, 1.0];
         let mut ders = vec![0.0; 3 * 3 * 2];
-        b.derivatives_into(&us, 2, &mut ders, false).unwrap();
+        b.derivatives_into(&us, 2, &mut ders, Extrapolate::No)
+            .unwrap();
         let inf = f64::INFINITY;
         let x: Vec<f64> = ders.iter().step_by(2).copied().collect();
         assert_eq!(x, [m, 0.0, -m, -inf, -inf, -inf, 0.0, 0.0, 0.0]);
@@ -221,7 +226,9 @@ fn fuzz_bezier_overflow_is_signed_inf_and_in_the_domain_exact() {
         // 24m (1 - 2u) and -48m: infinite except where (1 - 2u) vanishes.
         let cubic = Bezier::new(vec![m, -m, m, -m], 1).unwrap();
         let mut ders = vec![0.0; 4 * 3];
-        cubic.derivatives_into(&us, 3, &mut ders, false).unwrap();
+        cubic
+            .derivatives_into(&us, 3, &mut ders, Extrapolate::No)
+            .unwrap();
         assert_eq!(
             ders,
             [m, 0.0, -m, -inf, 0.0, -inf, inf, 0.0, -inf, -inf, -inf, -inf]
@@ -279,14 +286,16 @@ fn derivatives_on_knots_1e200_apart_are_signed_inf() {
     let _turn = turn();
     let h = 1e-200;
     let c = alternating(3, h, 2);
-    let w = Nurbs::from_bspline(&c, Some(vec![2.0; 4])).unwrap();
+    let w = Nurbs::from_bspline(&c, Weights::Given(vec![2.0; 4])).unwrap();
     let us = [0.0, 0.25 * h, 0.5 * h, h];
     for (kernel, portable) in kernels() {
         force::set(kernel, portable);
         let mut out = vec![0.0; 4 * us.len() * 2];
-        c.derivatives_into(&us, 3, &mut out, false).unwrap();
+        c.derivatives_into(&us, 3, &mut out, Extrapolate::No)
+            .unwrap();
         let mut rational = vec![0.0; 4 * us.len() * 2];
-        w.derivatives_into(&us, 3, &mut rational, false).unwrap();
+        w.derivatives_into(&us, 3, &mut rational, Extrapolate::No)
+            .unwrap();
         for k in 0..=3 {
             for (j, &u) in us.iter().enumerate() {
                 let want = closed_form(3, h, k, u);

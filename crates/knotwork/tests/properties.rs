@@ -17,7 +17,7 @@
 #[allow(dead_code)]
 mod naive;
 
-use knotwork::{basis, BSpline, Bezier, KnotVector};
+use knotwork::{basis, BSpline, Bezier, Extrapolate, KnotDomain, KnotVector};
 use proptest::collection::vec;
 use proptest::prelude::*;
 
@@ -419,7 +419,7 @@ proptest! {
         let b = c.domain().1;
         let us = c.batch(&picks);
         let mut batch = vec![0.0; us.len() * c.dim];
-        curve.evaluate_into(&us, &mut batch, false).unwrap();
+        curve.evaluate_into(&us, &mut batch, Extrapolate::No).unwrap();
         for (r, &u) in us.iter().enumerate() {
             let (want, scale) = c.naive(0, u);
             let got = &batch[r * c.dim..][..c.dim];
@@ -499,7 +499,7 @@ proptest! {
         let (a, b) = c.domain();
         prop_assert!(close(&curve.point(a).unwrap(), p0, tol));
         prop_assert!(close(&curve.point(b).unwrap(), pn, tol));
-        let uniform = BSpline::clamped(c.control.clone(), c.dim, c.p, domain.map(|(s, w)| (s, s + w))).unwrap();
+        let uniform = BSpline::clamped(c.control.clone(), c.dim, c.p, domain.map_or(KnotDomain::Standard, |(s, w)| KnotDomain::Interval(s, s + w))).unwrap();
         let (a, b) = uniform.domain();
         if domain.is_none() {
             prop_assert_eq!(&uniform.point(a).unwrap()[..], p0);
@@ -669,7 +669,7 @@ fn check_derivative_curve(
     let us = params(&c.t, a, b, picks);
     let mut ders = vec![0.0; (order + 1) * us.len() * c.dim];
     curve
-        .derivatives_into(&us, order, &mut ders, false)
+        .derivatives_into(&us, order, &mut ders, Extrapolate::No)
         .unwrap();
     let dcurve = curve
         .derivative(order)
@@ -721,7 +721,7 @@ proptest! {
         let us = c.batch(&picks);
         let order = c.p + 1;
         let mut out = vec![0.0; (order + 1) * us.len() * c.dim];
-        curve.derivatives_into(&us, order, &mut out, false).unwrap();
+        curve.derivatives_into(&us, order, &mut out, Extrapolate::No).unwrap();
         for k in 0..=order {
             for (r, &u) in us.iter().enumerate() {
                 let (want, scale) = c.naive(k, u);
@@ -732,7 +732,7 @@ proptest! {
         }
         for &u in &us[..12] {
             let mut one = vec![0.0; (order + 1) * c.dim];
-            curve.derivatives_into(&[u], order, &mut one, false).unwrap();
+            curve.derivatives_into(&[u], order, &mut one, Extrapolate::No).unwrap();
             for k in 0..=order {
                 let (want, scale) = c.naive(k, u);
                 let got = &one[k * c.dim..][..c.dim];
@@ -756,7 +756,7 @@ proptest! {
         let top = c.p.min(3);
         let d = |k: usize, x: f64| {
             let mut out = vec![0.0; (top + 1) * c.dim];
-            curve.derivatives_into(&[x], top, &mut out, false).unwrap();
+            curve.derivatives_into(&[x], top, &mut out, Extrapolate::No).unwrap();
             out[k * c.dim..][..c.dim].to_vec()
         };
         for k in 1..=top {
@@ -787,7 +787,7 @@ proptest! {
         for (end, sign, width) in [(a, -1.0, widths[0]), (b, 1.0, widths[1])] {
             let x = frac * width;
             let mut ders = vec![0.0; (p + 1) * c.dim];
-            curve.derivatives_into(&[end], p, &mut ders, false).unwrap();
+            curve.derivatives_into(&[end], p, &mut ders, Extrapolate::No).unwrap();
             let mut want = vec![0.0; c.dim];
             let mut tol = 0.0;
             let mut term = 1.0; // (sign x)^k / k!
@@ -799,7 +799,7 @@ proptest! {
                 term *= sign * x / (k + 1) as f64;
             }
             let mut got = vec![0.0; c.dim];
-            curve.evaluate_into(&[end + sign * x], &mut got, true).unwrap();
+            curve.evaluate_into(&[end + sign * x], &mut got, Extrapolate::Yes).unwrap();
             prop_assert!(close(&got, &want, tol), "at {end} + {}: {got:?} vs Taylor {want:?}", sign * x);
         }
     }
@@ -840,7 +840,7 @@ proptest! {
         let shifts = [0.0, n_pts, -n_pts, 3.0 * n_pts];
         let shifted: Vec<f64> = shifts.iter().flat_map(|s| us.iter().map(move |u| u + s)).collect();
         let mut batch = vec![0.0; shifted.len() * dim];
-        curve.evaluate_into(&shifted, &mut batch, false).unwrap();
+        curve.evaluate_into(&shifted, &mut batch, Extrapolate::No).unwrap();
         for (r, &u) in us.iter().enumerate() {
             let here = curve.point(u).unwrap();
             let tol = REL * max_abs(&pts) + 2.0 * EPS * (u.abs() + 3.0 * n_pts) * m1;
@@ -870,7 +870,7 @@ proptest! {
         let (a, b) = curve.domain();
         let c = Curve { p, t: curve.knots().values().to_vec(), dim, control: curve.control_points().to_vec() };
         let mut out = vec![0.0; 2 * p * dim];
-        curve.derivatives_into(&[a, b], p - 1, &mut out, false).unwrap();
+        curve.derivatives_into(&[a, b], p - 1, &mut out, Extrapolate::No).unwrap();
         for k in 0..p {
             let scale = c.naive(k, a).1.max(c.naive(k, b).1);
             let (at_a, at_b) = (&out[(2 * k) * dim..][..dim], &out[(2 * k + 1) * dim..][..dim]);
@@ -920,7 +920,7 @@ proptest! {
         let bez = Bezier::new(pts.clone(), dim).unwrap();
         let scale = max_abs(&pts);
         for u in us.into_iter().chain([0.0, 1.0]) {
-            let got = bez.de_casteljau(u, false).unwrap();
+            let got = bez.de_casteljau(u, Extrapolate::No).unwrap();
             let want = naive::de_casteljau(&pts, dim, u);
             prop_assert_eq!(got.len(), want.len());
             for (r, (g, w)) in got.iter().zip(&want).enumerate() {
@@ -980,7 +980,7 @@ proptest! {
         for u in us.into_iter().chain([0.0, 1.0]) {
             prop_assert!(close(&spline.point(u).unwrap(), &bez.point(u).unwrap(), tol), "u = {u}");
             let mut ders = vec![0.0; (top + 1) * dim];
-            spline.derivatives_into(&[u], top, &mut ders, false).unwrap();
+            spline.derivatives_into(&[u], top, &mut ders, Extrapolate::No).unwrap();
             for k in 1..=top {
                 let hodo = bez.derivative(k).point(u).unwrap();
                 let scale = bezier_scale(n, k, &pts);
@@ -1078,7 +1078,7 @@ proptest! {
         let mut all_us = us.clone();
         all_us.extend([0.0, 1.0, 0.5, 1e-3, 1.0 - 1e-3]);
         let mut out = vec![0.0; 2 * all_us.len()];
-        bez.evaluate_into(&all_us, &mut out, false).unwrap();
+        bez.evaluate_into(&all_us, &mut out, Extrapolate::No).unwrap();
         for (j, &u) in all_us.iter().enumerate() {
             let q = [out[2 * j], out[2 * j + 1]];
             prop_assert!(q[0].is_finite() && q[1].is_finite(), "u = {u}: {q:?}");
@@ -1129,20 +1129,24 @@ fn batch_evaluation_is_thread_independent_and_accurate() {
     us[2] = 0.0;
     let piece = 1000;
     let mut whole = vec![0.0; 2 * m];
-    curve.evaluate_into(&us, &mut whole, false).unwrap();
+    curve
+        .evaluate_into(&us, &mut whole, Extrapolate::No)
+        .unwrap();
     let mut pieces = vec![0.0; 2 * m];
     for (u, o) in us.chunks(piece).zip(pieces.chunks_mut(2 * piece)) {
-        curve.evaluate_into(u, o, false).unwrap();
+        curve.evaluate_into(u, o, Extrapolate::No).unwrap();
     }
     assert!(whole == pieces, "parallel and serial batches differ");
     let order = 2;
     let mut ders_whole = vec![0.0; (order + 1) * 2 * m];
     curve
-        .derivatives_into(&us, order, &mut ders_whole, false)
+        .derivatives_into(&us, order, &mut ders_whole, Extrapolate::No)
         .unwrap();
     for (j, u) in us.chunks(piece).enumerate() {
         let mut ders = vec![0.0; (order + 1) * 2 * u.len()];
-        curve.derivatives_into(u, order, &mut ders, false).unwrap();
+        curve
+            .derivatives_into(u, order, &mut ders, Extrapolate::No)
+            .unwrap();
         for k in 0..=order {
             let at = (k * m + j * piece) * 2;
             assert!(

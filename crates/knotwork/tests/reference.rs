@@ -14,7 +14,7 @@ mod naive;
 mod fixtures;
 
 use knotwork::basis;
-use knotwork::{BSpline, Bezier, Error, ErrorKind, KnotVector};
+use knotwork::{BSpline, Bezier, Error, ErrorKind, Extrapolate, KnotDomain, KnotVector};
 use serde_json::Value;
 
 /// Asserts `|got - want| <= n ulps of scale` (i.e. `n * eps * scale`), elementwise.
@@ -253,7 +253,9 @@ fn notes_closed_periodic_cubic_closed_form() {
             }
         }
         let mut got = [0.0; 2];
-        curve.evaluate_into(&[u], &mut got, false).unwrap();
+        curve
+            .evaluate_into(&[u], &mut got, Extrapolate::No)
+            .unwrap();
         ulps(&got, &want, 16.0, 4.0, &format!("u = {u}"));
     }
     // P(0) = (p_{N-3} + 4 p_{N-2} + p_{N-1}) / 6.
@@ -379,7 +381,9 @@ fn nurbs_book_example_2_4_derivatives() {
         e3[3] = 1.0;
         let curve = BSpline::new(knots.clone(), e3, 1, 2).unwrap();
         let mut out = [0.0; 3];
-        curve.derivatives_into(&[u], 2, &mut out, false).unwrap();
+        curve
+            .derivatives_into(&[u], 2, &mut out, Extrapolate::No)
+            .unwrap();
         let (n0, n1, n2) = ex_2_2(3, u);
         ulps(&out, &[n0, n1, n2], 8.0, 100.0, &format!("curve e3 at {u}"));
     }
@@ -435,7 +439,7 @@ fn de_casteljau_levels_at_quarter_points() {
         ),
     ];
     for (u, want) in cases {
-        let levels = bez.de_casteljau(u, false).unwrap();
+        let levels = bez.de_casteljau(u, Extrapolate::No).unwrap();
         assert_eq!(levels.len(), 4);
         assert_eq!(levels[0], bez.control_points());
         for r in 1..4 {
@@ -555,7 +559,7 @@ fn clamped_knots_mapped_to_unit_interval() {
         knots.values(),
         &[0., 0., 0., 0., 0.25, 0.5, 0.75, 1., 1., 1., 1.]
     );
-    let curve = BSpline::clamped(vec![0.; 7], 1, 3, Some((0., 1.))).unwrap();
+    let curve = BSpline::clamped(vec![0.; 7], 1, 3, KnotDomain::Interval(0., 1.)).unwrap();
     assert_eq!(curve.knots(), &knots);
     let unclamped = KnotVector::unclamped(4, 3)
         .unwrap()
@@ -595,7 +599,7 @@ fn errors_non_finite() {
         "ControlPointError",
         "control_points must be finite: control_points[1] = -inf",
     );
-    let curve = BSpline::clamped(vec![0., 1., 2.], 1, 1, None).unwrap();
+    let curve = BSpline::clamped(vec![0., 1., 2.], 1, 1, KnotDomain::Standard).unwrap();
     check_error(
         curve.point(f64::NAN).unwrap_err(),
         ErrorKind::Parameter,
@@ -605,7 +609,7 @@ fn errors_non_finite() {
     let mut out = [0.0; 3];
     check_error(
         curve
-            .evaluate_into(&[0.5, 1.0, f64::INFINITY], &mut out, true)
+            .evaluate_into(&[0.5, 1.0, f64::INFINITY], &mut out, Extrapolate::Yes)
             .unwrap_err(),
         ErrorKind::Parameter,
         "ParameterError",
@@ -620,7 +624,7 @@ fn errors_non_finite() {
     );
     let bez = Bezier::new(vec![0., 1.], 1).unwrap();
     check_error(
-        bez.de_casteljau(f64::NAN, false).unwrap_err(),
+        bez.de_casteljau(f64::NAN, Extrapolate::No).unwrap_err(),
         ErrorKind::Parameter,
         "ParameterError",
         "u must be finite: u[0] = NaN",
@@ -703,7 +707,7 @@ fn errors_multiplicity_and_empty_domain() {
 #[test]
 fn errors_degree() {
     check_error(
-        BSpline::clamped(vec![0., 1., 2.], 1, 4, None).unwrap_err(),
+        BSpline::clamped(vec![0., 1., 2.], 1, 4, KnotDomain::Standard).unwrap_err(),
         ErrorKind::Degree,
         "DegreeError",
         "degree 4 needs at least 5 control points, got 3",
@@ -737,16 +741,16 @@ fn errors_control_points_and_shapes() {
         "control_points must have at least one coordinate per point, got dimension 0",
     );
     check_error(
-        BSpline::clamped(vec![1., 2., 3.], 2, 1, None).unwrap_err(),
+        BSpline::clamped(vec![1., 2., 3.], 2, 1, KnotDomain::Standard).unwrap_err(),
         ErrorKind::Shape,
         "ShapeError",
         "control_points must hold whole points of dimension 2, got 3 values",
     );
-    let curve = BSpline::clamped(vec![0., 0., 1., 1., 2., 0.], 2, 2, None).unwrap();
+    let curve = BSpline::clamped(vec![0., 0., 1., 1., 2., 0.], 2, 2, KnotDomain::Standard).unwrap();
     let mut out = [0.0; 3];
     check_error(
         curve
-            .evaluate_into(&[0.5, 1.0], &mut out, false)
+            .evaluate_into(&[0.5, 1.0], &mut out, Extrapolate::No)
             .unwrap_err(),
         ErrorKind::Shape,
         "ShapeError",
@@ -834,7 +838,7 @@ fn errors_not_periodic() {
 #[test]
 fn errors_invalid_domain_argument() {
     check_error(
-        BSpline::clamped(vec![0., 1., 2.], 1, 1, Some((1., 0.))).unwrap_err(),
+        BSpline::clamped(vec![0., 1., 2.], 1, 1, KnotDomain::Interval(1., 0.)).unwrap_err(),
         ErrorKind::Parameter,
         "ParameterError",
         "domain must be (start, end) with finite start < end, got (1, 0)",
@@ -859,7 +863,7 @@ fn errors_invalid_domain_argument() {
 /// points: P' on (0,0,0,1,2,2,2), `Q_i = 3 (P_{i+1} - P_i) / (t_{i+4} - t_{i+1})`.
 #[test]
 fn derivative_of_clamped_cubic() {
-    let curve = BSpline::clamped(vec![0., 1., 4., 2., 5.], 1, 3, None).unwrap();
+    let curve = BSpline::clamped(vec![0., 1., 4., 2., 5.], 1, 3, KnotDomain::Standard).unwrap();
     let d = curve.derivative(1).expect("derivative of a cubic");
     assert_eq!(d.knots().values(), &[0., 0., 0., 1., 2., 2., 2.]);
     // 3 * 1/1, 3 * 3/2, 3 * (-2)/2, 3 * 3/1.
@@ -869,7 +873,7 @@ fn derivative_of_clamped_cubic() {
 /// Degree 1: the derivative is the degree-0 curve of slopes on knots (0,1,2,3).
 #[test]
 fn derivative_of_piecewise_linear() {
-    let curve = BSpline::clamped(vec![0., 1., 4., 2.], 1, 1, None).unwrap();
+    let curve = BSpline::clamped(vec![0., 1., 4., 2.], 1, 1, KnotDomain::Standard).unwrap();
     let d = curve.derivative(1).expect("derivative of a degree-1 curve");
     assert_eq!(d.knots().values(), &[0., 1., 2., 3.]);
     assert_eq!(d.control_points(), &[1., 3., -2.]);
@@ -883,7 +887,9 @@ fn derivative_of_piecewise_linear() {
 fn extrapolation_left_of_an_empty_first_span() {
     let curve = BSpline::new(kv(&[0., 1., 1., 2., 3.]), vec![0., 10., 30.], 1, 1).unwrap();
     let mut out = [0.0; 2];
-    curve.evaluate_into(&[0.5, 0.0], &mut out, true).unwrap();
+    curve
+        .evaluate_into(&[0.5, 0.0], &mut out, Extrapolate::Yes)
+        .unwrap();
     assert_eq!(out, [0.0, -10.0]);
 }
 

@@ -42,7 +42,7 @@ impl Bezier {
     /// the convex hull of its control points, so the distance is at most the largest
     /// difference.
     pub fn reduce(&self, tol: f64) -> Result<(Bezier, f64)> {
-        crate::validate::tolerance(tol, false)?;
+        crate::validate::tolerance(tol, crate::validate::Infinite::Refused)?;
         let p = self.degree();
         if p == 0 {
             return Err(Error::DegreeTooLow {

@@ -12,8 +12,9 @@ mod fast;
 pub(crate) use fast::ipow;
 
 use crate::bspline::BSpline;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::knots::KnotVector;
+use crate::options::Extrapolate;
 use crate::points::check_points;
 
 /// A Bezier curve of any degree and dimension on `[0, 1]`.
@@ -61,15 +62,20 @@ impl Bezier {
     /// The point at `u`.
     pub fn point(&self, u: f64) -> Result<Vec<f64>> {
         let mut out = vec![0.0; self.dim];
-        self.evaluate_into(&[u], &mut out, false)?;
+        self.evaluate_into(&[u], &mut out, Extrapolate::No)?;
         Ok(out)
     }
 
     /// Evaluates at every `u` into `out` (`us.len() * dim`, row-major) by de Casteljau's
     /// algorithm, for every degree and batch ([`fast`]: one parameter, one answer). `u`
     /// must lie in `[0, 1]` unless `extrapolate` (the polynomial continues outside).
-    pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], extrapolate: bool) -> Result<()> {
-        check_parameters(us, extrapolate).map_err(|e| e.offering_extrapolation(true))?;
+    pub fn evaluate_into(
+        &self,
+        us: &[f64],
+        out: &mut [f64],
+        extrapolate: Extrapolate,
+    ) -> Result<()> {
+        check_parameters(us, extrapolate).map_err(Error::offering_extrapolation)?;
         crate::basis::check_len("out", out.len(), us.len() * self.dim)?;
         crate::bspline::for_chunks(us, out, self.dim, |u, o| self.de_casteljau_into(u, o));
         Ok(())
@@ -85,9 +91,9 @@ impl Bezier {
         us: &[f64],
         order: usize,
         out: &mut [f64],
-        extrapolate: bool,
+        extrapolate: Extrapolate,
     ) -> Result<()> {
-        check_parameters(us, extrapolate).map_err(|e| e.offering_extrapolation(true))?;
+        check_parameters(us, extrapolate).map_err(Error::offering_extrapolation)?;
         let (m, d) = (us.len(), self.dim);
         crate::basis::check_len("out", out.len(), (order + 1) * m * d)?;
         if m == 0 {
@@ -108,8 +114,8 @@ impl Bezier {
     /// Every level of de Casteljau's construction at `u`: level 0 is the control
     /// polygon, level `n` the single point `P(u)` (the notes draw these at
     /// `u = 0.25, 0.5, 0.75`). `u` must lie in `[0, 1]` unless `extrapolate`.
-    pub fn de_casteljau(&self, u: f64, extrapolate: bool) -> Result<Vec<Vec<f64>>> {
-        check_parameters(&[u], extrapolate).map_err(|e| e.offering_extrapolation(true))?;
+    pub fn de_casteljau(&self, u: f64, extrapolate: Extrapolate) -> Result<Vec<Vec<f64>>> {
+        check_parameters(&[u], extrapolate).map_err(Error::offering_extrapolation)?;
         let d = self.dim;
         let mut levels = vec![self.control.clone()];
         for level in 1..self.n_control() {
@@ -127,8 +133,8 @@ impl Bezier {
     /// `[0, 1]`: their control points are the first and the last points of the levels
     /// of de Casteljau's construction.
     pub fn split(&self, u: f64) -> Result<(Bezier, Bezier)> {
-        check_parameters(&[u], false)?;
-        let levels = self.de_casteljau(u, false)?;
+        check_parameters(&[u], Extrapolate::No)?;
+        let levels = self.de_casteljau(u, Extrapolate::No)?;
         let d = self.dim;
         let mut left = Vec::with_capacity(self.control.len());
         let mut right = Vec::with_capacity(self.control.len());
@@ -217,8 +223,8 @@ impl Bezier {
 }
 
 /// Checks that every parameter is finite, and in `[0, 1]` unless extrapolating.
-fn check_parameters(us: &[f64], extrapolate: bool) -> Result<()> {
-    if extrapolate {
+fn check_parameters(us: &[f64], extrapolate: Extrapolate) -> Result<()> {
+    if extrapolate.is_yes() {
         crate::basis::check_finite(us)
     } else {
         crate::basis::check_params(us, 0.0, 1.0)

@@ -4,6 +4,7 @@ use super::BSpline;
 use crate::bezier::Bezier;
 use crate::error::{Error, ErrorKind, Result};
 use crate::knots::KnotVector;
+use crate::options::Breaks;
 
 /// One Bezier segment of a B-spline: the curve on `[start, end]`, reparametrised to
 /// `[0, 1]` as a Bezier curve.
@@ -56,10 +57,10 @@ impl BSpline {
 
     /// Joins Bezier curves of one degree end to start into a clamped B-spline whose
     /// interior knots `breaks[1..-1]` have multiplicity `degree` (continuity `C^0`).
-    /// `breaks` defaults to `0, 1, ..., len`. Consecutive curves must meet within `tol`
+    /// [`Breaks::Uniform`] is `0, 1, ..., len`. Consecutive curves must meet within `tol`
     /// (the joint takes the first curve's end point).
-    pub fn from_beziers(curves: &[Bezier], breaks: Option<&[f64]>, tol: f64) -> Result<BSpline> {
-        crate::validate::tolerance(tol, true)?;
+    pub fn from_beziers(curves: &[Bezier], breaks: Breaks, tol: f64) -> Result<BSpline> {
+        crate::validate::tolerance(tol, crate::validate::Infinite::Allowed)?;
         let first = curves.first().ok_or(Error::Empty {
             argument: "curves",
             item: "curve",
@@ -75,7 +76,10 @@ impl BSpline {
             });
         }
         let default: Vec<f64> = (0..=curves.len()).map(|i| i as f64).collect();
-        let breaks = breaks.unwrap_or(&default);
+        let breaks = match breaks {
+            Breaks::Uniform => &default,
+            Breaks::At(values) => values,
+        };
         if breaks.len() != curves.len() + 1 {
             return Err(Error::LengthMismatch {
                 argument: "breaks",

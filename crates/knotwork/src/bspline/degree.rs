@@ -39,7 +39,7 @@ impl BSpline {
     /// removed, within what is left of `tol`, back to the continuity of the original.
     /// Returns the curve and a bound on how far it moved.
     pub fn reduce(&self, tol: f64) -> Result<Removal> {
-        crate::validate::tolerance(tol, false)?;
+        crate::validate::tolerance(tol, crate::validate::Infinite::Refused)?;
         if self.degree == 0 {
             return Err(Error::DegreeTooLow {
                 argument: "curve",
@@ -83,7 +83,7 @@ impl BSpline {
             .map(|s| s.start)
             .chain(old.last().map(|s| s.end))
             .collect();
-        let curve = BSpline::from_beziers(new, Some(&breaks), f64::INFINITY)?;
+        let curve = BSpline::from_beziers(new, crate::Breaks::At(&breaks), f64::INFINITY)?;
         let q = curve.degree as isize;
         let slack = exact_slack(&curve);
         // The removals run left to right on one sweep (each is local: see `sweep`), so

@@ -109,12 +109,12 @@ impl BSpline {
 
 #[cfg(test)]
 mod tests {
-    use crate::{BSpline, KnotVector};
+    use crate::{BSpline, KnotDomain, KnotVector};
 
     #[test]
     fn derivative_of_clamped_quadratic() {
         // P(u) = (1-u)^2 p0 + 2u(1-u) p1 + u^2 p2, P'(u) = 2(1-u)(p1-p0) + 2u(p2-p1).
-        let c = BSpline::clamped(vec![0., 1., 4.], 1, 2, None).unwrap();
+        let c = BSpline::clamped(vec![0., 1., 4.], 1, 2, KnotDomain::Standard).unwrap();
         let d = c.derivative(1).unwrap();
         assert_eq!(d.degree(), 1);
         assert_eq!(d.control_points(), &[2.0, 6.0]);
@@ -132,7 +132,7 @@ mod tests {
         assert_eq!(d.knots().values(), &[0., 1.]);
         assert_eq!(d.control_points(), &[1.0]);
         // A clamped cubic on 6 points: 9 knots for 5 quadratic coefficients.
-        let c = BSpline::clamped(vec![0., 1., 3., 2., 5., 4.], 1, 3, None).unwrap();
+        let c = BSpline::clamped(vec![0., 1., 3., 2., 5., 4.], 1, 3, KnotDomain::Standard).unwrap();
         let d2 = c.derivative(2).unwrap();
         assert_eq!(d2.degree(), 1);
         assert_eq!(d2.n_control(), 4);

@@ -88,7 +88,7 @@ impl BSpline {
     /// `tol`. `other` is shifted to continue the domain; both are clamped; the joint is
     /// a knot of multiplicity `degree` (`C^0`). Degrees must match (elevate first).
     pub fn join(&self, other: &BSpline, tol: f64) -> Result<BSpline> {
-        crate::validate::tolerance(tol, true)?;
+        crate::validate::tolerance(tol, crate::validate::Infinite::Allowed)?;
         if other.degree != self.degree || other.dim != self.dim {
             return Err(Error::Incompatible {
                 argument: "other",

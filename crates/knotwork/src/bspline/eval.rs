@@ -26,9 +26,10 @@ use super::fast::{PolyForm, MAX_POLY_DEGREE};
 use super::segments::{SegmentForm, MAX_SEGMENT_DEGREE};
 use super::BSpline;
 use crate::basis::{check_finite, check_len, check_params};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::force::Kernel;
 use crate::knots::SpanCursor;
+use crate::options::Extrapolate;
 use crate::wide::{Real, Wide};
 
 /// Number of points from which evaluation runs on several threads.
@@ -95,14 +96,14 @@ impl BSpline {
     /// The point at `u` (in the domain).
     pub fn point(&self, u: f64) -> Result<Vec<f64>> {
         let mut out = vec![0.0; self.dim];
-        self.evaluate_into(&[u], &mut out, false)?;
+        self.evaluate_into(&[u], &mut out, Extrapolate::No)?;
         Ok(out)
     }
 
     /// Maps each parameter to the one evaluated: wrapped for a closed curve, else
     /// checked against the domain (unless `extrapolate`).
-    fn check_parameters(&self, us: &[f64], extrapolate: bool) -> Result<()> {
-        if extrapolate || self.periodic {
+    fn check_parameters(&self, us: &[f64], extrapolate: Extrapolate) -> Result<()> {
+        if extrapolate.is_yes() || self.periodic {
             return check_finite(us);
         }
         let (a, b) = self.domain();
@@ -138,9 +139,14 @@ impl BSpline {
     /// Evaluates at every `u` into `out` (`us.len() * dim`, row-major). Outside the
     /// domain is an error unless `extrapolate` (the end spans' polynomials continue);
     /// a closed curve wraps any `u`. On error `out` is untouched.
-    pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], extrapolate: bool) -> Result<()> {
+    pub fn evaluate_into(
+        &self,
+        us: &[f64],
+        out: &mut [f64],
+        extrapolate: Extrapolate,
+    ) -> Result<()> {
         self.check_parameters(us, extrapolate)
-            .map_err(|e| e.offering_extrapolation(true))?;
+            .map_err(Error::offering_extrapolation)?;
         check_len("out", out.len(), us.len() * self.dim)?;
         for_chunks(us, out, self.dim, |u, o| {
             self.evaluate_chunk(u, o);
@@ -264,10 +270,10 @@ impl BSpline {
         us: &[f64],
         order: usize,
         out: &mut [f64],
-        extrapolate: bool,
+        extrapolate: Extrapolate,
     ) -> Result<()> {
         self.check_parameters(us, extrapolate)
-            .map_err(|e| e.offering_extrapolation(true))?;
+            .map_err(Error::offering_extrapolation)?;
         check_len("out", out.len(), (order + 1) * us.len() * self.dim)?;
         let (m, d) = (us.len(), self.dim);
         if m == 0 {
@@ -359,7 +365,7 @@ impl BSpline {
     /// `degree` times, as in Fig. 5.5): `P_{i,r} = (1 - a) P_{i-1,r-1} + a P_{i,r-1}`
     /// with `a = (u - t_i) / (t_{i+p+1-r} - t_i)`, `i = span-p+r ..= span`.
     pub fn de_boor(&self, u: f64) -> Result<DeBoorNet> {
-        self.check_parameters(&[u], false)?;
+        self.check_parameters(&[u], Extrapolate::No)?;
         let u = self.wrap(u);
         let (p, d) = (self.degree, self.dim);
         let t = self.knots.values();
@@ -400,7 +406,7 @@ pub(crate) fn for_chunks(
 
 #[cfg(test)]
 mod tests {
-    use crate::{BSpline, KnotVector};
+    use crate::{BSpline, Extrapolate, KnotDomain, KnotVector};
 
     #[test]
     fn notes_degree_one_exercise() {
@@ -413,7 +419,13 @@ mod tests {
 
     #[test]
     fn de_boor_net_ends_at_the_point() {
-        let c = BSpline::clamped(vec![0., 0., 1., 2., 3., 2., 4., 0., 5., 1.], 2, 3, None).unwrap();
+        let c = BSpline::clamped(
+            vec![0., 0., 1., 2., 3., 2., 4., 0., 5., 1.],
+            2,
+            3,
+            KnotDomain::Standard,
+        )
+        .unwrap();
         let net = c.de_boor(0.7).unwrap();
         assert_eq!(net.levels.len(), 4);
         let p = c.point(0.7).unwrap();
@@ -427,7 +439,7 @@ mod tests {
         assert_eq!(c.domain(), (0.0, 4.0));
         let a = c.point(0.5).unwrap();
         let mut b = vec![0.0; 2];
-        c.evaluate_into(&[4.5], &mut b, false).unwrap();
+        c.evaluate_into(&[4.5], &mut b, Extrapolate::No).unwrap();
         assert!((a[0] - b[0]).abs() < 1e-15 && (a[1] - b[1]).abs() < 1e-15);
         // P(0) = (p_{n-2} + 4 p_{n-1} + p_n) / 6 = (p1 + 4 p2 + p3) / 6.
         let p0 = c.point(0.0).unwrap();

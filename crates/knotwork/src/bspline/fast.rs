@@ -427,7 +427,7 @@ fn horner_shared<const P: usize, const D: usize>(sp: &SpanPoly, w: &[f64; LANES]
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::KnotVector;
+    use crate::{Extrapolate, KnotVector};
 
     /// A deterministic pseudo-random sequence in [0, 1) (no dev-dependency needed here).
     fn lcg(seed: &mut u64) -> f64 {
@@ -460,7 +460,7 @@ mod tests {
             .map(|i| a - 2.0 * (b - a) + 5.0 * (b - a) * i as f64 / 997.0)
             .collect();
         let mut fast = vec![0.0; us.len() * 2];
-        c.evaluate_into(&us, &mut fast, false).unwrap();
+        c.evaluate_into(&us, &mut fast, Extrapolate::No).unwrap();
         for (i, &u) in us.iter().enumerate() {
             let one = c.point(u).unwrap();
             for k in 0..2 {

@@ -105,7 +105,12 @@ impl BSpline {
 
     fn check_refinement(&self, x: &[f64]) -> Result<()> {
         crate::validate::finite("new_knots", crate::ErrorKind::Knot, x)?;
-        crate::validate::sorted("new_knots", ErrorKind::Knot, x, false)?;
+        crate::validate::sorted(
+            "new_knots",
+            ErrorKind::Knot,
+            x,
+            crate::validate::Order::NonDecreasing,
+        )?;
         let (a, b) = self.domain();
         for &u in x {
             crate::knots::check_in("new_knots", u, a, b)?;

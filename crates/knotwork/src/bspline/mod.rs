@@ -23,6 +23,7 @@ pub(crate) mod sweep;
 
 use crate::error::{Error, Result};
 use crate::knots::KnotVector;
+use crate::options::KnotDomain;
 use crate::points::check_points;
 
 pub(crate) use decompose::distance;
@@ -127,13 +128,20 @@ impl BSpline {
         Ok(())
     }
 
-    /// The notes' clamped ("open") curve: knots of equation (1.3), mapped to `domain`
-    /// if given. It passes through the first and the last control point.
+    /// The notes' clamped ("open") curve: knots of equation (1.3), on `domain`. It
+    /// passes through the first and the last control point.
+    ///
+    /// ```
+    /// use knotwork::{BSpline, KnotDomain};
+    /// let c = BSpline::clamped(vec![0., 1., 3., 2.], 1, 2, KnotDomain::Interval(0., 1.))?;
+    /// assert_eq!(c.knots().values(), &[0., 0., 0., 0.5, 1., 1., 1.]);
+    /// # Ok::<(), knotwork::Error>(())
+    /// ```
     pub fn clamped(
         control: Vec<f64>,
         dim: usize,
         degree: usize,
-        domain: Option<(f64, f64)>,
+        domain: KnotDomain,
     ) -> Result<Self> {
         let n = check_points("control_points", &control, dim)?;
         let knots = map_domain(KnotVector::clamped(n, degree)?, degree, domain)?;
@@ -141,12 +149,12 @@ impl BSpline {
     }
 
     /// The notes' periodic uniform ("non-open") curve on knots `0, 1, ..., n + degree`,
-    /// mapped to `domain` if given. It does not pass through its end points.
+    /// on `domain`. It does not pass through its end points.
     pub fn unclamped(
         control: Vec<f64>,
         dim: usize,
         degree: usize,
-        domain: Option<(f64, f64)>,
+        domain: KnotDomain,
     ) -> Result<Self> {
         let n = check_points("control_points", &control, dim)?;
         let knots = map_domain(KnotVector::unclamped(n, degree)?, degree, domain)?;
@@ -206,9 +214,9 @@ impl BSpline {
     }
 }
 
-fn map_domain(knots: KnotVector, degree: usize, domain: Option<(f64, f64)>) -> Result<KnotVector> {
+fn map_domain(knots: KnotVector, degree: usize, domain: KnotDomain) -> Result<KnotVector> {
     match domain {
-        Some((a, b)) => knots.mapped_to(degree, a, b),
-        None => Ok(knots),
+        KnotDomain::Interval(a, b) => knots.mapped_to(degree, a, b),
+        KnotDomain::Standard => Ok(knots),
     }
 }

@@ -22,7 +22,7 @@ pub struct Removal {
 
 /// Checks a removal tolerance: finite and `>= 0`.
 fn check_removal_tol(tol: f64) -> Result<()> {
-    crate::validate::tolerance(tol, false)
+    crate::validate::tolerance(tol, crate::validate::Infinite::Refused)
 }
 
 impl BSpline {

@@ -38,11 +38,12 @@ impl Default for BezierFit {
 ///
 /// ```
 /// use knotwork::fit::{fit_bezier, BezierFit};
+/// use knotwork::Extrapolate;
 /// // Points on a quadratic Bezier curve are fitted exactly by degree 2.
 /// let b = knotwork::Bezier::new(vec![0., 0., 1., 2., 3., 0.], 2).unwrap();
 /// let u: Vec<f64> = (0..20).map(|k| k as f64 / 19.0).collect();
 /// let mut pts = vec![0.0; 40];
-/// b.evaluate_into(&u, &mut pts, false).unwrap();
+/// b.evaluate_into(&u, &mut pts, Extrapolate::No).unwrap();
 /// let opts = BezierFit { parameters: knotwork::fit::Parameters::Given(u), ..Default::default() };
 /// let f = fit_bezier(&pts, 2, 2, &opts).unwrap();
 /// assert!((f.control_points()[3] - 2.0).abs() < 1e-13);

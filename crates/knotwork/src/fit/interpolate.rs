@@ -621,7 +621,8 @@ mod tests {
         let c = interpolate(&[0.0, 1.0, 0.0, 2.0], 1, 2, &opts).unwrap();
         assert_eq!(c.knots().values(), &[0., 0., 0., 0.5, 1., 2., 2., 2.]);
         let mut d = vec![0.0; 3];
-        c.derivatives_into(&[0.0], 2, &mut d, false).unwrap();
+        c.derivatives_into(&[0.0], 2, &mut d, Extrapolate::No)
+            .unwrap();
         assert!((d[2] - 3.0).abs() < 1e-12, "{d:?}");
     }
 }

@@ -298,7 +298,7 @@ fn natural_limit(
         },
     )?;
     let mut at = vec![0.0; u.len() * dim];
-    spline.evaluate_into(u, &mut at, false)?;
+    spline.evaluate_into(u, &mut at, crate::Extrapolate::No)?;
     let rss = at
         .iter()
         .zip(points)

@@ -145,7 +145,7 @@ fn clamped(a: f64, b: f64, p: usize, interior: &[f64]) -> Vec<f64> {
 /// `|C(u_k) - Q_k|` for every point.
 fn distances(curve: &BSpline, u: &[f64], points: &[f64], out: &mut [f64]) -> Result<Vec<f64>> {
     let dim = curve.dim();
-    curve.evaluate_into(u, out, false)?;
+    curve.evaluate_into(u, out, crate::Extrapolate::No)?;
     Ok(out
         .chunks_exact(dim)
         .zip(points.chunks_exact(dim))

@@ -893,7 +893,7 @@ mod tests {
     /// The clamped cubic through `(x_i, y_i)` as control points.
     fn cubic(points: impl Iterator<Item = (f64, f64)>) -> crate::BSpline {
         let pts: Vec<f64> = points.flat_map(|(x, y)| [x, y]).collect();
-        crate::BSpline::clamped(pts, 2, 3, None).unwrap()
+        crate::BSpline::clamped(pts, 2, 3, crate::KnotDomain::Standard).unwrap()
     }
 
     /// The bench's wiggly band, `(i, sin(i / 7) + 0.3 sin(i / 3))`, scaled in y.

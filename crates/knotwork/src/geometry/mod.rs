@@ -16,7 +16,7 @@
 //! arc length) and says what it guarantees; every kernel cites its source.
 //!
 //! ```
-//! use knotwork::Bezier;
+//! use knotwork::{Bezier, ParamRange};
 //! use knotwork::geometry::CurveGeometry;
 //! // The parabola y = x^2 for x in [-1, 1] as a quadratic Bezier curve.
 //! let parabola = Bezier::new(vec![-1.0, 1.0, 0.0, -1.0, 1.0, 1.0], 2)?;
@@ -25,7 +25,7 @@
 //! assert!((k[0] - 2.0).abs() < 1e-14);
 //! // Arc length 2 (sqrt(5)/2 + asinh(2)/4), to 1e-12.
 //! let exact = 2.0 * (5f64.sqrt() / 2.0 + 2f64.asinh() / 4.0);
-//! let length = parabola.length(None, 1e-12)?;
+//! let length = parabola.length(ParamRange::Domain, 1e-12)?;
 //! assert!((length.value - exact).abs() < 1e-12);
 //! // The tangent line y = 0 touches it once, at u = 0.5.
 //! let hits = parabola.intersect_line(&[-2.0, 0.0], &[1.0, 0.0], 1e-10)?;
@@ -50,6 +50,7 @@ mod solve;
 use std::ops::Range;
 
 use crate::error::{Error, Result};
+use crate::options::ParamRange;
 use crate::{BSpline, Bezier};
 
 pub use arclength::ArcLength;
@@ -108,8 +109,8 @@ impl ParamCurve for BSpline {
 
     fn eval_derivatives(&self, us: &[f64], order: usize, out: &mut [f64]) -> Result<()> {
         // The geometric queries take no `extrapolate`.
-        self.derivatives_into(us, order, out, false)
-            .map_err(|e| e.offering_extrapolation(false))
+        self.derivatives_into(us, order, out, crate::Extrapolate::No)
+            .map_err(Error::without_extrapolation)
     }
 
     /// The Bezier segments of [`BSpline::to_beziers`] (The NURBS Book, A5.6).
@@ -163,7 +164,7 @@ impl ParamCurve for Bezier {
     /// The `k`-th derivative is the `k`-th hodograph, evaluated by de Casteljau
     /// (Farin, *Curves and Surfaces for CAGD*, 5th ed., 4.3 and 5.3).
     fn eval_derivatives(&self, us: &[f64], order: usize, out: &mut [f64]) -> Result<()> {
-        self.derivatives_into(us, order, out, false)
+        self.derivatives_into(us, order, out, crate::Extrapolate::No)
     }
 
     fn pieces(&self) -> Result<Vec<Piece>> {
@@ -225,10 +226,10 @@ pub trait CurveGeometry: ParamCurve {
         frame::torsion(self, us)
     }
 
-    /// Arc length over `range` (the domain if `None`) with absolute accuracy `tol`: see
-    /// [`ArcLength`].
-    fn length(&self, range: Option<(f64, f64)>, tol: f64) -> Result<ArcLength> {
-        arclength::length(self, range, tol)
+    /// Arc length over `range` ([`ParamRange::Domain`]: the whole domain) with absolute
+    /// accuracy `tol`: see [`ArcLength`].
+    fn length(&self, range: ParamRange, tol: f64) -> Result<ArcLength> {
+        arclength::length(self, range.bounds(), tol)
     }
 
     /// The parameters at arc lengths `s` from the domain start: `|L(a, u) - s| <= tol`

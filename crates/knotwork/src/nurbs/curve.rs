@@ -19,8 +19,8 @@ impl ParamCurve for Nurbs {
     /// Rational derivatives by A4.2 ([`Nurbs::derivatives_into`]).
     fn eval_derivatives(&self, us: &[f64], order: usize, out: &mut [f64]) -> Result<()> {
         // The geometric queries take no `extrapolate`.
-        self.derivatives_into(us, order, out, false)
-            .map_err(|e| e.offering_extrapolation(false))
+        self.derivatives_into(us, order, out, crate::Extrapolate::No)
+            .map_err(crate::Error::without_extrapolation)
     }
 
     /// The rational Bezier segments of [`Nurbs::to_beziers`] (A5.6 on the homogeneous

@@ -4,13 +4,14 @@
 use super::Nurbs;
 use crate::basis::check_len;
 use crate::error::{Error, Result};
+use crate::options::Extrapolate;
 use crate::wide::{Real, Wide};
 
 impl Nurbs {
     /// The point at `u` (in the domain; a closed curve wraps `u`).
     pub fn point(&self, u: f64) -> Result<Vec<f64>> {
         let mut out = vec![0.0; self.dim()];
-        self.evaluate_into(&[u], &mut out, false)?;
+        self.evaluate_into(&[u], &mut out, Extrapolate::No)?;
         Ok(out)
     }
 
@@ -18,7 +19,12 @@ impl Nurbs {
     /// homogeneous point `C^w(u) = (A(u), w(u))` by de Boor, then `C(u) = A(u) / w(u)`.
     /// Outside the domain is an error unless `extrapolate`; there `w(u)` may reach zero,
     /// which is an error naming `u`. On error `out` is untouched.
-    pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], extrapolate: bool) -> Result<()> {
+    pub fn evaluate_into(
+        &self,
+        us: &[f64],
+        out: &mut [f64],
+        extrapolate: Extrapolate,
+    ) -> Result<()> {
         let (d, hd) = (self.dim(), self.dim() + 1);
         check_len("out", out.len(), us.len() * d)?;
         let mut h = vec![0.0; us.len() * hd];
@@ -49,7 +55,7 @@ impl Nurbs {
         us: &[f64],
         order: usize,
         out: &mut [f64],
-        extrapolate: bool,
+        extrapolate: Extrapolate,
     ) -> Result<()> {
         let (d, hd, m) = (self.dim(), self.dim() + 1, us.len());
         check_len("out", out.len(), (order + 1) * m * d)?;
@@ -126,7 +132,7 @@ impl Nurbs {
     pub fn derivatives(&self, u: f64, order: usize) -> Result<Vec<Vec<f64>>> {
         let d = self.dim();
         let mut out = vec![0.0; (order + 1) * d];
-        self.derivatives_into(&[u], order, &mut out, false)?;
+        self.derivatives_into(&[u], order, &mut out, Extrapolate::No)?;
         Ok(out.chunks_exact(d).map(<[f64]>::to_vec).collect())
     }
 }

@@ -33,6 +33,7 @@ pub use ops::NurbsRemoval;
 use crate::bspline::BSpline;
 use crate::error::{Error, ErrorKind, Result};
 use crate::knots::KnotVector;
+use crate::options::Weights;
 use crate::points::check_points;
 use crate::validate;
 
@@ -124,10 +125,13 @@ impl Nurbs {
         Nurbs::from_homogeneous(homog)
     }
 
-    /// The B-spline as a NURBS curve with `weights` (all 1 if `None`): the same curve
-    /// when the weights are equal, a rational one otherwise.
-    pub fn from_bspline(curve: &BSpline, weights: Option<Vec<f64>>) -> Result<Self> {
-        let weights = weights.unwrap_or_else(|| vec![1.0; curve.n_control()]);
+    /// The B-spline as a NURBS curve with `weights` ([`Weights::Ones`]: all 1): the
+    /// same curve when the weights are equal, a rational one otherwise.
+    pub fn from_bspline(curve: &BSpline, weights: Weights) -> Result<Self> {
+        let weights = match weights {
+            Weights::Ones => vec![1.0; curve.n_control()],
+            Weights::Given(values) => values,
+        };
         let ctor = if curve.is_periodic() {
             Nurbs::new_periodic
         } else {

@@ -12,6 +12,7 @@
 use super::{homogenize, Nurbs, RationalBezier, RationalBezierSegment};
 use crate::bspline::{distance, BSpline};
 use crate::error::{Error, Result};
+use crate::options::Breaks;
 
 /// The result of a knot removal (or degree reduction) of a NURBS curve.
 #[derive(Debug, Clone, PartialEq)]
@@ -186,12 +187,8 @@ impl Nurbs {
     /// leaves it unchanged) so that its first weight equals the previous curve's last;
     /// consecutive curves must meet within `tol`, and the joint takes the first curve's
     /// end point.
-    pub fn from_beziers(
-        curves: &[RationalBezier],
-        breaks: Option<&[f64]>,
-        tol: f64,
-    ) -> Result<Nurbs> {
-        crate::validate::tolerance(tol, true)?;
+    pub fn from_beziers(curves: &[RationalBezier], breaks: Breaks, tol: f64) -> Result<Nurbs> {
+        crate::validate::tolerance(tol, crate::validate::Infinite::Allowed)?;
         let mut scaled: Vec<RationalBezier> = Vec::with_capacity(curves.len());
         for (i, c) in curves.iter().enumerate() {
             let Some(prev) = scaled.last() else {
@@ -284,7 +281,7 @@ impl Nurbs {
     /// its first weight equals this curve's last (which leaves it unchanged), and it is
     /// shifted to continue the domain; the joint is a knot of multiplicity `degree`.
     pub fn join(&self, other: &Nurbs, tol: f64) -> Result<Nurbs> {
-        crate::validate::tolerance(tol, true)?;
+        crate::validate::tolerance(tol, crate::validate::Infinite::Allowed)?;
         if other.degree() != self.degree() || other.dim() != self.dim() {
             return Err(Error::Incompatible {
                 argument: "other",
@@ -324,5 +321,5 @@ impl Nurbs {
 }
 
 fn check_tol(tol: f64) -> Result<()> {
-    crate::validate::tolerance(tol, false)
+    crate::validate::tolerance(tol, crate::validate::Infinite::Refused)
 }

@@ -143,7 +143,7 @@ impl Simplify {
     fn attempt(&mut self, r: usize, u: f64, w_min: f64) -> Result<Option<Accepted>> {
         let tol_s = (self.tol - self.bound).max(0.0);
         let tol_h = tol_s * w_min / (1.0 + self.norm);
-        crate::validate::tolerance(tol_h, false)?;
+        crate::validate::tolerance(tol_h, crate::validate::Infinite::Refused)?;
         let local = self.sweep.take_window(r)?;
         let outside = self.sweep.outside_window();
         let mut want = usize::MAX;
