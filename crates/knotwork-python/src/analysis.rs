@@ -6,17 +6,17 @@
 use crate::convert::{array1, core_err, typed_err, Floats};
 use crate::nurbs::PyNurbs;
 use crate::{wrap_bspline, PyBSpline};
-use knotwork::bspline::Extrapolate;
 use knotwork::fit::{self, AutoKnots, Reached};
+use knotwork::ExtrapolateIntegral;
 use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
-/// `"no"`, `"yes"` or `"periodic"` as the core's [`Extrapolate`].
-fn extrapolation(py: Python<'_>, name: &str) -> PyResult<Extrapolate> {
+/// `"no"`, `"yes"` or `"periodic"` as the core's [`ExtrapolateIntegral`].
+fn extrapolation(py: Python<'_>, name: &str) -> PyResult<ExtrapolateIntegral> {
     match name {
-        "no" => Ok(Extrapolate::No),
-        "yes" => Ok(Extrapolate::Yes),
-        "periodic" => Ok(Extrapolate::Periodic),
+        "no" => Ok(ExtrapolateIntegral::No),
+        "yes" => Ok(ExtrapolateIntegral::Yes),
+        "periodic" => Ok(ExtrapolateIntegral::Periodic),
         other => Err(typed_err(
             py,
             "ParameterError",

@@ -48,7 +48,7 @@ pub use bezier::Bezier;
 pub use bspline::{BSpline, DeBoorNet};
 pub use error::{Error, ErrorKind, Result, Value};
 pub use knots::KnotVector;
-pub use options::{Breaks, Extrapolate, KnotDomain, ParamRange, Weights};
+pub use options::{Breaks, Extrapolate, ExtrapolateIntegral, KnotDomain, ParamRange, Weights};
 
 /// One import for the common types: `use knotwork::prelude::*;`.
 pub mod prelude {

@@ -31,6 +31,17 @@ impl From<bool> for Extrapolate {
     }
 }
 
+/// How a definite integral treats ends outside the domain `[a, b]`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExtrapolateIntegral {
+    /// Both ends must lie in the domain (a closed curve wraps them: it is periodic).
+    No,
+    /// The end spans' polynomials continue outside the domain.
+    Yes,
+    /// The curve repeats with the period `b - a` (any curve, closed or not).
+    Periodic,
+}
+
 /// The parameter domain of a curve built on uniform knots
 /// ([`crate::BSpline::clamped`], [`crate::BSpline::unclamped`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

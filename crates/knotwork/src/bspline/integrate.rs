@@ -16,18 +16,8 @@
 use super::BSpline;
 use crate::error::{Error, ErrorKind, Result};
 use crate::knots::KnotVector;
+use crate::options::{Extrapolate, ExtrapolateIntegral};
 use crate::validate;
-
-/// How a definite integral treats ends outside the domain `[a, b]`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Extrapolate {
-    /// Both ends must lie in the domain (a closed curve wraps them: it is periodic).
-    No,
-    /// The end spans' polynomials continue outside the domain.
-    Yes,
-    /// The curve repeats with the period `b - a` (any curve, closed or not).
-    Periodic,
-}
 
 impl BSpline {
     /// The `nu`-th antiderivative, of degree `degree + nu`, on the knots with
@@ -88,26 +78,25 @@ impl BSpline {
     /// `extrapolate` says how to continue the curve there; a closed curve is periodic
     /// whatever `extrapolate` says (scipy's `BSpline.integrate`, whose default clips
     /// the ends to the domain instead: knotwork does not repair silently).
-    pub fn integral(&self, a: f64, b: f64, extrapolate: Extrapolate) -> Result<Vec<f64>> {
+    pub fn integral(&self, a: f64, b: f64, extrapolate: ExtrapolateIntegral) -> Result<Vec<f64>> {
         for (argument, x) in [("a", a), ("b", b)] {
             validate::finite(argument, ErrorKind::Parameter, &[x])?;
         }
         let mode = if self.periodic {
-            Extrapolate::Periodic
+            ExtrapolateIntegral::Periodic
         } else {
             extrapolate
         };
-        if mode == Extrapolate::No {
+        if mode == ExtrapolateIntegral::No {
             let (lo, hi) = self.domain();
             for (argument, x) in [("a", a), ("b", b)] {
-                validate::in_domain(argument, x, lo, hi)
-                    .map_err(|e| e.offering_extrapolation(true))?;
+                validate::in_domain(argument, x, lo, hi).map_err(Error::offering_extrapolation)?;
             }
         }
         let (a, b, sign) = if b < a { (b, a, -1.0) } else { (a, b, 1.0) };
         let f = self.antiderivative(1)?;
         let mut total = match mode {
-            Extrapolate::Periodic => f.periodic_difference(a, b)?,
+            ExtrapolateIntegral::Periodic => f.periodic_difference(a, b)?,
             _ => f.difference(&[a, b])?,
         };
         for v in &mut total {
@@ -128,7 +117,7 @@ impl BSpline {
     fn difference(&self, x: &[f64]) -> Result<Vec<f64>> {
         let d = self.dim;
         let mut values = vec![0.0; x.len() * d];
-        self.evaluate_into(x, &mut values, true)?;
+        self.evaluate_into(x, &mut values, Extrapolate::Yes)?;
         let mut out = vec![0.0; d];
         for pair in values.chunks_exact(2 * d) {
             for c in 0..d {
@@ -170,8 +159,7 @@ impl BSpline {
 
 #[cfg(test)]
 mod tests {
-    use super::Extrapolate;
-    use crate::{BSpline, KnotVector};
+    use crate::{BSpline, ExtrapolateIntegral, KnotDomain, KnotVector};
 
     fn line(knots: Vec<f64>, control: Vec<f64>, degree: usize) -> BSpline {
         BSpline::new(KnotVector::new(knots).unwrap(), control, 1, degree).unwrap()
@@ -187,32 +175,38 @@ mod tests {
         assert_eq!(f.knots().values(), &[0., 0., 0., 1., 2., 3., 3., 3.]);
         assert_eq!(f.control_points(), &[0., 0.5, 1.5, 2.5, 3.0]);
         // The constant 1 integrates to the length of the domain.
-        assert_eq!(c.integral(0., 3., Extrapolate::No).unwrap(), vec![3.0]);
-        assert_eq!(c.integral(3., 0., Extrapolate::No).unwrap(), vec![-3.0]);
+        assert_eq!(
+            c.integral(0., 3., ExtrapolateIntegral::No).unwrap(),
+            vec![3.0]
+        );
+        assert_eq!(
+            c.integral(3., 0., ExtrapolateIntegral::No).unwrap(),
+            vec![-3.0]
+        );
     }
 
     #[test]
     fn quadratic_bezier_integral_is_exact() {
         // P(u) = (1-u)^2 * 0 + 2u(1-u) * 1 + u^2 * 4 = 2u + 2u^2: int_0^1 = 1 + 2/3.
-        let c = BSpline::clamped(vec![0., 1., 4.], 1, 2, None).unwrap();
-        let v = c.integral(0., 1., Extrapolate::No).unwrap()[0];
+        let c = BSpline::clamped(vec![0., 1., 4.], 1, 2, KnotDomain::Standard).unwrap();
+        let v = c.integral(0., 1., ExtrapolateIntegral::No).unwrap()[0];
         assert!((v - 5.0 / 3.0).abs() < 1e-15, "{v}");
         // Extrapolated: int_0^2 (2u + 2u^2) = 4 + 16/3.
-        let e = c.integral(0., 2., Extrapolate::Yes).unwrap()[0];
+        let e = c.integral(0., 2., ExtrapolateIntegral::Yes).unwrap()[0];
         assert!((e - (4.0 + 16.0 / 3.0)).abs() < 1e-14, "{e}");
-        assert!(c.integral(0., 2., Extrapolate::No).is_err());
+        assert!(c.integral(0., 2., ExtrapolateIntegral::No).is_err());
     }
 
     #[test]
     fn periodic_range_counts_whole_periods() {
         // A closed linear curve on 0, 1 (period 2): a triangle wave of mean 1/2.
         let c = BSpline::closed(vec![0., 1.], 1, 1).unwrap();
-        let one = c.integral(0., 2., Extrapolate::No).unwrap()[0];
+        let one = c.integral(0., 2., ExtrapolateIntegral::No).unwrap()[0];
         assert!((one - 1.0).abs() < 1e-15);
-        let many = c.integral(-3., 7., Extrapolate::No).unwrap()[0];
+        let many = c.integral(-3., 7., ExtrapolateIntegral::No).unwrap()[0];
         assert!((many - 5.0).abs() < 1e-14, "{many}");
         // int_{0.5}^{2.5}: one period from any start.
-        let shifted = c.integral(0.5, 2.5, Extrapolate::No).unwrap()[0];
+        let shifted = c.integral(0.5, 2.5, ExtrapolateIntegral::No).unwrap()[0];
         assert!((shifted - 1.0).abs() < 1e-15, "{shifted}");
     }
 

@@ -31,7 +31,6 @@ pub use decompose::BezierSegment;
 pub(crate) use edit::affine_points;
 pub(crate) use eval::for_chunks;
 pub use eval::{DeBoorNet, PARALLEL_MIN};
-pub use integrate::Extrapolate;
 pub use remove::Removal;
 
 /// A B-spline curve of degree `degree` in dimension `dim`: validated knots, control
