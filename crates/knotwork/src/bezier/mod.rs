@@ -68,14 +68,9 @@ impl Bezier {
 
     /// Evaluates at every `u` into `out` (`us.len() * dim`, row-major) by de Casteljau's
     /// algorithm, for every degree and batch ([`fast`]: one parameter, one answer). `u`
-    /// must lie in `[0, 1]` unless `extrapolate` (the polynomial continues outside).
-    pub fn evaluate_into(
-        &self,
-        us: &[f64],
-        out: &mut [f64],
-        extrapolate: Extrapolate,
-    ) -> Result<()> {
-        check_parameters(us, extrapolate).map_err(Error::offering_extrapolation)?;
+    /// must lie in `[0, 1]` unless `ex` is [`Extrapolate::Yes`] (the polynomial continues outside).
+    pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], ex: Extrapolate) -> Result<()> {
+        check_parameters(us, ex).map_err(Error::offering_extrapolation)?;
         crate::basis::check_len("out", out.len(), us.len() * self.dim)?;
         crate::bspline::for_chunks(us, out, self.dim, |u, o| self.de_casteljau_into(u, o));
         Ok(())

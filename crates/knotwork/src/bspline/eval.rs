@@ -137,15 +137,10 @@ impl BSpline {
     }
 
     /// Evaluates at every `u` into `out` (`us.len() * dim`, row-major). Outside the
-    /// domain is an error unless `extrapolate` (the end spans' polynomials continue);
+    /// domain is an error unless `ex` is [`Extrapolate::Yes`] (the end spans' polynomials continue);
     /// a closed curve wraps any `u`. On error `out` is untouched.
-    pub fn evaluate_into(
-        &self,
-        us: &[f64],
-        out: &mut [f64],
-        extrapolate: Extrapolate,
-    ) -> Result<()> {
-        self.check_parameters(us, extrapolate)
+    pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], ex: Extrapolate) -> Result<()> {
+        self.check_parameters(us, ex)
             .map_err(Error::offering_extrapolation)?;
         check_len("out", out.len(), us.len() * self.dim)?;
         for_chunks(us, out, self.dim, |u, o| {

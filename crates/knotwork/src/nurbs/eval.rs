@@ -17,18 +17,13 @@ impl Nurbs {
 
     /// Evaluates at every `u` into `out` (`us.len() * dim`, row-major) by A4.1: the
     /// homogeneous point `C^w(u) = (A(u), w(u))` by de Boor, then `C(u) = A(u) / w(u)`.
-    /// Outside the domain is an error unless `extrapolate`; there `w(u)` may reach zero,
+    /// Outside the domain is an error unless `ex` is [`Extrapolate::Yes`]; there `w(u)` may reach zero,
     /// which is an error naming `u`. On error `out` is untouched.
-    pub fn evaluate_into(
-        &self,
-        us: &[f64],
-        out: &mut [f64],
-        extrapolate: Extrapolate,
-    ) -> Result<()> {
+    pub fn evaluate_into(&self, us: &[f64], out: &mut [f64], ex: Extrapolate) -> Result<()> {
         let (d, hd) = (self.dim(), self.dim() + 1);
         check_len("out", out.len(), us.len() * d)?;
         let mut h = vec![0.0; us.len() * hd];
-        self.homog.evaluate_into(us, &mut h, extrapolate)?;
+        self.homog.evaluate_into(us, &mut h, ex)?;
         check_projectable(us, &h, hd)?;
         for ((o, p), &u) in out.chunks_exact_mut(d).zip(h.chunks_exact(hd)).zip(us) {
             let w = p[d];
