@@ -292,3 +292,69 @@ def knot_parameters(knots: Sequence[float], p: int) -> list[float]:
     us |= {a + (b - a) * f for f in (0.1, 0.37, 0.5, 0.93)}
     us |= {a - 0.3 * (b - a), b + 0.25 * (b - a), a - 2.0 * (b - a)}
     return sorted(us)
+
+
+# --- rational curves, exactly (The NURBS Book, eq. (4.2) and A4.1) -------------------
+
+
+def _exact_degree0(t: Sequence[Fraction], i: int, u: Fraction, end: Fraction) -> Fraction:
+    """``N_{i,0}(u)`` exactly, with the spans of :func:`degree0`."""
+    lo, hi = t[i], t[i + 1]
+    if u in (end, t[-1]):
+        return Fraction(1 if lo < hi == u else 0)
+    return Fraction(1 if lo <= u < hi else 0)
+
+
+def _exact_cdb(t: Sequence[Fraction], i: int, p: int, u: Fraction, end: Fraction) -> Fraction:
+    """The recursion (1.1) / (1.2) in exact rationals, ``0/0 = 0``."""
+    if p == 0:
+        return _exact_degree0(t, i, u, end)
+    left = t[i + p] - t[i]
+    right = t[i + p + 1] - t[i + 1]
+    a = (u - t[i]) / left * _exact_cdb(t, i, p - 1, u, end) if left else Fraction(0)
+    b = (t[i + p + 1] - u) / right * _exact_cdb(t, i + 1, p - 1, u, end) if right else Fraction(0)
+    return a + b
+
+
+def exact_rational_basis(
+    knots: Sequence[float], p: int, weights: Sequence[float], u: float
+) -> list[Fraction]:
+    """``R_{i,p}(u) = N_{i,p}(u) w_i / sum_j N_{j,p}(u) w_j`` (eq. (4.2)) exactly, every
+    ``N`` by the literal recursion; a row whose every ``N`` vanishes is zero."""
+    t = [Fraction(x) for x in knots]
+    end = t[len(t) - 1 - p]
+    x = Fraction(u)
+    weighted = [
+        _exact_cdb(t, i, p, x, end) * Fraction(w) for i, w in zip(range(len(t) - p - 1), weights)
+    ]
+    total = sum(weighted, Fraction(0))
+    return [r / total if total else Fraction(0) for r in weighted]
+
+
+def exact_rational_net(
+    knots: Sequence[float],
+    control: Sequence[Sequence[float]],
+    weights: Sequence[float],
+    p: int,
+    u: float,
+) -> tuple[int, list[list[list[Fraction]]], list[list[list[Fraction]]]]:
+    """``(span, homogeneous, projected)``: every level of de Boor's algorithm on the
+    points ``(w_i P_i, w_i)`` (A4.1 with eq. (5.8) kept level by level), exactly, and
+    each point projected by ``x / w``. Level ``r`` holds the points
+    ``i = span - p + r ..= span``."""
+    t = [Fraction(x) for x in knots]
+    x = Fraction(u)
+    k = exact_span(t, p, x)
+    h = [
+        [Fraction(c) * Fraction(w) for c in row] + [Fraction(w)] for row, w in zip(control, weights)
+    ]
+    d = [list(h[j]) for j in range(k - p, k + 1)]
+    levels = [[list(row) for row in d]]
+    for r in range(1, p + 1):
+        for j in range(p, r - 1, -1):
+            i = j + k - p
+            a = (x - t[i]) / (t[i + p + 1 - r] - t[i])
+            d[j] = [(1 - a) * y0 + a * y1 for y0, y1 in zip(d[j - 1], d[j])]
+        levels.append([list(row) for row in d[r:]])
+    projected = [[[c / row[-1] for c in row[:-1]] for row in level] for level in levels]
+    return k, levels, projected

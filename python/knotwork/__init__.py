@@ -13,7 +13,7 @@ Examples
 from __future__ import annotations
 
 from . import _core
-from .curves import NURBS, Bezier, BSpline, DeBoorNet
+from .curves import NURBS, Bezier, BSpline, DeBoorNet, RationalDeBoorNet
 from .errors import (
     ControlPointError,
     CurveError,
@@ -106,6 +106,7 @@ __all__ = [
     "KnotError",
     "KnotVector",
     "ParameterError",
+    "RationalDeBoorNet",
     "ShapeError",
     "SparseBasis",
     "Triangle",

@@ -1,10 +1,10 @@
 //! Binding of rational curves (`knotwork::nurbs`).
 
-use crate::convert::{array1, core_err, points, Floats};
+use crate::convert::{array1, array2, computed, core_err, derivatives_shape, points, Floats};
 use crate::{wrap_bspline, PyBSpline, PyKnotVector};
 use knotwork::nurbs::{Nurbs, RationalBezier};
 use knotwork::{Breaks, Error, ErrorKind, Weights};
-use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
 /// A NURBS curve (see `knotwork.NURBS`).
@@ -347,4 +347,56 @@ impl PyNurbs {
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyNurbs>()?;
     Ok(())
+}
+
+/// The rational constructions (`knotwork::nurbs::net`).
+#[pymethods]
+impl PyNurbs {
+    /// `(span, u, levels, homogeneous)`: every level of the rational de Boor net at
+    /// `u`, projected `(rows, dim)` and homogeneous `(rows, dim + 1)`.
+    #[allow(clippy::type_complexity)]
+    fn de_boor<'py>(
+        &self,
+        py: Python<'py>,
+        u: f64,
+    ) -> PyResult<(
+        usize,
+        f64,
+        Vec<Bound<'py, PyArray2<f64>>>,
+        Vec<Bound<'py, PyArray2<f64>>>,
+    )> {
+        let net = self.inner.de_boor(u).map_err(|e| core_err(py, e))?;
+        let d = self.inner.dim();
+        let levels = rows(py, net.levels, d)?;
+        let homogeneous = rows(py, net.homogeneous, d + 1)?;
+        Ok((net.span, net.u, levels, homogeneous))
+    }
+
+    /// The rational basis `R_{i,p}(u)`, `(len(u), n_control)`, anywhere in the knot
+    /// range (its size checked before anything is allocated).
+    fn rational_basis<'py>(
+        &self,
+        py: Python<'py>,
+        u: PyReadonlyArray1<'_, f64>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let us = u.floats("u")?;
+        let c = &self.inner;
+        let [_, m, n] = derivatives_shape(py, 0, us.len(), c.n_control())?;
+        computed(py, [m, n], |out| c.rational_basis_into(us, out))
+    }
+}
+
+/// Flat levels of `width` values per point as `(rows, width)` arrays.
+fn rows(
+    py: Python<'_>,
+    levels: Vec<Vec<f64>>,
+    width: usize,
+) -> PyResult<Vec<Bound<'_, PyArray2<f64>>>> {
+    levels
+        .into_iter()
+        .map(|l| {
+            let n = l.len() / width;
+            array2(py, l, n, width)
+        })
+        .collect()
 }

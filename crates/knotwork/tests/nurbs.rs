@@ -587,3 +587,64 @@ fn geometric_queries_work_on_nurbs() {
         assert!((hi[i] - (center[i] + r)).abs() <= 1e-14, "{hi:?}");
     }
 }
+
+#[test]
+fn rational_basis_is_the_closed_form_of_the_quarter_circle() {
+    // Knots 0,0,0,1,1,1 and weights (1, w, 1): R_i = B_i w_i / (B_0 + w B_1 + B_2) with
+    // the Bernstein values B = ((1-u)^2, 2u(1-u), u^2) (The NURBS Book, eq. (4.2)).
+    let c = Nurbs::circle([0.0, 0.0], 1.0)
+        .unwrap()
+        .to_beziers()
+        .unwrap()[0]
+        .curve
+        .to_nurbs();
+    let us = params(&c, 16);
+    let mut r = vec![0.0; us.len() * 3];
+    c.rational_basis_into(&us, &mut r).unwrap();
+    let points = sample(&c, 16);
+    for (k, &u) in us.iter().enumerate() {
+        let b = [(1.0 - u) * (1.0 - u), 2.0 * u * (1.0 - u), u * u];
+        let weighted: Vec<f64> = b.iter().zip(c.weights()).map(|(b, w)| b * w).collect();
+        let total: f64 = weighted.iter().sum();
+        let row = &r[k * 3..(k + 1) * 3];
+        for i in 0..3 {
+            assert!((row[i] - weighted[i] / total).abs() <= 4.0 * f64::EPSILON);
+        }
+        // C(u) = sum_i R_i P_i.
+        for d in 0..2 {
+            let x: f64 = (0..3).map(|i| row[i] * c.control_points()[i * 2 + d]).sum();
+            assert!((x - points[k * 2 + d]).abs() <= 8.0 * f64::EPSILON);
+        }
+    }
+}
+
+#[test]
+fn rational_de_boor_net_projects_the_homogeneous_net() {
+    let knots = KnotVector::new(vec![0., 0., 0., 0.5, 1., 1., 1.]).unwrap();
+    let control = vec![0., 0., 1., 2., 3., 1., 4., 0.];
+    let c = Nurbs::new(knots, control, 2, vec![1., 3., 0.5, 2.], 2).unwrap();
+    for &u in &[0.0, 0.2, 0.5, 0.75, 1.0] {
+        let net = c.de_boor(u).unwrap();
+        let h = c.homogeneous().de_boor(u).unwrap();
+        assert_eq!((net.span, net.u), (h.span, h.u));
+        assert_eq!(net.homogeneous, h.levels);
+        for (x, hl) in net.levels.iter().zip(&net.homogeneous) {
+            let projected: Vec<f64> = hl
+                .chunks_exact(3)
+                .flat_map(|p| [p[0] / p[2], p[1] / p[2]])
+                .collect();
+            assert_eq!(x, &projected);
+        }
+        let p = c.point(u).unwrap();
+        assert!(max_diff(&net.levels[2], &p) <= 8.0 * f64::EPSILON * 4.0);
+    }
+    assert_eq!(c.de_boor(1.5).unwrap_err().kind(), ErrorKind::Domain);
+    let mut r = vec![0.0; 4];
+    assert_eq!(
+        c.rational_basis_into(&[f64::NAN], &mut r)
+            .unwrap_err()
+            .kind(),
+        ErrorKind::Parameter
+    );
+    assert_eq!(r, vec![0.0; 4]);
+}

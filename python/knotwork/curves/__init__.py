@@ -15,7 +15,7 @@ from ._toolbox import Reduction
 from .base import Curve
 from .bezier import Bezier, BezierReduction
 from .bspline import BSpline, DeBoorNet
-from .nurbs import NURBS
+from .nurbs import NURBS, RationalDeBoorNet
 
 __all__ = [
     "NURBS",
@@ -24,6 +24,7 @@ __all__ = [
     "BezierReduction",
     "Curve",
     "DeBoorNet",
+    "RationalDeBoorNet",
     "Reduction",
     "convex_hull_2d",
 ]

@@ -10,7 +10,7 @@ lower degree, so there is :meth:`NURBS.derivatives` (A4.2) but no ``derivative()
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -21,6 +21,7 @@ from .._arrays import (
     as_degree,
     as_flag,
     as_float_array,
+    as_params,
     as_points,
     as_scalar,
     as_vector,
@@ -36,7 +37,7 @@ from .bspline import BSpline
 if TYPE_CHECKING:
     from ..interop import SplineParts
 
-__all__ = ["NURBS"]
+__all__ = ["NURBS", "RationalDeBoorNet"]
 
 
 def _old_form(
@@ -82,6 +83,22 @@ def _as_plane(plane: Any) -> tuple[Floats, Floats] | None:
             value=repr(plane),
         ) from exc
     return _as_vector(x, "x_axis"), _as_vector(y, "y_axis")
+
+
+class RationalDeBoorNet(NamedTuple):
+    """Every level of the rational de Boor construction at one parameter.
+
+    :class:`~knotwork.DeBoorNet`'s fields, and one more: ``levels[0]`` holds the
+    ``degree + 1`` control points of the span, each next level one point fewer, the
+    last one the point ``C(u)``; ``homogeneous[r]`` holds the same points as de Boor's
+    algorithm computes them, in homogeneous coordinates ``(w x, w)``, of which
+    ``levels[r]`` is the projection ``x / w``.
+    """
+
+    span: int
+    u: float
+    levels: list[Floats]
+    homogeneous: list[Floats]
 
 
 class NURBS(SplineToolbox):
@@ -382,6 +399,91 @@ class NURBS(SplineToolbox):
     def homogeneous(self) -> BSpline:
         """The B-spline of dimension ``dim + 1`` on the points ``(w_i P_i, w_i)``."""
         return BSpline._wrap(self._core.homogeneous(), False)
+
+    # --- the rational constructions ------------------------------------------------------
+
+    def de_boor(self, u: float) -> RationalDeBoorNet:
+        """Every level of the rational de Boor construction at ``u``.
+
+        De Boor's algorithm runs on the homogeneous points ``(w_i P_i, w_i)`` (the
+        polynomial curve :attr:`homogeneous`, The NURBS Book, eq. (4.5)); each level is
+        also projected by ``x / w``, which is the rational construction seen in the
+        curve's space. The shape is :class:`~knotwork.DeBoorNet`'s (``span``, ``u``,
+        ``levels``: the projected points, the last one ``C(u)``) with the homogeneous
+        levels added. ``u`` must lie in the domain; a closed curve wraps it.
+
+        Parameters
+        ----------
+        u : float
+            The parameter.
+
+        Returns
+        -------
+        RationalDeBoorNet
+            ``levels[r]`` has shape ``(degree + 1 - r, dim)``, ``homogeneous[r]`` shape
+            ``(degree + 1 - r, dim + 1)`` (the weight last).
+
+        Examples
+        --------
+        A quarter of the unit circle: every projected point lies on the circle's
+        construction, the last one on the circle.
+
+        >>> import math
+        >>> w = math.sqrt(2) / 2
+        >>> q = NURBS([0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], 2, weights=[1, w, 1])
+        >>> net = q.de_boor(0.5)
+        >>> net.span, [level.shape for level in net.levels]
+        (2, [(3, 2), (2, 2), (1, 2)])
+        >>> net.homogeneous[0][1].tolist() == [w, w, w]
+        True
+        >>> x, y = net.levels[-1][0]
+        >>> bool(abs(math.hypot(x, y) - 1) < 1e-15)
+        True
+        """
+        span, uu, levels, homogeneous = self._core.de_boor(as_scalar(u, "u"))
+        return RationalDeBoorNet(
+            int(span),
+            float(uu),
+            [np.asarray(level) for level in levels],
+            [np.asarray(level) for level in homogeneous],
+        )
+
+    def rational_basis(self, u: ArrayLike) -> Floats:
+        """The rational basis functions ``R_{i,p}(u)``: the dense ``(len(u), n_control)`` matrix.
+
+        ``R_{i,p}(u) = N_{i,p}(u) w_i / sum_j N_{j,p}(u) w_j`` (The NURBS Book,
+        eq. (4.2)), so that ``C(u) = sum_i R_{i,p}(u) P_i``. As for
+        :func:`~knotwork.basis`, ``u`` may lie anywhere in the knot range (a closed
+        curve's functions are those of its stored control points, ``u`` not wrapped);
+        in the domain the functions are non-negative and sum to one. Where every
+        ``N_{j,p}(u)`` vanishes (the ends of an unclamped knot range) the row is zero,
+        the notes' ``0/0 = 0``.
+
+        Parameters
+        ----------
+        u : float or array_like
+            A scalar gives a row ``(n_control,)``; an array of shape ``s`` gives
+            ``s + (n_control,)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            The values ``R_{i,p}(u)``.
+
+        Examples
+        --------
+        Weight 2 in the middle of a quadratic Bezier curve: at ``u = 1/2`` the
+        Bernstein values ``(1/4, 1/2, 1/4)`` weigh ``(1/4, 1, 1/4)``, out of ``3/2``.
+
+        >>> c = NURBS([0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]], 2, weights=[1, 2, 1])
+        >>> c.rational_basis(0.5).tolist() == [1 / 6, 2 / 3, 1 / 6]
+        True
+        >>> c.rational_basis([0.0, 1.0]).tolist()
+        [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
+        """
+        flat, shape = as_params(u)
+        out = self._core.rational_basis(flat)
+        return out.reshape((*shape, out.shape[1]))
 
     # --- the toolbox (the rest is SplineToolbox's) -------------------------------------
 

@@ -10,6 +10,7 @@
 //! projection commutes with them.
 //!
 //! - `eval`: points (projection) and rational derivatives (A4.2);
+//! - `net`: the rational basis `R_{i,p}` and the rational de Boor net;
 //! - `ops`: the toolbox operations on the homogeneous curve;
 //! - `bezier`: rational Bezier segments ([`RationalBezier`]);
 //! - `conics`: exact circles, arcs and ellipses (ch. 7, A7.1);
@@ -24,10 +25,12 @@ mod bezier;
 mod conics;
 mod curve;
 mod eval;
+mod net;
 mod ops;
 mod simplify;
 
 pub use bezier::{RationalBezier, RationalBezierSegment};
+pub use net::RationalDeBoorNet;
 pub use ops::NurbsRemoval;
 
 use crate::bspline::BSpline;
