@@ -577,6 +577,7 @@ fn interpolate_constant(
 mod tests {
     use super::{interpolate, EndCondition, Interpolation};
     use crate::fit::Parameters;
+    use crate::Extrapolate;
 
     #[test]
     fn degree_zero_takes_each_value_around_its_parameter() {
