@@ -309,3 +309,45 @@ def test_peers_are_imported_only_when_called_and_never_by_the_curves() -> None:
                 bad.append(f"{name}:{line} imports {peer}")
     assert bad == []
     assert (PACKAGE / "interop" / "rhino.py").is_file()
+
+
+def _studio_trees() -> list[tuple[str, str, ast.AST]]:
+    return [
+        (name, path.read_text(encoding="utf-8"), ast.parse(path.read_text(encoding="utf-8")))
+        for name, path in MODULES.items()
+        if name == STUDIO or name.startswith(f"{STUDIO}.")
+    ]
+
+
+def _mentions(node: ast.AST, word: str) -> bool:
+    return any(
+        (isinstance(n, ast.Name) and word in n.id.lower())
+        or (isinstance(n, ast.Attribute) and word in n.attr.lower())
+        for n in ast.walk(node)
+    )
+
+
+def test_the_studio_leaves_the_mathematics_to_the_library() -> None:
+    """The studio shapes requests and calls the public API: the rational curve's de Boor
+    net and basis come from ``NURBS`` itself. So no studio module reads a curve's
+    ``homogeneous`` form, projects (divides by a column of an array, ``h[:, 2:3]``, or
+    calls ``np.divide``), or multiplies anything by weights (the rational basis
+    ``w_i N_i / sum w_j N_j``). It imports no private name (the rules above)."""
+    bad = []
+    for name, source, tree in _studio_trees():
+        for node in ast.walk(tree):
+            where = f"{name}:{getattr(node, 'lineno', '?')}"
+            if isinstance(node, ast.Attribute) and node.attr == "homogeneous":
+                bad.append(f"{where} reads .homogeneous")
+            elif isinstance(node, ast.Attribute) and node.attr == "divide":
+                bad.append(f"{where} calls divide")
+            elif isinstance(node, ast.BinOp) and isinstance(node.op, ast.Div):
+                if isinstance(node.right, ast.Subscript):
+                    bad.append(f"{where} divides by {ast.get_source_segment(source, node.right)}")
+            elif isinstance(node, ast.BinOp) and isinstance(node.op, ast.Mult):
+                if _mentions(node.left, "weight") or _mentions(node.right, "weight"):
+                    bad.append(f"{where} weighs: {ast.get_source_segment(source, node)}")
+    assert bad == []
+    assert not [imp for imp in IMPORTS if imp.importer.startswith(STUDIO) and _is_private(imp)], (
+        "the studio imports a private name"
+    )

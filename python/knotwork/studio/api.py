@@ -110,9 +110,8 @@ class Built:
     ``spline`` is always a B-spline (a Bezier curve as its clamped B-spline) and gives
     the knots and basis; ``stored_to_point[s]`` is the edited control point behind the
     B-spline's control point ``s`` (they differ for the notes' closed curve, whose
-    first ``degree`` points repeat the last ones). With weights, ``homogeneous`` is the
-    B-spline of the points ``(w x, w y, w)``: its constructions projected are those of
-    the rational curve ``rational`` (a ``knotwork.NURBS``).
+    first ``degree`` points repeat the last ones). With weights, ``rational`` is the
+    ``knotwork.NURBS`` curve, which gives the rational de Boor net and basis itself.
     """
 
     spec: CurveSpec
@@ -121,7 +120,6 @@ class Built:
     spline: BSpline
     stored_to_point: np.ndarray[Any, np.dtype[np.int64]]
     weights: Floats | None
-    homogeneous: BSpline | None
     rational: NURBS | None
 
     @property
@@ -134,14 +132,6 @@ class Built:
             return np.asarray(self.rational(u), dtype=np.float64).reshape(len(u), 2)
         curve: Bezier | BSpline = self.bezier if self.bezier is not None else self.spline
         return curve(u)
-
-
-def _project(h: Floats) -> Floats:
-    """Homogeneous ``(w x, w y, w)`` rows to ``(x, y)``: the rational construction is
-    the homogeneous curve's de Boor / de Casteljau net seen in the plane (knotwork.NURBS
-    gives no net of its own)."""
-    result: Floats = h[:, :2] / h[:, 2:3]
-    return result
 
 
 def build(spec: CurveSpec) -> Built:
@@ -192,7 +182,7 @@ def build(spec: CurveSpec) -> Built:
             value=spec.selected,
         )
     if spec.weights is None:
-        return Built(spec, points, bezier, spline, stored, None, None, None)
+        return Built(spec, points, bezier, spline, stored, None, None)
     weights = np.asarray(spec.weights, dtype=np.float64)
     # knotwork checks the weights (count, positive) and says what is wrong
     if spec.knot_type == "closed" and bezier is None:
@@ -205,7 +195,7 @@ def build(spec: CurveSpec) -> Built:
             degree=spline.degree,
             periodic=spline.periodic,
         )
-    return Built(spec, points, bezier, spline, stored, weights, rational.homogeneous, rational)
+    return Built(spec, points, bezier, spline, stored, weights, rational)
 
 
 #: Coordinates or weights beyond this size overflow float64 in products of two of them
@@ -308,22 +298,15 @@ def _parameter(built: Built) -> float:
 def _construction(built: Built, u: float) -> dict[str, Any]:
     p = built.degree
     knots = built.spline.knots
-    if built.bezier is not None:
-        if built.homogeneous is not None:
-            levels = [
-                _project(lv) for lv in Bezier(built.homogeneous.control_points).de_casteljau(u)
-            ]
-        else:
-            levels = built.bezier.de_casteljau(u)
-        span, uu, algorithm = p, u, "de_casteljau"
+    # A weighted Bezier curve is a NURBS on one clamped span, where de Boor's algorithm
+    # is de Casteljau's (the same ratios u : 1 - u).
+    algorithm = "de_casteljau" if built.bezier is not None else "de_boor"
+    if built.bezier is not None and built.rational is None:
+        levels, span, uu = built.bezier.de_casteljau(u), p, u
     else:
-        if built.homogeneous is not None:
-            net = built.homogeneous.de_boor(u)
-            levels = [_project(lv) for lv in net.levels]
-        else:
-            net = built.spline.de_boor(u)
-            levels = net.levels
-        span, uu, algorithm = net.span, net.u, "de_boor"
+        curve: BSpline | NURBS = built.rational if built.rational is not None else built.spline
+        net = curve.de_boor(u)
+        levels, span, uu = net.levels, net.span, net.u
     functions = list(range(span - p, span + 1))
     active = list(dict.fromkeys(int(built.stored_to_point[s]) for s in functions))
     return {
@@ -366,13 +349,13 @@ def _basis(built: Built) -> dict[str, Any]:
     distinct = built.spline.knot_vector.distinct()
     per = _per_interval(min(built.spec.samples, BASIS_SAMPLES), len(distinct) - 1)
     u = _grid(distinct, per)
-    dense = basis_matrix(knots, p, u)
-    rational = built.weights is not None
-    if rational:
-        assert built.weights is not None
-        weighted = dense * built.weights[built.stored_to_point]
-        total = weighted.sum(axis=1, keepdims=True)
-        dense = np.divide(weighted, total, out=np.zeros_like(weighted), where=total > 0)
+    rational = built.rational is not None
+    # R_{i,p} = w_i N_{i,p} / sum_j w_j N_{j,p}, the NURBS's own (0 where every N is)
+    dense = (
+        built.rational.rational_basis(u)
+        if built.rational is not None
+        else basis_matrix(knots, p, u)
+    )
     functions = []
     for i in range(dense.shape[1]):
         start = int(np.searchsorted(u, knots[i], side="left"))
