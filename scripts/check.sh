@@ -23,12 +23,12 @@ step "cargo test (core crate)"
 # code is tested through pytest; the core crate holds all the mathematics.
 cargo test -p knotwork
 
-step "fuzz the core for 60 s (crates/knotwork/examples/fuzz.rs; panics and hangs fail)"
+step "fuzz the core for 60 s (crates/knotwork/examples/fuzz.rs; panics, hangs and NaN fail)"
 # A bounded run with a fixed seed; crates/knotwork/README.md documents the longer run and
-# the one NaN finding still open (intersect_line's point on a curve with coordinates near
-# f64::MAX: fuzz intersect 9531925434660076956); --fail-on panic,hang,nan once it is fixed.
+# the finding still open (a self_intersections that takes over a minute, which this seed
+# does not reach).
 cargo run --release --quiet -p knotwork --example fuzz -- \
-    --seconds "${KNOTWORK_FUZZ_SECONDS:-60}" --seed "${KNOTWORK_FUZZ_SEED:-1}" --fail-on panic,hang
+    --seconds "${KNOTWORK_FUZZ_SECONDS:-60}" --seed "${KNOTWORK_FUZZ_SEED:-1}" --fail-on panic,hang,nan
 
 # The Rust that Cargo.toml declares (rust-version) builds everything too; where that
 # toolchain is not installed the step says so (no toolchain is downloaded here).

@@ -1278,3 +1278,18 @@ fn fuzz_curvature_of_tiny_curves_is_finite() {
         );
     }
 }
+
+/// A fuzz finding (`--replay intersect 9531925434660076956`): where a line meets a
+/// curve at a control point next to one of the opposite sign near `f64::MAX`, the
+/// geometry's de Casteljau step `x + t (y - x)` made `0 * inf` and the intersection
+/// point came out NaN. The exact point is the control point itself (the line `x = 0`
+/// meets the curve at `t = 0`).
+#[test]
+fn a_line_through_a_control_point_beside_max_is_met_at_that_point() {
+    let b = Bezier::new(vec![0.0, -1e300, 1.0, f64::MAX, 2.0, 0.0], 2).unwrap();
+    let hits = b.intersect_line(&[0.0, 0.0], &[0.0, 1.0], 1e-9).unwrap();
+    assert_eq!(hits.len(), 1, "{hits:?}");
+    assert_eq!(hits[0].u, 0.0);
+    assert_eq!(hits[0].point, vec![0.0, -1e300]);
+    assert_eq!(hits[0].t, -1e300);
+}

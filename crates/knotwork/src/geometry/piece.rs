@@ -183,7 +183,7 @@ impl Piece {
             for i in 0..=(n - level) {
                 for c in 0..s {
                     let (x, y) = (a[i * s + c], a[(i + 1) * s + c]);
-                    a[i * s + c] = x + t * (y - x);
+                    a[i * s + c] = lerp(x, y, t);
                 }
             }
         }
@@ -197,7 +197,7 @@ impl Piece {
                 for i in 0..=(top - level) {
                     for c in 0..s {
                         let (x, y) = (b[i * s + c], b[(i + 1) * s + c]);
-                        b[i * s + c] = x + t * (y - x);
+                        b[i * s + c] = lerp(x, y, t);
                     }
                 }
             }
@@ -255,7 +255,7 @@ impl Piece {
             for i in 0..=(n - level) {
                 for c in 0..s {
                     let (x, y) = (a[i * s + c], a[(i + 1) * s + c]);
-                    a[i * s + c] = x + t * (y - x);
+                    a[i * s + c] = lerp(x, y, t);
                 }
             }
             left.extend_from_slice(&a[..s]);
@@ -347,6 +347,22 @@ impl Piece {
         let a = bernstein_mul(&dx, &w);
         let b = bernstein_mul(&x, &dw);
         out.extend(a.iter().zip(&b).map(|(p, q)| p - q));
+    }
+}
+
+/// `x + t (y - x)`, de Casteljau's step; where `y - x` overflows (coordinates of
+/// opposite signs near `f64::MAX`) or `t (y - x)` is `0 * inf`, the convex combination
+/// `(1 - t) x + t y`, which stays within `max(|x|, |y|)` up to rounding: the step gives
+/// the same bits as before wherever it was finite, and no NaN where it was not (a
+/// fuzz finding: `intersect_line` on a curve with control points -1e300 and f64::MAX
+/// answered a NaN point).
+#[inline]
+fn lerp(x: f64, y: f64, t: f64) -> f64 {
+    let v = x + t * (y - x);
+    if v.is_finite() {
+        v
+    } else {
+        (1.0 - t) * x + t * y
     }
 }
 
