@@ -695,3 +695,91 @@ def test_command_reports_a_bad_file_and_a_busy_port(tmp_path: Path) -> None:
     finally:
         first.terminate()
         first.communicate(timeout=10)
+
+
+# --------------------------------------------------------------------------------------
+# Issue 15: pieces and jumps, closed curves with their own knots, the numbers at u
+# --------------------------------------------------------------------------------------
+
+
+def test_a_discontinuous_curve_comes_in_pieces_with_its_one_sided_values(
+    client: TestClient,
+) -> None:
+    points = [[0, 0], [1, 2], [2, 2], [3, 0], [4, 0], [5, 1], [6, 1], [7, 0]]
+    knots = [0, 0, 0, 0, 1, 1, 1, 1, 5, 5, 5, 5]
+    spec = {"knot_type": "custom", "knots": knots, "control_points": points, "samples": 40}
+    body = client.post("/api/curve", json=spec).json()
+    # closed form: two clamped cubic Bezier pieces, P(1-) = p_3 and P(1) = p_4
+    assert [p["interval"] for p in body["pieces"]] == [[0, 1], [1, 5]]
+    assert [p["start"] for p in body["pieces"]] == [[0, 0], [4, 0]]
+    assert [p["end"] for p in body["pieces"]] == [[3, 0], [7, 0]]
+    assert body["jumps"] == [{"u": 1.0, "left": [3.0, 0.0], "right": [4.0, 0.0]}]
+    curve = kw.BSpline(knots, points, 3)
+    u, drawn = np.asarray(body["curve"]["u"]), np.asarray(body["curve"]["points"])
+    a, b = body["pieces"][1]["range"]
+    np.testing.assert_allclose(drawn[a:b], curve(u[a:b]), atol=1e-12)
+    # the polyline runs through every piece, the break twice (left limit, then value)
+    assert body["pieces"][0]["range"][1] == a and list(u).count(1.0) == 2
+    assert [s["range"] for s in body["segments"]] == [p["range"] for p in body["pieces"]]
+
+
+def test_degree_zero_is_one_point_per_span(client: TestClient) -> None:
+    points = [[0, 0], [1, 2], [2, 2], [3, 0]]
+    body = client.post("/api/curve", json={"degree": 0, "control_points": points}).json()
+    assert [p["isolated"] for p in body["pieces"]] == [True] * 4
+    assert [p["start"] for p in body["pieces"]] == points
+    assert [(j["u"], j["left"], j["right"]) for j in body["jumps"]] == [
+        (1.0, points[0], points[1]),
+        (2.0, points[1], points[2]),
+        (3.0, points[2], points[3]),
+    ]
+
+
+def test_a_closed_curve_takes_its_own_periodic_knots(client: TestClient) -> None:
+    closed = client.post("/api/curve", json={"knot_type": "closed", "control_points": CUBIC8})
+    listed = closed.json()["knots"]["values"]
+    assert len(listed) == 15
+    assert "mod (n + 1)" in closed.json()["knots"]["closed_rule"]
+    # the listed knots typed back, then a non-uniform periodic vector: still closed
+    knots = [-3, -2, -1, 0, 1, 2, 3.5, 4, 5, 6, 7, 8, 9, 10, 11.5]
+    for typed in (listed, knots):
+        spec = {"knot_type": "closed", "knots": typed, "control_points": CUBIC8}
+        body = client.post("/api/curve", json=spec).json()
+        assert body["knots"]["values"] == typed and body["periodic"] is True
+        assert len(body["pieces"]) == 1
+        drawn = body["curve"]["points"]
+        np.testing.assert_allclose(drawn[0], drawn[-1], atol=1e-12)
+    wrapped = np.asarray(CUBIC8)[(np.arange(11) - 3) % 8]
+    curve = kw.BSpline(knots, wrapped, 3, periodic=True)
+    np.testing.assert_allclose(body["curve"]["points"], curve(body["curve"]["u"]), atol=1e-12)
+    # the notes' closed curve edited keeps its closure: knot insertion stays closed
+    edited = client.post("/api/edit", json={"op": "insert_knot", "curve": spec}).json()
+    assert edited["knot_type"] == "closed" and len(edited["control_points"]) == 9
+    # a wrong count: the closed curve's rule, in the notes' words
+    wrong = client.post("/api/curve", json={**spec, "knots": list(range(12))})
+    assert wrong.status_code == 422
+    error = wrong.json()
+    assert error["field"] == "knots" and error["rule"] == "knot_count"
+    assert "8 + 6 + 1 = 15 knots, got 12" in error["error"] and "wrapped" in error["error"]
+    # spacing that does not repeat: knotwork's own periodic rule
+    bad = client.post("/api/curve", json={**spec, "knots": [*knots[:6], 3.2, *knots[7:]]})
+    assert bad.status_code == 422 and bad.json()["rule"] == "periodic"
+
+
+@pytest.mark.parametrize("weights", [None, [1, 2, 1, 3, 1, 1, 0.5, 1]])
+def test_the_numbers_at_u_are_knotworks(client: TestClient, weights: Any) -> None:
+    spec = {"control_points": CUBIC8, "t": 0.37, "weights": weights}
+    c = client.post("/api/curve", json=spec).json()["construction"]
+    if weights is None:
+        curve: Any = kw.BSpline.clamped(CUBIC8, 3)
+        basis = kw.basis(curve.knots, 3, [c["u"]])[0]
+    else:
+        curve = kw.NURBS(kw.KnotVector.clamped(8, 3), CUBIC8, weights=weights, degree=3)
+        basis = curve.rational_basis(c["u"])
+    net = curve.de_boor(c["u"])
+    assert c["span"] == net.span and c["levels"] == [lv.tolist() for lv in net.levels]
+    j = net.span
+    assert c["basis_values"] == basis[j - 3 : j + 1].tolist()
+    assert c["basis_sum"] == pytest.approx(1.0, abs=1e-15)
+    assert c["derivative"] == curve(c["u"], 1).tolist()
+    assert c["function_points"] == list(range(j - 3, j + 1))

@@ -480,3 +480,257 @@ def test_round_trip_of_a_drag_with_100_points(page: Page, base_url: str) -> None
     (ARTIFACTS / "round-trip.json").write_text(json.dumps(report, indent=2) + "\n")
     print("\nstudio drag round trip, 100 control points:", json.dumps(report))
     _shot(page, "drag-100-points")
+
+
+# --------------------------------------------------------------------------------------
+# Issue 15: curves drawn as they are, closed curves kept closed, errors that go, numbers
+# --------------------------------------------------------------------------------------
+
+SIX = [[0.0, 0.0], [1.0, 2.0], [2.0, 2.0], [3.0, 0.0], [4.0, 0.0], [5.0, 1.0], [6.0, 1.0]]
+EIGHT = [*SIX, [7.0, 0.0]]
+
+
+def _open_spec(pg: Page, base_url: str, spec: dict[str, Any]) -> None:
+    """Opens the page on ``spec`` as a link would (the state in the URL's fragment)."""
+    pg.goto("about:blank")
+    _open(pg, base_url + "#" + urllib.parse.quote(json.dumps({"curve": spec})))
+
+
+def _subpaths(d: str) -> list[list[tuple[float, float]]]:
+    """The subpaths of an SVG path of M / L / l commands, as absolute screen points."""
+    out: list[list[tuple[float, float]]] = []
+    for command, x, y in re.findall(r"([MLl])\s*(-?[\d.]+),(-?[\d.]+)", d):
+        if command == "M":
+            out.append([(float(x), float(y))])
+        elif command == "L":
+            out[-1].append((float(x), float(y)))
+        else:
+            last = out[-1][-1]
+            out[-1].append((last[0] + float(x), last[1] + float(y)))
+    return out
+
+
+def _screen(pg: Page, point: Any) -> tuple[float, float]:
+    """Where the page draws the world point (its own view mapping)."""
+    v = _state(pg, "S.view")
+    return v["ox"] + v["scale"] * float(point[0]), v["oy"] - v["scale"] * float(point[1])
+
+
+def _near(a: tuple[float, float], b: tuple[float, float], tol: float = 0.02) -> bool:
+    return abs(a[0] - b[0]) <= tol and abs(a[1] - b[1]) <= tol
+
+
+def test_degree_zero_draws_its_isolated_points_not_the_polygon(page: Page, base_url: str) -> None:
+    points = SIX[:4]
+    _open_spec(page, base_url, {"degree": 0, "control_points": points})
+    curve = kw.BSpline.clamped(points, 0)
+    # closed form: degree 0 is p_i on [u_i, u_{i+1}): four separate points, three jumps
+    assert curve.breakpoints.tolist() == [0, 1, 2, 3, 4]
+    paths = _subpaths(page.get_attribute("#curve-path", "d") or "")
+    assert len(paths) == 4 == _state(page, "S.resp.pieces.length")
+    for path, p in zip(paths, points):
+        assert all(_near(q, _screen(page, p)) for q in path)  # a dot, not a line
+    dots = page.locator("circle.isolated-point")
+    assert dots.count() == 4
+    for k, p in enumerate(points):
+        cx = float(dots.nth(k).get_attribute("cx") or "nan")
+        cy = float(dots.nth(k).get_attribute("cy") or "nan")
+        assert _near((cx, cy), _screen(page, p))
+    # each jump: the left limit p_{i-1} (open circle), the value p_i = P(u_i) (filled)
+    lefts, rights = page.locator("circle.jump-left"), page.locator("circle.jump-right")
+    assert lefts.count() == rights.count() == 3
+    for j in range(3):
+        u = float(lefts.nth(j).get_attribute("data-u") or "nan")
+        left = [float(lefts.nth(j).get_attribute(a) or "nan") for a in ("data-x", "data-y")]
+        right = [float(rights.nth(j).get_attribute(a) or "nan") for a in ("data-x", "data-y")]
+        assert u == j + 1 and left == points[j] and right == points[j + 1]
+        assert curve(u).tolist() == right
+    _shot(page, "degree-0")
+
+
+def test_a_knot_of_multiplicity_p_plus_1_leaves_a_gap(page: Page, base_url: str) -> None:
+    knots = [0, 0, 0, 0, 1, 1, 1, 1, 5, 5, 5, 5]
+    spec = {"degree": 3, "knot_type": "custom", "knots": knots, "control_points": EIGHT}
+    _open_spec(page, base_url, spec)
+    curve = kw.BSpline(knots, EIGHT, 3)
+    paths = _subpaths(page.get_attribute("#curve-path", "d") or "")
+    # two cubic Bezier pieces, not joined: P(1-) = p_3 (the first piece's end, closed
+    # form of a clamped cubic), P(1) = p_4; the ends of the domain p_0 and p_7
+    assert len(paths) == 2 == _state(page, "S.resp.pieces.length")
+    assert _near(paths[0][0], _screen(page, EIGHT[0]))
+    assert _near(paths[0][-1], _screen(page, EIGHT[3]))
+    assert _near(paths[1][0], _screen(page, EIGHT[4]))
+    assert _near(paths[1][-1], _screen(page, EIGHT[7]))
+    assert curve(1.0).tolist() == EIGHT[4] and curve(5.0).tolist() == EIGHT[7]
+    np.testing.assert_allclose(curve(1.0 - 1e-9), EIGHT[3], atol=1e-7)  # the left limit
+    left = page.locator("circle.jump-left")
+    assert left.count() == 1 and float(left.get_attribute("data-x") or "nan") == 3.0
+    assert page.locator("text.jump-label").count() == 2
+    assert "P(1⁻)" in (page.text_content("#layer-curve") or "")
+    # the Bezier segments layer draws each span alone too
+    assert page.locator("path.segment").count() == 2
+    _shot(page, "discontinuous")
+
+
+def test_a_closed_curve_stays_closed_through_knots_and_drags(page: Page) -> None:
+    page.select_option("#knot-type", "closed")
+    _settle(page)
+    note = page.inner_text("#closed-note")
+    assert "N_{0,k}((u - i) mod (n + 1))" in note and "wrapped" in note
+    listed = page.input_value("#knots")
+    assert len(listed.split(",")) == 8 + 2 * 3 + 1 == 15
+    # typing the 15 knots the page lists is accepted, and the curve stays closed
+    page.fill("#knots", listed)
+    page.press("#knots", "Enter")
+    _settle(page)
+    assert page.inner_text("#knots-error") == ""
+    assert _state(page, "S.model.knot_type") == "closed"
+    assert _state(page, "S.resp.periodic") is True
+
+    def closed_as_knotwork_says() -> None:
+        knots = _state(page, "S.resp.knots.values")
+        points = np.asarray(_state(page, "S.model.control_points"))
+        wrapped = points[(np.arange(len(points) + 3) - 3) % len(points)]
+        curve = kw.BSpline(knots, wrapped, 3, periodic=True)
+        a, b = curve.domain
+        np.testing.assert_allclose(curve(a), curve(b), atol=1e-12)
+        drawn = _subpaths(page.get_attribute("#curve-path", "d") or "")
+        assert len(drawn) == 1 and _near(drawn[0][0], drawn[0][-1])
+        assert _near(drawn[0][0], _screen(page, curve(a)))
+
+    closed_as_knotwork_says()
+    # "custom" on a closed curve: its own knots, editable, still closed
+    page.select_option("#knot-type", "custom")
+    _settle(page)
+    assert _state(page, "S.model.knot_type") == "closed"
+    assert page.input_value("#knot-type") == "closed-custom"
+    closed_as_knotwork_says()
+    # a knot dragged: its periodic copy moves with it
+    before = _state(page, "S.resp.knots.values")
+    _drag(page, 'circle.knot[data-index="6"]', 25, 0)
+    after = _state(page, "S.resp.knots.values")
+    assert after[6] > before[6] and after[6] - before[6] == pytest.approx(after[14] - before[14])
+    assert page.inner_text("#knotline-error") == ""
+    closed_as_knotwork_says()
+    # a point dragged: the wrapped copy follows (the page edits the distinct points)
+    _drag(page, 'circle.cp[data-index="0"]', 30, -40)
+    assert _state(page, "S.model.control_points[0]") != [0.0, 0.0]
+    closed_as_knotwork_says()
+    _shot(page, "closed-custom")
+    # a wrong count names the closed curve's rule
+    page.fill("#knots", ", ".join(str(k) for k in range(12)))
+    page.press("#knots", "Enter")
+    _settle(page)
+    assert "8 + 6 + 1 = 15 knots, got 12" in page.inner_text("#knots-error")
+
+
+def test_an_error_goes_once_its_cause_is_fixed(page: Page) -> None:
+    page.fill("#degree", "9")
+    page.dispatch_event("#degree", "change")
+    _settle(page)
+    assert "degree 9 needs at least 10 control points" in page.inner_text("#degree-error")
+    box = page.locator("#view").bounding_box()
+    assert box is not None
+    # one point more: still too few, and the message says so for 9 points
+    page.mouse.dblclick(box["x"] + box["width"] - 80, box["y"] + 70)
+    _settle(page)
+    assert _state(page, "S.model.control_points.length") == 9
+    assert "got 9" in page.inner_text("#degree-error")
+    # the tenth point is the cause fixed: the typed degree applies, the error goes
+    page.mouse.dblclick(box["x"] + box["width"] - 140, box["y"] + 60)
+    _settle(page)
+    assert _state(page, "S.model.control_points.length") == 10
+    assert page.inner_text("#degree-error") == ""
+    assert _state(page, "S.resp.degree") == 9
+    assert "invalid" not in (page.get_attribute("#degree", "class") or "")
+    # a weight error, then the point deleted: nothing stays on screen
+    page.locator('circle.cp[data-index="2"]').click()
+    _settle(page)
+    page.fill("#pw", "-1")
+    page.dispatch_event("#pw", "change")
+    _settle(page)
+    assert page.inner_text("#weights-error") != ""
+    page.fill("#pw", "2")
+    page.dispatch_event("#pw", "change")
+    _settle(page)
+    assert page.inner_text("#weights-error") == ""
+    assert page.locator(".error:not(:empty)").count() == 0
+
+
+def _numbers(pg: Page) -> dict[str, Any]:
+    """The numbers the page shows at u, read from its text (6 significant digits)."""
+    return pg.evaluate(
+        """() => ({
+        span: document.getElementById('num-span').textContent,
+        levels: [...document.querySelectorAll('#num-levels tr.level-row')].map((tr) => ({
+            level: +tr.dataset.level, name: tr.querySelector('th').textContent,
+            text: tr.querySelector('td').textContent})),
+        basis: [...document.querySelectorAll('#num-basis tr.basis-row')].map((tr) => ({
+            name: tr.querySelector('th').textContent, text: tr.querySelector('td').textContent})),
+        sum: document.getElementById('num-sum').textContent,
+        point: document.getElementById('num-point').textContent,
+        derivative: document.getElementById('num-derivative').textContent,
+        })"""
+    )
+
+
+def _floats(text: str) -> list[float]:
+    return [float(x) for x in re.findall(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?", text)]
+
+
+def _close(shown: list[float], exact: Any) -> None:
+    np.testing.assert_allclose(shown, np.asarray(exact, dtype=float).ravel(), rtol=5e-6, atol=5e-6)
+
+
+@pytest.mark.parametrize("t", [0.3, 0.55, 0.9])
+def test_the_numbers_at_u_are_knotworks(page: Page, t: float) -> None:
+    page.fill("#u", str(t))
+    _settle(page)
+    points = np.asarray(_state(page, "S.model.control_points"))
+    curve = kw.BSpline.clamped(points, 3)
+    a, b = curve.domain
+    u = a + t * (b - a)
+    net = curve.de_boor(u)
+    shown = _numbers(page)
+    assert f"span j = {net.span}" in shown["span"]
+    rows = shown["levels"]
+    assert len(rows) == sum(len(level) for level in net.levels) == 10
+    k = 0
+    for r, level in enumerate(net.levels):
+        for q, point in enumerate(level):
+            assert rows[k]["level"] == r and rows[k]["name"] == f"P{net.span - 3 + r + q}{r}"
+            _close(_floats(rows[k]["text"]), point)
+            k += 1
+    basis = kw.basis(curve.knots, 3, [u])[0, net.span - 3 : net.span + 1]
+    assert [row["name"] for row in shown["basis"]] == [
+        f"N{i},3" for i in range(net.span - 3, net.span + 1)
+    ]
+    _close([_floats(row["text"])[0] for row in shown["basis"]], basis)
+    assert shown["sum"] == "1"
+    _close(_floats(shown["point"])[1:], curve(u))
+    _close(_floats(shown["derivative"])[1:], curve(u, 1))
+    # the notes' order notation: N_{i,k} with k = p + 1
+    page.select_option("#notation", "order")
+    _settle(page)
+    assert _numbers(page)["basis"][0]["name"] == f"N{net.span - 3},4"
+    assert "order k = 4" in _numbers(page)["span"]
+
+
+def test_the_numbers_of_a_bezier_curve_are_de_casteljaus(page: Page) -> None:
+    page.select_option("#kind", "bezier")
+    _settle(page)
+    page.fill("#u", "0.25")
+    _settle(page)
+    points = _state(page, "S.model.control_points")
+    bezier = kw.Bezier(points)
+    shown = _numbers(page)
+    levels = bezier.de_casteljau(0.25)
+    assert len(shown["levels"]) == sum(len(level) for level in levels)
+    _close([x for row in shown["levels"] for x in _floats(row["text"])], np.concatenate(levels))
+    assert shown["levels"][-1]["name"] == f"P0{len(points) - 1}"  # P_0^n, the point
+    _close(
+        [_floats(row["text"])[0] for row in shown["basis"]],
+        kw.basis(bezier.to_bspline().knots, len(points) - 1, [0.25])[0],
+    )
+    _close(_floats(shown["derivative"])[1:], bezier(0.25, 1))
+    _shot(page, "numbers-bezier")

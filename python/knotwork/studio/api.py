@@ -24,6 +24,7 @@ Examples
 from __future__ import annotations
 
 import json
+import math
 import re
 import time
 from collections.abc import Sequence
@@ -134,6 +135,46 @@ class Built:
         return curve(u)
 
 
+def closed_words(n: int, degree: int) -> str:
+    """How the notes build a closed curve on ``n`` points, in their words and knotwork's.
+
+    >>> print(closed_words(5, 3))  # doctest: +NORMALIZE_WHITESPACE
+    closed periodic (the notes): P(u) = sum_{i=0}^{n} N_{0,k}((u - i) mod (n + 1)) p_i,
+    0 <= u <= n + 1, here n + 1 = 5 points and order k = 4. knotwork stores the
+    5 + 3 = 8 points p_2, p_3, p_4, p_0, ..., p_4 (the last p = 3 wrapped in front) on
+    5 + 2*3 + 1 = 12 knots whose spacing repeats with the period: u_{i+5} - u_i is the
+    same for every i. The first and last control points need not coincide.
+    """
+    p = degree
+    front = ", ".join(f"p_{(s - p) % n}" for s in range(min(p + 1, n + p)))
+    return (
+        "closed periodic (the notes): P(u) = sum_{i=0}^{n} N_{0,k}((u - i) mod (n + 1)) p_i, "
+        f"0 <= u <= n + 1, here n + 1 = {n} points and order k = {p + 1}. knotwork stores "
+        f"the {n} + {p} = {n + p} points {front}, ..., p_{n - 1} (the last p = {p} wrapped "
+        f"in front) on {n} + 2*{p} + 1 = {n + 2 * p + 1} knots whose spacing repeats with "
+        f"the period: u_{{i+{n}}} - u_i is the same for every i. The first and last "
+        "control points need not coincide."
+    )
+
+
+def _closed(points: Floats, degree: int, knots: Sequence[float] | None) -> BSpline:
+    """The notes' closed curve on the distinct ``points``: uniform knots, or ``knots``
+    (``n + 2 p + 1`` of them, spaced periodically) with the last ``p`` points wrapped."""
+    n = len(points)
+    if knots is None:
+        return BSpline.closed(points, degree)
+    if len(knots) != n + 2 * degree + 1:
+        raise KnotError(
+            f"a closed curve takes n_points + 2 degree + 1 = {n} + {2 * degree} + 1 = "
+            f"{n + 2 * degree + 1} knots, got {len(knots)}: " + closed_words(n, degree),
+            argument="knots",
+            rule="knot_count",
+            value=len(knots),
+        )
+    wrapped = points[(np.arange(n + degree) - degree) % n]
+    return BSpline(knots, wrapped, degree, periodic=True)
+
+
 def build(spec: CurveSpec) -> Built:
     """The curves of ``spec``, or the knotwork error that says what is wrong."""
     points = np.asarray(spec.control_points, dtype=np.float64).reshape(-1, 2)
@@ -158,7 +199,7 @@ def build(spec: CurveSpec) -> Built:
         elif spec.knot_type == "unclamped":
             spline = BSpline.unclamped(points, p)
         elif spec.knot_type == "closed":
-            spline = BSpline.closed(points, p)
+            spline = _closed(points, p, spec.knots)
         else:
             if spec.knots is None:
                 raise KnotError(
@@ -185,8 +226,19 @@ def build(spec: CurveSpec) -> Built:
         return Built(spec, points, bezier, spline, stored, None, None)
     weights = np.asarray(spec.weights, dtype=np.float64)
     # knotwork checks the weights (count, positive) and says what is wrong
-    if spec.knot_type == "closed" and bezier is None:
+    if spec.knot_type == "closed" and bezier is None and spec.knots is None:
         rational = NURBS.closed(points, weights=weights, degree=spline.degree)
+    elif spec.knot_type == "closed" and bezier is None:
+        if len(weights) != n:  # before the wrap below, which would repeat a wrong count
+            raise WeightError(
+                f"weights must number one per control point: {n}, got {len(weights)}",
+                argument="weights",
+                rule="count",
+                value=len(weights),
+            )
+        rational = NURBS(
+            spline.knots, spline.control_points, weights=weights[stored], degree=p, periodic=True
+        )
     else:
         rational = NURBS(
             spline.knots,
@@ -271,6 +323,10 @@ def _ranges(u: Floats, intervals: Sequence[tuple[float, float]]) -> list[list[in
     return out
 
 
+def _polynomial(built: Built) -> Bezier | BSpline:
+    return built.bezier if built.bezier is not None else built.spline
+
+
 def _span_hull(built: Built, u: float) -> Floats:
     """The hull of the span's control points, counter-clockwise (knotwork's ``span_hull``:
     indices into the curve's stored control points)."""
@@ -309,6 +365,16 @@ def _construction(built: Built, u: float) -> dict[str, Any]:
         levels, span, uu = net.levels, net.span, net.u
     functions = list(range(span - p, span + 1))
     active = list(dict.fromkeys(int(built.stored_to_point[s]) for s in functions))
+    at = np.array([uu], dtype=np.float64)
+    row = (
+        built.rational.rational_basis(at)
+        if built.rational is not None
+        else basis_matrix(knots, p, at)
+    )[0, span - p : span + 1]
+    try:
+        slope = (built.rational if built.rational is not None else _polynomial(built))(uu, 1)
+    except ControlPointError as exc:  # the derivative's points left float64's range
+        raise overflow_error(built.spec) from exc
     return {
         "algorithm": algorithm,
         "u": float(uu),
@@ -320,6 +386,10 @@ def _construction(built: Built, u: float) -> dict[str, Any]:
         "active": active,
         "active_functions": functions,
         "hull": _span_hull(built, float(uu)).tolist(),
+        "basis_values": row.tolist(),
+        "function_points": [int(built.stored_to_point[s]) for s in functions],
+        "basis_sum": math.fsum(row.tolist()),
+        "derivative": np.asarray(slope).reshape(-1).tolist(),
     }
 
 
@@ -377,19 +447,106 @@ def _basis(built: Built) -> dict[str, Any]:
     }
 
 
-def _segments(built: Built, breaks: Floats, per: int, n_u: int) -> list[dict[str, Any]]:
+def _bezier_pieces(built: Built) -> list[Any]:
+    """Each span's Bezier piece (knotwork's ``to_beziers``; the curve itself for a Bezier
+    curve), rational where the curve is."""
     if built.bezier is not None:
-        cps = built.points.tolist()
-        return [{"interval": [0.0, 1.0], "range": [0, n_u], "control_points": cps}]
+        return [built.rational if built.rational is not None else built.bezier]
     curve: BSpline | NURBS = built.rational if built.rational is not None else built.spline
-    pieces = [b.control_points for b in curve.to_beziers()]
+    return list(curve.to_beziers())
+
+
+def _jumps_at(built: Built, breaks: Floats) -> list[bool]:
+    """For each interior breakpoint, whether the curve may jump there: a knot of
+    multiplicity ``degree + 1`` leaves it ``C^(p - r) = C^-1``, no continuity at all."""
+    if built.bezier is not None:
+        return []
+    kv = built.spline.knot_vector
+    mult = dict(zip(kv.distinct().tolist(), kv.multiplicities().tolist()))
+    return [mult.get(float(b), 0) >= built.degree + 1 for b in breaks[1:-1]]
+
+
+@dataclass
+class Sampled:
+    """The polyline the page draws and where each part of it lies.
+
+    ``u`` and ``points`` run span by span; a breakpoint where the curve jumps appears
+    twice, first with the left limit ``P(b-)`` (the span's Bezier piece at its end),
+    then with the value ``P(b) = P(b+)``. ``spans[k]`` is span ``k``'s ``[start, stop)``
+    in them, ``pieces`` the continuous runs of spans.
+    """
+
+    u: Floats
+    points: Floats
+    spans: list[list[int]]
+    pieces: list[dict[str, Any]]
+    jumps: list[dict[str, Any]]
+
+
+def _sample(built: Built, breaks: Floats, per: int) -> Sampled:
+    """The curve on ``per`` equal steps in each span, split where it jumps."""
+    jumps = _jumps_at(built, breaks)
+    ends = _bezier_pieces(built)
+    grid = _grid(breaks, per)
+    values = built.evaluate(grid)
+    us: list[Floats] = []
+    pts: list[Floats] = []
+    spans: list[list[int]] = []
+    runs: list[list[int]] = [[0, 0]]
+    found: list[dict[str, Any]] = []
+    size = 0
+    for k in range(len(breaks) - 1):
+        lo, hi = k * per, (k + 1) * per + 1
+        seg_u, seg_p = grid[lo:hi].copy(), values[lo:hi].copy()
+        jump = k < len(jumps) and jumps[k]
+        if jump:  # the span's own end: the left limit, from its Bezier piece
+            seg_p[-1] = np.asarray(ends[k].control_points[-1], dtype=np.float64)
+        start = size if k == 0 or jumps[k - 1] else size - 1
+        if start == size:
+            us.append(seg_u)
+            pts.append(seg_p)
+        else:  # continuous: the break is shared with the previous span
+            us.append(seg_u[1:])
+            pts.append(seg_p[1:])
+        size += len(us[-1])
+        spans.append([start, size])
+        runs[-1][1] = size
+        if jump:
+            found.append(
+                {
+                    "u": float(breaks[k + 1]),
+                    "left": seg_p[-1].tolist(),
+                    "right": values[hi - 1].tolist(),
+                }
+            )
+            runs.append([size, size])
+    u = np.concatenate(us)
+    points = np.concatenate(pts)
+    pieces = []
+    for a, b in runs:
+        run = points[a:b]
+        pieces.append(
+            {
+                "interval": [float(u[a]), float(u[b - 1])],
+                "range": [a, b],
+                "start": run[0].tolist(),
+                "end": run[-1].tolist(),
+                # a piece that is one point (degree 0, or coincident control points)
+                "isolated": bool(np.all(run == run[0])),
+            }
+        )
+    return Sampled(u, points, spans, pieces, found)
+
+
+def _segments(built: Built, breaks: Floats, sampled: Sampled) -> list[dict[str, Any]]:
+    pieces = _bezier_pieces(built)
     return [
         {
             "interval": [float(breaks[k]), float(breaks[k + 1])],
-            "range": [k * per, (k + 1) * per + 1],
-            "control_points": cps.tolist(),
+            "range": sampled.spans[k],
+            "control_points": np.asarray(piece.control_points).tolist(),
         }
-        for k, cps in enumerate(pieces)
+        for k, piece in enumerate(pieces)
     ]
 
 
@@ -400,8 +557,8 @@ def curve_view(spec: CurveSpec) -> dict[str, Any]:
     spline = built.spline
     breaks = spline.breakpoints
     per = _per_interval(spec.samples, len(breaks) - 1)
-    u = _grid(breaks, per)
-    points = built.evaluate(u)
+    sampled = _sample(built, breaks, per)
+    u = sampled.u
     kv = spline.knot_vector
     u_now = _parameter(built)
     if spec.knot_type == "closed" and built.bezier is None:
@@ -415,7 +572,9 @@ def curve_view(spec: CurveSpec) -> dict[str, Any]:
         "periodic": spline.periodic,
         "control_points": built.points.tolist(),
         "weights": None if built.weights is None else built.weights.tolist(),
-        "curve": {"u": u.tolist(), "points": points.tolist()},
+        "curve": {"u": u.tolist(), "points": sampled.points.tolist()},
+        "pieces": sampled.pieces,
+        "jumps": sampled.jumps,
         "knots": {
             "values": spline.knots.tolist(),
             "distinct": kv.distinct().tolist(),
@@ -425,8 +584,11 @@ def curve_view(spec: CurveSpec) -> dict[str, Any]:
             "knot_points": built.evaluate(breaks).tolist(),
             "as_open": as_open.tolist(),
             "implied": built.bezier is not None,
+            "closed_rule": closed_words(len(built.points), spline.degree)
+            if spec.knot_type == "closed" and built.bezier is None
+            else None,
         },
-        "segments": _segments(built, breaks, per, len(u)),
+        "segments": _segments(built, breaks, sampled),
         "construction": _construction(built, u_now),
         "influence": _influence(built, u),
         "basis": _basis(built) if spec.basis else None,
@@ -651,14 +813,14 @@ def spec_from_curve(
     n = len(points)
     knot_type: KnotType = "custom"
     periodic = bool(getattr(curve, "periodic", False))
+    closed_knots: list[float] | None = None
     if periodic:
         distinct = n - p
-        if (
-            distinct >= 1
-            and _same(knots, KnotVector.closed(distinct, p).values)
-            and _same(points[:p], points[distinct:])
-        ):
+        # the notes' closed curve: the last p points wrapped in front (any periodic knots)
+        if distinct >= 1 and _same(points[:p], points[distinct:]):
             knot_type, points = "closed", points[p:]
+            if not _same(knots, KnotVector.closed(distinct, p).values):
+                closed_knots = knots.tolist()
             if w is not None:
                 w = w[p:]
     elif n >= p + 1:
@@ -671,7 +833,7 @@ def spec_from_curve(
         knot_type=knot_type,
         degree=p,
         control_points=points.tolist(),
-        knots=knots.tolist() if knot_type == "custom" else None,
+        knots=knots.tolist() if knot_type == "custom" else closed_knots,
         periodic=periodic and knot_type == "custom",
         weights=w,
         **rest,

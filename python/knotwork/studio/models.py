@@ -63,7 +63,8 @@ class CurveSpec(BaseModel):
         description=(
             "B-spline knots: clamped (the notes' open uniform, eq. 1.3), unclamped "
             "(periodic uniform 0, 1, 2, ...), closed (the notes' closed periodic curve "
-            "on the distinct points), or custom (the `knots` given)"
+            "on the distinct points, with the `knots` given or uniform), or custom "
+            "(the `knots` given)"
         ),
     )
     degree: int = Field(
@@ -73,7 +74,9 @@ class CurveSpec(BaseModel):
         default=..., min_length=1, max_length=MAX_POINTS, description="the control points [x, y]"
     )
     knots: Optional[list[Finite]] = Field(
-        default=None, max_length=MAX_KNOTS, description="the knots, for knot_type custom"
+        default=None,
+        max_length=MAX_KNOTS,
+        description="the knots: custom, or closed (n + 2 p + 1 of them, periodic spacing)",
     )
     periodic: bool = Field(
         default=False, description="custom knots only: a periodic curve on the points as given"
@@ -134,6 +137,28 @@ class Segment(BaseModel):
     control_points: list[list[float]] = Field(..., description="its Bezier control points")
 
 
+class Piece(BaseModel):
+    """A run of spans on which the curve is continuous (it jumps between two pieces)."""
+
+    model_config = _OUT
+
+    interval: Interval
+    range: Range
+    start: list[float] = Field(..., description="P(a+) = P(a), the value at its start")
+    end: list[float] = Field(..., description="P(b-), the left limit at its end")
+    isolated: bool = Field(..., description="the piece is one point (degree 0, say)")
+
+
+class Jump(BaseModel):
+    """A breakpoint where the curve jumps: a knot of multiplicity degree + 1."""
+
+    model_config = _OUT
+
+    u: float
+    left: list[float] = Field(..., description="P(u-), the limit from the left")
+    right: list[float] = Field(..., description="P(u+) = P(u), the value there")
+
+
 class KnotInfo(BaseModel):
     model_config = _OUT
 
@@ -147,6 +172,9 @@ class KnotInfo(BaseModel):
         default=..., description="knots for the same points as a non-periodic (custom) curve"
     )
     implied: bool = Field(..., description="true for a Bezier curve's implied knots")
+    closed_rule: Optional[str] = Field(
+        default=None, description="a closed curve: which knots and wrapped points close it"
+    )
 
 
 class Construction(BaseModel):
@@ -166,6 +194,14 @@ class Construction(BaseModel):
         default=..., description="the basis functions non-zero on the span: j - p .. j"
     )
     hull: list[list[float]] = Field(..., description="their convex hull, counter-clockwise")
+    basis_values: list[float] = Field(
+        default=..., description="N_{j-p,p}(u) .. N_{j,p}(u) (R_{i,p} with weights)"
+    )
+    function_points: list[int] = Field(
+        default=..., description="the control point each basis value multiplies"
+    )
+    basis_sum: float = Field(..., description="their sum (partition of unity: 1)")
+    derivative: list[float] = Field(..., description="P'(u)")
 
 
 class Influence(BaseModel):
@@ -207,6 +243,8 @@ class CurveResponse(BaseModel):
     control_points: list[list[float]] = Field(..., description="as edited (closed: distinct)")
     weights: Optional[list[float]]
     curve: Polyline
+    pieces: list[Piece] = Field(..., description="one per continuous run of the polyline")
+    jumps: list[Jump]
     knots: KnotInfo
     segments: list[Segment]
     construction: Construction

@@ -23,6 +23,9 @@
     drag: null,
     timings: [],       // per /api/curve call: {rtt, draw, server, bytes}
     symbolicKey: null,
+    pending: {},       // fields whose typed value the curve does not have (its error shown)
+    notation: "degree",
+    boxes: {},         // svg id -> the boxes its labels and points take (placeLabel)
     source: null,
     version: 0,
   };
@@ -111,9 +114,12 @@
       S.model = Object.assign({}, spec, { degree: resp.degree });
       S.resp = resp;
       S.version += 1;
-      clearErrors(opts.clears || [field]);
-      if (field !== "control_points") clearError("control_points");
-      clearError("general");
+      // The curve drawn is valid: every error about the curve is gone, except what the
+      // user typed and the curve does not have yet (tried again below, on the new curve).
+      const typed = field === "degree" || field === "knots" ? {} : S.pending;
+      if (field === "degree" || field === "knots") S.pending = {};
+      clearErrors(Object.keys(S.errors).filter((f) => f !== "text" && !(f in typed)));
+      for (const f of opts.clears || []) clearError(f);
       draw();
       accepted = true;
       S.timings.push({ rtt: t1 - t0, draw: performance.now() - t1, server: resp.server_ms, bytes: result.bytes, points: spec.control_points.length });
@@ -121,10 +127,12 @@
       $("status").textContent = `${spec.control_points.length} points · ${(t1 - t0).toFixed(1)} ms round trip (server ${resp.server_ms.toFixed(1)} ms)`;
       updateSymbolic();
       if (opts.transient) scheduleHash(); else writeHash();
+      if (!opts.transient && Object.keys(typed).length && !S.queued) retryTyped();
     } else {
       const d = result.data || {};
       const target = (field === "control_points" || field === "text" || field === "knotline") ? field : (d.field && document.querySelector(`.error[data-for="${d.field}"]`) ? d.field : field);
       showError(target || "general", d.error || `error ${result.status}`);
+      if (field === "degree" || field === "knots") S.pending[field] = true;
       if (S.drag && S.drag.kind === "point") S.draft = null;
       drawPoints();
     }
@@ -135,6 +143,13 @@
       await send(q.spec, q.field, q.opts);
     }
     return accepted;
+  }
+
+  // What the user typed into the degree or knot field and was refused, tried again on
+  // the curve as it is now: a point added may be what the degree needed.
+  function retryTyped() {
+    const field = S.pending.degree ? "degree" : "knots";
+    return propose(controlsCandidate(S.model, true), field, { clears: ["degree", "knots"] });
   }
 
   async function updateSymbolic(force) {
@@ -217,6 +232,24 @@
     }
     return closed && points.length > 2 ? d + " Z" : d;
   }
+  // The polyline's [a, b) as one subpath per continuous piece it crosses (the curve
+  // jumps between pieces: never join them). A piece that is one point is a dot
+  // ("M x,y l0,0" drawn with round caps).
+  function piecesPath(a, b) {
+    const r = S.resp, pts = r.curve.points;
+    let d = "";
+    for (const piece of r.pieces) {
+      const lo = Math.max(a, piece.range[0]), hi = Math.min(b, piece.range[1]);
+      if (hi - lo < 1) continue;
+      if (piece.isolated) {
+        const [x, y] = toScreen(pts[lo]);
+        d += `${d ? " " : ""}M${x.toFixed(2)},${y.toFixed(2)} l0,0`;
+      } else if (hi - lo > 1) {
+        d += (d ? " " : "") + pathOf(pts.slice(lo, hi));
+      }
+    }
+    return d;
+  }
   function pointerWorld(evt) {
     const r = $("view").getBoundingClientRect();
     return toWorld(evt.clientX - r.left, evt.clientY - r.top);
@@ -261,12 +294,14 @@
     const r = S.resp;
     const c = r.construction;
     const pts = r.curve.points;
+    S.boxes.view = [];
+    drawPoints(true);   // first: the points' labels have the first choice of place
 
     // influence of the selected point: the part of the curve it moves
     const gi = layerGroup(svg, "influence");
     if (r.influence) {
       for (const [a, b] of r.influence.ranges) {
-        el("path", { d: pathOf(pts.slice(a, b)), fill: "none", stroke: "#74c0fc", "stroke-width": 11, "stroke-opacity": 0.55, "stroke-linecap": "round", class: "influence" }, gi);
+        el("path", { d: piecesPath(a, b), fill: "none", stroke: "#74c0fc", "stroke-width": 11, "stroke-opacity": 0.55, "stroke-linecap": "round", class: "influence" }, gi);
       }
     }
     // convex hull of the span's control points
@@ -274,21 +309,20 @@
     if (c.hull.length) el("path", { d: pathOf(c.hull, true), fill: "#ffe066", "fill-opacity": 0.28, stroke: "#f08c00", "stroke-width": 1, "stroke-dasharray": "3 3", id: "hull-path" }, gh);
     // the curve
     const gc = layerGroup(svg, "curve");
-    el("path", { d: pathOf(pts), fill: "none", stroke: "#1d2330", "stroke-width": 2.2, "stroke-linejoin": "round", id: "curve-path" }, gc);
+    el("path", { d: piecesPath(0, pts.length), fill: "none", stroke: "#1d2330", "stroke-width": 2.2, "stroke-linejoin": "round", "stroke-linecap": "round", id: "curve-path" }, gc);
+    drawJumps(gc);
     // Bezier segments, coloured
     const gs = layerGroup(svg, "segments");
     r.segments.forEach((s, k) => {
-      el("path", { d: pathOf(pts.slice(s.range[0], s.range[1])), fill: "none", stroke: PALETTE[k % PALETTE.length], "stroke-width": 2.6, "stroke-linejoin": "round", class: "segment", "data-interval": s.interval.join(",") }, gs);
+      el("path", { d: piecesPath(s.range[0], s.range[1]), fill: "none", stroke: PALETTE[k % PALETTE.length], "stroke-width": 2.6, "stroke-linejoin": "round", class: "segment", "data-interval": s.interval.join(",") }, gs);
     });
-    drawPoints();
     // knot points P(u_i)
     const gk = layerGroup(svg, "knotpoints");
     r.knots.knot_points.forEach((p, k) => {
       const [x, y] = toScreen(p);
       el("rect", { x: x - 3.5, y: y - 3.5, width: 7, height: 7, fill: "#fff", stroke: "#1d2330", "stroke-width": 1.4, transform: `rotate(45 ${x} ${y})`, class: "knot-point" }, gk);
       if (r.knots.knot_points.length <= 24) {
-        const t = el("text", { x: x + 7, y: y + 15, "font-size": 10.5, fill: "#667085", "font-family": "sans-serif" }, gk);
-        t.textContent = `u=${fmt(r.knots.breakpoints[k])}`;
+        label(gk, x, y, `u=${fmt(r.knots.breakpoints[k])}`, "knot-label", "#667085");
       }
     });
     // the de Casteljau / de Boor construction at u, every level
@@ -303,14 +337,85 @@
       }
     });
     const [px, py] = toScreen(c.point);
-    const label = el("text", { x: px + 8, y: py - 8, "font-size": 12, fill: "#e03131", "font-family": "sans-serif", "font-weight": 600 }, gx);
-    label.textContent = `P(${fmt(c.u)})`;
+    label(gx, px, py, `P(${fmt(c.u)})`, "point-label", "#e03131", 12, 600);
 
     drawBasis();
     syncControls();
   }
 
-  function drawPoints() {
+  // Where the curve jumps: the value P(u) = P(u+) filled, the left limit P(u-) open
+  // (the curve does not take it), each labelled; a piece that is one point, a disc.
+  function drawJumps(g) {
+    const r = S.resp;
+    for (const piece of r.pieces) {
+      if (!piece.isolated) continue;
+      const [x, y] = toScreen(piece.start);
+      // large enough to show around a control point drawn on top of it (degree 0)
+      el("circle", { cx: x, cy: y, r: 9.5, fill: "#1d2330", "fill-opacity": 0.8, class: "isolated-point", "data-u": piece.interval.join(",") }, g);
+    }
+    const legend = r.jumps.length ? "the curve jumps: ● P(u) = P(u⁺), the value it takes · ○ P(u⁻), the limit from the left" : "";
+    $("jump-legend").textContent = legend + (r.pieces.some((q) => q.isolated) ? " · a dark disc: a piece that is one point" : "");
+    const few = r.jumps.length <= 12;
+    for (const j of r.jumps) {
+      const [lx, ly] = toScreen(j.left), [rx, ry] = toScreen(j.right);
+      el("circle", { cx: lx, cy: ly, r: 4.5, fill: "#ffffff", stroke: "#1d2330", "stroke-width": 1.6, class: "jump-left", "data-u": j.u, "data-x": j.left[0], "data-y": j.left[1] }, g);
+      el("circle", { cx: rx, cy: ry, r: 4.5, fill: "#1d2330", class: "jump-right", "data-u": j.u, "data-x": j.right[0], "data-y": j.right[1] }, g);
+      if (few) {
+        label(g, lx, ly, `P(${fmt(j.u)}⁻)`, "jump-label", "#475467");
+        label(g, rx, ry, `P(${fmt(j.u)})`, "jump-label", "#475467");
+      }
+    }
+  }
+  // a label beside (x, y), kept clear of the labels placed before it in this drawing
+  function label(g, x, y, text, cls, colour, size, weight) {
+    const t = el("text", { "font-size": size || 10.5, fill: colour, "font-family": "sans-serif", class: `label ${cls}`, "pointer-events": "none" }, g);
+    if (weight) t.setAttribute("font-weight", weight);
+    t.textContent = text;
+    placeLabel(t, x, y);
+    return t;
+  }
+  // Labels take the first place around their point that no earlier label and no control
+  // point covers (then the one covering least): S.boxes[svg id] holds what is taken.
+  const overlap = (a, b) => Math.max(0, Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0)) * Math.max(0, Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0));
+  function takenBoxes(svg) {
+    const out = [];
+    for (const t of svg.querySelectorAll("text.label")) {
+      const b = t.getBBox();
+      out.push({ x0: b.x, y0: b.y, x1: b.x + b.width, y1: b.y + b.height });
+    }
+    for (const c of svg.querySelectorAll("circle.cp")) {
+      const x = Number(c.getAttribute("cx")), y = Number(c.getAttribute("cy")), rr = Number(c.getAttribute("r"));
+      out.push({ x0: x - rr, y0: y - rr, x1: x + rr, y1: y + rr });
+    }
+    return out;
+  }
+  function startLabels(svg) { S.boxes[svg.id] = takenBoxes(svg); }
+  function placeLabel(t, x, y) {
+    const svg = t.ownerSVGElement;
+    const boxes = S.boxes[svg.id] || (S.boxes[svg.id] = []);
+    t.setAttribute("x", 0); t.setAttribute("y", 0);
+    const b = t.getBBox();
+    const w = b.width, h = b.height, base = -b.y;   // base: the baseline below the box's top
+    let best = null;
+    for (const ring of [1, 1.9, 2.9, 4]) {
+      const d = 8 * ring;
+      const spots = [[d, -d], [d, d + h * 0.6], [-d - w, -d], [-d - w, d + h * 0.6], [d + 2, h / 3], [-d - 2 - w, h / 3], [-w / 2, -d - 2], [-w / 2, d + h]];
+      for (const [dx, dy] of spots) {
+        const box = { x0: x + dx, y0: y + dy - base, x1: x + dx + w, y1: y + dy - base + h };
+        let cost = 0;
+        for (const o of boxes) cost += overlap(box, o);
+        if (!best || cost < best.cost) best = { cost, box, dx, dy };
+        if (cost === 0) break;
+      }
+      if (best.cost === 0) break;
+    }
+    t.setAttribute("x", (x + best.dx).toFixed(2));
+    t.setAttribute("y", (y + best.dy).toFixed(2));
+    boxes.push(best.box);
+  }
+  // fresh: called by draw(), which places every label anew; otherwise (a drag) the
+  // points' labels make room among the labels already drawn
+  function drawPoints(fresh) {
     if (!S.resp) return;
     const svg = $("view");
     const r = S.resp;
@@ -320,6 +425,8 @@
     const gp = layerGroup(svg, "polygon");
     el("path", { d: pathOf(cps, closed), fill: "none", stroke: "#98a2b3", "stroke-width": 1.2, "stroke-dasharray": "5 4", id: "polygon-path" }, gp);
     const g = layerGroup(svg, "points");
+    if (!fresh) startLabels(svg);
+    const pending = [];
     const active = new Set(r.construction.active);
     const labels = cps.length <= 30;
     cps.forEach((p, i) => {
@@ -328,11 +435,13 @@
       if (active.has(i) && S.layers.construction) el("circle", { cx: x, cy: y, r: 9, fill: "none", stroke: "#f08c00", "stroke-width": 1.5 }, g);
       el("circle", { cx: x, cy: y, r: sel ? 7.5 : 6, fill: sel ? "#1f5fbf" : "#ffffff", stroke: "#1f5fbf", "stroke-width": 2, class: "cp", "data-index": i, style: "cursor: grab" }, g);
       if (labels) {
-        const t = el("text", { x: x + 9, y: y - 9, "font-size": 11, fill: "#344054", "font-family": "sans-serif", "pointer-events": "none" }, g);
         const w = r.weights && spec.weights ? spec.weights[i] : 1;
-        t.textContent = w !== 1 ? `p${i} (w=${fmt(w)})` : `p${i}`;
+        pending.push([x, y, w !== 1 ? `p${i} (w=${fmt(w)})` : `p${i}`]);
       }
     });
+    if (!fresh) startLabels(svg);   // now with the points themselves
+    else for (const [x, y] of pending) S.boxes.view.push({ x0: x - 7, y0: y - 7, x1: x + 7, y1: y + 7 });
+    for (const [x, y, text] of pending) label(g, x, y, text, "point-name", "#344054", 11);
   }
 
   // ---------------------------------------------------------------- drawing: basis panel
@@ -362,6 +471,8 @@
     svg.setAttribute("height", m.h);
     const g = layerGroup(svg, "basis");
     g.setAttribute("display", "inline");
+    S.boxes.basis = [];
+    const fixed = (t) => { t.classList.add("label"); const b = t.getBBox(); S.boxes.basis.push({ x0: b.x, y0: b.y, x1: b.x + b.width, y1: b.y + b.height }); };
     el("rect", { x: 0, y: 0, width: m.w, height: m.h, fill: "#ffffff" }, g);
     const [a, b] = r.knots.domain;
     // outside the domain: grey; the span of u: yellow; the influence: blue
@@ -380,8 +491,10 @@
     for (const v of [0, 1]) {
       const t = el("text", { x: m.left - 6, y: m.y(v) + 4, "font-size": 10, "text-anchor": "end", fill: "#667085", "font-family": "sans-serif" }, g);
       t.textContent = String(v);
+      fixed(t);
     }
     // the basis functions
+    const pendingNames = [];
     if (r.basis && S.layers.basis) {
       const active = new Set(r.construction.active_functions);
       const many = r.basis.functions.length > 16;
@@ -399,9 +512,7 @@
           let k = 0;
           f.values.forEach((v, j) => { if (v > f.values[k]) k = j; });
           const lx = m.x(r.basis.u[f.start + k]);
-          const anchor = lx < m.left + 20 ? "start" : lx > m.w - m.right - 20 ? "end" : "middle";
-          const t = el("text", { x: lx + (anchor === "start" ? 3 : anchor === "end" ? -3 : 0), y: Math.max(m.y(f.values[k]) - 4, m.top + 9), "font-size": 10, "text-anchor": anchor, fill: colour, "font-family": "sans-serif" }, g);
-          t.textContent = `${r.basis.rational ? "R" : "N"}${f.index},${r.basis.degree}`;
+          pendingNames.push([lx, m.y(f.values[k]), basisName(f.index, r.basis.rational), colour]);
         }
       }
     }
@@ -413,6 +524,7 @@
     el("line", { x1: m.left, y1: y, x2: m.w - m.right, y2: y, stroke: "#475467", "stroke-width": 1.5 }, g);
     el("line", { x1: m.x(a), y1: y, x2: m.x(b), y2: y, stroke: "#1f5fbf", "stroke-width": 3.5 }, g);
     let first = 0, lastLabel = -Infinity, prevLabel = null;
+    const pendingMult = [];
     r.knots.distinct.forEach((v, j) => {
       const mult = r.knots.multiplicities[j];
       const x = m.x(v);
@@ -425,20 +537,87 @@
       const last = j === r.knots.distinct.length - 1;
       if (x - lastLabel >= 26 || last) {   // dense knots: label what fits, always the ends
         if (last && x - lastLabel < 26 && prevLabel) prevLabel.remove();
-        const label = el("text", { x, y: y + 15, "font-size": 10, "text-anchor": "middle", fill: "#475467", "font-family": "sans-serif" }, g);
-        label.textContent = fmt(v);
+        const kl = el("text", { x, y: y + 15, "font-size": 10, "text-anchor": "middle", fill: "#475467", "font-family": "sans-serif", class: "knot-value" }, g);
+        kl.textContent = fmt(v);
         lastLabel = x;
-        prevLabel = label;
+        prevLabel = kl;
       }
-      if (mult > 1) {
-        const right = x > m.w - m.right - 24;
-        const t = el("text", { x: right ? x - 7 : x + 7, y: y - gap * (mult - 1) - 3, "font-size": 10, "text-anchor": right ? "end" : "start", fill: "#1d2330", "font-family": "sans-serif", class: "multiplicity" }, g);
-        t.textContent = `×${mult}`;
-      }
+      if (mult > 1) pendingMult.push([x, y - gap * (mult - 1), mult]);
       first += mult;
     });
-    const cap = el("text", { x: m.w - m.right, y: m.h - 4, "font-size": 10, "text-anchor": "end", fill: "#667085", "font-family": "sans-serif" }, g);
+    const cap = el("text", { x: m.w - m.right, y: m.h - 2, "font-size": 10, "text-anchor": "end", fill: "#667085", "font-family": "sans-serif" }, g);
     cap.textContent = r.knots.implied ? "Bernstein basis: the Bezier curve's implied knots" : "drag a knot along the line; knots of equal value stack (multiplicity)";
+    for (const kl of g.querySelectorAll("text.knot-value")) fixed(kl);
+    fixed(cap);
+    for (const [x, yy, mult] of pendingMult) label(g, x, yy, `×${mult}`, "multiplicity", "#1d2330", 10);
+    for (const [x, yy, text, colour] of pendingNames) label(g, x, yy, text, "basis-name", colour, 10);
+  }
+
+  // ---------------------------------------------------------------- numbers at u
+  // the basis function's name in the chosen notation: N_{i,p} (degree) or N_{i,k} (order)
+  function basisName(i, rational) {
+    const second = S.notation === "order" ? S.resp.degree + 1 : S.resp.degree;
+    return `${rational ? "R" : "N"}${i},${second}`;
+  }
+  function html(tag, attrs, text, parent) {
+    const node = document.createElement(tag);
+    for (const [k, v] of Object.entries(attrs || {})) node.setAttribute(k, v);
+    if (text !== undefined) node.textContent = text;
+    if (parent) parent.appendChild(node);
+    return node;
+  }
+  const pair = (p) => `(${p.map(fmt).join(", ")})`;
+  function indexed(parent, base, sub, sup) {
+    parent.appendChild(document.createTextNode(base));
+    html("sub", {}, String(sub), parent);
+    if (sup !== undefined) html("sup", {}, String(sup), parent);
+  }
+  // Every level of the construction, the non-zero basis values and their sum, P(u),
+  // P'(u) and the span: the server's numbers (knotwork's), as they are.
+  function drawNumbers() {
+    const r = S.resp, c = r.construction, p = r.degree;
+    const bezier = c.algorithm === "de_casteljau";
+    const k = S.notation === "order" ? `order k = ${p + 1}` : `degree p = ${p}`;
+    $("num-span").textContent = bezier
+      ? `de Casteljau, ${k}: u = ${fmt(c.u)} in [0, 1]`
+      : `de Boor, ${k}: span j = ${c.span}, u = ${fmt(c.u)} in [u${c.span}, u${c.span + 1}) = [${fmt(c.interval[0])}, ${fmt(c.interval[1])}${c.interval[1] >= r.knots.domain[1] ? "]" : ")"}`;
+    const levels = $("num-levels");
+    levels.textContent = "";
+    const head = html("tr", {}, undefined, levels);
+    html("th", {}, "level r", head);
+    html("th", {}, "points", head);
+    c.levels.slice(0, 24).forEach((level, rr) => {
+      level.forEach((pt, q) => {
+        const tr = html("tr", { class: "level-row", "data-level": rr, "data-index": q }, undefined, levels);
+        const th = html("th", {}, undefined, tr);
+        indexed(th, "P", bezier ? q : c.span - p + rr + q, rr);   // de Casteljau: P_i^r, i = 0 .. n - r
+        html("td", { class: "num-point", "data-x": pt[0], "data-y": pt[1] }, pair(pt), tr);
+      });
+    });
+    const basis = $("num-basis");
+    basis.textContent = "";
+    const bh = html("tr", {}, undefined, basis);
+    html("th", {}, "basis at u", bh);
+    html("th", {}, "value", bh);
+    html("th", {}, "× point", bh);
+    const rational = !!r.weights;
+    c.basis_values.forEach((v, q) => {
+      const i = c.active_functions[q];
+      const tr = html("tr", { class: "basis-row", "data-index": i }, undefined, basis);
+      const name = basisName(i, rational).split(",");
+      const th = html("th", {}, undefined, tr);
+      indexed(th, name[0][0], `${name[0].slice(1)},${name[1]}`);
+      html("td", { class: "num-basis", "data-value": v }, fmt(v), tr);
+      html("td", {}, `p${c.function_points[q]}`, tr);
+    });
+    const sum = html("tr", { class: "sum" }, undefined, basis);
+    html("td", {}, "sum", sum);
+    html("td", { id: "num-sum", "data-value": c.basis_sum }, fmt(c.basis_sum), sum);
+    html("td", {}, "", sum);
+    $("num-point").textContent = `P(${fmt(c.u)}) = ${pair(c.point)}`;
+    $("num-point").dataset.x = c.point[0]; $("num-point").dataset.y = c.point[1];
+    $("num-derivative").textContent = `P'(${fmt(c.u)}) = ${pair(c.derivative)}`;
+    $("num-derivative").dataset.x = c.derivative[0]; $("num-derivative").dataset.y = c.derivative[1];
   }
 
   // ---------------------------------------------------------------- the side panel
@@ -446,7 +625,7 @@
     const r = S.resp, m = S.model;
     const keep = (f) => S.errors[f] !== undefined;
     $("kind").value = r.kind;
-    $("knot-type").value = r.knot_type;
+    $("knot-type").value = r.knot_type === "closed" && m.knots ? "closed-custom" : r.knot_type;
     $("knot-type").disabled = r.kind === "bezier";
     if (!keep("degree")) $("degree").value = r.degree;
     $("degree").disabled = r.kind === "bezier";
@@ -476,17 +655,22 @@
       $("delete-point").disabled = n <= 1;
     }
     $("polynomial-panel").hidden = !S.layers.polynomial;
+    $("closed-note").textContent = r.knots.closed_rule || "";
+    $("notation").value = S.notation;
+    drawNumbers();
     $("source").textContent = S.source ? `— ${S.source}` : (m.name ? `— ${m.name}` : "");
   }
 
   // candidate from the curve controls: degree and knots together, so that a degree
   // change and the knots it needs can be typed one after the other
-  function controlsCandidate(base) {
+  function controlsCandidate(base, typedKnots) {
     const spec = clone(base);
     const dtext = $("degree").value.trim();
     const d = Number(dtext);
     spec.degree = dtext !== "" && Number.isInteger(d) ? d : dtext;
-    if (spec.knot_type === "custom") {
+    // custom knots, or a closed curve's own knots (typed, or kept from before)
+    const edited = typedKnots && (S.pending.knots || $("knots").value !== S.resp.knots.values.map(fmt).join(", "));
+    if (spec.knot_type === "custom" || (spec.knot_type === "closed" && (spec.knots || edited))) {
       spec.knots = $("knots").value.split(/[\s,;]+/).filter((t) => t !== "").map(numberOrRaw);
     }
     return spec;
@@ -591,7 +775,6 @@
     const m = basisMap();
     if (t.classList && t.classList.contains("knot")) {
       if (S.resp.knots.implied) { showError("knotline", "a Bezier curve's knots are implied: switch to B-spline to edit knots"); return; }
-      if (S.resp.knot_type === "closed") { showError("knotline", "the closed curve's knots are the integers -p .. n + p: choose custom knots to edit them"); return; }
       svg.setPointerCapture(evt.pointerId);
       S.drag = { kind: "knot", index: Number(t.getAttribute("data-index")), knots: S.resp.knots.values.slice() };
     } else if (evt.offsetY < m.lineY - 6) {
@@ -625,12 +808,19 @@
       v = Number((Math.round(v / step) * step).toPrecision(12));
     }
     v = Math.min(hi, Math.max(lo, v));
-    knots[k] = v;
     const spec = clone(S.model);
     spec.kind = "bspline";
-    spec.knot_type = "custom";
+    if (S.resp.knot_type === "closed") {
+      // a closed curve's knot spacing repeats every n knots: its copies move with it
+      const n = S.resp.control_points.length, shift = v - d.knots[k];
+      for (let j = k % n; j < knots.length; j += n) knots[j] = Number((d.knots[j] + shift).toPrecision(12));
+      knots[k] = v;
+    } else {
+      knots[k] = v;
+      spec.knot_type = "custom";
+      spec.periodic = false;
+    }
     spec.knots = knots;
-    spec.periodic = false;
     d.spec = spec;
     propose(spec, "knotline", { transient: true, clears: ["knotline", "knots"] });
   }
@@ -745,19 +935,32 @@
       if (spec.kind === "bspline" && spec.knot_type === "custom" && !spec.knots) spec.knot_type = "clamped";
       propose(spec, "kind", { clears: ["kind", "degree", "knots"] });
     });
-    $("knot-type").addEventListener("change", () => {
+    $("knot-type").addEventListener("change", async () => {
       const spec = clone(S.model);
-      spec.knot_type = $("knot-type").value;
-      if (spec.knot_type === "custom") { spec.knots = S.resp.knots.as_open.slice(); spec.periodic = false; }
-      else { spec.knots = null; spec.periodic = false; }
-      propose(spec, "knot_type", { clears: ["knot_type", "knots", "degree"] });
+      const choice = $("knot-type").value, wasClosed = S.resp.knot_type === "closed";
+      spec.periodic = false;
+      if (choice === "closed-custom" || (choice === "custom" && wasClosed)) {
+        // custom knots on a closed curve keep it closed: its own knots, now editable
+        spec.knot_type = "closed";
+        spec.knots = wasClosed ? S.resp.knots.values.slice() : null;
+      } else if (choice === "custom") {
+        spec.knot_type = "custom";
+        spec.knots = S.resp.knots.as_open.slice();
+      } else {
+        spec.knot_type = choice;
+        spec.knots = null;
+      }
+      const ok = await propose(spec, "knot_type", { clears: ["knot_type", "knots", "degree"] });
+      if (ok && spec.knot_type === "closed" && !spec.knots) {
+        propose(Object.assign(clone(S.model), { knots: S.resp.knots.values.slice() }), "knot_type");
+      }
     });
     $("degree").addEventListener("change", () => {
-      propose(controlsCandidate(S.model), "degree", { clears: ["degree", "knots"] });
+      propose(controlsCandidate(S.model, true), "degree", { clears: ["degree", "knots"] });
     });
     $("knots").addEventListener("keydown", (evt) => {
       if (evt.key === "Enter" && !evt.shiftKey) { evt.preventDefault(); applyKnots(); }
-      if (evt.key === "Escape") { clearError("knots"); $("knots").blur(); syncControls(); }
+      if (evt.key === "Escape") { delete S.pending.knots; clearError("knots"); $("knots").blur(); syncControls(); }
     });
     $("knots").addEventListener("change", applyKnots);
     $("u").addEventListener("input", () => {
@@ -781,6 +984,12 @@
       propose(spec, "weights");
     });
     $("delete-point").addEventListener("click", deleteSelected);
+    $("notation").addEventListener("change", () => {
+      S.notation = $("notation").value;
+      basisDrawn = null;
+      draw();
+      updateSymbolic(true);
+    });
     document.addEventListener("keydown", (evt) => {
       const tag = (document.activeElement && document.activeElement.tagName) || "";
       if (["INPUT", "TEXTAREA", "SELECT"].includes(tag)) return;
@@ -829,8 +1038,10 @@
   function applyKnots() {
     if (!S.model || S.model.kind === "bezier") return;
     const base = clone(S.model);
-    if (base.knot_type !== "custom") { base.knot_type = "custom"; base.periodic = false; }
-    propose(controlsCandidate(base), "knots", { clears: ["knots", "degree"] });
+    // typed knots on a closed curve keep it closed (n + 2p + 1 knots, periodic spacing)
+    if (base.knot_type === "closed") base.knots = base.knots || [];
+    else if (base.knot_type !== "custom") { base.knot_type = "custom"; base.periodic = false; }
+    propose(controlsCandidate(base, true), "knots", { clears: ["knots", "degree"] });
   }
 
   async function openState(data) {
