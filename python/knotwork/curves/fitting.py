@@ -20,7 +20,7 @@ True
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any, Literal, NamedTuple, Union, cast, overload
+from typing import TYPE_CHECKING, Any, Literal, NamedTuple, TypedDict, Union, cast, overload
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -42,6 +42,8 @@ from .base import Curve
 if TYPE_CHECKING:
     # Only for the annotations: the curve modules import this one (their fitting
     # methods are these functions), so the results are made through Curve._wrap_as.
+    from typing import Unpack
+
     from .bezier import Bezier
     from .bspline import BSpline
 
@@ -63,6 +65,23 @@ ParametrizationLike = Union[Literal["chord", "centripetal", "uniform"], ArrayLik
 """``"chord"``, ``"centripetal"``, ``"uniform"`` or one parameter per point."""
 
 _METHODS = ("chord", "centripetal", "uniform")
+
+
+# The keyword options of the smoothing functions, typed once for their two overloads
+# each (one per result shape): ``**options: Unpack[...]`` checks each option by name
+# and type as the implementation's own keyword-only parameters would.
+class _Weighted(TypedDict, total=False):
+    parametrization: ParametrizationLike
+    weights: ArrayLike | None
+
+
+class _Smoothed(_Weighted, total=False):
+    lam: float | None
+    penalty: Literal["difference", "second-derivative"]
+
+
+class _ResidualSmoothed(_Weighted, total=False):
+    max_knots: int | None
 
 
 def _bspline(core: _core.BSplineCore, scalar: bool) -> BSpline:
@@ -100,18 +119,39 @@ def _data(points: ArrayLike) -> tuple[Floats, bool]:
 
 def _parametrization(value: ParametrizationLike) -> tuple[str, Floats | None]:
     """The core's method name and, for given parameters, the array."""
+    expected = '"chord", "centripetal", "uniform" or an array of parameters'
+    return _named_or_given(value, "parametrization", _METHODS, expected, "method")
+
+
+def _named_or_given(
+    value: Any, argument: str, names: tuple[str, ...], expected: str, rule: str
+) -> tuple[str, Floats | None]:
+    """``(value, None)`` for one of the core's ``names``, else ``("given", the numbers)``;
+    another string is a ParameterError saying what was ``expected``."""
     if isinstance(value, str):
-        if value not in _METHODS:
+        if value not in names:
             raise ParameterError(
-                'parametrization must be "chord", "centripetal", "uniform" or an array of '
-                f"parameters, got {value!r}",
-                argument="parametrization",
-                rule="method",
+                f"{argument} must be {expected}, got {value!r}",
+                argument=argument,
+                rule=rule,
                 value=value,
             )
         return value, None
-    u = as_vector(value, "parametrization", ParameterError)
-    return "given", np.ascontiguousarray(u)
+    return "given", np.ascontiguousarray(as_vector(value, argument, ParameterError))
+
+
+def _check_choice(
+    value: Any, names: tuple[str, ...], argument: str, expected: str, subject: str = ""
+) -> None:
+    """A ParameterError (rule ``"choice"``) unless ``value`` is one of ``names``: "``subject``
+    (the argument by default) must be ``expected``, got ``value``"."""
+    if value not in names:
+        raise ParameterError(
+            f"{subject or argument} must be {expected}, got {value!r}",
+            argument=argument,
+            rule="choice",
+            value=repr(value),
+        )
 
 
 def _vector(value: ArrayLike, dim: int, scalar: bool, argument: str) -> Floats:
@@ -308,13 +348,7 @@ def interpolate(
     if isinstance(bc_type, (tuple, list)):
         start, end = (_bc_end(side, dim, scalar) for side in _pair(bc_type, "bc_type"))
     elif bc_type is not None:
-        if bc_type not in ("natural", "clamped"):
-            raise ParameterError(
-                f'bc_type must be "natural", "clamped" or None, got {bc_type!r}',
-                argument="bc_type",
-                rule="choice",
-                value=repr(bc_type),
-            )
+        _check_choice(bc_type, ("natural", "clamped"), "bc_type", '"natural", "clamped" or None')
         if p != 3:
             raise DegreeError(
                 f"bc_type={bc_type!r} is for cubics (degree 3), got degree {p}; pass "
@@ -343,14 +377,8 @@ def _bc_end(side: Any, dim: int, scalar: bool) -> list[Any]:
     if side is None:
         return []
     if isinstance(side, str):
-        if side not in ("natural", "clamped"):
-            raise ParameterError(
-                f'each end of bc_type must be "natural", "clamped", None or a list of '
-                f"(order, value) pairs, got {side!r}",
-                argument="bc_type",
-                rule="choice",
-                value=repr(side),
-            )
+        expected = '"natural", "clamped", None or a list of (order, value) pairs'
+        _check_choice(side, ("natural", "clamped"), "bc_type", expected, "each end of bc_type")
         return [(2 if side == "natural" else 1, np.zeros(dim))]
     out = []
     for item in side:
@@ -362,17 +390,8 @@ def _bc_end(side: Any, dim: int, scalar: bool) -> list[Any]:
 def _knots(value: Any) -> tuple[str, Floats | None]:
     if value is None:
         return "auto", None
-    if isinstance(value, str):
-        if value not in ("average", "not-a-knot"):
-            raise ParameterError(
-                f'knots must be None, "average", "not-a-knot" or an array, got {value!r}',
-                argument="knots",
-                rule="choice",
-                value=value,
-            )
-        return value, None
-    t = as_vector(value, "knots", ParameterError)
-    return "given", np.ascontiguousarray(t)
+    expected = 'None, "average", "not-a-knot" or an array'
+    return _named_or_given(value, "knots", ("average", "not-a-knot"), expected, "choice")
 
 
 def _weights(value: ArrayLike | None) -> Floats | None:
@@ -422,6 +441,7 @@ def fit(
     Returns
     -------
     BSpline
+        ``n_control`` control points minimising the (weighted) squared distances.
 
     Examples
     --------
@@ -470,18 +490,18 @@ def fit(
 def fit_tolerance(
     points: ArrayLike,
     tol: float,
-    degree: int = ...,
+    degree: int = 3,
     *,
-    parametrization: ParametrizationLike = ...,
-    full_output: Literal[False] = ...,
+    parametrization: ParametrizationLike = "chord",
+    full_output: Literal[False] = False,
 ) -> BSpline: ...
 @overload
 def fit_tolerance(
     points: ArrayLike,
     tol: float,
-    degree: int = ...,
+    degree: int = 3,
     *,
-    parametrization: ParametrizationLike = ...,
+    parametrization: ParametrizationLike = "chord",
     full_output: Literal[True],
 ) -> ToleranceFit: ...
 def fit_tolerance(
@@ -532,26 +552,20 @@ def fit_tolerance(
 @overload
 def smooth(
     points: ArrayLike,
-    n_control: int | None = ...,
-    degree: int = ...,
+    n_control: int | None = None,
+    degree: int = 3,
     *,
-    parametrization: ParametrizationLike = ...,
-    weights: ArrayLike | None = ...,
-    lam: float | None = ...,
-    penalty: Literal["difference", "second-derivative"] = ...,
-    full_output: Literal[False] = ...,
+    full_output: Literal[False] = False,
+    **options: Unpack[_Smoothed],
 ) -> BSpline: ...
 @overload
 def smooth(
     points: ArrayLike,
-    n_control: int | None = ...,
-    degree: int = ...,
+    n_control: int | None = None,
+    degree: int = 3,
     *,
-    parametrization: ParametrizationLike = ...,
-    weights: ArrayLike | None = ...,
-    lam: float | None = ...,
-    penalty: Literal["difference", "second-derivative"] = ...,
     full_output: Literal[True],
+    **options: Unpack[_Smoothed],
 ) -> SmoothingFit: ...
 def smooth(
     points: ArrayLike,
@@ -609,13 +623,12 @@ def smooth(
     """
     q, scalar = _data(points)
     method, u = _parametrization(parametrization)
-    if penalty not in ("difference", "second-derivative"):
-        raise ParameterError(
-            f'penalty must be "difference" or "second-derivative", got {penalty!r}',
-            argument="penalty",
-            rule="choice",
-            value=repr(penalty),
-        )
+    _check_choice(
+        penalty,
+        ("difference", "second-derivative"),
+        "penalty",
+        '"difference" or "second-derivative"',
+    )
     n = None if n_control is None else as_count(n_control, "n_control")
     lam_value = None if lam is None else as_finite_scalar(lam, "lam")
     core, lam_used, gcv, dof, rss = _core.fit_smooth(
@@ -691,24 +704,20 @@ class ResidualFit(NamedTuple):
 def smooth_to_residual(
     points: ArrayLike,
     s: float,
-    degree: int = ...,
+    degree: int = 3,
     *,
-    parametrization: ParametrizationLike = ...,
-    weights: ArrayLike | None = ...,
-    max_knots: int | None = ...,
-    full_output: Literal[False] = ...,
-) -> BSpline: ...
+    full_output: Literal[True],
+    **options: Unpack[_ResidualSmoothed],
+) -> ResidualFit: ...
 @overload
 def smooth_to_residual(
     points: ArrayLike,
     s: float,
-    degree: int = ...,
+    degree: int = 3,
     *,
-    parametrization: ParametrizationLike = ...,
-    weights: ArrayLike | None = ...,
-    max_knots: int | None = ...,
-    full_output: Literal[True],
-) -> ResidualFit: ...
+    full_output: Literal[False] = False,
+    **options: Unpack[_ResidualSmoothed],
+) -> BSpline: ...
 def smooth_to_residual(
     points: ArrayLike,
     s: float,
@@ -809,6 +818,7 @@ def hermite(
     Returns
     -------
     BSpline
+        Cubic, with double knots at the inner parameters (``C^1``).
 
     Examples
     --------
