@@ -15,6 +15,7 @@ where each kernel cites its source. Conventions:
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any, Literal, NamedTuple, cast, overload
 
 import numpy as np
@@ -152,6 +153,28 @@ def _vectors(curve: object, values: Floats, shape: tuple[int, ...]) -> Floats:
     return values.reshape((*shape, values.shape[-1]))
 
 
+def _vectors_at(curve: object, query: Callable[[Floats], Floats], u: ArrayLike) -> Floats:
+    """The core's ``query`` (one vector per parameter) at parameters ``u`` of any shape."""
+    flat, shape = as_params(u)
+    return _vectors(curve, query(flat), shape)
+
+
+def _numbers_at(query: Callable[[Floats], Floats], u: ArrayLike) -> Floats:
+    """The core's ``query`` (one number per parameter) at parameters ``u``, in their shape."""
+    flat, shape = as_params(u)
+    return query(flat).reshape(shape)
+
+
+def _cut(
+    curve: object, query: str, point: ArrayLike, axis: ArrayLike, axis_name: str, tol: float
+) -> Any:
+    """The core's intersections ``query`` with the line (2-D) or plane (3-D) through
+    ``point`` along (normal to) ``axis``."""
+    dim = 2 if query == "intersect_line" else 3
+    p, a = _vector(point, "point", dim), _vector(axis, axis_name, dim)
+    return getattr(_core(curve), query)(p, a, _tol(tol))
+
+
 class GeometryMixin:
     """Methods that every curve class gets: see each method's docstring."""
 
@@ -184,8 +207,7 @@ class GeometryMixin:
         >>> parabola.tangent(0.5).tolist()
         [1.0, 0.0]
         """
-        flat, shape = as_params(u)
-        return _vectors(self, _core(self).tangent(flat), shape)
+        return _vectors_at(self, _core(self).tangent, u)
 
     def normal(self, u: ArrayLike) -> Floats:
         """Unit normals.
@@ -210,8 +232,7 @@ class GeometryMixin:
         >>> Bezier([[-1, 1], [0, -1], [1, 1]]).normal(0.5).tolist()
         [-0.0, 1.0]
         """
-        flat, shape = as_params(u)
-        return _vectors(self, _core(self).normal(flat), shape)
+        return _vectors_at(self, _core(self).normal, u)
 
     def binormal(self, u: ArrayLike) -> Floats:
         """Unit binormals ``B = T x N`` of a 3-D curve (``(C' x C'') / |C' x C''|``).
@@ -219,10 +240,12 @@ class GeometryMixin:
         Parameters
         ----------
         u : array_like
+            Where the curve is not straight (else a ParameterError).
 
         Returns
         -------
         ndarray, shape ``u.shape + (3,)``
+            Normal to the osculating plane, ``(T, N, B)`` right-handed.
 
         Examples
         --------
@@ -231,8 +254,7 @@ class GeometryMixin:
         >>> arc.binormal(0.3).tolist()
         [0.0, 0.0, 1.0]
         """
-        flat, shape = as_params(u)
-        return _core(self).binormal(flat).reshape((*shape, 3))  # type: ignore[no-any-return]
+        return _vectors_at(self, _core(self).binormal, u)
 
     def curvature(self, u: ArrayLike) -> Floats:
         """Curvature ``kappa = |C' x C''| / |C'|^3``; signed in 2-D.
@@ -243,10 +265,12 @@ class GeometryMixin:
         Parameters
         ----------
         u : array_like
+            Where the speed is not zero (else a ParameterError).
 
         Returns
         -------
         ndarray, shape ``u.shape``
+            ``kappa``, signed in 2-D (positive turning left), ``>= 0`` in 3-D and above.
 
         Examples
         --------
@@ -254,8 +278,7 @@ class GeometryMixin:
         >>> float(Bezier([[-1, 3], [0, -3], [1, 3]]).curvature(0.5))  # y = 3 x^2
         6.0
         """
-        flat, shape = as_params(u)
-        return _core(self).curvature(flat).reshape(shape)  # type: ignore[no-any-return]
+        return _numbers_at(_core(self).curvature, u)
 
     def torsion(self, u: ArrayLike) -> Floats:
         """Torsion ``tau = (C' x C'') . C''' / |C' x C''|^2`` of a 3-D curve.
@@ -263,10 +286,12 @@ class GeometryMixin:
         Parameters
         ----------
         u : array_like
+            Where ``C' x C''`` is not zero, like :meth:`binormal`.
 
         Returns
         -------
         ndarray, shape ``u.shape``
+            ``tau``, zero where the curve is planar.
 
         Examples
         --------
@@ -275,8 +300,7 @@ class GeometryMixin:
         >>> bool(twisted.torsion(0.5) > 0)
         True
         """
-        flat, shape = as_params(u)
-        return _core(self).torsion(flat).reshape(shape)  # type: ignore[no-any-return]
+        return _numbers_at(_core(self).torsion, u)
 
     # ------------------------------------------------------------------ arc length
 
@@ -296,8 +320,8 @@ class GeometryMixin:
         u0: float | None = ...,
         u1: float | None = ...,
         *,
-        tol: float = ...,
         full_output: Literal[True],
+        tol: float = ...,
     ) -> tuple[float, float]: ...
 
     def length(
@@ -639,10 +663,7 @@ class GeometryMixin:
         >>> hits.u.round(12).tolist(), hits.t.round(12).tolist()
         ([0.25, 0.75], [-0.5, 0.5])
         """
-        p = _vector(point, "point", 2)
-        d = _vector(direction, "direction", 2)
-        u, t, pts = _core(self).intersect_line(p, d, _tol(tol))
-        return LineIntersections(u, t, pts)
+        return LineIntersections(*_cut(self, "intersect_line", point, direction, "direction", tol))
 
     def intersect_plane(
         self, point: ArrayLike, normal: ArrayLike, *, tol: float = 1e-10
@@ -653,7 +674,7 @@ class GeometryMixin:
         ----------
         point, normal : array_like, shape (3,)
         tol : float, optional
-            Distance from the plane below which the curve meets it.
+            How near the plane a point of the curve counts as on it.
 
         Returns
         -------
@@ -668,7 +689,4 @@ class GeometryMixin:
         >>> hits.u.round(12).tolist(), hits.points.round(12).tolist()
         ([0.5], [[1.0, 0.25, 0.0]])
         """
-        p = _vector(point, "point", 3)
-        n = _vector(normal, "normal", 3)
-        u, pts = _core(self).intersect_plane(p, n, _tol(tol))
-        return PlaneIntersections(u, pts)
+        return PlaneIntersections(*_cut(self, "intersect_plane", point, normal, "normal", tol))
