@@ -153,6 +153,17 @@ def replace_atomically(path: str | os.PathLike[str], write: Callable[[str], None
             os.remove(tmp)
 
 
+def write_checked(path: str | os.PathLike[str], failure: str, write: Callable[[str], bool]) -> None:
+    """``write(tmp)`` (a peer's writer, which answers False when it fails: then an
+    OSError ``"{tmp}: {failure}"``), atomically as :func:`replace_atomically`."""
+
+    def save(tmp: str) -> None:
+        if not write(tmp):
+            raise OSError(f"{tmp}: {failure}")
+
+    replace_atomically(path, save)
+
+
 def clamped_form(curve: Curve) -> tuple[int, np.ndarray, np.ndarray, np.ndarray | None]:
     """``(degree, knots, control_points, weights or None)`` of any curve (a Bezier on
     the knots ``0 (p + 1 times), 1 (p + 1 times)``); weights only when rational."""
@@ -177,6 +188,23 @@ def peer_curve_fault(name: str, where: str, exc: Exception) -> FormatError:
     """A FormatError at ``where`` for a curve the peer holds that knotwork cannot."""
     rule = exc.rule if isinstance(exc, CurveError) and exc.rule else "peer_curve"
     return fault(name, where, f"{type(exc).__name__}: {exc}", rule)
+
+
+def from_peer(name: str, where: str, convert: Callable[[Any], Any], peer: Any) -> Curve:
+    """The curve of the :class:`knotwork.interop.SplineParts` that ``convert`` makes of
+    the peer's curve ``peer`` (at ``where`` in file ``name``); one knotwork cannot hold
+    is a FormatError at ``where``."""
+    try:
+        return from_parts(convert(peer))
+    except (CurveError, TypeError) as exc:
+        raise peer_curve_fault(name, where, exc) from exc
+
+
+def to_peers(curves: Sequence[Curve], fmt: str, convert: Callable[..., Any]) -> list[Any]:
+    """Each curve as the 3-D peer curve ``convert(curve, dimension=3)`` makes (a 2-D
+    curve at ``z = 0``), for a format ``fmt`` that holds 2-D and 3-D curves."""
+    need_dims(curves, (2, 3), fmt)
+    return converted(curves, lambda c: convert(c, dimension=3))
 
 
 def converted(curves: Sequence[Curve], convert: Callable[[Curve], Any]) -> list[Any]:

@@ -15,18 +15,8 @@ import contextlib
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
-from ..errors import CurveError, FormatError
-from ._common import (
-    Curve,
-    check_readable,
-    converted,
-    fault,
-    from_parts,
-    need_dims,
-    peer_curve_fault,
-    replace_atomically,
-    warn_skipped,
-)
+from ..errors import FormatError
+from ._common import Curve, check_readable, fault, from_peer, to_peers, warn_skipped, write_checked
 
 
 def ocp(module: str, fmt: str) -> Any:
@@ -127,9 +117,9 @@ def curves_of(name: str, shape: Any, fmt: str) -> list[Curve]:
             continue
         where = f"edge #{i - 1}"
         try:
-            curves.append(from_parts(from_occt(_bspline_of(edge, fmt))))
-        except (CurveError, TypeError) as exc:
-            raise peer_curve_fault(name, where, exc) from exc
+            curves.append(from_peer(name, where, lambda e: from_occt(_bspline_of(e, fmt)), edge))
+        except FormatError:
+            raise
         except Exception as exc:  # OCCT's own failures
             raise fault(name, where, f"OCCT: {type(exc).__name__}: {exc}", f"{fmt}_curve") from None
     for kind in ("FACE", "SOLID"):
@@ -175,12 +165,11 @@ def compound_of(curves: Sequence[Curve], fmt: str) -> Any:
     """One edge per curve, in a compound (2-D curves at z = 0)."""
     from ..interop.occt import to_occt
 
-    need_dims(curves, (2, 3), fmt)
     make_edge = ocp("BRepBuilderAPI", fmt).BRepBuilderAPI_MakeEdge
     builder = ocp("BRep", fmt).BRep_Builder()
     compound = ocp("TopoDS", fmt).TopoDS_Compound()
     builder.MakeCompound(compound)
-    for geom in converted(curves, lambda c: to_occt(c, dimension=3)):
+    for geom in to_peers(curves, fmt, to_occt):
         builder.Add(compound, make_edge(geom).Edge())
     return compound
 
@@ -188,10 +177,8 @@ def compound_of(curves: Sequence[Curve], fmt: str) -> Any:
 def write_with(path: Any, fmt: str, write: Callable[[str], bool]) -> None:
     """``write(tmp)`` (OCCT's writer, which says False on failure), quietly, atomically."""
 
-    def save(tmp: str) -> None:
+    def quietly(tmp: str) -> bool:
         with quiet(fmt):
-            ok = write(tmp)
-        if not ok:
-            raise OSError(f"{tmp}: OCCT could not write the {fmt} file")
+            return write(tmp)
 
-    replace_atomically(path, save)
+    write_checked(path, f"OCCT could not write the {fmt} file", quietly)

@@ -17,23 +17,18 @@ __all__ = ["read", "write"]
 def read(path: Any) -> list[Curve]:
     """Every distinct edge of the IGES file at ``path`` as a curve.
 
-    Raises
-    ------
-    FormatError
-        For a file OCCT cannot read or transfer (rules ``"iges_read"``,
-        ``"iges_transfer"``), or an edge knotwork cannot hold, naming the path.
-    OSError
-        For a file that cannot be read, naming the path.
+    Refuses a file as :func:`knotwork.io.step.read` refuses a STEP file, with the
+    rules ``"iges_read"``, ``"iges_check"``, ``"iges_transfer"`` and ``"iges_curve"``.
 
     Examples
     --------
+    A curve with a C0 knot comes back whole (OCCT would split it there):
+
     >>> import os, tempfile, knotwork as kw
-    >>> path = os.path.join(tempfile.mkdtemp(), "c.igs")
-    >>> kw.io.save(kw.BSpline.clamped([[0, 0], [1, 2], [3, 2], [4, 0]], 3), path)
-    0.0
-    >>> (c,) = kw.io.load_all(path)
-    >>> c.degree, c(1).round(12).tolist()
-    (3, [4.0, 0.0])
+    >>> corner = kw.BSpline([0, 0, 0, 1, 1, 2, 2, 2], [[0, 0], [1, 2], [2, 0], [3, 2], [4, 0]], 2)
+    >>> path = os.path.join(tempfile.mkdtemp(), "corner.igs")
+    >>> kw.io.save(corner, path), kw.io.load(path) == corner
+    (0.0, True)
     """
     # OCCT splits IGES B-splines at every knot where they are only C0 (a circle's
     # double knots): continuity 0 keeps each curve whole, as it was written.

@@ -59,26 +59,16 @@ def to_dict(curve: Curve) -> dict[str, Any]:
     head: dict[str, Any] = {"format": "knotwork", "version": 1}
     if isinstance(curve, Bezier):
         return {**head, "kind": "bezier", "control_points": curve.control_points.tolist()}
-    if isinstance(curve, NURBS):
+    if isinstance(curve, (NURBS, BSpline)):
         out = {
             **head,
-            "kind": "nurbs",
-            "degree": curve.degree,
-            "knots": curve.knots.tolist(),
-            "control_points": curve.control_points.tolist(),
-            "weights": curve.weights.tolist(),
-        }
-        if curve.periodic:
-            out["periodic"] = True
-        return out
-    if isinstance(curve, BSpline):
-        out = {
-            **head,
-            "kind": "bspline",
+            "kind": "nurbs" if isinstance(curve, NURBS) else "bspline",
             "degree": curve.degree,
             "knots": curve.knots.tolist(),
             "control_points": curve.control_points.tolist(),
         }
+        if isinstance(curve, NURBS):
+            out["weights"] = curve.weights.tolist()
         if curve.periodic:
             out["periodic"] = True
         return out
@@ -89,6 +79,14 @@ def _require(condition: bool, message: str, argument: str, rule: str, value: Any
     """A FormatError naming the save format's field (``argument``) and its ``rule``."""
     if not condition:
         raise FormatError(message, argument=argument, rule=rule, value=value)
+
+
+def _refuse_fields(found: list[str], message: str, otherwise: str, rule: str) -> None:
+    """A FormatError naming the first of the fields ``found`` that may not be there
+    (``argument`` and ``value``), or nothing when there are none; ``otherwise`` is the
+    argument the message would name without a field."""
+    first = found[0] if found else None
+    _require(not found, message, found[0] if found else otherwise, rule, first)
 
 
 #: The largest file :func:`load` reads (a curve of a million 3-D points is about 60 MB).
@@ -177,12 +175,8 @@ def from_dict(data: Any) -> Curve:
         type(data).__name__,
     )
     unknown = sorted(set(data) - _FIELDS)
-    _require(
-        not unknown,
-        f"unknown field(s) {unknown}; allowed: {sorted(_FIELDS)}",
-        unknown[0] if unknown else "text",
-        "known_field",
-        unknown[0] if unknown else None,
+    _refuse_fields(
+        unknown, f"unknown field(s) {unknown}; allowed: {sorted(_FIELDS)}", "text", "known_field"
     )
     fmt = data.get("format", "knotwork")
     _require(fmt == "knotwork", f"format must be 'knotwork', got {fmt!r}", "format", "one_of", fmt)
@@ -202,13 +196,8 @@ def from_dict(data: Any) -> Curve:
     _check_numbers("control_points", data["control_points"])
     if kind == "bezier":
         extra = sorted({"degree", "knots", "periodic", "weights"} & set(data))
-        _require(
-            not extra,
-            f"a Bezier curve takes no {extra}: its knots are implied",
-            extra[0] if extra else "kind",
-            "bezier_fields",
-            extra[0] if extra else None,
-        )
+        message = f"a Bezier curve takes no {extra}: its knots are implied"
+        _refuse_fields(extra, message, "kind", "bezier_fields")
         return Bezier(data["control_points"])
     for field in ("degree", "knots"):
         _require(field in data, f"{field} is required for a B-spline", field, "required")

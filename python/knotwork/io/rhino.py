@@ -15,18 +15,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-from ..errors import CurveError
-from ._common import (
-    Curve,
-    check_readable,
-    converted,
-    fault,
-    from_parts,
-    need_dims,
-    peer_curve_fault,
-    replace_atomically,
-    warn_skipped,
-)
+from ._common import Curve, check_readable, fault, from_peer, to_peers, warn_skipped, write_checked
 
 __all__ = ["VERSION", "read", "write"]
 
@@ -66,8 +55,6 @@ def read(path: Any) -> list[Curve]:
     ([0.0, 2.0], 3)
     """
     rh = _rhino3dm()
-    from ..interop.rhino import from_rhino
-
     name = check_readable(path)
     try:
         model = rh.File3dm.Read(name)
@@ -85,12 +72,16 @@ def read(path: Any) -> list[Curve]:
             skipped.append(type(geometry).__name__)
             continue
         where = f"object #{index} ({type(geometry).__name__}, id {obj.Attributes.Id})"
-        try:
-            curves.append(from_parts(from_rhino(geometry.ToNurbsCurve())))
-        except (CurveError, TypeError) as exc:
-            raise peer_curve_fault(name, where, exc) from exc
+        curves.append(from_peer(name, where, _parts_of, geometry))
     warn_skipped(name, skipped)
     return curves
+
+
+def _parts_of(geometry: Any) -> Any:
+    """The parts of any rhino3dm curve, through OpenNURBS's exact NURBS form."""
+    from ..interop.rhino import from_rhino
+
+    return from_rhino(geometry.ToNurbsCurve())
 
 
 def write(curves: Sequence[Curve], path: Any, *, tol: float | None = None) -> float:
@@ -107,14 +98,8 @@ def write(curves: Sequence[Curve], path: Any, *, tol: float | None = None) -> fl
     rh = _rhino3dm()
     from ..interop.rhino import to_rhino
 
-    need_dims(curves, (2, 3), "3dm")
     model = rh.File3dm()
-    for peer in converted(curves, lambda c: to_rhino(c, dimension=3)):
+    for peer in to_peers(curves, "3dm", to_rhino):
         model.Objects.AddCurve(peer)
-
-    def save(tmp: str) -> None:
-        if not model.Write(tmp, VERSION):
-            raise OSError(f"{tmp}: rhino3dm could not write the file")
-
-    replace_atomically(path, save)
+    write_checked(path, "rhino3dm could not write the file", lambda tmp: model.Write(tmp, VERSION))
     return 0.0

@@ -23,8 +23,10 @@ def read(path: Any) -> list[Curve]:
     Raises
     ------
     FormatError
-        For a file OCCT cannot read or transfer (rules ``"step_read"``,
-        ``"step_transfer"``), or an edge knotwork cannot hold, naming the path.
+        Naming the path: for a file OCCT cannot read (rule ``"step_read"``), one
+        whose load check fails (``"step_check"``, naming the entity), one with nothing
+        to transfer (``"step_transfer"``), or an edge that OCCT cannot convert
+        (``"step_curve"``) or knotwork cannot hold (the curve's rule).
     OSError
         For a file that cannot be read, naming the path.
 

@@ -45,9 +45,6 @@ from ._common import (
 
 __all__ = ["Approximation", "cubic_pieces", "path_data", "read", "write"]
 
-#: How many halvings :func:`cubic_pieces` may make of one piece before it gives up.
-MAX_DEPTH = 24
-
 
 def _svgelements() -> Any:
     try:
@@ -303,6 +300,10 @@ class Approximation(NamedTuple):
     cubics: list[np.ndarray]
     intervals: list[tuple[float, float]]
     bound: float
+
+
+#: How many halvings :func:`cubic_pieces` may make of one piece before it gives up.
+MAX_DEPTH = 24
 
 
 def cubic_pieces(points: Any, weights: Any, tol: float) -> Approximation:
