@@ -81,12 +81,10 @@ def _require(condition: bool, message: str, argument: str, rule: str, value: Any
         raise FormatError(message, argument=argument, rule=rule, value=value)
 
 
-def _refuse_fields(found: list[str], message: str, otherwise: str, rule: str) -> None:
-    """A FormatError naming the first of the fields ``found`` that may not be there
-    (``argument`` and ``value``), or nothing when there are none; ``otherwise`` is the
-    argument the message would name without a field."""
-    first = found[0] if found else None
-    _require(not found, message, found[0] if found else otherwise, rule, first)
+def _refuse_fields(found: list[str], message: str, rule: str) -> None:
+    """A FormatError naming the first of the fields ``found`` that may not be there."""
+    if found:
+        raise FormatError(message, argument=found[0], rule=rule, value=found[0])
 
 
 #: The largest file :func:`load` reads (a curve of a million 3-D points is about 60 MB).
@@ -176,7 +174,7 @@ def from_dict(data: Any) -> Curve:
     )
     unknown = sorted(set(data) - _FIELDS)
     _refuse_fields(
-        unknown, f"unknown field(s) {unknown}; allowed: {sorted(_FIELDS)}", "text", "known_field"
+        unknown, f"unknown field(s) {unknown}; allowed: {sorted(_FIELDS)}", "known_field"
     )
     fmt = data.get("format", "knotwork")
     _require(fmt == "knotwork", f"format must be 'knotwork', got {fmt!r}", "format", "one_of", fmt)
@@ -197,7 +195,7 @@ def from_dict(data: Any) -> Curve:
     if kind == "bezier":
         extra = sorted({"degree", "knots", "periodic", "weights"} & set(data))
         message = f"a Bezier curve takes no {extra}: its knots are implied"
-        _refuse_fields(extra, message, "kind", "bezier_fields")
+        _refuse_fields(extra, message, "bezier_fields")
         return Bezier(data["control_points"])
     for field in ("degree", "knots"):
         _require(field in data, f"{field} is required for a B-spline", field, "required")
