@@ -158,9 +158,9 @@ class SplinePeerMixin(PeerMixin):
 
         Examples
         --------
+        >>> from knotwork import BSpline
         >>> import numpy as np
         >>> from scipy.interpolate import make_interp_spline
-        >>> from knotwork import BSpline
         >>> x = np.linspace(0, 2, 9)
         >>> spl = make_interp_spline(x, np.c_[x, x**3])
         >>> c = BSpline.from_scipy(spl)

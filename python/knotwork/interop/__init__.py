@@ -38,8 +38,10 @@ __all__ = [
     "check_no_jump",
     "check_weights",
     "curve_parts",
+    "knot_error",
     "peer_module",
     "points_in",
+    "refused",
 ]
 
 
@@ -148,19 +150,29 @@ def points_in(points: Floats, dims: tuple[int, ...], peer: str, dimension: int |
     return np.hstack([pts, np.zeros((len(pts), want - pts.shape[1]))])
 
 
+def knot_error(message: str, rule: str, value: object) -> KnotError:
+    """The :class:`~knotwork.KnotError` of knots a peer cannot hold (argument ``knots``)."""
+    return KnotError(message, argument="knots", rule=rule, value=value)
+
+
+def refused(peer: str, reason: str) -> KnotError:
+    """The error of a curve that the peer's own construction refuses, in its words
+    (rule ``peer_construction``): a rule of the peer's that knotwork's checks do not know."""
+    return knot_error(f"{peer} refuses the curve: {reason}", "peer_construction", reason)
+
+
 def check_no_jump(knots: Floats, p: int, peer: str) -> None:
     """Refuses (:class:`~knotwork.KnotError`) knots that the peer, which holds at most
     ``p`` copies of an interior knot (no jump) and ``p + 1`` at an end, cannot hold."""
     values, counts = np.unique(knots[1:-1], return_counts=True)
     if counts.size and counts.max() > p:
         i = int(np.argmax(counts))
-        raise KnotError(
+        copies = int(np.count_nonzero(knots == values[i]))
+        message = (
             f"{peer} holds interior knots of multiplicity at most the degree {p}: "
-            f"knot {values[i]!r} has {int(np.count_nonzero(knots == values[i]))} (a jump)",
-            argument="knots",
-            rule="peer_multiplicity",
-            value=float(values[i]),
+            f"knot {values[i]!r} has {copies} (a jump)"
         )
+        raise knot_error(message, "peer_multiplicity", float(values[i]))
 
 
 def check_weights(w: Floats, where: str) -> None:

@@ -33,8 +33,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .._arrays import Floats
-from ..errors import DegreeError, KnotError
-from . import SplineParts, check_no_jump, curve_parts, peer_module, points_in
+from ..errors import DegreeError
+from . import SplineParts, check_no_jump, curve_parts, peer_module, points_in, refused
 
 if TYPE_CHECKING:
     from ..curves.base import Curve
@@ -239,9 +239,4 @@ def _construct(make: Any, *args: Any) -> Any:
     try:
         return make(*args)
     except failures as exc:  # the knots it finds too close, mainly: its own words
-        raise KnotError(
-            f"OCCT refuses the curve: {exc}",
-            argument="knots",
-            rule="peer_construction",
-            value=str(exc),
-        ) from None
+        raise refused("OCCT", str(exc)) from None

@@ -32,8 +32,17 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from .._arrays import Floats
-from ..errors import DegreeError, KnotError
-from . import SplineParts, check_no_jump, check_weights, curve_parts, peer_module, points_in
+from ..errors import DegreeError
+from . import (
+    SplineParts,
+    check_no_jump,
+    check_weights,
+    curve_parts,
+    knot_error,
+    peer_module,
+    points_in,
+    refused,
+)
 
 if TYPE_CHECKING:
     from ..curves.base import Curve
@@ -160,12 +169,7 @@ def to_rhino(curve: Curve, *, dimension: int | None = None) -> Any:
         out.Knots[i] = float(k)
     valid, log = out.IsValidWithLog  # a property in rhino3dm
     if not valid:  # a rule of OpenNURBS's that the checks above do not know
-        raise KnotError(
-            f"rhino3dm refuses the curve: {log.strip()}",
-            argument="knots",
-            rule="peer_construction",
-            value=log.strip(),
-        )
+        raise refused("rhino3dm", log.strip())
     return out
 
 
@@ -176,13 +180,11 @@ def _check_knots(t: Floats, p: int, n: int) -> None:
     check_no_jump(t, p, "rhino3dm (OpenNURBS)")
     for end, (a, b) in (("first", (p, p + 1)), ("last", (n - 1, n))):
         if not t[a] < t[b]:
-            raise KnotError(
+            message = (
                 f"rhino3dm (OpenNURBS) needs the {end} span of the domain non-empty: "
-                f"knots[{a}] = knots[{b}] = {t[a]!r} (a closed curve's seam knot must be simple)",
-                argument="knots",
-                rule="peer_end_span",
-                value=float(t[a]),
+                f"knots[{a}] = knots[{b}] = {t[a]!r} (a closed curve's seam knot must be simple)"
             )
+            raise knot_error(message, "peer_end_span", float(t[a]))
 
 
 def to_rhino_bezier(curve: Curve, *, dimension: int | None = None) -> Any:

@@ -92,6 +92,7 @@ def from_scipy(spl: Any) -> SplineParts:
     Returns
     -------
     SplineParts
+        ``t``, the first ``n`` coefficients and ``k``; no weights (scipy has none).
 
     Raises
     ------
