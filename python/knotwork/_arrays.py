@@ -99,6 +99,20 @@ def shape_error(
     )
 
 
+def require_shape(
+    argument: str, shape: tuple[int, ...], want: tuple[int, ...], what: str = "shape"
+) -> None:
+    """The :class:`ShapeError` (rule ``"shape"``) of an array ``argument`` of ``shape``
+    where ``want`` was needed: "``argument`` must have ``what`` ``want``, got ``shape``"."""
+    if shape != want:
+        raise ShapeError(
+            f"{argument} must have {what} {want}, got {shape}",
+            argument=argument,
+            rule="shape",
+            value=shape,
+        )
+
+
 def as_points(
     value: ArrayLike,
     argument: str = "control_points",

@@ -8,7 +8,7 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._arrays import Floats, as_count, as_flag, as_params
+from ._arrays import Floats, as_count, as_flag, as_params, require_shape
 from .errors import ShapeError
 
 # From this many parameters a result is allocated uninitialised (``np.empty``) and filled
@@ -42,13 +42,7 @@ def check_out(out: Any, shape: tuple[int, ...]) -> None:
             argument="out",
             rule="dtype",
         )
-    if out.shape != shape:
-        raise ShapeError(
-            f"out must have shape {shape}, got {out.shape}",
-            argument="out",
-            rule="shape",
-            value=out.shape,
-        )
+    require_shape("out", out.shape, shape)
     if not (out.flags.c_contiguous and out.flags.writeable):
         raise ShapeError("out must be C-contiguous and writeable", argument="out", rule="layout")
 

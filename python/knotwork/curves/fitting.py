@@ -35,6 +35,7 @@ from .._arrays import (
     as_float_array,
     as_points,
     as_vector,
+    require_shape,
 )
 from ..errors import DegreeError, ParameterError, ShapeError
 from .base import Curve
@@ -831,13 +832,7 @@ def hermite(
     q, scalar = _data(points)
     d = as_float_array(derivatives, "derivatives", ParameterError)
     want = (q.shape[0],) if scalar else q.shape
-    if d.shape != want:
-        raise ShapeError(
-            f"derivatives must have the shape of the points {want}, got {d.shape}",
-            argument="derivatives",
-            rule="shape",
-            value=d.shape,
-        )
+    require_shape("derivatives", d.shape, want, "the shape of the points")
     method, u = _parametrization(parametrization)
     core = _core.fit_hermite(q, np.ascontiguousarray(d.reshape(q.shape)), method, u)
     return _bspline(core, scalar)
