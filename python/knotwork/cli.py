@@ -195,7 +195,9 @@ def _explain_de_casteljau(args: argparse.Namespace) -> int:
     return 0
 
 
-def _add_output_options(p: argparse.ArgumentParser, notation: bool = True) -> None:
+def _explains_by(p: argparse.ArgumentParser, run: Any, notation: bool = True) -> None:
+    """The output options every explanation ends with, and the function it runs."""
+    p.set_defaults(run=run)
     if notation:
         p.add_argument(
             "--notation",
@@ -204,6 +206,11 @@ def _add_output_options(p: argparse.ArgumentParser, notation: bool = True) -> No
             help="degree p (N_{i,p}, the default) or the notes' order k = p + 1 (N_{i,k})",
         )
     p.add_argument("--format", choices=_FORMATS, default="text", help="output format")
+
+
+def _add_kind(p: argparse.ArgumentParser, help: str, required: bool = False) -> None:
+    """``--kind``: one of the notes' uniform knot vector types (checked by the notes)."""
+    p.add_argument("--kind", required=required, metavar="{clamped,unclamped,closed}", help=help)
 
 
 def _add_explain(sub: Any) -> None:
@@ -223,33 +230,25 @@ def _add_explain(sub: Any) -> None:
     )
     b.add_argument("--degree", type=int, required=True, help="the degree p (order k = p + 1)")
     b.add_argument("--points", type=int, help="the number of control points n + 1")
-    b.add_argument(
-        "--kind",
-        metavar="{clamped,unclamped,closed}",
-        help="the notes' uniform knot vector type: clamped (open, the default with "
-        "--points), unclamped (periodic), closed",
+    _add_kind(
+        b,
+        "the notes' uniform knot vector type: clamped (open, the default with --points), "
+        "unclamped (periodic), closed",
     )
     b.add_argument(
         "--knots", nargs="+", metavar="U", help="the knots, exact: 0 0 1 2 3 3, 0.25, 1/3"
     )
-    _add_output_options(b)
-    b.set_defaults(run=_explain_basis)
+    _explains_by(b, _explain_basis)
 
     k = what.add_parser(
         "knots",
         help="how equation (1.3) or the periodic rule makes each knot",
         description="How the notes' rule produces each knot of a uniform knot vector.",
     )
-    k.add_argument(
-        "--kind",
-        required=True,
-        metavar="{clamped,unclamped,closed}",
-        help="clamped (the notes' open, non-periodic), unclamped (periodic), closed",
-    )
+    _add_kind(k, "clamped (the notes' open, non-periodic), unclamped (periodic), closed", True)
     k.add_argument("--points", type=int, required=True, help="the number of control points")
     k.add_argument("--degree", type=int, required=True)
-    _add_output_options(k)
-    k.set_defaults(run=_explain_knots)
+    _explains_by(k, _explain_knots)
 
     c = what.add_parser(
         "de-casteljau",
@@ -264,8 +263,7 @@ def _add_explain(sub: Any) -> None:
         help='the control points, e.g. "0,0 1,2 3,0" (or 0 1 3 for a 1-D curve)',
     )
     c.add_argument("--u", nargs="+", required=True, metavar="U", help="parameters in [0, 1]")
-    _add_output_options(c, notation=False)
-    c.set_defaults(run=_explain_de_casteljau)
+    _explains_by(c, _explain_de_casteljau, notation=False)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -275,17 +273,18 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"knotwork {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
+    # Each command: its parser, the function it runs (``args.run``), its arguments.
 
     ev = sub.add_parser("eval", help="evaluate a saved curve at parameters u")
+    ev.set_defaults(run=_eval)
     ev.add_argument("file", help="a file of one curve (.json, .dxf, .svg...)")
     ev.add_argument("--u", type=float, nargs="+", required=True, help="parameters")
     ev.add_argument("--derivative", type=int, default=0, metavar="K", help="K-th derivative")
     ev.add_argument("--extrapolate", action="store_true", help="allow u outside the domain")
-    ev.set_defaults(run=_eval)
 
     info = sub.add_parser("info", help="describe the curves of a file (any format)")
-    info.add_argument("file", help="a .json, .dxf, .svg, .3dm, .step or .igs file")
     info.set_defaults(run=_info)
+    info.add_argument("file", help="a .json, .dxf, .svg, .3dm, .step or .igs file")
 
     conv = sub.add_parser(
         "convert",
@@ -295,6 +294,7 @@ def build_parser() -> argparse.ArgumentParser:
         "the error bound when OUT cannot hold a curve exactly and --tol allowed an "
         "approximation.",
     )
+    conv.set_defaults(run=_convert)
     conv.add_argument("input", metavar="IN")
     conv.add_argument("output", metavar="OUT")
     conv.add_argument(
@@ -305,7 +305,6 @@ def build_parser() -> argparse.ArgumentParser:
         help="approximate within T where OUT cannot hold a curve exactly (SVG: NURBS, "
         "degree > 3); without it such a curve is an error",
     )
-    conv.set_defaults(run=_convert)
 
     tour = sub.add_parser(
         "tour",
@@ -314,13 +313,13 @@ def build_parser() -> argparse.ArgumentParser:
         "lecture notes in order: every exercise solved and checked, every figure drawn, "
         "every property measured, the errata with the right values. Prints its path.",
     )
+    tour.set_defaults(run=_tour)
     tour.add_argument(
         "--out",
         default="knotwork-tour",
         metavar="DIR",
         help="the folder to write index.html into (default: ./knotwork-tour)",
     )
-    tour.set_defaults(run=_tour)
 
     _add_explain(sub)
 
