@@ -300,6 +300,13 @@ def _sub(u: np.ndarray, idx: np.ndarray | None) -> np.ndarray:
     return u if idx is None else u[idx]
 
 
+def _on_rows(
+    run: Callable[[], Any], result: Callable[[Any], Any], us: Any, idx: np.ndarray | None
+) -> Impl:
+    """A peer's Impl on the parameters ``us``: the reference's rows ``idx`` (all if None)."""
+    return Impl(run, result, len(us), idx is not None, idx)
+
+
 def bspline_builders(
     t: np.ndarray, c: np.ndarray, p: int, u: np.ndarray, cfg: Config, nu: int = 0
 ) -> dict[str, Callable[[], Impl]]:
@@ -338,13 +345,7 @@ def bspline_builders(
         if nu:
             s = s.derive(nu)
         ul = _sub(u, idx).tolist()
-        return Impl(
-            lambda: s.eval_all(ul),
-            lambda r: np.asarray(r).reshape(-1, dim),
-            len(ul),
-            idx is not None,
-            idx,
-        )
+        return _on_rows(lambda: s.eval_all(ul), lambda r: np.asarray(r).reshape(-1, dim), ul, idx)
 
     b["tinyspline"] = tinyspline_
 
@@ -353,8 +354,8 @@ def bspline_builders(
         curve = splipy.Curve(splipy.BSplineBasis(order=p + 1, knots=t), c)
         us = np.ascontiguousarray(_sub(u, idx))
         if nu == 0:
-            return Impl(lambda: curve(us), lambda r: r, len(us), idx is not None, idx)
-        return Impl(lambda: curve.derivative(us, d=nu), lambda r: r, len(us), idx is not None, idx)
+            return _on_rows(lambda: curve(us), lambda r: r, us, idx)
+        return _on_rows(lambda: curve.derivative(us, d=nu), lambda r: r, us, idx)
 
     b["splipy"] = splipy_
 
@@ -366,14 +367,8 @@ def bspline_builders(
         g.knotvector = t.tolist()
         ul = _sub(u, idx).tolist()
         if nu == 0:
-            return Impl(lambda: g.evaluate_list(ul), np.asarray, len(ul), idx is not None, idx)
-        return Impl(
-            lambda: [g.derivatives(x, nu)[nu] for x in ul],
-            np.asarray,
-            len(ul),
-            idx is not None,
-            idx,
-        )
+            return _on_rows(lambda: g.evaluate_list(ul), np.asarray, ul, idx)
+        return _on_rows(lambda: [g.derivatives(x, nu)[nu] for x in ul], np.asarray, ul, idx)
 
     b["geomdl"] = geomdl_
 
@@ -387,7 +382,7 @@ def bspline_builders(
         else:
             run = lambda: [nc.DerivativeAt(x, nu)[nu] for x in ul]  # noqa: E731
             res = lambda r: np.array([(q.X, q.Y, q.Z) for q in r])[:, :dim]  # noqa: E731
-        return Impl(run, res, len(ul), idx is not None, idx)
+        return _on_rows(run, res, ul, idx)
 
     b["rhino3dm"] = rhino_
     return b
