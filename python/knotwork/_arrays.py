@@ -58,18 +58,35 @@ def as_float_array(value: ArrayLike, argument: str, error: type[CurveError]) -> 
         )
     if array.dtype.kind == "O":  # Fractions, numpy scalars... or something that is no number
         array = _objects_as_floats(array, argument, error)
-    if array.dtype.kind not in "iuf":
-        raise error(
-            f"{argument} must hold real numbers, got dtype {array.dtype}",
-            argument=argument,
-            rule="real_numbers",
-            value=str(array.dtype),
-        )
+    require_real(array.dtype, argument, error)
     # asarray with order="C" keeps 0-d arrays 0-d (ascontiguousarray would make them 1-d);
     # it converts any byte order, precision and stride, and copies an array that is not
     # aligned (np.frombuffer at an odd offset), which the core cannot read in place.
     out = np.asarray(array, dtype=np.float64, order="C")
     return out if out.flags.aligned else out.copy()
+
+
+def require_real(dtype: np.dtype[Any], argument: str, error: type[CurveError]) -> None:
+    """Refuses a dtype that holds no real numbers (complex, bool, strings, objects)."""
+    if dtype.kind not in "iuf":
+        raise error(
+            f"{argument} must hold real numbers, got dtype {dtype}",
+            argument=argument,
+            rule="real_numbers",
+            value=str(dtype),
+        )
+
+
+def require_point_shape(shape: tuple[int, ...], dim: int, argument: str = "points") -> None:
+    """Refuses query points whose last axis is not the curve's dimension."""
+    if len(shape) == 0 or shape[-1] != dim:
+        raise ShapeError(
+            f"{argument} must have shape (..., {dim}) for a {dim}-D curve, got an array of "
+            f"shape {shape}",
+            argument=argument,
+            rule="shape",
+            value=shape,
+        )
 
 
 def _objects_as_floats(array: NDArray[Any], argument: str, error: type[CurveError]) -> Floats:

@@ -22,7 +22,15 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import _core as _core_module
-from .._arrays import Floats, as_count, as_float_array, as_params, as_scalar, shape_error
+from .._arrays import (
+    Floats,
+    as_count,
+    as_float_array,
+    as_params,
+    as_scalar,
+    require_point_shape,
+    shape_error,
+)
 from ..errors import ParameterError, ShapeError
 
 __all__ = [
@@ -460,14 +468,7 @@ class GeometryMixin:
         q = as_float_array(points, "points", ShapeError)
         if _scalar(self):
             q = q[..., np.newaxis]
-        if q.ndim == 0 or q.shape[-1] != dim:
-            raise ShapeError(
-                f"points must have shape (..., {dim}) for a {dim}-D curve, got an array of "
-                f"shape {q.shape}",
-                argument="points",
-                rule="shape",
-                value=q.shape,
-            )
+        require_point_shape(q.shape, dim)
         shape = q.shape[:-1]
         flat = np.ascontiguousarray(q.reshape(-1, dim))
         u, p, d = _core(self).closest_point(flat, _tol(tol))
