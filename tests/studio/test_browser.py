@@ -36,6 +36,7 @@ import uvicorn  # noqa: E402
 from playwright.sync_api import Browser, Page, sync_playwright  # noqa: E402
 
 import knotwork as kw  # noqa: E402
+from knotwork.notes import symbolic  # noqa: E402
 from knotwork.studio.server import create_app, listen  # noqa: E402
 
 ARTIFACTS = Path(__file__).resolve().parents[1] / "artifacts" / "studio"
@@ -280,7 +281,8 @@ def test_u_slider_draws_the_construction(page: Page) -> None:
     curve = kw.BSpline.clamped(_state(page, "S.model.control_points"), 3)
     np.testing.assert_allclose(point, curve(4.0), rtol=1e-14)
     page.wait_for_function("() => document.querySelector('#poly').textContent.includes('span 7')")
-    assert "for 4 <= u <= 5" in page.inner_text("#poly")
+    assert "for 4 <= u <= 5" in (page.text_content("#poly") or "")
+    assert "for4≤u≤5" in _math_text(page, "#poly-global")  # the MathML says the same
     assert page.locator("#span-highlight").count() == 1
     assert page.locator("path.basis-fn.active").count() == p + 1
     _shot(page, "construction-de-boor")
@@ -734,3 +736,63 @@ def test_the_numbers_of_a_bezier_curve_are_de_casteljaus(page: Page) -> None:
     )
     _close(_floats(shown["derivative"])[1:], bezier(0.25, 1))
     _shot(page, "numbers-bezier")
+
+
+def _math_text(pg: Page, selector: str) -> str:
+    text = pg.text_content(selector) or ""
+    return re.sub(r"[\s\u2062]", "", text)
+
+
+def test_the_span_polynomial_is_exact_mathml(page: Page, base_url: str) -> None:
+    # the notes' degree 1 exercise: knots (0, 0, 1, 2, 3, 3), on [1, 2)
+    # P(u) = (2 - u) p_1 + (u - 1) p_2, in t = u - 1: (1 - t) p_1 + t p_2
+    spec = {
+        "degree": 1,
+        "knot_type": "custom",
+        "knots": [0, 0, 1, 2, 3, 3],
+        "control_points": SIX[:4],
+        "t": 0.5,
+    }
+    _open_spec(page, base_url, spec)
+    page.wait_for_selector("#poly-global math")
+    assert "P(u)=(-u+2)p1+(u-1)p2for1≤u<2" in _math_text(page, "#poly-global")
+    assert "N1,1(u)=-u+2" in _math_text(page, "#poly-global")
+    assert "P=(-t+1)p1+(t)p2" in _math_text(page, "#poly-local")
+    pieces = symbolic.curve_pieces([0, 0, 1, 2, 3, 3], 1)
+    assert pieces.pieces[1].weights[1] == symbolic.Polynomial((2, -1))
+    page.select_option("#notation", "order")
+    page.wait_for_function(
+        "() => document.getElementById('poly-global').textContent.includes('N1,2')"
+    )
+    assert "N1,2(u)=-u+2" in _math_text(page, "#poly-global")
+
+
+def test_the_matrix_form_of_the_uniform_cubic_is_the_notes(page: Page, base_url: str) -> None:
+    spec = {"degree": 3, "knot_type": "unclamped", "control_points": EIGHT, "t": 0.5}
+    _open_spec(page, base_url, spec)
+    page.wait_for_selector("#poly-matrix mtable.basis-matrix")
+    cells = page.evaluate(
+        """() => [...document.querySelectorAll('#poly-matrix mtable.basis-matrix mtr')].map(
+            (tr) => [...tr.querySelectorAll('mtd')].map((td) => td.textContent))"""
+    )
+    matrix = [[int(x) for x in row] for row in cells]
+    # the notes' M = 1/6 [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 0, 3, 0], [1, 4, 1, 0]]
+    assert matrix == [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 0, 3, 0], [1, 4, 1, 0]]
+    uniform = symbolic.uniform_matrix(3)
+    assert uniform.denominator == 6 and [list(r) for r in uniform.integer_entries] == matrix
+    assert "16" in _math_text(page, "#poly-matrix")  # the 1/6 in front
+    # drawn by the browser as mathematics: a 4-row table, not a line of text
+    box = page.locator("#poly-matrix math").bounding_box()
+    assert box is not None and box["height"] > 40  # a line of text: about 18
+    page.locator("#polynomial-panel").screenshot(path=str(ARTIFACTS / "polynomial.png"))
+
+
+def test_the_bezier_matrix_is_bernsteins(page: Page) -> None:
+    page.select_option("#kind", "bezier")
+    _settle(page)
+    page.wait_for_selector("#poly-matrix mtable.basis-matrix")
+    cells = page.evaluate(
+        """() => [...document.querySelectorAll('#poly-matrix mtable.basis-matrix mtr')].map(
+            (tr) => [...tr.querySelectorAll('mtd')].map((td) => +td.textContent))"""
+    )
+    assert [tuple(r) for r in cells] == list(symbolic.bezier_matrix(7).integer_entries)

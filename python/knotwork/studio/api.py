@@ -47,6 +47,7 @@ from ..io import to_dict
 from ..knots import KnotVector
 from ..knots import basis as basis_matrix
 from ..notes import symbolic
+from . import mathml
 from .models import MAX_DEGREE, CurveSpec, KnotType, LoadRequest
 
 Floats = NDArray[np.float64]
@@ -654,6 +655,7 @@ def _unavailable(span: int, interval: list[float], note: str) -> dict[str, Any]:
         "note": note,
         "text": "",
         "latex": "",
+        "mathml": None,
     }
 
 
@@ -729,14 +731,17 @@ def symbolic_view(spec: CurveSpec) -> dict[str, Any]:
         else f"span {span}: [u_{span}, u_{span + 1}), degree p = {p}, knots "
         f"({', '.join(_q(x) for x in local)})"
     )
+    second = p + 1 if spec.notation == "order" else p
     lines = [head, f"P(u) = {_join(text_terms)}   {cond}"]
     tex = [rf"P(u) = {_join(tex_terms)}, \quad {cond_tex}"]
     for r in range(p + 1):
         index = r if built.bezier is not None else span - p + r
         w = piece.weights[r]
-        lines.append(f"{name}_{{{index},{p}}}(u) = {w.to_text(roots=roots, interval=(a, b))}")
-        tex.append(rf"{name}_{{{index},{p}}}(u) = {w.to_latex(roots=roots, interval=(a, b))}")
+        lines.append(f"{name}_{{{index},{second}}}(u) = {w.to_text(roots=roots, interval=(a, b))}")
+        tex.append(rf"{name}_{{{index},{second}}}(u) = {w.to_latex(roots=roots, interval=(a, b))}")
+    first = 0 if built.bezier is not None else span - p
     return {
+        "mathml": _mathml(piece.weights, targets, (a, b), last, (name, first, second)),
         "span": span,
         "interval": interval,
         "exact": exact,
@@ -745,6 +750,74 @@ def symbolic_view(spec: CurveSpec) -> dict[str, Any]:
         "text": "\n".join(lines),
         "latex": "\\begin{aligned}\n" + " \\\\\n".join(tex) + "\n\\end{aligned}",
     }
+
+
+def _mathml(
+    weights: Sequence[symbolic.Polynomial],
+    targets: Sequence[int],
+    interval: tuple[Fraction, Fraction],
+    last: bool,
+    names: tuple[str, int, int],
+) -> dict[str, str]:
+    """The span's curve as MathML: in ``u``, in ``t = (u - a) / (b - a)``, and as
+    ``[t^p .. 1] M [points]^T``; ``names``: the basis letter, its first index and its
+    second (degree or order)."""
+    a, b = interval
+    letter, first, second = names
+    p = len(weights) - 1
+    le, lt = "<mo>&#x2264;</mo>", "<mo>&lt;</mo>"
+    right = le if last else lt
+
+    def curve(head: str, polys: Sequence[symbolic.Polynomial], var: str) -> list[str]:
+        """``head = (w) p_i`` and one row per further term, ``+ (w) p_i``."""
+        by_point: dict[int, symbolic.Polynomial] = {}
+        for w, target in zip(polys, targets):
+            by_point[target] = by_point[target] + w if target in by_point else w
+        terms = [
+            f"<mrow><mo>(</mo>{mathml.poly(w, var)}<mo>)</mo></mrow>"
+            f"<mo>&#x2062;</mo>{mathml.sub('p', f'<mn>{i}</mn>')}"
+            for i, w in by_point.items()
+            if not w.is_zero()
+        ] or ["<mn>0</mn>"]
+        indent = "<mspace width='2em'/><mo>+</mo>"
+        return [f"{head}<mo>=</mo>{terms[0]}"] + [indent + t for t in terms[1:]]
+
+    def basis_name(r: int, var: str) -> str:
+        index = f"<mn>{first + r}</mn><mo>,</mo><mn>{second}</mn>"
+        return f"{mathml.sub(letter, index)}<mo>(</mo><mi>{var}</mi><mo>)</mo>"
+
+    def cond(lo: str, var: str, hi: str) -> str:
+        return f"<mtext>for&#xA0;</mtext><mrow>{lo}{le}<mi>{var}</mi>{right}{hi}</mrow>"
+
+    in_u = curve("<mi>P</mi><mo>(</mo><mi>u</mi><mo>)</mo>", weights, "u")
+    in_u.append(cond(_signed_number(a), "u", _signed_number(b)))
+    in_u += [f"{basis_name(r, 'u')}<mo>=</mo>{mathml.poly(w, 'u')}" for r, w in enumerate(weights)]
+    in_t_polys = [mathml.local(w, a, b) for w in weights]
+    t_def = (
+        "<mi>t</mi><mo>=</mo><mfrac><mrow><mi>u</mi><mo>-</mo>"
+        f"{_signed_number(a)}</mrow><mrow>{_signed_number(b)}<mo>-</mo>{_signed_number(a)}"
+        "</mrow></mfrac>"
+    )
+    in_t = [t_def, cond("<mn>0</mn>", "t", "<mn>1</mn>"), *curve("<mi>P</mi>", in_t_polys, "t")]
+    d, rows = mathml.matrix(in_t_polys, p)
+    powers = ["<mn>1</mn>" if k == 0 else mathml.power("t", k) for k in range(p, -1, -1)]
+    points = [[mathml.sub("p", f"<mn>{i}</mn>")] for i in targets]
+    scale = "" if d == 1 else f"<mfrac><mn>1</mn><mn>{d}</mn></mfrac>"
+    matrix = (
+        f"<mi>P</mi><mo>=</mo>{mathml.table([powers])}<mo>&#x2062;</mo>{scale}"
+        f"{mathml.table([[mathml.signed(x) for x in row] for row in rows], 'basis-matrix')}"
+        f"<mo>&#x2062;</mo>{mathml.table(points)}"
+    )
+    return {
+        "global": mathml.math_block(in_u, "the span's polynomial in u"),
+        "local": mathml.math_block(in_t, "the span's polynomial in t"),
+        "matrix": mathml.math_block([matrix], "the span's matrix form"),
+        "matrix_scale": str(d),
+    }
+
+
+def _signed_number(q: Fraction) -> str:
+    return mathml.number(q) if q >= 0 else f"<mrow><mo>-</mo>{mathml.number(q)}</mrow>"
 
 
 # --------------------------------------------------------------------------------------

@@ -98,6 +98,9 @@ class CurveSpec(BaseModel):
     samples: int = Field(default=400, ge=16, le=20000, description="about how many curve samples")
     basis: bool = Field(default=True, description="whether to return the basis functions")
     name: Optional[str] = Field(default=None, max_length=200, description="the curve's name")
+    notation: Literal["degree", "order"] = Field(
+        default="degree", description="N_{i,p} by degree, or the notes' N_{i,k} by order k = p + 1"
+    )
 
 
 class ErrorResponse(BaseModel):
@@ -263,6 +266,10 @@ class SymbolicResponse(BaseModel):
     note: Optional[str]
     text: str = Field(..., description="P(u) on the span and its basis functions, plain text")
     latex: str
+    mathml: Optional[dict[str, str]] = Field(
+        default=None,
+        description="MathML: global (in u), local (in t in [0, 1]), matrix ([t^p .. 1] M)",
+    )
 
 
 class SaveResponse(BaseModel):

@@ -155,19 +155,22 @@
   async function updateSymbolic(force) {
     if (!S.model || !S.resp) return;
     const r = S.resp;
-    const key = JSON.stringify([r.kind, r.knot_type, r.degree, r.knots.values, r.construction.span, !!r.weights]);
+    const key = JSON.stringify([r.kind, r.knot_type, r.degree, r.knots.values, r.construction.span, !!r.weights, S.notation]);
     if (!force && key === S.symbolicKey) return;
     S.symbolicKey = key;
     if (!S.layers.polynomial) return;
-    const res = await post("/api/symbolic", Object.assign({}, S.model, { basis: false }));
+    const res = await post("/api/symbolic", Object.assign({}, S.model, { basis: false, notation: S.notation }));
     if (key !== S.symbolicKey) return;  // a newer one is on its way
     if (res.ok) {
       const d = res.data;
       $("poly").textContent = d.available ? d.text : "";
+      // the server's MathML (numbers and fixed tags only), rendered by the browser
+      for (const part of ["global", "local", "matrix"]) $(`poly-${part}`).innerHTML = d.mathml ? d.mathml[part] : "";
       $("poly-latex").textContent = d.latex;
       $("poly-note").textContent = d.note || (d.exact ? "exact (knotwork.symbolic)" : "");
     } else {
       $("poly").textContent = "";
+      for (const part of ["global", "local", "matrix"]) $(`poly-${part}`).textContent = "";
       $("poly-note").textContent = res.data.error || "";
     }
   }
