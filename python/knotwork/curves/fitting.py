@@ -772,10 +772,11 @@ def smooth_to_residual(
 
     Examples
     --------
+    Noise of standard deviation 0.05 at 200 points: ``s = 200 * 0.05**2``.
+
     >>> import numpy as np
-    >>> rng = np.random.default_rng(1)
     >>> x = np.linspace(0, 1, 200)
-    >>> y = np.sin(6 * x) + rng.normal(scale=0.05, size=200)
+    >>> y = np.sin(6 * x) + 0.05 * np.random.default_rng(1).standard_normal(200)
     >>> fit = smooth_to_residual(y, 200 * 0.05**2, parametrization=x, full_output=True)
     >>> fit.reached, bool(abs(fit.rss - 0.5) <= 0.0005), len(fit.curve.knots) < 20
     ('residual', True, True)

@@ -42,7 +42,8 @@ def read(path: Any) -> list[Curve]:
         For a file rhino3dm cannot read, or a curve knotwork cannot hold (the message
         names the path, the object's index and id, and the rule).
     OSError
-        For a file that cannot be read, naming the path.
+        For a file that cannot be read (rhino3dm is handed readable files only), naming
+        the path.
 
     Examples
     --------

@@ -28,7 +28,7 @@ def read(path: Any) -> list[Curve]:
         to transfer (``"step_transfer"``), or an edge that OCCT cannot convert
         (``"step_curve"``) or knotwork cannot hold (the curve's rule).
     OSError
-        For a file that cannot be read, naming the path.
+        For a file that cannot be read, naming the path; OCCT never sees it.
 
     Examples
     --------

@@ -75,7 +75,7 @@ def read(path: Any) -> list[Curve]:
         For a file svgelements cannot parse (not XML, truncated) or a path whose data
         are malformed or non-finite, naming the path, the element and the rule.
     OSError
-        For a file that cannot be read, naming the path.
+        Naming the path, for a file that cannot be read (before svgelements parses anything).
 
     Examples
     --------
