@@ -118,10 +118,11 @@ def _graph() -> dict[str, set[str]]:
 
 
 SUBPACKAGES = {m for m, p in MODULES.items() if p.name == "__init__.py" and m != FRONT_DOOR}
-LIBRARY_ROOMS = {"library", "knotwork.curves", "knotwork.interop"}
+LIBRARY_ROOMS = {"library", "knotwork.curves", "knotwork.interop", "knotwork.io"}
 INTEROP = "knotwork.interop"
-# The other libraries whose curves knotwork.interop converts: optional extras.
-PEERS = {"scipy", "geomdl", "rhino3dm", "OCP"}
+# The other libraries whose curves knotwork.interop converts, the file-format libraries
+# of knotwork.io and matplotlib (knotwork.plot): optional extras, imported when called.
+PEERS = {"scipy", "geomdl", "rhino3dm", "OCP", "ezdxf", "svgelements", "matplotlib"}
 
 
 def _room(module: str) -> str:
