@@ -121,8 +121,9 @@ SUBPACKAGES = {m for m, p in MODULES.items() if p.name == "__init__.py" and m !=
 LIBRARY_ROOMS = {"library", "knotwork.curves", "knotwork.interop", "knotwork.io"}
 INTEROP = "knotwork.interop"
 # The other libraries whose curves knotwork.interop converts, the file-format libraries
-# of knotwork.io and matplotlib (knotwork.plot): optional extras, imported when called.
-PEERS = {"scipy", "geomdl", "rhino3dm", "OCP", "ezdxf", "svgelements", "matplotlib"}
+# of knotwork.io, matplotlib (knotwork.plot) and dask (knotwork.dask): optional extras,
+# imported when called.
+PEERS = {"scipy", "geomdl", "rhino3dm", "OCP", "ezdxf", "svgelements", "matplotlib", "dask"}
 
 
 def _room(module: str) -> str:
