@@ -57,13 +57,24 @@ def _u_outside_only(value: str, start: str, end: str) -> str:
     return rf"^u must lie in the domain \[{start}, {end}\], got u = {value}$"
 
 
-def _knot_count(n: int, p: int, got: int) -> str:
+def _knot_count(n: int, p: int, got: int, completed: str = "") -> str:
     # n_control + degree + 1 knots; the notes' n + k + 1 with n + 1 points and k = p + 1.
+    # ``completed``: the vector suggested where one end is one knot short of clamped.
+    fits = (
+        rf"; with both ends repeated degree \+ 1 = {p + 1} times \(clamped\) they would "
+        rf"fit: {re.escape(completed)}"
+        if completed
+        else ""
+    )
     return (
         rf"^knots must number n_control \+ degree \+ 1 = {n} \+ {p} \+ 1 = {n + p + 1} "
         rf"\(in the notes' notation n \+ k \+ 1 with n \+ 1 = {n} control points and order "
-        rf"k = degree \+ 1 = {p + 1}\), got {got}$"
+        rf"k = degree \+ 1 = {p + 1}\), got {got}{fits}$"
     )
+
+
+# Equation (1.3) of the notes for 5 control points of degree 3: the completed vector.
+_EQ_1_3_5_3 = "[0, 0, 0, 0, 1, 2, 2, 2, 2]"
 
 
 def _mult(limit: int, value: str, index: int, times: int) -> str:
@@ -108,7 +119,7 @@ CASES = [
                  r"^knots must hold real numbers, got dtype complex128$", id="knots-complex"),
     # --- knot count: the notes' 8-knot erratum needs 9 = n + k + 1 ---
     pytest.param(lambda: kw.BSpline([0, 0, 0, 0, 1, 2, 2, 2], P5, 3), KnotError,
-                 _knot_count(5, 3, 8), id="knot-count-notes-erratum-8"),
+                 _knot_count(5, 3, 8, _EQ_1_3_5_3), id="knot-count-notes-erratum-8"),
     pytest.param(lambda: kw.BSpline([0, 0, 0, 0, 1, 2, 3, 3, 3, 3], P5, 3), KnotError,
                  _knot_count(5, 3, 10), id="knot-count-too-many"),
     # --- degree ---
@@ -414,7 +425,7 @@ CASES = [
     # The notes' erratum in a file: the core's rule, not a format error.
     pytest.param(lambda: kw.from_dict({"degree": 3, "knots": [0, 0, 0, 0, 1, 2, 2, 2],
                                        "control_points": P5}), KnotError,
-                 _knot_count(5, 3, 8), id="dict-notes-erratum-8-knots"),
+                 _knot_count(5, 3, 8, _EQ_1_3_5_3), id="dict-notes-erratum-8-knots"),
     pytest.param(lambda: kw.from_dict({"degree": -1, "knots": [0, 0, 1, 1],
                                        "control_points": [0, 1]}), DegreeError,
                  _nonneg("degree", "-1"), id="dict-degree-negative"),
@@ -558,7 +569,7 @@ def test_load_names_the_file(tmp_path: Any) -> None:
         kw.load(path)
     text = str(info.value)
     assert text.startswith(f"{path}: ")
-    assert re.search(_knot_count(5, 3, 8)[1:], text)
+    assert re.search(_knot_count(5, 3, 8, _EQ_1_3_5_3)[1:], text)
     bad = tmp_path / "bad.json"
     bad.write_text('{"degree": 1, "knots": [0, 0, 1, 1], "control_points": [[0], [1]], "x": 1}')
     with pytest.raises(FormatError, match=rf"^{re.escape(str(bad))}: unknown field\(s\) \['x'\]"):

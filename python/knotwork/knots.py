@@ -225,7 +225,9 @@ class KnotVector:
         >>> KnotVector([0, 0, 0, 0, 1, 2, 2, 2]).check_for(3, 5)  # doctest: +ELLIPSIS
         Traceback (most recent call last):
         ...
-        knotwork.errors.KnotError: knots must number n_control + degree + 1 = 5 + 3 + 1 = 9 ...got 8
+        knotwork.errors.KnotError: knots must number n_control + degree + 1 = 5 + 3 + 1 = 9 \
+...got 8; with both ends repeated degree + 1 = 4 times (clamped) they would fit: \
+[0, 0, 0, 0, 1, 2, 2, 2, 2]
         """
         self._core.check_for(as_degree(degree), as_count(n_control, "n_control"))
 

@@ -22,7 +22,7 @@ import pytest
 pytest.importorskip("matplotlib")
 
 from knotwork.cli import build_parser, main
-from knotwork.notes import explain, symbolic
+from knotwork.notes import errata, explain, symbolic
 from knotwork.notes.tour import DEFAULT_DIR, to_html
 
 VOID = {"meta", "br", "hr", "img", "input", "link", "wbr", "col", "source", "area", "base"}
@@ -216,6 +216,28 @@ def test_errata_section(page: tuple[str, _Page]) -> None:
     )
     assert "n (P1 \u2212 P0)" in text
     assert "C1" in text  # the double knot of a cubic: C^(p - r) = C^1
+
+
+def test_errata_are_all_listed_once_and_fairly_attributed(page: tuple[str, _Page]) -> None:
+    text, parser = page
+    for e in errata.ERRATA:
+        assert e.anchor in parser.ids, e.key
+    section = parser.section_text("errata")
+    # The continuity row quotes the notes' rule and gives the correction.
+    assert "degree m has Cm\u22121 continuity" in section or "degree m has Cm-1" in section
+    assert "Cp-r" in section.replace("\u2212", "-")
+    # The two new errata: the domain holds on all of [u0, um] only for clamped knots (the
+    # cubic's basis on 0 .. 7 sums to (1/2)^3 / 6 = 1/48 at u = 1/2, by (1.1) by hand), and
+    # first = last points do not close a periodic curve.
+    assert "u0 < u < um" in section and "(1/2) = 148" in section
+    assert "first = last does not close a periodic curve" in section
+    # E1 shows two different messages: the library's rule, then the courseware's name.
+    pres = re.findall(r"<pre>(.*?)</pre>", text[text.index('id="erratum-1"') :], flags=re.S)
+    core, named = pres[0], pres[1]
+    assert core.startswith("KnotError: knots must number") and "erratum" not in core
+    assert "notes' printed" in named and "E1" in named
+    # Nowhere does the page credit the notes with knotwork's C^(p-r).
+    assert "notes' C^(p-r)" not in text and "notes' Cp" not in section
 
 
 def test_periodic_section_has_the_notes_matrix(page: tuple[str, _Page]) -> None:

@@ -110,6 +110,9 @@ pub enum Error {
         degree: usize,
         /// Number of knots given.
         got: usize,
+        /// The knots with the end that is one knot short of clamped completed, where
+        /// that makes them fit (a suggestion for the message).
+        completed: Option<Vec<f64>>,
     },
     /// A knot appears more than `degree + 1` times.
     Multiplicity {
@@ -1222,6 +1225,7 @@ impl fmt::Display for Error {
                 n_control,
                 degree,
                 got,
+                completed,
             } => {
                 let expected = n_control + degree + 1;
                 write!(
@@ -1230,7 +1234,16 @@ impl fmt::Display for Error {
                      (in the notes' notation n + k + 1 with n + 1 = {n_control} control points and order \
                      k = degree + 1 = {}), got {got}",
                     degree + 1
-                )
+                )?;
+                match completed {
+                    Some(values) => write!(
+                        f,
+                        "; with both ends repeated degree + 1 = {} times (clamped) they would fit: {}",
+                        degree + 1,
+                        numbers(values)
+                    ),
+                    None => Ok(()),
+                }
             }
             Error::Multiplicity {
                 value,
@@ -1609,4 +1622,10 @@ pub enum ConicAxes {
     Dependent,
     /// They are not perpendicular (the cosine of their angle).
     NotPerpendicular(f64),
+}
+
+/// Numbers as a reader writes them, `[0, 0, 1, 2.5]` (`f64`'s `Display`, no `.0`).
+fn numbers(values: &[f64]) -> String {
+    let items: Vec<String> = values.iter().map(|v| v.to_string()).collect();
+    format!("[{}]", items.join(", "))
 }

@@ -166,10 +166,33 @@ impl KnotVector {
                 n_control,
                 degree,
                 got: self.values.len(),
+                completed: self.completed_clamped(degree, n_control),
             });
         }
         self.check_multiplicity(degree)?;
         self.domain(degree).map(|_| ())
+    }
+
+    /// The knots with one end completed, where they are one knot short of `n_control +
+    /// degree + 1` and one end is repeated `degree + 1` times (clamped) while the other
+    /// is repeated `degree` times: the vector the caller most likely meant, if it fits
+    /// (`None` otherwise). A clamped end is a run of `degree + 1` equal knots (The NURBS
+    /// Book, eq. 2.13).
+    fn completed_clamped(&self, degree: usize, n_control: usize) -> Option<Vec<f64>> {
+        let runs = self.distinct();
+        let (&(first, m_first), &(last, m_last)) = (runs.first()?, runs.last()?);
+        if self.values.len() + 1 != n_control + degree + 1 || runs.len() < 2 {
+            return None;
+        }
+        let mut values = self.values.clone();
+        match (m_first == degree + 1, m_last == degree + 1) {
+            (true, false) if m_last == degree => values.push(last),
+            (false, true) if m_first == degree => values.insert(0, first),
+            _ => return None,
+        }
+        let completed = KnotVector { values };
+        completed.check_for(degree, n_control).ok()?;
+        Some(completed.values)
     }
 
     /// Checks that no knot repeats more than `degree + 1` times.
@@ -364,6 +387,26 @@ mod tests {
             .unwrap();
         assert_eq!(kv.domain(3).unwrap(), (0.0, 1.0));
         assert_eq!(kv.values()[4], 0.25);
+    }
+
+    /// One end a knot short of clamped is completed; anything else gets no suggestion.
+    #[test]
+    fn knot_count_suggests_the_completed_clamped_end() {
+        let completed = |values: &[f64], degree, n| match KnotVector::new(values.to_vec())
+            .unwrap()
+            .check_for(degree, n)
+        {
+            Err(Error::KnotCount { completed, .. }) => completed,
+            other => panic!("expected a KnotCount error, got {other:?}"),
+        };
+        let short_end = [0., 0., 0., 0., 1., 2., 2., 2.];
+        let full = vec![0., 0., 0., 0., 1., 2., 2., 2., 2.];
+        assert_eq!(completed(&short_end, 3, 5), Some(full.clone()));
+        assert_eq!(completed(&full[1..], 3, 5), Some(full));
+        // Both ends short, two knots short, or no clamped end at all: no guess.
+        assert_eq!(completed(&[0., 0., 0., 1., 2., 2., 2.], 3, 4), None);
+        assert_eq!(completed(&[0., 0., 0., 0., 1., 2., 2.], 3, 5), None);
+        assert_eq!(completed(&[0., 1., 2., 3., 4., 5., 6., 8.], 3, 5), None);
     }
 
     #[test]

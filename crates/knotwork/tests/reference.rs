@@ -661,7 +661,8 @@ fn errors_knot_count_names_the_rule() {
         Error::KnotCount {
             n_control: 5,
             degree: 3,
-            got: 8
+            got: 8,
+            completed: Some(vec![0., 0., 0., 0., 1., 2., 2., 2., 2.]),
         }
     );
     check_error(
@@ -669,7 +670,9 @@ fn errors_knot_count_names_the_rule() {
         ErrorKind::Knot,
         "KnotError",
         "knots must number n_control + degree + 1 = 5 + 3 + 1 = 9 (in the notes' notation \
-         n + k + 1 with n + 1 = 5 control points and order k = degree + 1 = 4), got 8",
+         n + k + 1 with n + 1 = 5 control points and order k = degree + 1 = 4), got 8; with \
+         both ends repeated degree + 1 = 4 times (clamped) they would fit: \
+         [0, 0, 0, 0, 1, 2, 2, 2, 2]",
     );
 }
 

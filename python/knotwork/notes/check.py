@@ -62,6 +62,7 @@ from ..curves import NURBS, Bezier, BSpline
 from ..curves import convex_hull_2d as hull_indices
 from ..errors import ParameterError
 from ..knots import basis as _basis
+from .errata import erratum
 
 Floats = NDArray[np.float64]
 
@@ -562,6 +563,10 @@ def _partition(spline: Spline, u: Floats, atol: float) -> tuple[CheckItem, Check
     return unity, nonneg
 
 
+#: The label of the notes' continuity erratum, which the explanations cite.
+_CONTINUITY_ERRATUM = erratum("continuity").label
+
+
 def _continuity_item(
     t: float,
     multiplicity: int,
@@ -593,12 +598,18 @@ def _continuity_item(
         measured = f"C^{order}"
         note = f"the {_ordinal(order + 1)} derivative jumps by {jumps[order + 1]:.3g}"
     exp_text = f"C^{expected}" if expected >= 0 else "C^-1 (discontinuous)"
+    if multiplicity == 1:
+        rule = f"a simple knot: C^(p-1) = {exp_text}, the notes' C^(m-1) for degree m"
+    else:
+        rule = (
+            f"multiplicity {multiplicity}: C^(p-r) = {exp_text}, not the notes' C^(m-1) = "
+            f"C^{degree - 1} (erratum {_CONTINUITY_ERRATUM})"
+        )
     return CheckItem(
         name,
         order >= min(expected, degree),
         measured,
-        f"multiplicity {multiplicity}, the notes' C^(p-r) = {exp_text}; {note} "
-        f"(relative, tolerance {tol:g})",
+        f"{rule}; {note} (relative, tolerance {tol:g})",
         tolerance=tol,
         details=_Details(
             knot=t,

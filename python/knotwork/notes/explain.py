@@ -38,7 +38,7 @@ from fractions import Fraction
 from typing import Any, Union
 
 from knotwork.errors import ControlPointError, DomainError, ParameterError
-from knotwork.notes import symbolic
+from knotwork.notes import errata, symbolic
 from knotwork.notes.symbolic import (
     RENDERERS,
     ExactLike,
@@ -479,6 +479,7 @@ def basis(
         curve = symbolic.curve_pieces(kv, p, kind=kind)
     last = symbolic.last_nonempty(kv)
     roots = sorted(set(kv))
+    misprint = errata.recognise(kv, m - p if n_control is None else n_control, p)
 
     def build(r: Renderer, nt: Notation) -> list[str]:
         order = nt == "order"
@@ -506,6 +507,8 @@ def basis(
                 + "."
             )
         )
+        if misprint is not None:
+            blocks.append(r.para(f"Note: {misprint.message()}."))
         blocks.append(
             r.para(
                 "Spans are half-open, "

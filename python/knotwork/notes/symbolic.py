@@ -68,6 +68,7 @@ from typing import Literal, Union, overload
 
 from knotwork.errors import CurveError, DegreeError, DomainError, KnotError
 from knotwork.knots import KnotVector
+from knotwork.notes.errata import ERRATA as _ERRATA_LIST
 
 # Beside __all__ (the API for readers of the notes), the public helpers the sibling
 # courseware modules (explain, tour, check, and the CLI) share: as_exact, check_degree,
@@ -1407,20 +1408,18 @@ def _runs(knots: Sequence[Fraction]) -> list[tuple[Fraction, int, int]]:
     return out
 
 
-#: The notes' misprinted examples, by ``(kind, n_control, degree)``: what the notes print.
+#: The notes' misprinted examples, by ``(kind, n_control, degree)``: what the notes print
+#: (from :data:`knotwork.notes.errata.ERRATA`, where each is numbered as on the tour).
 ERRATA = {
-    ("clamped", 5, 3): (
-        "the lecture notes print this vector with eight knots, (0, 0, 0, 0, 1, 2, 2, 2): an erratum"
-    ),
-    ("unclamped", 4, 3): (
-        "the lecture notes print (0, 1, 2, 3, 4, 5, 6, 8): an erratum, the knots of a "
-        "periodic uniform vector are evenly spaced"
-    ),
+    (e.kind, e.n_points, e.degree): (
+        f"the lecture notes print {_vec(e.printed)}: an erratum ({e.label} of the tour), {e.reason}"
+    )
+    for e in _ERRATA_LIST
+    if e.printed is not None
 }
 #: The misprinted knot vectors themselves, to the example of `ERRATA` each stands for.
 ERRATUM_INPUTS = {
-    (Fraction(0),) * 4 + (Fraction(1),) + (Fraction(2),) * 3: ("clamped", 5, 3),
-    tuple(Fraction(i) for i in (0, 1, 2, 3, 4, 5, 6, 8)): ("unclamped", 4, 3),
+    e.printed: (e.kind, e.n_points, e.degree) for e in _ERRATA_LIST if e.printed is not None
 }
 
 

@@ -40,9 +40,10 @@ from .. import __version__
 from ..curves import Bezier, BSpline
 from ..errors import CurveError
 from ..knots import KnotVector, basis, basis_function, basis_triangle
-from . import explain, symbolic
+from . import errata, explain, symbolic
 from .check import Report, check
 from .explain import Derivation
+from .presets import CUBIC, EIGHT, NECK, QUADRATIC, SIX, TEN
 from .symbolic import (
     BasisFunction,
     BasisFunctions,
@@ -619,28 +620,6 @@ def _details(summary: str, body: str, open_: bool = False) -> str:
 # --------------------------------------------------------------------------------------
 # The notes, section by section
 # --------------------------------------------------------------------------------------
-
-#: The control points the page uses (integers: the exact pieces evaluate exactly).
-QUADRATIC = [[0, 0], [1, 2], [3, 0]]
-CUBIC = [[0, 0], [1, 2], [3, 3], [4, 0]]
-EIGHT = [[0, 0], [1, 2], [2, 3], [4, 2], [5, 0], [7, 0], [8, 2], [9, 3]]
-SIX = [[0, 0], [3, -1], [5, 1], [4, 4], [1, 4], [-1, 2]]
-TEN = [[0, 0], [1, 3], [2, 4], [3, 1], [4, 0], [5, 2], [6, 4], [7, 3], [8, 0], [9, 1]]
-#: Twelve points with a narrow "neck" between P_4 and P_5 (the notes' degree 11 figure).
-NECK = [
-    [0, 0],
-    [0, 3],
-    [2, 5],
-    [4, 5],
-    [5, 3],
-    [5, 1],
-    [6, 0],
-    [8, 0],
-    [9, 2],
-    [9, 5],
-    [11, 6],
-    [13, 5],
-]
 
 
 def _section_bernstein(page: _Page) -> str:
@@ -1460,71 +1439,88 @@ def _section_bspline_properties(page: _Page) -> str:
     return "".join(out)
 
 
-def _section_errata(page: _Page) -> str:
-    items = []
-    # 1. Nine knots for degree 3 and five points.
+def _erratum_knot_count(page: _Page) -> str:
     nine = KnotVector.clamped(5, 3).values
-    core_error = _error_of(
-        lambda: BSpline([0, 0, 0, 0, 1, 2, 2, 2], np.array(EIGHT[:5], dtype=float), 3)
-    )
-    exact_error = _error_of(lambda: symbolic.check_knots([0, 0, 0, 0, 1, 2, 2, 2], 3, n_control=5))
-    items.append(
-        "<li><p><b>Degree 3 with 5 control points has n + k + 1 = 9 knots.</b> The notes "
-        "print eight, (0, 0, 0, 0, 1, 2, 2, 2). knotwork: "
-        f"<code>KnotVector.clamped(5, 3)</code> = <b class='value'>{_vec(nine)}</b>.</p>"
+    printed = [0, 0, 0, 0, 1, 2, 2, 2]
+    core_error = _error_of(lambda: BSpline(printed, np.array(EIGHT[:5], dtype=float), 3))
+    hit = errata.recognise(printed, 5, 3)
+    named = hit.message() if hit is not None else "not recognised"
+    return (
+        f"<p>knotwork: <code>KnotVector.clamped(5, 3)</code> = "
+        f"<b class='value'>{_vec(nine)}</b>.</p>"
         + page.verdict("the clamped cubic on 5 points", len(nine) == 9, f"{len(nine)} knots")
-        + "<p>Given the notes' eight knots, knotwork says:</p>"
-        f"<pre>{_esc(core_error)}</pre><pre>{_esc(exact_error)}</pre></li>"
+        + "<p>Typed into the constructor, the notes' eight knots get the library's rule and "
+        "the vector that fits (the library knows nothing of the notes):</p>"
+        f"<pre>{_esc(core_error)}</pre><p>and the courseware names the erratum "
+        f"(<code>knotwork.notes.errata.recognise</code>, also in <code>explain</code> and "
+        f"the studio's knot field):</p><pre>{_esc(named)}</pre>"
     )
-    # 2. Periodic cubic, four points.
+
+
+def _erratum_periodic_knots(page: _Page) -> str:
     eight = KnotVector.unclamped(4, 3).values
-    periodic_error = _error_of(
-        lambda: symbolic.check_knots([0, 1, 2, 3, 4, 5, 6, 8], 3, n_control=4, kind="unclamped")
-    )
-    items.append(
-        "<li><p><b>The periodic cubic on 4 control points has 8 evenly spaced knots.</b> "
-        "The notes print (0, 1, 2, 3, 4, 5, 6, 8). knotwork: "
-        f"<code>KnotVector.unclamped(4, 3)</code> = <b class='value'>{_vec(eight)}</b> "
-        f"(or {_vec(range(-4, 4))} by u<sub>i</sub> = i &minus; k: the same curve, see "
-        "section 6).</p>"
+    hit = errata.recognise([0, 1, 2, 3, 4, 5, 6, 8], 4, 3)
+    named = hit.message() if hit is not None else "not recognised"
+    return (
+        f"<p>knotwork: <code>KnotVector.unclamped(4, 3)</code> = "
+        f"<b class='value'>{_vec(eight)}</b> (or {_vec(range(-4, 4))} by "
+        "u<sub>i</sub> = i &minus; k: the same curve, see section 6).</p>"
         + page.verdict(
-            "the periodic cubic on 4 points",
-            eight.tolist() == list(range(8)),
-            _vec(eight),
+            "the periodic cubic on 4 points", eight.tolist() == list(range(8)), _vec(eight)
         )
-        + "<p>Given the notes' vector as a periodic one, knotwork says:</p>"
-        f"<pre>{_esc(periodic_error)}</pre></li>"
+        + f"<p>Typed in, the notes' vector is recognised:</p><pre>{_esc(named)}</pre>"
     )
-    # 3. Half-open spans.
+
+
+def _erratum_closed_span(page: _Page) -> str:
     knots = [0.0, 1.0, 2.0, 3.0]
-    at = np.array([0.0, 1.0, 2.0, 3.0])
+    at = np.array(knots)
     closed_rule = [sum(1 for a, b in zip(knots[:-1], knots[1:]) if a <= t <= b) for t in at]
     sums = basis(knots, 0, at).sum(axis=1)
-    items.append(
-        "<li><p><b>(1.2) must use the half-open span</b> "
-        "[u<sub>i</sub>, u<sub>i+1</sub>): with the printed closed interval "
-        "u<sub>i</sub> &le; u &le; u<sub>i+1</sub> a knot lies in two spans. On the notes' "
-        "knots "
-        f"{_vec(knots)} at u = 0, 1, 2, 3 the closed rule makes "
+    return (
+        f"<p>On the notes' knots {_vec(knots)} at u = 0, 1, 2, 3 the closed rule makes "
         f"&sum; N<sub>i,1</sub>(u) = {', '.join(str(c) for c in closed_rule)}; knotwork's "
-        f"half-open spans, the last one closed on the right: "
+        "half-open spans, the last one closed on the right: "
         f"<b class='value'>{', '.join(f'{x:g}' for x in sums)}</b>.</p>"
         + page.verdict(
             "partition of unity at every knot, the domain's end included",
             bool(np.all(sums == 1.0)),
             f"sums {', '.join(f'{x:g}' for x in sums)}",
         )
-        + "</li>"
     )
-    # 4. End tangent.
+
+
+def _erratum_domain(page: _Page) -> str:
+    periodic = symbolic.basis_pieces(list(range(8)), 3)
+    clamped = symbolic.basis_pieces(symbolic.knot_vector("clamped", 5, 3), 3)
+    half = Fraction(1, 2)
+    outside = sum((f(half) for f in periodic), Fraction(0))
+    clamped_us = _exact_samples(clamped.knots)
+    clamped_ones = all(sum((f(u) for f in clamped), Fraction(0)) == 1 for u in clamped_us)
+    core = float(basis([float(i) for i in range(8)], 3, 0.5).sum())
+    return (
+        "<p>On the periodic knots 0 &hellip; 7 of the cubic, "
+        f"&sum; N<sub>i,4</sub>(1/2) = <b class='value'>{_num_html(outside)}</b> "
+        f"(the float core: {core:.6g}): u = 1/2 lies in [u<sub>0</sub>, u<sub>m</sub>] "
+        "but not in the domain [u<sub>3</sub>, u<sub>4</sub>] = [3, 4], where the four "
+        "functions sum to 1. On clamped knots the two coincide.</p>"
+        + page.verdict(
+            "the basis sums to 1 on all of [u<sub>0</sub>, u<sub>m</sub>] only for clamped knots",
+            outside != 1 and clamped_ones and abs(core - float(outside)) <= EXACT_TOL,
+            f"&sum; N(1/2) = {_num_html(outside)} on 0 &hellip; 7; exactly 1 at "
+            f"{len(clamped_us)} points of [0, 2] on (0, 0, 0, 0, 1, 2, 2, 2, 2)",
+            "exact sums of the exact basis functions, and knotwork.basis at u = 0.5",
+        )
+    )
+
+
+def _erratum_end_tangent(page: _Page) -> str:
     bez = Bezier(CUBIC)
     d0 = np.asarray(bez.derivative()(0.0))
     p = np.array(CUBIC, dtype=float)
     n = bez.degree
-    items.append(
-        "<li><p><b>The end tangent of a Bezier curve of degree n is n (P<sub>1</sub> "
-        "&minus; P<sub>0</sub>)</b>, not P<sub>1</sub> &minus; P<sub>0</sub>. For the cubic "
-        f"{_esc(CUBIC)}: P&prime;(0) = <b class='value'>{_vec(d0)}</b>, "
+    return (
+        f"<p>For the cubic {_esc(CUBIC)}: P&prime;(0) = <b class='value'>{_vec(d0)}</b>, "
         f"P<sub>1</sub> &minus; P<sub>0</sub> = {_vec(p[1] - p[0])}.</p>"
         + page.close(
             f"P&prime;(0) = {n} (P<sub>1</sub> &minus; P<sub>0</sub>)",
@@ -1532,43 +1528,92 @@ def _section_errata(page: _Page) -> str:
             1,
             "the hodograph at u = 0",
         )
-        + "</li>"
     )
-    # 5. Continuity at a multiple knot.
+
+
+def _erratum_continuity(page: _Page) -> str:
     double = BSpline([0, 0, 0, 0, 1, 1, 2, 3, 3, 3, 3], np.array(EIGHT[:7], dtype=float), 3)
     item = check(double).item("continuity at u = 1")
-    items.append(
-        "<li><p><b>C<sup>p&minus;1</sup> holds at simple knots; a knot of multiplicity r "
-        "gives C<sup>p&minus;r</sup>.</b> The cubic on (0, 0, 0, 0, 1, 1, 2, 3, 3, 3, 3) is "
+    return (
+        "<p>The cubic on (0, 0, 0, 0, 1, 1, 2, 3, 3, 3, 3) is "
         f"<b class='value'>{_text(item.measured_text())}</b> at the double knot u = 1 "
-        "(C<sup>3&minus;2</sup>), not C<sup>2</sup>.</p>"
+        "(C<sup>p&minus;r</sup> = C<sup>3&minus;2</sup>), not the C<sup>m&minus;1</sup> = "
+        "C<sup>2</sup> the notes' rule gives.</p>"
         + page.verdict(
             "continuity at the double knot",
             item.passed and item.details.get("continuity") == 1,
             _text(item.measured_text()),
             _text(item.explanation),
         )
-        + "</li>"
     )
-    # 6. The stray sum.
+
+
+def _erratum_closed_curve(page: _Page) -> str:
+    six = np.array(SIX, dtype=float)
+    repeated = BSpline.unclamped(np.vstack([six, six[:1]]), 3)
+    a, b = repeated.domain
+    gap = float(np.linalg.norm(np.asarray(repeated(a)) - np.asarray(repeated(b))))
+    closed = BSpline.closed(six, 3)
+    la, lb = closed.domain
+    seam = float(np.linalg.norm(np.asarray(closed(la)) - np.asarray(closed(lb))))
+    cp = closed.control_points
+    p = closed.degree
+    wraps = closed.n_control == len(six) + p and bool(np.array_equal(cp[:p], cp[-p:]))
+    return (
+        "<p>The periodic cubic on the six points with the first repeated at the end "
+        f"(seven points, first = last) starts at {_vec(np.round(repeated(a), 4))} and "
+        f"ends at {_vec(np.round(repeated(b), 4))}: <b class='value'>a gap of "
+        f"{gap:.4g}</b>, not closed. The notes' closed curve, "
+        "<code>BSpline.closed(p, 3)</code>, has "
+        f"{closed.n_control} = {len(six)} + {p} control points: the six, with {p} of "
+        "them wrapped around.</p>"
+        + page.verdict(
+            "first = last does not close a periodic curve; wrapping degree points does",
+            gap > 0.1 and seam <= 1e-12 and wraps,
+            f"gap {gap:.3g} with first = last; seam {seam:.1e} of the closed curve, whose "
+            f"first {p} control points repeat as its last {p}",
+        )
+    )
+
+
+def _erratum_stray_sum(page: _Page) -> str:
     total = sum(
         (f.pieces[0].polynomial for f in symbolic.basis_pieces([0, 0, 0, 1, 1, 1], 2)),
         Polynomial(()),
     )
-    items.append(
-        "<li><p><b>The stray &sum; 1/2<sup>i+1</sup></b> on one slide of the degree 2 "
-        "example is an artefact of the export, not part of the method. The exercise needs "
-        "no such term: its three functions sum to exactly "
+    return (
+        "<p>The exercise needs no such term: its three functions sum to exactly "
         f"<b class='value'>{_finish(render_poly(total, _HTML))}</b>.</p>"
         + page.exact(
             "N<sub>0,3</sub> + N<sub>1,3</sub> + N<sub>2,3</sub> = 1",
             total == Polynomial((1,)),
             "the exact sum of the degree 2 exercise's functions",
         )
-        + "</li>"
     )
+
+
+#: What the tour measures for each erratum of :data:`knotwork.notes.errata.ERRATA`.
+_ERRATUM_MEASURES: dict[str, Callable[[_Page], str]] = {
+    "knot-count": _erratum_knot_count,
+    "periodic-knots": _erratum_periodic_knots,
+    "closed-span": _erratum_closed_span,
+    "domain": _erratum_domain,
+    "end-tangent": _erratum_end_tangent,
+    "continuity": _erratum_continuity,
+    "closed-curve": _erratum_closed_curve,
+    "stray-sum": _erratum_stray_sum,
+}
+
+
+def _section_errata(page: _Page) -> str:
+    items = [
+        f'<li id="{e.anchor}"><p><b>{e.label}.</b> The notes: &ldquo;{_text(e.notes)}&rdquo;. '
+        f"<b>What holds:</b> {_text(e.correction)}.</p>{_ERRATUM_MEASURES[e.key](page)}</li>"
+        for e in errata.ERRATA
+    ]
     return (
-        "<p>Where the notes are wrong, and the value knotwork computes instead.</p>"
+        "<p>Where the notes are wrong, and the value knotwork computes instead "
+        "(<code>knotwork.notes.errata.ERRATA</code>, numbered as here).</p>"
         f'<ol class="errata">{"".join(items)}</ol>'
     )
 
