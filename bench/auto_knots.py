@@ -46,7 +46,9 @@ def best(f, repeat: int = 5) -> float:  # type: ignore[no-untyped-def]
 
 
 def main() -> None:
-    print("| signal | k | s | knots: knotwork | FITPACK | make_splrep | residual: knotwork | FITPACK | time / FITPACK: knotwork | make_splrep |")
+    print(
+        "| signal | k | s | knots: knotwork | FITPACK | make_splrep | residual: knotwork | FITPACK | time / FITPACK: knotwork | make_splrep |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name in ("sine", "step", "decay", "runge"):
         x, y = signal(name)

@@ -81,30 +81,23 @@ def fits(client: distributed.Client, size: int, chunk: int) -> tuple[float, floa
     return t_mem, t_dist, float(np.abs(got.control_points - ref.control_points).max())
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--size", type=float, default=1e8)
-    ap.add_argument("--chunk", type=float, default=2e6)
-    ap.add_argument("--fit-size", type=float, default=2e6)
-    ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "DASK.md"))
-    args = ap.parse_args()
-    size, chunk, fit_size = int(args.size), int(args.chunk), int(args.fit_size)
+def rows(size: int, chunk: int, fit_size: int, workers: int) -> list[str]:
+    """The markdown table of the three measurements (also used by bench/peers.py)."""
     curve = _curve()
     os.environ.setdefault("KNOTWORK_NUM_THREADS", "1")
-    with distributed.LocalCluster(
-        n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None
-    ) as cluster, distributed.Client(cluster) as client:
-        client.run(os.environ.__setitem__, "KNOTWORK_NUM_THREADS", "1")
+    with (
+        distributed.LocalCluster(
+            n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+        ) as cluster,
+        distributed.Client(cluster) as client,
+    ):
+        client.run(kw.set_num_threads, 1)
         t1, s1 = one_process(curve, size, chunk)
         tc, sc = on_cluster(client, curve, size, chunk)
-        fm, fd, fdiff = fits(client, fit_size, chunk // 4)
-    rows = [
-        "# knotwork.dask against one process",
-        "",
-        f"{platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, "
-        f"Python {sys.version.split()[0]}, {args.workers} worker processes x 1 thread; "
-        f"`python bench/dask_scale.py --size {args.size:g} --workers {args.workers}`.",
+        fm, fd, fdiff = fits(client, fit_size, max(1, chunk // 4))
+    return [
+        f"{workers} worker processes x 1 thread against this process (1 thread), the same "
+        f"chunks of {chunk:.0e} parameters.",
         "",
         "| case | points | one process | cluster | ratio |",
         "|---|---|---|---|---|",
@@ -117,15 +110,34 @@ def main() -> None:
         "",
         f"The two sums differ by {abs(s1 - sc) / abs(s1):.1e} relative (summation order); "
         f"the fits' control points by {fdiff:.1e}.",
-        "",
     ]
-    text = "\n".join(rows)
-    if args.out == "-":
-        print(text)
-    else:
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--size", type=float, default=1e8)
+    ap.add_argument("--chunk", type=float, default=2e6)
+    ap.add_argument("--fit-size", type=float, default=2e6)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "DASK.md"))
+    args = ap.parse_args()
+    table = rows(int(args.size), int(args.chunk), int(args.fit_size), args.workers)
+    text = "\n".join(
+        [
+            "# knotwork.dask against one process",
+            "",
+            f"{platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, Python "
+            f"{sys.version.split()[0]}; `python bench/dask_scale.py --size {args.size:g} "
+            f"--workers {args.workers}`.",
+            "",
+            *table,
+            "",
+        ]
+    )
+    print(text)
+    if args.out != "-":
         with open(args.out, "w") as f:
             f.write(text)
-        print(text)
 
 
 if __name__ == "__main__":

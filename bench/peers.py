@@ -571,7 +571,7 @@ def build_fit(case: Case) -> dict[str, Callable[[], Impl]]:
     y = y + rng.normal(0, 1e-3, y.shape) * (kind == "lsq")
     check = np.linspace(0, 10, 2000)
     b: dict[str, Callable[[], Impl]] = {}
-    n_control = 100
+    n_control = case.params.get("n_control", 100)
     tl = np.concatenate([np.zeros(4), np.linspace(0, 10, n_control - 2)[1:-1], np.full(4, 10.0)])
     count = len(x)
 
@@ -732,23 +732,26 @@ def make_cases(cfg: Config) -> list[Case]:
             dict(r=1000, cfg=cfg),
         )
     )
-    for kind, label in (
-        ("interp", "interpolation (not-a-knot)"),
-        ("lsq", "least squares, 100 controls"),
-    ):
-        for m in (small, large):
-            cases.append(
-                Case(
-                    f"fit-{kind}-{m}",
-                    "Fitting (cubic 3-D)",
-                    label,
-                    m,
-                    "pt",
-                    None,
-                    build_fit,
-                    dict(kind=kind, m=m, cfg=cfg),
-                )
+    fits = [("interp", 100, m) for m in (small, large)] + [("lsq", 100, m) for m in (small, large)]
+    fits += [("interp", 100, 100_000), ("lsq", 1000, 100_000)]  # the sizes of the targets
+    for kind, n_control, m in dict.fromkeys(fits):  # in order, each once
+        label = (
+            "interpolation (not-a-knot)"
+            if kind == "interp"
+            else f"least squares, {n_control} controls"
+        )
+        cases.append(
+            Case(
+                f"fit-{kind}{'' if n_control == 100 else n_control}-{m}",
+                "Fitting (cubic 3-D)",
+                label,
+                m,
+                "pt",
+                None,
+                build_fit,
+                dict(kind=kind, m=m, cfg=cfg, n_control=n_control),
             )
+        )
     return cases
 
 
@@ -1020,53 +1023,143 @@ def verdict(
     )
 
 
-def targets(
-    cases: dict[str, Case], large: int, threads: dict[str, Any], memory: dict[str, Any]
-) -> list[str]:
-    rows = []
-    k = f"eval-d3-3d-sorted-{large}"
-    kc = cases.get(k)
-    ns = kc.cells["knotwork"].ns if kc and "knotwork" in kc.cells else None
-    rows.append(
-        (f"cubic 3-D eval, {fmt_count(large)} sorted: <= 2.5 ns/pt", verdict(ns, 2.5, False, " ns"))
+def _knotwork_ns(cases: dict[str, Case], key: str) -> float | None:
+    c = cases.get(key)
+    cell = c.cells.get("knotwork") if c else None
+    return cell.ns if cell else None
+
+
+def _floor_bound(cases: dict[str, Case], key: str, bw: float) -> str:
+    """What bounds an evaluation row: the bytes it must write at this machine's bandwidth."""
+    c, ns = cases.get(key), _knotwork_ns(cases, key)
+    if c is None or not c.floor_bytes or ns is None:
+        return ""
+    floor = c.floor_bytes / bw * 1e9
+    return (
+        f"memory floor {floor:.2f} ns/pt ({c.floor_bytes:.0f} B/pt at {bw / 1e9:.1f} GB/s); "
+        f"knotwork at {ns / floor:.1f}x it"
     )
-    rows.append(("... and >= 19x scipy", verdict(ratio(cases, k, "scipy"), 19)))
+
+
+def _peer_bound(cases: dict[str, Case], key: str, peer: str) -> str:
+    """For a ratio row: what the peer itself costs per point (its work, not ours)."""
+    c = cases.get(key)
+    a, b = (c.cells.get("knotwork"), c.cells.get(peer)) if c else (None, None)
+    if not a or not b or a.ns is None or b.ns is None:
+        return ""
+    return f"knotwork {fmt_ns(a.ns)} ns/{c.unit}, {peer} {fmt_ns(b.ns)} ns/{c.unit}"
+
+
+def targets(
+    cases: dict[str, Case],
+    sizes: tuple[int, int],
+    threads: dict[str, Any],
+    memory: dict[str, Any],
+    bw: float,
+    call_floor_ns: float,
+) -> list[str]:
+    """The targets of issue 13, each with its verdict and, where missed, the measured
+    bound that stops it (the memory floor, the peer's own cost, the fixed cost of a call)."""
+    small, large = sizes
+    L = fmt_count(large)
+    rows: list[tuple[str, str, str]] = []
+    k = f"eval-d3-3d-sorted-{large}"
     rows.append(
         (
-            f"cubic 3-D eval, {fmt_count(large)} random: >= 12x scipy",
-            verdict(ratio(cases, f"eval-d3-3d-random-{large}", "scipy"), 12),
+            f"cubic 3-D eval, {L} sorted: <= 2.5 ns/pt",
+            verdict(_knotwork_ns(cases, k), 2.5, False, " ns"),
+            _floor_bound(cases, k, bw),
+        )
+    )
+    rows.append(
+        (
+            "... and >= 19x scipy",
+            verdict(ratio(cases, k, "scipy"), 19),
+            _peer_bound(cases, k, "scipy"),
+        )
+    )
+    k = f"eval-d3-3d-random-{large}"
+    rows.append(
+        (
+            f"cubic 3-D eval, {L} random: >= 12x scipy",
+            verdict(ratio(cases, k, "scipy"), 12),
+            _peer_bound(cases, k, "scipy"),
         )
     )
     for nu in (1, 2):
         for order in ("sorted", "random"):
+            k = f"deriv{nu}-d3-3d-{order}-{large}"
             rows.append(
                 (
-                    f"derivative {nu}, {order}, {fmt_count(large)}: >= 12x scipy",
-                    verdict(ratio(cases, f"deriv{nu}-d3-3d-{order}-{large}", "scipy"), 12),
+                    f"derivative {nu}, {order}, {L}: >= 12x scipy",
+                    verdict(ratio(cases, k, "scipy"), 12),
+                    _peer_bound(cases, k, "scipy"),
                 )
             )
+    for order in ("sorted", "random"):
+        k = f"eval-d5-3d-{order}-{large}"
+        rows.append(
+            (
+                f"degree 5 3-D, {order}, {L}: >= 10x scipy",
+                verdict(ratio(cases, k, "scipy"), 10),
+                _peer_bound(cases, k, "scipy"),
+            )
+        )
+    k = f"eval-d3-3d-sorted-{small}"
     rows.append(
         (
-            f"Bezier cubic 2-D, {fmt_count(large)}: >= 4x dhermes/bezier",
-            verdict(ratio(cases, f"bezier-d3-{large}", "bezier"), 4),
+            f"{fmt_count(small)} parameters per call, cubic 3-D, 100 controls: >= 8x scipy",
+            verdict(ratio(cases, k, "scipy"), 8),
+            _peer_bound(cases, k, "scipy")
+            + f"; a call's fixed cost {call_floor_ns:.0f} ns is {call_floor_ns / small:.1f} ns/pt",
         )
     )
+    k = "eval-d3-3d-sorted-1"
+    one = _knotwork_ns(cases, k)
     rows.append(
         (
-            f"Bezier degree 10 2-D, {fmt_count(large)}: >= 5x dhermes/bezier",
-            verdict(ratio(cases, f"bezier-d10-{large}", "bezier"), 5),
+            "one parameter per call: <= 0.8 us",
+            verdict(None if one is None else one / 1e3, 0.8, False, " us"),
+            f"an empty method call on the curve's core and a 3-value array cost "
+            f"{call_floor_ns:.0f} ns here",
         )
     )
+    k = f"bezier-d3-{large}"
     rows.append(
         (
-            "refinement of 1,000 knots: >= 10x tinyspline per-knot insertion",
-            verdict(ratio(cases, "refine-1000", "tinyspline"), 10),
+            f"Bezier cubic 2-D, {L}: >= 4x dhermes/bezier",
+            verdict(ratio(cases, k, "bezier"), 4),
+            _peer_bound(cases, k, "bezier"),
+        )
+    )
+    k = "fit-interp-100000"
+    rows.append(
+        (
+            "interpolation, 1e5 points: >= 3x scipy",
+            verdict(ratio(cases, k, "scipy"), 3),
+            _peer_bound(cases, k, "scipy"),
+        )
+    )
+    k = "fit-lsq1000-100000"
+    rows.append(
+        (
+            "least squares 1e5 -> 1000 controls: >= 50x scipy",
+            verdict(ratio(cases, k, "scipy"), 50),
+            _peer_bound(cases, k, "scipy"),
+        )
+    )
+    k = "refine-1000"
+    rows.append(
+        (
+            "refinement of 1,000 knots: >= 50x tinyspline per-knot insertion",
+            verdict(ratio(cases, k, "tinyspline"), 50),
+            _peer_bound(cases, k, "tinyspline"),
         )
     )
     for order in ("sorted", "random"):
-        one, two = threads.get(1, {}), threads.get(2, {})
+        one_t, two_t = threads.get(1, {}), threads.get(2, {})
         for variant in ("alloc", "out"):
-            a, b = one.get(f"{order}-{variant}"), two.get(f"{order}-{variant}")
+            a, b = one_t.get(f"{order}-{variant}"), two_t.get(f"{order}-{variant}")
             if a is None or b is None:
                 continue
             name = "returned array" if variant == "alloc" else "out="
@@ -1074,13 +1167,14 @@ def targets(
                 (
                     f"2 threads >= 1.8x 1 thread ({order}, {name}, {fmt_count(threads['m'])})",
                     verdict(a / b, 1.8),
+                    f"1 thread {fmt_ns(a)} ns/pt, 2 threads {fmt_ns(b)} ns/pt; the "
+                    f"1-thread floor is {(8 * 3 + 8) / bw * 1e9:.2f} ns/pt",
                 )
             )
     mem = memory.get("knotwork", {})
     if "peak_increase_bytes" in mem:
         extra = mem["peak_increase_bytes"] - mem["output_bytes"]
-        slack = 4 << 20
-        ok = extra <= slack
+        ok = extra <= 4 << 20
         rows.append(
             (
                 f"peak memory of a {fmt_count(mem['m'])}-point evaluation <= output + O(controls)",
@@ -1088,11 +1182,65 @@ def targets(
                 f"{mem['peak_increase_bytes'] / 2**20:.1f} MiB "
                 f"for a {mem['output_bytes'] / 2**20:.1f} MiB output ({extra / 2**20:+.1f} MiB; "
                 f"allowance 4 MiB for allocator and page granularity)",
+                "",
             )
         )
-    lines = ["| target | result |", "|---|---|"]
-    lines += [f"| {a} | {b} |" for a, b in rows]
+    lines = ["| target | result | measured bound |", "|---|---|---|"]
+    lines += [f"| {a} | {b} | {c} |" for a, b, c in rows]
     return lines
+
+
+def call_floor() -> float:
+    """ns of the least a one-point call must do from Python: one method call on a
+    curve's core object and one 3-value result array (the best of 7 runs of 20,000)."""
+    core = kw.BSpline.clamped(np.zeros((4, 3)), 3)._core
+    fn = lambda: (core.dim, np.empty(3))  # noqa: E731
+    import timeit
+
+    return min(timeit.repeat(fn, number=20_000, repeat=7)) / 20_000 * 1e9
+
+
+def scale_table(quick: bool) -> list[str]:
+    """knotwork's ns per point for a cubic 3-D curve (sorted parameters, one thread,
+    ``out=`` into a reused array) across parameter counts and control-point counts: a
+    flat table is a cost per point that does not grow with either."""
+    ms = [10**3, 10**5, 10**6] if quick else [10**3, 10**5, 10**6, 10**7, 10**8]
+    ns = [10**2, 10**4] if quick else [10**2, 10**4, 10**6]
+    lines = [
+        "| control points | " + " | ".join(f"{fmt_count(m)} parameters" for m in ms) + " |",
+        "|---" * (len(ms) + 1) + "|",
+    ]
+    for n in ns:
+        t, c = make_curve(n, 3, 3)
+        curve = kw.BSpline(t, c, 3)
+        row = []
+        for m in ms:
+            row.append(f"{_best_ns_per_point(curve, np.linspace(t[3], t[-4], m)):.2f}")
+        lines.append(f"| {fmt_count(n)} | " + " | ".join(row) + " |")
+    return lines
+
+
+def _best_ns_per_point(curve: kw.BSpline, u: np.ndarray) -> float:
+    out = np.empty((len(u), 3))
+    curve(u, out=out)  # the per-span forms are built on first use, then kept
+    reps = max(1, min(50, 10**7 // len(u)))
+    best = min(timed(lambda: curve(u, out=out)) for _ in range(reps))
+    return best / len(u) * 1e9
+
+
+def dask_rows(quick: bool) -> list[str]:
+    """bench/dask_scale.py's row: evaluation on a 2-process LocalCluster against one process."""
+    try:
+        import dask_scale  # bench/ is on sys.path when this script runs
+    except ImportError as exc:
+        return [f"not measured: {exc}"]
+    size = 10**6 if quick else 10**8
+    return dask_scale.rows(
+        size=size,
+        chunk=2 * 10**6 if not quick else 250_000,
+        fit_size=2 * 10**5 if quick else 2 * 10**6,
+        workers=2,
+    )
 
 
 def main() -> int:
@@ -1212,9 +1360,17 @@ def main() -> int:
         "- BLAS (threadpoolctl): " + "; ".join(info["blas"]),
         "- environment: " + ", ".join(f"{k}={v}" for k, v in info["env"].items()),
         "",
-        "## Targets (issue 6)",
+        "## Targets (issue 13)",
         "",
-        *targets(bykey, cfg.sizes[1], threads, memory),
+        *targets(bykey, cfg.sizes, threads, memory, bw, call_floor()),
+        "",
+        "## Cost per point across sizes",
+        "",
+        *scale_table(quick),
+        "",
+        "## Past one process (knotwork.dask)",
+        "",
+        *dask_rows(quick),
         "",
         "## Table",
         "",
