@@ -622,6 +622,10 @@ def _flag(argument: str) -> str:
     return rf"^{argument} must be True or False, got 'no'$"
 
 
+# extrapolate also takes "periodic" (scipy's periodic extrapolation).
+_EXTRAPOLATE = r"^extrapolate must be False, True or 'periodic', got 'no'$"
+
+
 # (call, class, .argument, .rule, .value, message)
 # fmt: off
 DEFECTS = [
@@ -719,12 +723,12 @@ DEFECTS = [
                  id="repair-periodic-no"),
     pytest.param(lambda: kw_fit.interpolate(P5, 3, closed="no"), ParameterError, "closed", "bool",
                  "no", _flag("closed"), id="repair-closed-no"),
-    pytest.param(lambda: CURVE(2.5, extrapolate="no"), ParameterError, "extrapolate", "bool",
-                 "no", _flag("extrapolate"), id="repair-extrapolate-no"),
-    pytest.param(lambda: BEZ([0.5, 1.5], extrapolate="no"), ParameterError, "extrapolate", "bool",
-                 "no", _flag("extrapolate"), id="repair-bezier-extrapolate-no"),
+    pytest.param(lambda: CURVE(2.5, extrapolate="no"), ParameterError, "extrapolate", "one_of",
+                 "no", _EXTRAPOLATE, id="repair-extrapolate-no"),
+    pytest.param(lambda: BEZ([0.5, 1.5], extrapolate="no"), ParameterError, "extrapolate", "one_of",
+                 "no", _EXTRAPOLATE, id="repair-bezier-extrapolate-no"),
     pytest.param(lambda: NURBS5.derivatives(0.5, 1, extrapolate="no"), ParameterError,
-                 "extrapolate", "bool", "no", _flag("extrapolate"),
+                 "extrapolate", "one_of", "no", _EXTRAPOLATE,
                  id="repair-nurbs-derivatives-extrapolate-no"),
     pytest.param(lambda: kw.check(CURVE, samples_per_span="5"), ParameterError,
                  "samples_per_span", "type", "'5'",

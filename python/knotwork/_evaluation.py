@@ -1,15 +1,20 @@
 """Evaluation calls shared by the curve classes: parameters in, points (or derivatives)
-out, in a new array or in the caller's ``out=`` buffer."""
+out, in a new array or in the caller's ``out=`` buffer; and the ``extrapolate`` flag
+they all take, with scipy's ``"periodic"``: each parameter wrapped into the base
+interval ``[a, b]``, ``a + (u - a) mod (b - a)``, by the core
+(``crates/knotwork/src/wrap.rs``), for curves that are not closed too (a closed curve
+wraps every parameter whatever the flag says)."""
 
 from __future__ import annotations
 
-from typing import Any, Protocol
+from typing import Any, Literal, Protocol, Union
 
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import _core
 from ._arrays import Floats, as_count, as_flag, as_params, require_shape
-from .errors import ShapeError
+from .errors import ParameterError, ShapeError
 
 # From this many parameters a result is allocated uninitialised (``np.empty``) and filled
 # in place, as an ``out=`` buffer is: the core's zeroed arrays cost one more pass over
@@ -99,3 +104,42 @@ def derivatives(
         flat, k, out.reshape(k + 1, len(flat), dim), as_flag(extrapolate, "extrapolate")
     )
     return out
+
+
+#: How a call continues the curve outside its domain: ``False`` (refused), ``True``
+#: (the end pieces continue) or ``"periodic"`` (the curve repeats with its period).
+Extrapolation = Union[bool, Literal["periodic"]]
+
+
+def extrapolation_name(value: Any) -> str:
+    """``False`` / ``True`` / ``"periodic"`` as ``"no"`` / ``"yes"`` / ``"periodic"``;
+    anything else (a string such as ``"no"`` included) is refused."""
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if value else "no"
+    if isinstance(value, str) and value == "periodic":
+        return "periodic"
+    raise ParameterError(
+        f"extrapolate must be False, True or 'periodic', got {value!r}",
+        argument="extrapolate",
+        rule="one_of",
+        value=value,
+    )
+
+
+def wrapped(u: ArrayLike, start: float, end: float) -> Floats:
+    """``u`` (any shape) wrapped into ``[start, end]``, in ``u``'s shape."""
+    flat, shape = as_params(u)
+    return np.asarray(_core.wrap_periodic(flat, float(start), float(end))).reshape(shape)
+
+
+def resolve(core: Any, u: ArrayLike, extrapolate: Any) -> tuple[ArrayLike, bool]:
+    """``(u, flag)`` for a core call that takes a bool: with ``"periodic"`` the
+    parameters wrapped into the domain (``[0, 1]`` for a Bezier curve) and the flag
+    ``False``; a closed curve's parameters are left to its own wrap."""
+    name = extrapolation_name(extrapolate)
+    if name != "periodic":
+        return u, name == "yes"
+    if bool(getattr(core, "periodic", False)):
+        return u, False
+    start, end = getattr(core, "domain", (0.0, 1.0))
+    return wrapped(u, start, end), False

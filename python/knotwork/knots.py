@@ -35,6 +35,7 @@ from ._arrays import (
     frozen,
     renamed_keyword,
 )
+from ._evaluation import Extrapolation, extrapolation_name, wrapped
 
 __all__ = [
     "KnotVector",
@@ -339,7 +340,7 @@ def basis_sparse(
     u: ArrayLike,
     *,
     nu: int | None = None,
-    extrapolate: bool = False,
+    extrapolate: Extrapolation = False,
 ) -> SparseBasis:
     """The ``degree + 1`` non-zero basis functions at each ``u`` of the domain.
 
@@ -350,7 +351,10 @@ def basis_sparse(
     ``extrapolate=True`` any finite ``u`` is taken: outside the domain the polynomials
     of its first and last non-empty spans continue (scipy's
     ``BSpline.design_matrix(..., extrapolate=True)``; what ``curve(u, extrapolate=True)``
-    evaluates), else ``u`` outside the domain is a :class:`~knotwork.errors.DomainError`.
+    evaluates); with ``extrapolate="periodic"`` ``u`` is wrapped into the domain
+    ``[t_p, t_n]`` first, ``t_p + (u - t_p) mod (t_n - t_p)`` (scipy's
+    ``design_matrix(..., extrapolate='periodic')``); else ``u`` outside the domain is a
+    :class:`~knotwork.errors.DomainError`.
 
     Examples
     --------
@@ -363,6 +367,8 @@ def basis_sparse(
     degree = as_degree(degree)
     flat, _ = as_params(u)
     k = 0 if nu is None else as_count(nu, "nu")
+    if extrapolation_name(extrapolate) == "periodic":
+        flat, extrapolate = wrapped(flat, *kv.domain(degree)), False
     first, values = kv._core.basis_sparse(degree, flat, k, as_flag(extrapolate, "extrapolate"))
     n = kv.n_basis(degree)
     return SparseBasis(first, values[0] if nu is None else values, n)

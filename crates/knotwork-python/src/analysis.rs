@@ -129,8 +129,23 @@ fn fit_hermite(
     wrap_bspline(py, py.detach(|| fit::hermite(q, dim, d, &params)))
 }
 
+/// `u` wrapped into `[start, end]` (scipy's `extrapolate='periodic'`).
+#[pyfunction]
+fn wrap_periodic<'py>(
+    py: Python<'py>,
+    u: PyReadonlyArray1<'_, f64>,
+    start: f64,
+    end: f64,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let us = u.as_slice()?;
+    let mut out = vec![0.0; us.len()];
+    knotwork::wrap::periodic_into(us, start, end, &mut out).map_err(|e| core_err(py, e))?;
+    Ok(array1(py, out))
+}
+
 /// Registers the analysis functions on the `_core` module.
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(wrap_periodic, m)?)?;
     m.add_function(wrap_pyfunction!(fit_hermite, m)?)?;
     m.add_function(wrap_pyfunction!(fit_smooth_to_residual, m)?)?;
     Ok(())

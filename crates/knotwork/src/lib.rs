@@ -38,6 +38,7 @@ mod span_lookup;
 pub mod threads;
 pub mod validate;
 mod wide;
+pub mod wrap;
 
 /// The crate's README, whose examples run as doctests.
 #[cfg(doctest)]

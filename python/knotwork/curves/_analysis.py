@@ -9,34 +9,18 @@ integrals and rational roots of exact pieces are in :mod:`knotwork.notes.symboli
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Literal, TypeVar, Union, overload
+from typing import TYPE_CHECKING, Any, Literal, TypeVar, overload
 
 import numpy as np
 from numpy.typing import NDArray
 
 from .._arrays import Floats, as_count, as_finite_scalar, frozen
+from .._evaluation import Extrapolation, extrapolation_name
 from ..errors import ParameterError
 
 __all__ = ["Extrapolation", "SplineAnalysis"]
 
 A = TypeVar("A", bound="SplineAnalysis")
-
-#: How an integral continues the curve outside its domain.
-Extrapolation = Union[bool, Literal["periodic"]]
-
-
-def _extrapolation(value: Any) -> str:
-    """``False`` / ``True`` / ``"periodic"`` as the core's ``"no"`` / ``"yes"`` / ``"periodic"``."""
-    if isinstance(value, (bool, np.bool_)):
-        return "yes" if value else "no"
-    if isinstance(value, str) and value == "periodic":
-        return "periodic"
-    raise ParameterError(
-        f"extrapolate must be False, True or 'periodic', got {value!r}",
-        argument="extrapolate",
-        rule="one_of",
-        value=value,
-    )
 
 
 class SplineAnalysis:
@@ -117,7 +101,7 @@ class SplineAnalysis:
         """
         lo = as_finite_scalar(a, "a")
         hi = as_finite_scalar(b, "b")
-        value = self._core.integral(lo, hi, _extrapolation(extrapolate))
+        value = self._core.integral(lo, hi, extrapolation_name(extrapolate))
         if self._scalar:
             return float(value[0])
         return frozen(value)

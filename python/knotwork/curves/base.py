@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .._arrays import Floats, as_count, frozen, renamed_keyword
-from .._evaluation import check_out, derivatives, points
+from .._evaluation import Extrapolation, check_out, derivatives, points, resolve
 from ._geometry import GeometryMixin
 from ._peers import PeerMixin
 from ._svg import curve_svg
@@ -127,14 +127,17 @@ class Curve(GeometryMixin, PeerMixin):
         u: ArrayLike,
         nu: int = 0,
         *,
-        extrapolate: bool = False,
+        extrapolate: Extrapolation = False,
         out: Floats | None = None,
     ) -> Floats:
         """The points at ``u``, or with ``nu > 0`` the ``nu``-th derivatives there.
 
         ``u`` of shape ``s`` gives ``s + (dim,)`` (``s`` for a scalar curve). Outside the
         domain raises :class:`~knotwork.DomainError` unless ``extrapolate=True``, which
-        continues the end pieces' polynomials (a closed curve wraps any ``u``). ``nu``
+        continues the end pieces' polynomials, or ``extrapolate="periodic"``, which
+        repeats the curve with the period ``b - a`` of its domain ``[a, b]``: ``u`` is
+        taken as ``a + (u - a) mod (b - a)``, scipy's ``extrapolate='periodic'`` (a
+        closed curve wraps any ``u`` whatever the flag). ``nu``
         evaluates the derivative, as scipy's ``BSpline(x, nu)`` does; :meth:`derivatives`
         gives every order up to ``nu`` at once. ``out``, a C-contiguous writeable float64
         array of the result's shape, receives the values instead of a new array (and is
@@ -153,8 +156,11 @@ class Curve(GeometryMixin, PeerMixin):
         True
         >>> c(0.0, 1).tolist(), c(0.0, 2).tolist()
         ([2.0, 4.0], [2.0, -8.0])
+        >>> c(2.5, extrapolate="periodic").tolist() == c(0.5).tolist()
+        True
         """
         k = as_count(nu, "nu")
+        u, extrapolate = resolve(self._core, u, extrapolate)
         if k == 0:
             return points(self._core, u, self._scalar, extrapolate, out)
         return self._nu_values(u, k, extrapolate, out)
@@ -185,11 +191,12 @@ class Curve(GeometryMixin, PeerMixin):
         u: ArrayLike,
         nu: int,
         *,
-        extrapolate: bool = False,
+        extrapolate: Extrapolation = False,
         out: Floats | None = None,
     ) -> Floats:
         """The point and its derivatives up to the ``nu``-th in one pass (The NURBS Book,
         A3.2; A4.2 for a rational curve; a Bezier curve's ``k``-th is ``curve(u, k)``).
+        ``extrapolate`` as for :meth:`__call__` (``"periodic"`` wraps ``u``).
 
         Returns ``(nu + 1,) + u.shape + (dim,)`` (``dim`` dropped for a scalar curve);
         ``out``, a C-contiguous writeable float64 array of that shape, receives them
@@ -206,7 +213,9 @@ class Curve(GeometryMixin, PeerMixin):
         >>> Bezier([[0, 0], [1, 2], [3, 0]]).derivatives(1.0, 1).tolist()
         [[3.0, 0.0], [4.0, -4.0]]
         """
-        return self._all_orders(u, as_count(nu, "nu"), extrapolate, out)
+        k = as_count(nu, "nu")
+        u, flag = resolve(self._core, u, extrapolate)
+        return self._all_orders(u, k, flag, out)
 
     def _all_orders(self, u: ArrayLike, k: int, extrapolate: bool, out: Floats | None) -> Floats:
         """:meth:`derivatives` by the core's one-pass kernel (A3.2, A4.2)."""

@@ -12,11 +12,11 @@ from .._arrays import (
     Floats,
     as_affine,
     as_count,
-    as_flag,
     as_points,
     as_scalar,
     renamed_keyword,
 )
+from .._evaluation import Extrapolation, resolve
 from . import fitting
 from .base import Curve
 
@@ -79,13 +79,13 @@ class Bezier(Curve):
         """Always ``(0.0, 1.0)``."""
         return (0.0, 1.0)
 
-    def de_casteljau(self, u: float, *, extrapolate: bool = False) -> list[Floats]:
+    def de_casteljau(self, u: float, *, extrapolate: Extrapolation = False) -> list[Floats]:
         """Every level of de Casteljau's construction at ``u``.
 
         Level 0 is the control polygon; each next level divides every segment of the one
         before in the ratio ``u : 1 - u``; the last level is the single point ``P(u)``.
         ``u`` must lie in ``[0, 1]`` unless ``extrapolate=True`` (the same construction,
-        with ratios outside ``[0, 1]``).
+        with ratios outside ``[0, 1]``) or ``"periodic"`` (``u mod 1``).
 
         Examples
         --------
@@ -93,7 +93,8 @@ class Bezier(Curve):
         >>> [level.tolist() for level in levels]
         [[[0.0, 0.0], [1.0, 2.0], [3.0, 0.0]], [[0.25, 0.5], [1.5, 1.5]], [[0.5625, 0.75]]]
         """
-        levels = self._core.de_casteljau(as_scalar(u, "u"), as_flag(extrapolate, "extrapolate"))
+        x, flag = resolve(self._core, as_scalar(u, "u"), extrapolate)
+        levels = self._core.de_casteljau(float(np.asarray(x)), flag)
         return [np.asarray(level) for level in levels]
 
     def split(self, u: float) -> tuple[Bezier, Bezier]:
