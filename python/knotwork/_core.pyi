@@ -31,6 +31,7 @@ __all__ = [
     "fit_tolerance",
     "get_num_threads",
     "set_num_threads",
+    "wrap_periodic",
 ]
 
 _Floats = NDArray[np.float64]
@@ -278,8 +279,10 @@ def fit_bezier(
 def fit_hermite(
     points: _Floats,
     derivatives: _Floats,
+    orders: int = 1,
     parametrization: str = "chord",
     parameters: _Floats | None = None,
+    degree: int | None = None,
 ) -> BSplineCore: ...
 def fit_smooth_to_residual(
     points: _Floats,

@@ -113,20 +113,26 @@ fn fit_smooth_to_residual(
     Ok((PyBSpline { inner: r.curve }, r.rss, r.p, reached))
 }
 
-/// The cubic Hermite interpolant: a first derivative at every point.
+/// The Hermite interpolant: the first `orders` derivatives at every point
+/// (`derivatives` stacked order-major, `orders * n_points` rows).
 #[pyfunction]
-#[pyo3(signature = (points, derivatives, parametrization="chord", parameters=None))]
+#[pyo3(signature = (points, derivatives, orders=1, parametrization="chord", parameters=None, degree=None))]
 fn fit_hermite(
     py: Python<'_>,
     points: PyReadonlyArray2<'_, f64>,
     derivatives: PyReadonlyArray2<'_, f64>,
+    orders: usize,
     parametrization: &str,
     parameters: Option<PyReadonlyArray1<'_, f64>>,
+    degree: Option<usize>,
 ) -> PyResult<PyBSpline> {
     let (q, dim) = crate::fit::data(&points)?;
     let (d, _) = crate::fit::data(&derivatives)?;
     let params = crate::fit::parameters(py, parametrization, &parameters)?;
-    wrap_bspline(py, py.detach(|| fit::hermite(q, dim, d, &params)))
+    wrap_bspline(
+        py,
+        py.detach(|| fit::hermite_derivatives(q, dim, d, orders, &params, degree)),
+    )
 }
 
 /// `u` wrapped into `[start, end]` (scipy's `extrapolate='periodic'`).

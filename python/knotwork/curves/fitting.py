@@ -802,20 +802,31 @@ def hermite(
     derivatives: ArrayLike,
     *,
     parametrization: ParametrizationLike = "chord",
+    degree: int | None = None,
 ) -> BSpline:
-    """The cubic Hermite interpolant: ``C(u_k) = Q_k`` and ``C'(u_k) = D_k`` at every point.
+    """The Hermite interpolant: ``C(u_k) = Q_k`` and ``C^(r)(u_k) = D_{r,k}`` for
+    ``r = 1 .. m`` at every point.
 
-    Each span is the cubic of its two ends' points and derivatives (de Boor, *A
-    Practical Guide to Splines*, ch. IV; scipy's ``CubicHermiteSpline``), so the curve
-    is ``C^1``: a B-spline of degree 3 with every interior parameter a double knot.
+    Each span is the polynomial of degree ``2m + 1`` with its two ends' value and
+    first ``m`` derivatives (scipy's ``BPoly.from_derivatives``; for ``m = 1``
+    ``CubicHermiteSpline``, de Boor, *A Practical Guide to Splines*, ch. IV), so the
+    curve is ``C^m``: a B-spline with every interior parameter a knot of multiplicity
+    ``m + 1``. Its control points come straight from the data by blossoming (the core's
+    ``fit/hermite.rs``). A higher ``degree`` gives the same curve elevated (interior
+    multiplicity ``degree - m``); a lower one cannot meet every condition and is
+    refused (scipy's ``orders`` would drop the highest derivatives instead).
 
     Parameters
     ----------
     points : array_like, shape (n_points, dim) or (n_points,)
-    derivatives : array_like, the shape of ``points``
-        The first derivative at each point, with respect to the curve's parameter.
+    derivatives : array_like, the shape of ``points``, or (m,) + that shape
+        The first derivative at each point, or the first ``m`` (``derivatives[r - 1]``
+        the ``r``-th), with respect to the curve's parameter. scipy's
+        ``BPoly.from_derivatives(x, yi)`` has ``yi[k] = [Q_k, D_{1,k}, ..., D_{m,k}]``.
     parametrization : {"chord", "centripetal", "uniform"} or array_like
         Given parameters (strictly increasing) play the role of scipy's ``x``.
+    degree : int, optional
+        At least ``2m + 1`` (the default).
 
     Returns
     -------
@@ -829,11 +840,20 @@ def hermite(
     >>> c = hermite(x**3, 3 * x**2, parametrization=x)   # exact for a cubic
     >>> float(c(1.5)), float(c(1.5, 1))
     (3.375, 6.75)
+    >>> q = hermite(x**5, [5 * x**4, 20 * x**3], parametrization=x)   # m = 2: quintic
+    >>> q.degree, round(float(q(1.5)), 12), round(float(q(1.5, 2)), 12)
+    (5, 7.59375, 67.5)
     """
     q, scalar = _data(points)
     d = as_float_array(derivatives, "derivatives", ParameterError)
-    want = (q.shape[0],) if scalar else q.shape
-    require_shape("derivatives", d.shape, want, "the shape of the points")
+    one = (q.shape[0],) if scalar else q.shape
+    if d.shape == one:
+        d = d[None]
+    m = d.shape[0] if d.ndim == len(one) + 1 and d.shape[0] > 0 else 1
+    require_shape("derivatives", d.shape, (m, *one), "the points' shape or (m,) + it (m >= 1):")
+    orders = d.shape[0]
+    stacked = np.ascontiguousarray(d.reshape(orders * q.shape[0], q.shape[1]))
     method, u = _parametrization(parametrization)
-    core = _core.fit_hermite(q, np.ascontiguousarray(d.reshape(q.shape)), method, u)
+    p = None if degree is None else as_degree(degree)
+    core = _core.fit_hermite(q, stacked, orders, method, u, p)
     return _bspline(core, scalar)

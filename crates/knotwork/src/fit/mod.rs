@@ -20,7 +20,8 @@
 //! - [`smooth`]: penalised least squares (P-splines or the integrated squared second
 //!   derivative), `lam` given or chosen by generalised cross-validation.
 //! - [`fit_bezier`]: a least-squares Bezier curve of a given degree.
-//! - [`hermite`]: the `C^1` cubic with a first derivative given at every point.
+//! - [`hermite`], [`hermite_derivatives`]: the `C^m` spline of degree `2m + 1` with the
+//!   first `m` derivatives given at every point (the `C^1` cubic for `m = 1`).
 //! - [`smooth_to_residual`]: knots placed automatically until the residual reaches `s`
 //!   (Dierckx, *Curve and Surface Fitting with Splines*, ch. 5: FITPACK's `curfit`).
 //!
@@ -48,7 +49,7 @@ mod tolerance;
 
 pub use auto_knots::{smooth_to_residual, AutoKnots, AutoSmoothed, Reached};
 pub use bezier::{fit_bezier, BezierFit};
-pub use hermite::hermite;
+pub use hermite::{hermite, hermite_derivatives};
 pub use interpolate::{interpolate, EndCondition, Interpolation, Knots};
 pub use lsq::{least_squares, LeastSquares};
 pub use params::{
