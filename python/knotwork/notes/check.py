@@ -431,15 +431,10 @@ def _end_points(
 ) -> CheckItem:
     name = "end-point interpolation"
     if spline.degree > 0 and isinstance(curve, (BSpline, NURBS)) and curve.periodic:
-        return CheckItem(name, False, "n/a", "a closed curve has no end points", False)
+        return _not_claimed(name, "a closed curve has no end points")
     if not any(clamped):
-        return CheckItem(
-            name,
-            False,
-            "n/a",
-            "unclamped knots: the notes' periodic curve does not pass through its end points",
-            False,
-        )
+        why = "unclamped knots: the notes' periodic curve does not pass through its end points"
+        return _not_claimed(name, why)
     a, b = spline.domain
     pts = _points2d(spline)
     ends = _eval(curve, np.array([a, b]))
@@ -451,12 +446,23 @@ def _end_points(
     if clamped[1]:
         errors.append(float(np.linalg.norm(ends[1] - pts[-1])) / extent)
         which.append(f"|P({_fmt(b)}) - P_{len(pts) - 1}|")
+    return _worst_of(name, errors, f"max of {', '.join(which)} / extent", tol)
+
+
+def _not_claimed(name: str, why: str) -> CheckItem:
+    """The item of a property the notes do not claim for this curve (``applicable``
+    False: it neither passes nor fails), saying ``why``."""
+    return CheckItem(name, False, "n/a", why, False)
+
+
+def _worst_of(name: str, errors: list[float], measured: str, tol: float) -> CheckItem:
+    """The item of the largest of ``errors`` (each end's, say) against ``tol``."""
     err = max(errors)
     return CheckItem(
         name,
         err <= tol,
         err,
-        f"max of {', '.join(which)} / extent, tolerance {tol:g}",
+        f"{measured}, tolerance {tol:g}",
         tolerance=tol,
         details={"errors": tuple(errors)},
     )
@@ -468,17 +474,12 @@ def _end_tangents(
     name = "end tangents"
     p = spline.degree
     if isinstance(curve, (BSpline, NURBS)) and curve.periodic:
-        return CheckItem(name, False, "n/a", "a closed curve has no end points", False)
+        return _not_claimed(name, "a closed curve has no end points")
     if p == 0:
-        return CheckItem(name, False, "n/a", "degree 0: the curve is piecewise constant", False)
+        return _not_claimed(name, "degree 0: the curve is piecewise constant")
     if not any(clamped):
-        return CheckItem(
-            name,
-            False,
-            "n/a",
-            "unclamped knots: the end tangents are not p/(u_(p+1)-u_1)(P_1-P_0)",
-            False,
-        )
+        why = "unclamped knots: the end tangents are not p/(u_(p+1)-u_1)(P_1-P_0)"
+        return _not_claimed(name, why)
     knots = spline.knots
     pts = _points2d(spline)
     n = len(pts)
@@ -520,15 +521,7 @@ def _end_tangents(
         scale = max(float(np.linalg.norm(expected)), extent / h_end)
         errors.append(float(np.linalg.norm(d_end - expected)) / scale)
         parts.append(f"P'({_fmt(b)}) vs {formulas[1]}")
-    err = max(errors)
-    return CheckItem(
-        name,
-        err <= tol,
-        err,
-        f"{'; '.join(parts)}{note}, relative error, tolerance {tol:g}",
-        tolerance=tol,
-        details={"errors": tuple(errors)},
-    )
+    return _worst_of(name, errors, f"{'; '.join(parts)}{note}, relative error", tol)
 
 
 def _partition(spline: Spline, u: Floats, atol: float) -> tuple[CheckItem, CheckItem]:
