@@ -248,7 +248,8 @@ class GeometryMixin:
         Parameters
         ----------
         u : array_like
-            Where the curve is not straight (else a ParameterError).
+            Where the curve is not straight: a straight stretch is a
+            :class:`~knotwork.ParameterError`.
 
         Returns
         -------
