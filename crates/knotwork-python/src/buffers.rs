@@ -4,6 +4,11 @@
 //! into a new array or into the caller's numpy buffer (`out=` in Python) and, for the
 //! classes that have them, derivatives up to the `nu`-th.
 
+/// Up to this many control points a one-point evaluation keeps the GIL: it takes less
+/// than releasing and taking it back would (a cubic span is a few nanoseconds; a Bezier
+/// curve's de Casteljau is quadratic in its degree).
+pub(crate) const KEEP_GIL_UP_TO: usize = 64;
+
 /// The shared methods on `$class`, whose `inner` curve has `control_points()`,
 /// `n_control()`, `dim()`, `degree()` and `evaluate_into(&[f64], &mut [f64], bool)`;
 /// with `derivatives`, also `derivatives(u, nu, extrapolate)` and
@@ -30,6 +35,28 @@ macro_rules! shared_methods {
             #[getter]
             fn dim(&self) -> usize {
                 self.inner.dim()
+            }
+
+            /// The point at one parameter, `(dim,)`: the one-point call's short route (a
+            /// float in, no array to read), through the same `evaluate_into` as a batch,
+            /// so the same bits and the same errors. The GIL is kept unless the curve is
+            /// long enough for one point to take a while.
+            fn point<'py>(
+                &self,
+                py: ::pyo3::Python<'py>,
+                u: f64,
+                extrapolate: bool,
+            ) -> ::pyo3::PyResult<::pyo3::Bound<'py, ::numpy::PyArray1<f64>>> {
+                let c = &self.inner;
+                let mut out = vec![0.0; c.dim()];
+                let fill = |out: &mut [f64]| c.evaluate_into(&[u], out, extrapolate.into());
+                let done = if c.n_control() > $crate::buffers::KEEP_GIL_UP_TO {
+                    py.detach(|| fill(&mut out))
+                } else {
+                    fill(&mut out)
+                };
+                done.map_err(|e| $crate::convert::core_err(py, e))?;
+                Ok(::numpy::PyArray1::from_vec(py, out))
             }
 
             /// The points at `u`, `(len(u), dim)`.

@@ -26,6 +26,11 @@ __all__ = ["Curve"]
 C = TypeVar("C", bound="Curve")
 
 
+# Parameter types that take the one-point route of ``Curve.__call__`` (exact types: a
+# subclass might convert differently).
+_ONE_POINT = (float, np.float64)
+
+
 class Curve(GeometryMixin, PeerMixin):
     """The base of the curve classes: evaluation and value semantics.
 
@@ -159,6 +164,12 @@ class Curve(GeometryMixin, PeerMixin):
         >>> c(2.5, extrapolate="periodic").tolist() == c(0.5).tolist()
         True
         """
+        if type(u) in _ONE_POINT and type(nu) is int and out is None and extrapolate is False:
+            # The one-point route: no array to make or check, the same kernel and bits.
+            curve = self if nu == 0 else self._derived.get(nu)
+            if curve is not None:
+                value: Floats = curve._core.point(float(cast(float, u)), False)
+                return value.reshape(()) if self._scalar else value
         k = as_count(nu, "nu")
         u, extrapolate = resolve(self._core, u, extrapolate)
         if k == 0:
