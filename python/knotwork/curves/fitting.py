@@ -831,7 +831,8 @@ def hermite(
     Returns
     -------
     BSpline
-        Cubic, with double knots at the inner parameters (``C^1``).
+        Of degree ``2m + 1`` (or ``degree``), ``C^m``: every inner parameter a knot of
+        multiplicity ``degree - m`` (double knots of the cubic for ``m = 1``).
 
     Examples
     --------
