@@ -1050,6 +1050,14 @@ def _peer_bound(cases: dict[str, Case], key: str, peer: str) -> str:
     return f"knotwork {fmt_ns(a.ns)} ns/{c.unit}, {peer} {fmt_ns(b.ns)} ns/{c.unit}"
 
 
+def _faster(
+    cases: dict[str, Case], key: str, peer: str, times: float, target: str
+) -> tuple[str, str, str]:
+    """A target row: knotwork at least ``times`` as fast as ``peer`` on case ``key``, with
+    the verdict and what the peer itself costs."""
+    return target, verdict(ratio(cases, key, peer), times), _peer_bound(cases, key, peer)
+
+
 def targets(
     cases: dict[str, Case],
     sizes: tuple[int, int],
@@ -1071,40 +1079,18 @@ def targets(
             _floor_bound(cases, k, bw),
         )
     )
-    rows.append(
-        (
-            "... and >= 19x scipy",
-            verdict(ratio(cases, k, "scipy"), 19),
-            _peer_bound(cases, k, "scipy"),
-        )
-    )
+    rows.append(_faster(cases, k, "scipy", 19, "... and >= 19x scipy"))
     k = f"eval-d3-3d-random-{large}"
-    rows.append(
-        (
-            f"cubic 3-D eval, {L} random: >= 12x scipy",
-            verdict(ratio(cases, k, "scipy"), 12),
-            _peer_bound(cases, k, "scipy"),
-        )
-    )
+    rows.append(_faster(cases, k, "scipy", 12, f"cubic 3-D eval, {L} random: >= 12x scipy"))
     for nu in (1, 2):
         for order in ("sorted", "random"):
             k = f"deriv{nu}-d3-3d-{order}-{large}"
             rows.append(
-                (
-                    f"derivative {nu}, {order}, {L}: >= 12x scipy",
-                    verdict(ratio(cases, k, "scipy"), 12),
-                    _peer_bound(cases, k, "scipy"),
-                )
+                _faster(cases, k, "scipy", 12, f"derivative {nu}, {order}, {L}: >= 12x scipy")
             )
     for order in ("sorted", "random"):
         k = f"eval-d5-3d-{order}-{large}"
-        rows.append(
-            (
-                f"degree 5 3-D, {order}, {L}: >= 10x scipy",
-                verdict(ratio(cases, k, "scipy"), 10),
-                _peer_bound(cases, k, "scipy"),
-            )
-        )
+        rows.append(_faster(cases, k, "scipy", 10, f"degree 5 3-D, {order}, {L}: >= 10x scipy"))
     k = f"eval-d3-3d-sorted-{small}"
     rows.append(
         (
@@ -1125,35 +1111,19 @@ def targets(
         )
     )
     k = f"bezier-d3-{large}"
-    rows.append(
-        (
-            f"Bezier cubic 2-D, {L}: >= 4x dhermes/bezier",
-            verdict(ratio(cases, k, "bezier"), 4),
-            _peer_bound(cases, k, "bezier"),
-        )
-    )
+    rows.append(_faster(cases, k, "bezier", 4, f"Bezier cubic 2-D, {L}: >= 4x dhermes/bezier"))
     k = "fit-interp-100000"
-    rows.append(
-        (
-            "interpolation, 1e5 points: >= 3x scipy",
-            verdict(ratio(cases, k, "scipy"), 3),
-            _peer_bound(cases, k, "scipy"),
-        )
-    )
+    rows.append(_faster(cases, k, "scipy", 3, "interpolation, 1e5 points: >= 3x scipy"))
     k = "fit-lsq1000-100000"
-    rows.append(
-        (
-            "least squares 1e5 -> 1000 controls: >= 50x scipy",
-            verdict(ratio(cases, k, "scipy"), 50),
-            _peer_bound(cases, k, "scipy"),
-        )
-    )
+    rows.append(_faster(cases, k, "scipy", 50, "least squares 1e5 -> 1000 controls: >= 50x scipy"))
     k = "refine-1000"
     rows.append(
-        (
+        _faster(
+            cases,
+            k,
+            "tinyspline",
+            50,
             "refinement of 1,000 knots: >= 50x tinyspline per-knot insertion",
-            verdict(ratio(cases, k, "tinyspline"), 50),
-            _peer_bound(cases, k, "tinyspline"),
         )
     )
     for order in ("sorted", "random"):
