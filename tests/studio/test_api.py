@@ -123,6 +123,7 @@ def _error(response: Any, status: int, kind: str | None = None) -> dict[str, Any
 GOOD_REQUESTS: dict[tuple[str, str], Any] = {
     ("get", "/api/health"): None,
     ("get", "/api/initial"): None,
+    ("get", "/api/presets"): None,
     ("post", "/api/curve"): _spec(selected=2, t=0.3),
     ("post", "/api/symbolic"): _spec(t=0.3),
     ("post", "/api/save"): _spec(name="my curve"),

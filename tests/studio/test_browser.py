@@ -796,3 +796,170 @@ def test_the_bezier_matrix_is_bernsteins(page: Page) -> None:
             (tr) => [...tr.querySelectorAll('mtd')].map((td) => +td.textContent))"""
     )
     assert [tuple(r) for r in cells] == list(symbolic.bezier_matrix(7).integer_entries)
+
+
+# --------------------------------------------------------------------------------------
+# Issue 15, item 6: what Pomax's Primer and the classic applets show
+# --------------------------------------------------------------------------------------
+
+
+def _check(pg: Page, layer: str) -> None:
+    pg.check(f'#layers input[data-layer="{layer}"]')
+    _settle(pg)
+
+
+def _polyline(pg: Page, selector: str, k: int = 0) -> list[tuple[float, float]]:
+    return _subpaths(pg.locator(selector).nth(k).get_attribute("d") or "")[0]
+
+
+def test_split_at_u_draws_both_halves(page: Page) -> None:
+    _check(page, "split")
+    page.fill("#u", "0.4")
+    _settle(page)
+    u = _state(page, "S.resp.construction.u")
+    curve = kw.BSpline.clamped(_state(page, "S.model.control_points"), 3)
+    left, right = curve.split(u)
+    for k, half in enumerate((left, right)):
+        drawn = _polyline(page, f'path.split-polygon[data-half="{k}"]')
+        assert len(drawn) == len(half.control_points)
+        assert all(_near(q, _screen(page, p)) for q, p in zip(drawn, half.control_points))
+    # the halves meet at P(u)
+    assert _near(_polyline(page, "path.split-polygon")[-1], _screen(page, curve(u)))
+
+
+def test_each_span_has_its_bezier_polygon(page: Page) -> None:
+    _check(page, "spanpolygons")
+    curve = kw.BSpline.clamped(_state(page, "S.model.control_points"), 3)
+    pieces = curve.to_beziers()
+    assert page.locator("path.span-polygon").count() == len(pieces) == 5
+    for k, piece in enumerate(pieces):
+        drawn = _polyline(page, "path.span-polygon", k)
+        assert all(_near(q, _screen(page, p)) for q, p in zip(drawn, piece.control_points))
+
+
+def test_tangent_and_curvature_at_u(page: Page) -> None:
+    _check(page, "frame")
+    u = _state(page, "S.resp.construction.u")
+    curve = kw.BSpline.clamped(_state(page, "S.model.control_points"), 3)
+    tangent, kappa = curve.tangent(u), float(curve.curvature(u))
+    x0, y0 = _screen(page, curve(u))
+    line = page.locator("#tangent-arrow")
+    x1, y1 = float(line.get_attribute("x2") or "nan"), float(line.get_attribute("y2") or "nan")
+    np.testing.assert_allclose([(x1 - x0) / 70, (y0 - y1) / 70], tangent, atol=1e-9)
+    # the osculating circle: radius 1 / |kappa|, centre P + N / kappa
+    circle = page.locator("#osculating-circle")
+    scale = _state(page, "S.view.scale")
+    assert float(circle.get_attribute("r") or "nan") == pytest.approx(scale / abs(kappa))
+    centre = curve(u) + curve.normal(u) / kappa
+    cx, cy = float(circle.get_attribute("cx") or "nan"), float(circle.get_attribute("cy") or "nan")
+    assert _near((cx, cy), _screen(page, centre), 1e-6)
+    assert f"κ = {float(f'{kappa:.6g}'):g}" in page.inner_text("#num-frame")
+
+
+def test_the_continuity_at_each_knot_is_c_p_minus_r(page: Page, base_url: str) -> None:
+    knots = [0, 0, 0, 0, 1, 2, 2, 3, 3, 3, 4, 4, 4, 4]
+    spec = {"degree": 3, "knot_type": "custom", "knots": knots, "control_points": SIX * 2}
+    spec["control_points"] = spec["control_points"][:10]
+    _open_spec(page, base_url, spec)
+    labels = page.locator("text.continuity")
+    shown = {
+        float(labels.nth(k).get_attribute("data-u") or "nan"): labels.nth(k).text_content()
+        for k in range(labels.count())
+    }
+    # closed form: multiplicity 1, 2, 3 at u = 1, 2, 3 on a cubic: C^2, C^1, C^0
+    assert shown == {1.0: "C²", 2.0: "C¹", 3.0: "C⁰"}
+    curve = kw.BSpline(knots, spec["control_points"], 3)
+    jump = curve(2.0 + 1e-7, 2) - curve(2.0 - 1e-7, 2)  # C^1: the second derivative jumps
+    assert np.linalg.norm(jump) > 1e-3
+    np.testing.assert_allclose(curve(2.0 + 1e-9, 1), curve(2.0 - 1e-9, 1), atol=1e-6)
+
+
+def test_every_preset_of_the_notes_loads(page: Page, base_url: str) -> None:
+    from knotwork.studio.presets import PRESETS
+
+    names = [o for o in page.eval_on_selector_all("#preset option", "os => os.map(o => o.value)")]
+    assert names[1:] == [p["name"] for p in PRESETS]
+    for preset in PRESETS:
+        page.goto("about:blank")
+        _open(page, base_url + f"#preset={preset['name']}")
+        spec = preset["curve"]
+        assert _state(page, "S.model.control_points") == spec["control_points"], preset["name"]
+        assert page.locator(".error:not(:empty)").count() == 0, preset["name"]
+        assert page.input_value("#preset") == preset["name"]
+        # the page's P(u) is knotwork's for the preset's curve
+        points, p = spec["control_points"], spec.get("degree", len(spec["control_points"]) - 1)
+        curve: Any
+        if spec["kind"] == "bezier":
+            curve = kw.Bezier(points)
+        elif spec.get("knot_type") == "custom":
+            curve = kw.BSpline(spec["knots"], points, p)
+        else:
+            curve = getattr(kw.BSpline, spec.get("knot_type", "clamped"))(points, p)
+        u = _state(page, "S.resp.construction.u")
+        np.testing.assert_allclose(_state(page, "S.resp.construction.point"), curve(u), atol=1e-12)
+    _shot(page, "preset-last")
+
+
+def test_a_point_added_goes_into_the_nearest_edge(page: Page) -> None:
+    before = _state(page, "S.model.control_points")
+    # double-click just off the middle of the edge p4 -> p5
+    mid = [(before[4][0] + before[5][0]) / 2, (before[4][1] + before[5][1]) / 2]
+    x, y = _screen(page, mid)
+    box = page.locator("#view").bounding_box()
+    assert box is not None
+    page.mouse.dblclick(box["x"] + x + 3, box["y"] + y + 3)
+    _settle(page)
+    after = _state(page, "S.model.control_points")
+    assert len(after) == 9 and after[:5] == before[:5] and after[6:] == before[5:]
+    assert _state(page, "S.model.selected") == 5
+
+
+def test_a_drag_shows_a_ghost_and_undo_redo_restore(page: Page) -> None:
+    original = _state(page, "S.model.control_points")
+    d0 = page.get_attribute("#curve-path", "d")
+    x, y = _centre(page, 'circle.cp[data-index="3"]')
+    page.mouse.move(x, y)
+    page.mouse.down()
+    for k in range(1, 7):
+        page.mouse.move(x + 6 * k, y - 8 * k)
+        page.wait_for_timeout(20)
+    _settle(page)
+    assert page.get_attribute("#ghost-path", "d") == d0  # the curve before the drag
+    assert page.get_attribute("#curve-path", "d") != d0
+    page.mouse.up()
+    _settle(page)
+    assert page.locator("#ghost-path").count() == 0
+    moved = _state(page, "S.model.control_points")
+    assert moved != original
+    page.click("#undo")
+    _settle(page)
+    assert _state(page, "S.model.control_points") == original
+    assert page.get_attribute("#curve-path", "d") == d0
+    page.keyboard.press("Control+Shift+Z")
+    _settle(page)
+    assert _state(page, "S.model.control_points") == moved
+    page.keyboard.press("Control+z")
+    _settle(page)
+    assert _state(page, "S.model.control_points") == original
+    assert not page.is_disabled("#redo") and page.is_disabled("#undo")
+
+
+@pytest.mark.parametrize("op", ["insert-knot", "elevate"])
+def test_an_edit_keeps_the_curve_and_rings_the_new_points(page: Page, op: str) -> None:
+    points = _state(page, "S.model.control_points")
+    curve = kw.BSpline.clamped(points, 3)
+    u = _state(page, "S.resp.construction.u")
+    page.click(f"#{op}")
+    _settle(page)
+    new = curve.insert_knot(u) if op == "insert-knot" else curve.elevate()
+    shown = np.asarray(_state(page, "S.model.control_points"))
+    np.testing.assert_allclose(shown, new.control_points, atol=1e-12)
+    # the same curve: the page's polyline is the old curve at the new grid
+    grid = np.asarray(_state(page, "S.resp.curve.u"))
+    np.testing.assert_allclose(_state(page, "S.resp.curve.points"), curve(grid), atol=1e-12)
+    rings = page.locator("circle.new-point")
+    fresh = [k for k, q in enumerate(new.control_points.tolist()) if q not in points]
+    assert rings.count() == len(fresh) > 0
+    assert [int(rings.nth(k).get_attribute("data-index") or -1) for k in range(len(fresh))] == fresh
+    assert page.locator("#before-polygon").count() == 1
+    _shot(page, f"edit-{op}")

@@ -49,6 +49,7 @@ from ..knots import basis as basis_matrix
 from ..notes import symbolic
 from . import mathml
 from .models import MAX_DEGREE, CurveSpec, KnotType, LoadRequest
+from .presets import NOTES_EIGHT
 
 Floats = NDArray[np.float64]
 
@@ -71,16 +72,7 @@ DEFAULT_SPEC = CurveSpec(
     kind="bspline",
     knot_type="clamped",
     degree=3,
-    control_points=[
-        [0.0, 0.0],
-        [1.0, 2.0],
-        [2.5, 2.5],
-        [3.5, 0.5],
-        [5.0, 0.0],
-        [6.0, 2.0],
-        [7.5, 2.5],
-        [8.0, 0.5],
-    ],
+    control_points=NOTES_EIGHT,
     t=0.3,
 )
 
@@ -551,6 +543,46 @@ def _segments(built: Built, breaks: Floats, sampled: Sampled) -> list[dict[str, 
     ]
 
 
+def _continuity(built: Built) -> list[dict[str, Any]]:
+    """At each interior knot of multiplicity ``r`` the curve is ``C^(p - r)`` (the
+    notes print ``C^(p - 1)``, which holds at simple knots only)."""
+    if built.bezier is not None:
+        return []
+    a, b = built.spline.domain
+    kv = built.spline.knot_vector
+    p = built.degree
+    return [
+        {"u": float(u), "multiplicity": int(r), "order": p - int(r)}
+        for u, r in zip(kv.distinct().tolist(), kv.multiplicities().tolist())
+        if a < u < b
+    ]
+
+
+def _split(built: Built, u: float) -> list[list[list[float]]] | None:
+    """The control polygons of the two halves of the curve split at ``u`` (knotwork's
+    ``split``); none at the ends of the domain, where there is nothing to split."""
+    a, b = built.spline.domain
+    if not a < u < b:
+        return None
+    halves = _curve_object(built).split(u)
+    return [np.asarray(h.control_points).tolist() for h in halves]
+
+
+def _frame(built: Built, u: float) -> dict[str, Any] | None:
+    """The unit tangent, unit normal and signed curvature at ``u`` (knotwork's
+    ``tangent``, ``normal``, ``curvature``); none where the speed is 0 (no tangent)."""
+    curve = _curve_object(built)
+    try:
+        tangent, normal = curve.tangent(u), curve.normal(u)
+        kappa = float(curve.curvature(u))
+    except CurveError:  # a stationary point: knotwork says the tangent is undefined
+        return None
+    values = [*tangent.tolist(), *normal.tolist(), kappa]
+    if not all(math.isfinite(x) for x in values):
+        return None
+    return {"tangent": tangent.tolist(), "normal": normal.tolist(), "curvature": kappa}
+
+
 def curve_view(spec: CurveSpec) -> dict[str, Any]:
     """Everything the page draws for ``spec`` (see :class:`~.models.CurveResponse`)."""
     start = time.perf_counter()
@@ -591,6 +623,9 @@ def curve_view(spec: CurveSpec) -> dict[str, Any]:
         },
         "segments": _segments(built, breaks, sampled),
         "construction": _construction(built, u_now),
+        "continuity": _continuity(built),
+        "split": _split(built, u_now),
+        "frame": _frame(built, u_now),
         "influence": _influence(built, u),
         "basis": _basis(built) if spec.basis else None,
     }

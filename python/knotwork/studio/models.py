@@ -24,6 +24,8 @@ __all__ = [
     "InitialResponse",
     "KnotType",
     "LoadRequest",
+    "Preset",
+    "PresetList",
     "SaveResponse",
     "SymbolicResponse",
 ]
@@ -162,6 +164,22 @@ class Jump(BaseModel):
     right: list[float] = Field(..., description="P(u+) = P(u), the value there")
 
 
+class Continuity(BaseModel):
+    model_config = _OUT
+
+    u: float
+    multiplicity: int
+    order: int = Field(..., description="p - r: the curve is C^(p - r) there (-1: it may jump)")
+
+
+class Frame(BaseModel):
+    model_config = _OUT
+
+    tangent: list[float] = Field(..., description="the unit tangent P'/|P'|")
+    normal: list[float] = Field(..., description="the unit normal (tangent turned left)")
+    curvature: float = Field(..., description="signed curvature (positive: turning left)")
+
+
 class KnotInfo(BaseModel):
     model_config = _OUT
 
@@ -251,6 +269,11 @@ class CurveResponse(BaseModel):
     knots: KnotInfo
     segments: list[Segment]
     construction: Construction
+    continuity: list[Continuity] = Field(..., description="at each interior knot")
+    split: Optional[list[list[list[float]]]] = Field(
+        default=None, description="the control points of the two halves split at u"
+    )
+    frame: Optional[Frame] = Field(default=None, description="none where P'(u) = 0")
     influence: Optional[Influence]
     basis: Optional[BasisSamples]
     server_ms: float = Field(..., description="time spent computing, in milliseconds")
@@ -297,6 +320,23 @@ class EditRequest(BaseModel):
         default=..., description="elevate the degree by one, or insert a knot at u (same curve)"
     )
     curve: CurveSpec
+
+
+class Preset(BaseModel):
+    """One of the notes' examples or exercises, opened by ``/#preset=NAME``."""
+
+    model_config = _OUT
+
+    name: str
+    title: str
+    notes: str = Field(..., description="what the notes say of it")
+    curve: CurveSpec
+
+
+class PresetList(BaseModel):
+    model_config = _OUT
+
+    presets: list[Preset]
 
 
 class InitialResponse(BaseModel):

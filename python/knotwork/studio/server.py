@@ -48,9 +48,11 @@ from .models import (
     Health,
     InitialResponse,
     LoadRequest,
+    PresetList,
     SaveResponse,
     SymbolicResponse,
 )
+from .presets import PRESETS
 
 __all__ = ["MAX_BODY", "create_app", "listen", "run"]
 
@@ -392,6 +394,11 @@ def create_app(
     def health() -> dict[str, Any]:
         """Whether the server runs, and which optional parts of knotwork it found."""
         return {"status": "ok", "version": __version__}
+
+    @app.get("/api/presets", response_model=PresetList, tags=["studio"])
+    def presets() -> dict[str, Any]:
+        """Every example and exercise of the notes, each opened by ``/#preset=NAME``."""
+        return {"presets": PRESETS}
 
     @app.get("/api/initial", response_model=InitialResponse, tags=["studio"])
     def initial_curve() -> dict[str, Any]:

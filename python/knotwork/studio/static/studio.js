@@ -8,7 +8,9 @@
   const SVGNS = "http://www.w3.org/2000/svg";
   const PALETTE = ["#1f5fbf", "#d9480f", "#2b8a3e", "#9c36b5", "#c2255c", "#0b7285", "#e67700", "#5f3dc4"];
   const LEVEL_COLOURS = ["#868e96", "#e8590c", "#2f9e44", "#7048e8", "#d6336c", "#1098ad", "#f59f00", "#495057"];
-  const LAYERS = ["curve", "segments", "polygon", "points", "knotpoints", "construction", "hull", "influence", "basis", "polynomial"];
+  const LAYERS = ["curve", "segments", "polygon", "points", "knotpoints", "construction", "hull", "influence", "basis", "polynomial", "spanpolygons", "split", "frame", "continuity"];
+  // off until asked for: the page opens as the notes' figures do
+  const OFF_AT_START = ["spanpolygons", "split", "frame"];
   const $ = (id) => document.getElementById(id);
 
   const S = {
@@ -18,7 +20,11 @@
     inflight: false,
     queued: null,      // {spec, field} waiting for the in-flight request
     errors: {},        // field -> message shown
-    layers: Object.fromEntries(LAYERS.map((k) => [k, true])),
+    layers: Object.fromEntries(LAYERS.map((k) => [k, !OFF_AT_START.includes(k)])),
+    undo: [],          // specs before each accepted edit (Ctrl+Z), newest last
+    redo: [],
+    presets: null,     // /api/presets, once asked for
+    changed: null,     // {before, indices}: the polygon before an edit, its new points
     view: null,        // {scale, ox, oy}
     drag: null,
     timings: [],       // per /api/curve call: {rtt, draw, server, bytes}
@@ -95,8 +101,11 @@
     return send(spec, field, opts);
   }
 
+  // the spec without what is not an edit (the selection, the parameter's slider)
+  const edited = (m) => m && JSON.stringify(Object.assign({}, m, { selected: null, t: null, basis: null }));
   async function send(spec, field, opts) {
     S.inflight = true;
+    const previous = opts.before || S.model;
     const needBasis = !S.resp || !S.resp.basis || basisKey(spec) !== basisKey(S.model);
     const body = Object.assign({}, spec, { basis: needBasis });
     const t0 = performance.now();
@@ -111,6 +120,12 @@
     if (result.ok) {
       const resp = result.data;
       if (!needBasis) resp.basis = S.resp.basis;
+      if (!opts.transient && !opts.replay && previous && edited(previous) !== edited(spec)) {
+        S.undo.push(clone(previous));
+        if (S.undo.length > 200) S.undo.shift();
+        S.redo = [];
+      }
+      if (!opts.transient && !opts.keepChanged) S.changed = null;
       S.model = Object.assign({}, spec, { degree: resp.degree });
       S.resp = resp;
       S.version += 1;
@@ -143,6 +158,19 @@
       await send(q.spec, q.field, q.opts);
     }
     return accepted;
+  }
+
+  function undo() {
+    if (!S.undo.length || S.inflight) return;
+    const back = S.undo.pop();
+    S.redo.push(clone(S.model));
+    propose(back, "general", { replay: true });
+  }
+  function redo() {
+    if (!S.redo.length || S.inflight) return;
+    const again = S.redo.pop();
+    S.undo.push(clone(S.model));
+    propose(again, "general", { replay: true });
   }
 
   // What the user typed into the degree or knot field and was refused, tried again on
@@ -183,8 +211,10 @@
     if (m.weights) spec.weights = m.weights;
     if (m.selected !== null && m.selected !== undefined) spec.selected = m.selected;
     if (m.name) spec.name = m.name;
-    const off = LAYERS.filter((k) => !S.layers[k]);
-    return off.length ? { curve: spec, hidden: off } : { curve: spec };
+    // the layers that differ from the page's defaults
+    const off = LAYERS.filter((k) => !S.layers[k] && !OFF_AT_START.includes(k));
+    const on = OFF_AT_START.filter((k) => S.layers[k]);
+    return Object.assign({ curve: spec }, off.length ? { hidden: off } : {}, on.length ? { shown: on } : {});
   }
   let hashTimer = null;
   function scheduleHash() {
@@ -198,6 +228,8 @@
   }
   function readHash() {
     if (location.hash.length < 2) return null;
+    const named = /^#preset=([A-Za-z0-9._-]+)$/.exec(location.hash);
+    if (named) return { preset: named[1] };
     try {
       const data = JSON.parse(decodeURIComponent(location.hash.slice(1)));
       if (!data || typeof data !== "object" || !data.curve) throw new Error("no curve in it");
@@ -266,7 +298,7 @@
 
   // ---------------------------------------------------------------- drawing: main view
   // the view's layers, bottom to top; only the control points take the pointer
-  const VIEW_ORDER = ["influence", "hull", "curve", "segments", "polygon", "construction", "knotpoints", "points"];
+  const VIEW_ORDER = ["influence", "hull", "ghost", "changed", "spanpolygons", "split", "curve", "segments", "polygon", "frame", "construction", "knotpoints", "points"];
   function layerGroup(svg, name) {
     let g = svg.querySelector(`g[data-layer="${name}"]`);
     if (!g && svg.id === "view") {
@@ -279,7 +311,7 @@
     }
     if (!g) g = el("g", { "data-layer": name, id: `layer-${name}` }, svg);
     while (g.firstChild) g.removeChild(g.firstChild);
-    g.setAttribute("display", S.layers[name] ? "inline" : "none");
+    g.setAttribute("display", S.layers[name] === false ? "none" : "inline");
     return g;
   }
 
@@ -342,8 +374,66 @@
     const [px, py] = toScreen(c.point);
     label(gx, px, py, `P(${fmt(c.u)})`, "point-label", "#e03131", 12, 600);
 
+    drawExtras(svg);
     drawBasis();
     syncControls();
+  }
+
+  // What a student of Pomax's Primer expects: the curve before a drag (ghost), the
+  // polygon before an edit with the new points ringed, each span's Bezier polygon,
+  // both halves of the split at u, the tangent and curvature at u. All knotwork's.
+  function drawExtras(svg) {
+    const r = S.resp;
+    const gg = layerGroup(svg, "ghost");
+    if (S.ghost && S.drag) el("path", { d: S.ghost, fill: "none", stroke: "#adb5bd", "stroke-width": 2, "stroke-dasharray": "6 4", id: "ghost-path" }, gg);
+    const ge = layerGroup(svg, "changed");
+    if (S.changed) {
+      el("path", { d: pathOf(S.changed.before), fill: "none", stroke: "#adb5bd", "stroke-width": 1.2, "stroke-dasharray": "2 3", id: "before-polygon" }, ge);
+      for (const k of S.changed.indices) {
+        const [x, y] = toScreen(r.control_points[k]);
+        el("circle", { cx: x, cy: y, r: 11, fill: "none", stroke: "#2b8a3e", "stroke-width": 2.2, class: "new-point", "data-index": k }, ge);
+      }
+    }
+    const gs = layerGroup(svg, "spanpolygons");
+    r.segments.forEach((seg, k) => {
+      const colour = PALETTE[k % PALETTE.length];
+      el("path", { d: pathOf(seg.control_points), fill: "none", stroke: colour, "stroke-width": 1.2, "stroke-dasharray": "4 3", class: "span-polygon", "data-span": k }, gs);
+      for (const q of seg.control_points) {
+        const [x, y] = toScreen(q);
+        el("rect", { x: x - 3, y: y - 3, width: 6, height: 6, fill: colour, class: "span-cp", "data-span": k }, gs);
+      }
+    });
+    const gx = layerGroup(svg, "split");
+    (r.split || []).forEach((half, k) => {
+      const colour = k ? "#0b7285" : "#c2255c";
+      el("path", { d: pathOf(half), fill: "none", stroke: colour, "stroke-width": 1.6, class: "split-polygon", "data-half": k }, gx);
+      for (const q of half) {
+        const [x, y] = toScreen(q);
+        el("circle", { cx: x, cy: y, r: 3.4, fill: colour, class: "split-cp", "data-half": k }, gx);
+      }
+    });
+    const gf = layerGroup(svg, "frame");
+    const f = r.frame;
+    if (f) {
+      const [px, py] = toScreen(r.construction.point);
+      const arrow = (dir, len, colour, id) => {
+        const x = px + len * dir[0], y = py - len * dir[1];
+        el("line", { x1: px, y1: py, x2: x, y2: y, stroke: colour, "stroke-width": 2, id }, gf);
+        const a = Math.atan2(y - py, x - px);
+        const head = [[x, y], [x - 8 * Math.cos(a - 0.4), y - 8 * Math.sin(a - 0.4)], [x - 8 * Math.cos(a + 0.4), y - 8 * Math.sin(a + 0.4)]];
+        el("path", { d: "M" + head.map((h) => h.map((v) => v.toFixed(2)).join(",")).join(" L") + " Z", fill: colour }, gf);
+      };
+      arrow(f.tangent, 70, "#1971c2", "tangent-arrow");
+      // the curvature vector kappa N: towards the centre of the osculating circle
+      const k = f.curvature, side = k >= 0 ? 1 : -1;
+      arrow([side * f.normal[0], side * f.normal[1]], 45, "#e8590c", "normal-arrow");
+      const radius = Math.abs(k) > 0 ? S.view.scale / Math.abs(k) : Infinity;
+      if (radius < 20000) {
+        const c = [r.construction.point[0] + f.normal[0] / k, r.construction.point[1] + f.normal[1] / k];
+        const [cx, cy] = toScreen(c);
+        el("circle", { cx, cy, r: radius, fill: "none", stroke: "#e8590c", "stroke-width": 1, "stroke-dasharray": "3 3", id: "osculating-circle" }, gf);
+      }
+    }
   }
 
   // Where the curve jumps: the value P(u) = P(u+) filled, the left limit P(u-) open
@@ -553,8 +643,20 @@
     for (const kl of g.querySelectorAll("text.knot-value")) fixed(kl);
     fixed(cap);
     for (const [x, yy, mult] of pendingMult) label(g, x, yy, `×${mult}`, "multiplicity", "#1d2330", 10);
+    // the continuity at each interior knot: C^(p - r) (C^-1: the curve may jump there)
+    if (S.layers.continuity) {
+      for (const c of r.continuity) {
+        const top = y - Math.min(8, 40 / c.multiplicity) * (c.multiplicity - 1) - 6;
+        const t = label(g, m.x(c.u), top, `C${superscript(c.order)}`, "continuity", c.order < 0 ? "#c92a2a" : "#2b8a3e", 10.5, 600);
+        t.setAttribute("data-u", c.u);
+        t.setAttribute("data-order", c.order);
+      }
+    }
     for (const [x, yy, text, colour] of pendingNames) label(g, x, yy, text, "basis-name", colour, 10);
   }
+
+  const SUPERSCRIPT = { "-": "⁻", 0: "⁰", 1: "¹", 2: "²", 3: "³", 4: "⁴", 5: "⁵", 6: "⁶", 7: "⁷", 8: "⁸", 9: "⁹" };
+  const superscript = (n) => String(n).split("").map((ch) => SUPERSCRIPT[ch]).join("");
 
   // ---------------------------------------------------------------- numbers at u
   // the basis function's name in the chosen notation: N_{i,p} (degree) or N_{i,k} (order)
@@ -621,6 +723,10 @@
     $("num-point").dataset.x = c.point[0]; $("num-point").dataset.y = c.point[1];
     $("num-derivative").textContent = `P'(${fmt(c.u)}) = ${pair(c.derivative)}`;
     $("num-derivative").dataset.x = c.derivative[0]; $("num-derivative").dataset.y = c.derivative[1];
+    const f = r.frame;
+    $("num-frame").textContent = f ? `T = ${pair(f.tangent)}, N = ${pair(f.normal)}, κ = ${fmt(f.curvature)}` : "P'(u) = 0: no tangent at this u";
+    $("undo").disabled = !S.undo.length;
+    $("redo").disabled = !S.redo.length;
   }
 
   // ---------------------------------------------------------------- the side panel
@@ -695,7 +801,9 @@
       const i = Number(target.getAttribute("data-index"));
       const spec = clone(S.model);
       spec.selected = i;
-      S.drag = { kind: "point", index: i, moved: false, start: [evt.clientX, evt.clientY] };
+      S.drag = { kind: "point", index: i, moved: false, start: [evt.clientX, evt.clientY], before: clone(S.model) };
+      const path = document.getElementById("curve-path");
+      S.ghost = path ? path.getAttribute("d") : null;   // the curve before the drag, drawn under it
       S.draft = spec;
       propose(spec, "control_points", { transient: true });
     } else {
@@ -728,7 +836,9 @@
     if (d.kind === "point") {
       const spec = S.draft;
       S.draft = null;
-      if (spec) propose(spec, "control_points");
+      S.ghost = null;
+      if (spec) propose(spec, "control_points", { before: d.before });
+      else draw();
     } else if (d.kind === "pan" && !d.moved && S.model.selected !== null && S.model.selected !== undefined) {
       const spec = clone(S.model);
       spec.selected = null;
@@ -741,11 +851,33 @@
     if (!S.model || (evt.target.classList && evt.target.classList.contains("cp"))) return;
     const spec = clone(S.model);
     const p = tidyPoint(pointerWorld(evt));
-    const i = spec.selected !== null && spec.selected !== undefined ? spec.selected + 1 : spec.control_points.length;
+    const i = nearestEdge(spec.control_points, p, S.resp.knot_type === "closed" && S.resp.kind === "bspline");
     spec.control_points.splice(i, 0, p);
     if (spec.weights) spec.weights.splice(i, 0, 1);
     spec.selected = i;
     propose(spec, "control_points");
+  }
+
+  // Where a point added at q goes: between the ends of the polygon's edge nearest to q
+  // (a closed polygon's last edge too); past the end when that end is nearer than any edge.
+  function nearestEdge(points, q, closed) {
+    const n = points.length;
+    if (n < 2) return n;
+    const dist = (a, b) => {
+      const [ax, ay] = toScreen(a), [bx, by] = toScreen(b), [qx, qy] = toScreen(q);
+      const dx = bx - ax, dy = by - ay, len = dx * dx + dy * dy;
+      const s = len > 0 ? Math.min(1, Math.max(0, ((qx - ax) * dx + (qy - ay) * dy) / len)) : 0;
+      return { d: Math.hypot(qx - ax - s * dx, qy - ay - s * dy), s };
+    };
+    let best = { d: Infinity, at: n };
+    const edges = closed ? n : n - 1;
+    for (let k = 0; k < edges; k++) {
+      const e = dist(points[k], points[(k + 1) % n]);
+      // beyond an open polygon's end: the point extends it
+      const at = !closed && k === 0 && e.s === 0 ? 0 : !closed && k === n - 2 && e.s === 1 ? n : k + 1;
+      if (e.d < best.d) best = { d: e.d, at };
+    }
+    return best.at;
   }
 
   function deleteSelected() {
@@ -779,7 +911,7 @@
     if (t.classList && t.classList.contains("knot")) {
       if (S.resp.knots.implied) { showError("knotline", "a Bezier curve's knots are implied: switch to B-spline to edit knots"); return; }
       svg.setPointerCapture(evt.pointerId);
-      S.drag = { kind: "knot", index: Number(t.getAttribute("data-index")), knots: S.resp.knots.values.slice() };
+      S.drag = { kind: "knot", index: Number(t.getAttribute("data-index")), knots: S.resp.knots.values.slice(), before: clone(S.model) };
     } else if (evt.offsetY < m.lineY - 6) {
       svg.setPointerCapture(evt.pointerId);
       S.drag = { kind: "u" };
@@ -831,7 +963,7 @@
     const d = S.drag;
     S.drag = null;
     if (!d) return;
-    if (d.kind === "knot" && d.spec) propose(d.spec, "knotline", { clears: ["knotline", "knots"] });
+    if (d.kind === "knot" && d.spec) propose(d.spec, "knotline", { clears: ["knotline", "knots"], before: d.before });
     if (d.kind === "u") { writeHash(); updateSymbolic(); }
   }
 
@@ -1004,7 +1136,11 @@
         if (!res.ok) { showError(res.data.field === "degree" ? "degree" : "kind", res.data.error); return; }
         const spec = res.data;
         spec.selected = S.model.selected !== null && S.model.selected < spec.control_points.length ? S.model.selected : null;
-        propose(spec, "kind", { clears: ["kind", "degree", "knots"] });
+        const before = S.model.control_points;
+        // the new form's points that the old polygon does not have (exactly)
+        const indices = spec.control_points.map((q, k) => (before.some((b) => b[0] === q[0] && b[1] === q[1]) ? -1 : k)).filter((k) => k >= 0);
+        const ok = await propose(spec, "kind", { clears: ["kind", "degree", "knots"], keepChanged: true });
+        if (ok) { S.changed = { op, before: clone(before), indices }; draw(); }
       });
     }
     for (const box of document.querySelectorAll("#layers input[data-layer]")) {
@@ -1034,7 +1170,17 @@
     window.addEventListener("resize", () => { if (S.resp) draw(); });
     window.addEventListener("hashchange", async () => {
       const data = readHash();
-      if (data && S.model && !sameJSON(data.curve, hashState().curve)) await openState(data);
+      if (data && S.model && (data.preset || !sameJSON(data.curve, hashState().curve))) await openState(data);
+    });
+    $("preset").addEventListener("change", () => { if ($("preset").value) location.hash = `preset=${$("preset").value}`; });
+    $("undo").addEventListener("click", undo);
+    $("redo").addEventListener("click", redo);
+    document.addEventListener("keydown", (evt) => {
+      const tag = (document.activeElement && document.activeElement.tagName) || "";
+      if (["INPUT", "TEXTAREA"].includes(tag) || !(evt.ctrlKey || evt.metaKey)) return;
+      const key = evt.key.toLowerCase();
+      if (key === "z" && !evt.shiftKey) { evt.preventDefault(); undo(); }
+      else if (key === "y" || (key === "z" && evt.shiftKey)) { evt.preventDefault(); redo(); }
     });
   }
 
@@ -1047,10 +1193,22 @@
     propose(controlsCandidate(base, true), "knots", { clears: ["knots", "degree"] });
   }
 
+  async function loadPresets() {
+    if (!S.presets) S.presets = (await fetch("/api/presets").then((r) => r.json())).presets;
+    return S.presets;
+  }
   async function openState(data) {
+    if (data.preset) {
+      const found = (await loadPresets()).find((p) => p.name === data.preset);
+      if (!found) { showError("general", `no preset "${data.preset}" (the Presets menu lists them)`); return false; }
+      $("preset").value = found.name;
+      $("status").textContent = `${found.title} — the notes: ${found.notes}`;
+      data = { curve: found.curve, hidden: [] };
+    }
     const spec = Object.assign({ kind: "bspline", knot_type: "clamped", degree: 3, t: 0.5, selected: null }, data.curve);
-    if (Array.isArray(data.hidden)) {
-      for (const k of LAYERS) S.layers[k] = !data.hidden.includes(k);
+    if (Array.isArray(data.hidden) || Array.isArray(data.shown)) {
+      const hidden = data.hidden || [], shown = data.shown || [];
+      for (const k of LAYERS) S.layers[k] = shown.includes(k) || (!hidden.includes(k) && !OFF_AT_START.includes(k));
       for (const box of document.querySelectorAll("#layers input[data-layer]")) box.checked = S.layers[box.dataset.layer];
     }
     S.view = null;
@@ -1059,6 +1217,11 @@
 
   async function start() {
     wire();
+    loadPresets().then((list) => {
+      for (const p of list) { const o = html("option", { value: p.name }, p.title); $("preset").appendChild(o); }
+      const named = readHash();
+      if (named && named.preset) $("preset").value = named.preset;
+    });
     const init = await fetch("/api/initial").then((r) => r.json());
     S.source = init.source;
     S.model = init.curve;
