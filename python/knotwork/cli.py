@@ -5,8 +5,8 @@
 ``knotwork convert IN OUT [--tol T]`` converts between file formats (by extension:
 .json, .dxf, .svg, .3dm, .step/.stp, .iges/.igs; see :mod:`knotwork.io`), ``--tol``
 allowing an approximation where the target cannot hold a curve exactly;
-``knotwork tour [--out DIR]`` writes the lecture notes, made executable, as one
-self-contained HTML page (``./knotwork-tour/index.html`` by default);
+``knotwork tour [--out DIR] [--notation order|degree]`` writes the lecture notes, made
+executable, as one self-contained HTML page (``./knotwork-tour/index.html`` by default);
 ``knotwork explain basis|knots|de-casteljau ...`` prints a derivation step by step::
 
     knotwork explain basis --degree 1 --points 4 --notation order
@@ -99,7 +99,7 @@ def _tour(args: argparse.Namespace) -> int:
     from .notes.tour import write_tour
 
     try:
-        path, tour = write_tour(args.out)
+        path, tour = write_tour(args.out, args.notation)
     except ModuleNotFoundError as exc:
         raise _InputError(str(exc)) from None
     print(path)
@@ -319,6 +319,12 @@ def build_parser() -> argparse.ArgumentParser:
         default="knotwork-tour",
         metavar="DIR",
         help="the folder to write index.html into (default: ./knotwork-tour)",
+    )
+    tour.add_argument(
+        "--notation",
+        choices=("order", "degree"),
+        default="order",
+        help="name basis functions by the notes' order k (default) or by degree p",
     )
 
     _add_explain(sub)

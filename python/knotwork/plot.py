@@ -322,6 +322,30 @@ def _fmt(x: float) -> str:
     return f"{x:g}"
 
 
+def _draw_level(
+    ax: Axes, level: Floats, colour: str, last: bool, first: bool, label: str | None
+) -> Any:
+    """One level of a de Casteljau / de Boor construction: a polyline, or the point."""
+    if last:
+        (line,) = ax.plot(
+            level[:, 0], level[:, 1], "o", color=colour, markersize=9,
+            markeredgecolor="black", label=label, zorder=5,
+        )  # fmt: skip
+        return line
+    (line,) = ax.plot(
+        level[:, 0], level[:, 1], "-", color=colour, linewidth=2.0 if first else 1.3,
+        marker="s" if first else "o", markersize=4, label=label, zorder=4,
+    )  # fmt: skip
+    return line
+
+
+def _label_at(ax: Axes, xy: Floats, text: str, colour: str, offset: tuple[float, float]) -> None:
+    ax.annotate(
+        text, (float(xy[0]), float(xy[1])), xytext=offset, textcoords="offset points",
+        ha="center", va="center", fontsize=8, color=colour,
+    ).set_gid("level-label")  # fmt: skip
+
+
 # --------------------------------------------------------------------------- figures
 
 
@@ -364,8 +388,8 @@ def de_casteljau(
     _draw_polygon(ax, poly, closed=closed, label="control polygon (level 0)")
     is_bezier = isinstance(plane, Bezier)
     prefix = "de-casteljau-level" if is_bezier else "de-boor-level"
-    for k_u, u in enumerate(us):
-        colour = PALETTE[k_u % len(PALETTE)]
+    named: set[int] = set()  # the levels already in the legend
+    for u in us:
         if isinstance(plane, Bezier):
             levels = [np.asarray(level).reshape(-1, 2) for level in plane.de_casteljau(u)]
             first = 1
@@ -381,42 +405,19 @@ def de_casteljau(
             first = 0
         depth = len(levels) - 1
         for k in range(first, depth + 1):
+            # Each level its own colour (the same at every u), so that the drawing
+            # matches the levels P_i^r of the construction written out.
+            colour = PALETTE[k % len(PALETTE)]
+            label = None if k in named else (f"$P(u)$, level {k}" if k == depth else f"level {k}")
+            named.add(k)
             level = levels[k]
-            gid = f"{prefix}-{k}"
-            shade = 0.35 + 0.65 * (k / max(depth, 1))
+            line = _draw_level(ax, level, colour, k == depth, k == 0, label)
+            line.set_gid(f"{prefix}-{k}")
             if k == depth:
-                (line,) = ax.plot(
-                    level[:, 0],
-                    level[:, 1],
-                    "o",
-                    color=colour,
-                    markersize=9,
-                    markeredgecolor="black",
-                    label=None,
-                    zorder=5,
-                )
-                ax.annotate(
-                    f"$P({_fmt(u)})$",
-                    (level[0, 0], level[0, 1]),
-                    xytext=(8, -14),
-                    textcoords="offset points",
-                    fontsize=9,
-                    color=colour,
-                )
-            else:
-                (line,) = ax.plot(
-                    level[:, 0],
-                    level[:, 1],
-                    "-",
-                    color=colour,
-                    linewidth=2.0 if k == 0 else 1.2,
-                    alpha=shade,
-                    marker="s" if k == 0 else "o",
-                    markersize=4,
-                    label=f"u = {_fmt(u)}" if k == first else None,
-                    zorder=4,
-                )
-            line.set_gid(gid)
+                _label_at(ax, level[0], f"$P({_fmt(u)})$", colour, (8, -14))
+            elif is_bezier and len(us) == 1:
+                for i, xy in enumerate(level):
+                    _label_at(ax, xy, f"$P_{{{i}}}^{{{k}}}$", colour, (0, 9))
     ax.legend(fontsize=8, loc="best")
     name = "De Casteljau" if is_bezier else "De Boor"
     return _finish(ax, graph, f"{name}'s construction at u = {', '.join(_fmt(u) for u in us)}")
@@ -530,7 +531,7 @@ def bspline(
             color="black",
             markerfacecolor="white",
             markersize=6,
-            label="knot points P(u_i)",
+            label="knot points $P(u_i)$",
             zorder=6,
         )
         line.set_gid("knot-points")
@@ -592,8 +593,11 @@ def _knots_text(values: Floats) -> str:
     return "(" + ", ".join(shown) + ")"
 
 
-def _basis_axes(kv: KnotVector, degree: int, ax: Axes, domain_degree: int) -> Axes:
+def _basis_axes(
+    kv: KnotVector, degree: int, ax: Axes, domain_degree: int, notation: str = "degree"
+) -> Axes:
     knots = kv.values
+    second = degree + 1 if notation == "order" else degree  # N_{i,k}, k = p + 1, or N_{i,p}
     u, values = _basis_curves(kv, degree, domain_degree, 80)
     n = values.shape[1]
     for i in range(n):
@@ -607,7 +611,7 @@ def _basis_axes(kv: KnotVector, degree: int, ax: Axes, domain_degree: int) -> Ax
             y,
             color=PALETTE[i % len(PALETTE)],
             linewidth=1.8,
-            label=f"_$N_{{{i},{degree}}} = 0$" if empty else f"$N_{{{i},{degree}}}$",
+            label=f"_$N_{{{i},{second}}} = 0$" if empty else f"$N_{{{i},{second}}}$",
         )
         line.set_gid(f"N-{i}-{degree}")
     a, b = kv.domain(domain_degree)
@@ -624,7 +628,7 @@ def _basis_axes(kv: KnotVector, degree: int, ax: Axes, domain_degree: int) -> Ax
     )
     ax.set_xlim(float(knots[0]), float(knots[-1]))
     ax.set_ylim(-0.05, 1.08)
-    ax.set_ylabel(f"degree {degree}")
+    ax.set_ylabel(f"k = {degree + 1}" if notation == "order" else f"degree {degree}")
     ax.grid(True, color="#e5e5e5", linewidth=0.6)
     ax.legend(
         fontsize=7,
@@ -638,7 +642,12 @@ def _basis_axes(kv: KnotVector, degree: int, ax: Axes, domain_degree: int) -> Ax
 
 @overload
 def basis(
-    knots: KnotsLike, degree: int, ax: Axes | None = None, all_degrees: Literal[False] = False
+    knots: KnotsLike,
+    degree: int,
+    ax: Axes | None = None,
+    all_degrees: Literal[False] = False,
+    *,
+    notation: Literal["degree", "order"] = "degree",
 ) -> Axes: ...
 
 
@@ -649,6 +658,7 @@ def basis(
     ax: Axes | Sequence[Axes] | NDArray[Any] | None = None,
     *,
     all_degrees: Literal[True],
+    notation: Literal["degree", "order"] = "degree",
 ) -> NDArray[Any]: ...
 
 
@@ -657,6 +667,8 @@ def basis(
     degree: int,
     ax: Axes | Sequence[Axes] | NDArray[Any] | None = None,
     all_degrees: bool = False,
+    *,
+    notation: Literal["degree", "order"] = "degree",
 ) -> Axes | NDArray[Any]:
     """The basis functions ``N_{i,p}`` of a knot vector, over the whole knot range.
 
@@ -673,6 +685,9 @@ def basis(
     all_degrees : bool, optional
         Draw the notes' triangle: one row of subplots per degree ``0 .. degree``, all on
         the same knots (each row's shaded domain is that of ``degree``).
+    notation : {"degree", "order"}, optional
+        Label the functions ``N_{i,p}`` by degree (the default) or ``N_{i,k}`` by the
+        order ``k = p + 1`` of the lecture notes (and the rows ``k = 1 ..``).
 
     Returns
     -------
@@ -691,17 +706,22 @@ def basis(
     >>> axes = basis([0, 0, 0, 0, 1, 2, 2, 2, 2], 3, all_degrees=True)
     >>> axes.shape, len(axes[0].lines)
     ((4,), 8)
+    >>> basis([0, 0, 0, 1, 1, 1], 2, notation="order").lines[0].get_label()
+    '$N_{0,3}$'
     >>> plt.close("all")
     """
     kv = knots if isinstance(knots, KnotVector) else KnotVector(knots)
     kv.domain(degree)  # validates the degree against the knots
+    if notation not in ("degree", "order"):
+        raise ValueError(f'notation must be "degree" or "order", got {notation!r}')
+    words = f"order k = {degree + 1}" if notation == "order" else f"degree {degree}"
     if not all_degrees:
         if ax is not None and not hasattr(ax, "plot"):
             raise TypeError("ax must be one matplotlib Axes when all_degrees is False")
         one = _new_axes(cast("Axes | None", ax))
-        _basis_axes(kv, degree, one, degree)
+        _basis_axes(kv, degree, one, degree, notation)
         one.set_xlabel("u")
-        one.set_title(f"Basis functions of degree {degree}, knots {_knots_text(kv.values)}")
+        one.set_title(f"Basis functions of {words}, knots {_knots_text(kv.values)}")
         return one
     if ax is None:
         import matplotlib.pyplot as plt
@@ -715,7 +735,8 @@ def basis(
             squeeze=False,
         )
         axes = np.asarray(grid[:, 0], dtype=object)
-        fig.suptitle(f"Basis functions of degrees 0..{degree}, knots {_knots_text(kv.values)}")
+        rows = f"orders 1..{degree + 1}" if notation == "order" else f"degrees 0..{degree}"
+        fig.suptitle(f"Basis functions of {rows}, knots {_knots_text(kv.values)}")
     else:
         axes = np.asarray(ax, dtype=object).reshape(-1)
         if len(axes) != degree + 1:
@@ -724,7 +745,7 @@ def basis(
                 f"got {len(axes)}"
             )
     for d in range(degree + 1):
-        _basis_axes(kv, d, axes[d], degree)
+        _basis_axes(kv, d, axes[d], degree, notation)
     axes[-1].set_xlabel("u")
     return axes
 
@@ -951,10 +972,10 @@ def local_modification(
     ).set_gid("move")
     ax.legend(fontsize=8, loc="best")
     if isinstance(curve, Bezier):
-        title = f"Moving P_{index} of a Bezier curve changes all of it (global modification)"
+        title = f"Moving $P_{{{index}}}$ of a Bezier curve changes all of it (global modification)"
     else:
         title = (
-            f"Moving P_{index} changes the curve only on [u_{k}, u_{k + p + 1}) = "
+            f"Moving $P_{{{index}}}$ changes the curve only on $[u_{{{k}}}, u_{{{k + p + 1}}})$ = "
             f"[{_fmt(float(knots[k]))}, {_fmt(float(knots[k + p + 1]))})"
         )
     return _finish(ax, graph, title)
@@ -995,9 +1016,9 @@ def span_hull(curve: Curve, u: float, ax: Axes | None = None) -> Axes:
     local = pts[j - p : j + 1]
     indices = [_user_index(plane, k) for k in range(j - p, j + 1)]
     names = (
-        f"P_{j - p}..P_{j}"
+        f"$P_{{{j - p}}}$..$P_{{{j}}}$"
         if indices == list(range(j - p, j + 1))
-        else ", ".join(f"P_{i}" for i in indices)
+        else ", ".join(f"$P_{{{i}}}$" for i in indices)
     )
     _draw_hull(ax, local, gid="span-hull", label=f"hull of {names}", colour=PALETTE[2], alpha=0.2)
     a, b = plane.domain

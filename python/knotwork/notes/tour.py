@@ -110,8 +110,7 @@ _FIGURES: dict[str, tuple[str, tuple[float, float], tuple[int, int]]] = {
         (1, 1),
     ),
     "triangle": (
-        "The triangle drawn: the basis functions of every order k = 1 .. 4 (degree "
-        "k &minus; 1 = 0 .. 3, as the plot labels them) on the knots {knots} "
+        "The triangle drawn: the basis functions of every {rows} on the knots {knots} "
         "(<code>knotwork.plot.basis</code>, all degrees).",
         (7.0, 6.4),
         (4, 1),
@@ -423,11 +422,23 @@ def _code(s: str) -> str:
 class _Page:
     """Collects sections, figures and checks."""
 
-    def __init__(self) -> None:
+    def __init__(self, notation: Notation = "order") -> None:
+        self.notation: Notation = notation
         self.sections: list[tuple[str, str, str]] = []  # (anchor, title, body)
         self.checks: list[TourCheck] = []
         self.n_figures = 0
         self.current = ""
+
+    # notation -------------------------------------------------------------------------
+    def N(self, i: object, degree: int | str) -> str:
+        """``N_{i,.}`` of the page's notation, for a function of degree ``degree`` (an
+        integer, or a symbol: ``"p"`` for the general degree, ``"p-1"`` one below)."""
+        if isinstance(degree, int):
+            second = str(degree + 1 if self.notation == "order" else degree)
+        else:
+            second = degree.replace("p", "k") if self.notation == "order" else degree
+            second = second.replace("k-1", "k&minus;1").replace("p-1", "p&minus;1")
+        return f"N<sub>{i},{second}</sub>"
 
     # checks ---------------------------------------------------------------------------
     def verdict(self, name: str, passed: bool, measured: str, explanation: str = "") -> str:
@@ -487,7 +498,8 @@ class _Page:
         self.n_figures += 1
         k = self.n_figures
         params: dict[str, Any] = {
-            "svg.fonttype": "path",
+            # Text as <text>, so that a browser (and the tests) can measure every label.
+            "svg.fonttype": "none",
             "svg.hashsalt": f"knotwork-{k}",
             "font.size": 9,
             "axes.titlesize": "medium",
@@ -497,6 +509,7 @@ class _Page:
                 fig = Figure(figsize=size, layout="constrained")
                 grid_axes = fig.subplots(*grid, squeeze=False)
                 draw(grid_axes[0, 0] if grid == (1, 1) else grid_axes.ravel())
+                _tidy(fig)
                 buf = io.StringIO()
                 fig.savefig(buf, format="svg", metadata={"Date": None})
         except Exception as exc:  # one broken figure must not hide its section
@@ -509,6 +522,102 @@ class _Page:
         )
 
 
+def _legends_aside(fig: Any) -> None:
+    """Legends out of the drawing, so that none covers a label: one legend below the
+    figure where every Axes has the same entries, else each beside its Axes."""
+    axes = [ax for ax in fig.axes if ax.get_legend() is not None]
+    entries = [tuple(t.get_text() for t in ax.get_legend().get_texts()) for ax in axes]
+    if len(axes) > 1 and len(set(entries)) == 1:
+        handles, labels = axes[0].get_legend_handles_labels()
+        for ax in axes:
+            ax.get_legend().remove()
+        fig.legend(handles, labels, loc="outside lower center", ncols=min(len(labels), 5),
+                   fontsize=7, frameon=False)  # fmt: skip
+        return
+    for ax, texts in zip(axes, entries):
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+                  fontsize=7, ncols=2 if len(texts) > 9 else 1)  # fmt: skip
+
+
+#: Where a label may go around its point, in points: rings of growing radius.
+_PLACES = [
+    (r * np.cos(a), r * np.sin(a))
+    for r in (9.0, 13.0, 18.0, 24.0, 31.0)
+    for a in np.linspace(0.0, 2.0 * np.pi, 16, endpoint=False) + np.pi / 4
+]
+
+
+def _overlap(a: Any, b: Any, pad: float = 1.0) -> float:
+    """The area two display boxes share, each grown by ``pad`` pixels."""
+    w = min(a.x1, b.x1) - max(a.x0, b.x0) + 2 * pad
+    h = min(a.y1, b.y1) - max(a.y0, b.y0) + 2 * pad
+    return max(w, 0.0) * max(h, 0.0)
+
+
+def _marker_boxes(fig: Any) -> list[Any]:
+    """The display boxes of every marker drawn (points a label should not hide)."""
+    from matplotlib.transforms import Bbox
+
+    boxes = []
+    for ax in fig.axes:
+        for line in ax.get_lines():
+            if line.get_marker() in (None, "None", "", " ") or not line.get_visible():
+                continue
+            half = line.get_markersize() * fig.dpi / 72.0 / 2.0 + 1.0
+            xy = ax.transData.transform(np.column_stack(line.get_data()).astype(float))
+            boxes += [Bbox([[x - half, y - half], [x + half, y + half]]) for x, y in xy]
+    return boxes
+
+
+def _place_labels(fig: Any) -> None:
+    """Move each point label (an annotation with text) to the first place around its
+    point where it overprints no other text and stays inside its Axes."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    renderer = FigureCanvasAgg(fig).get_renderer()  # type: ignore[no-untyped-call]
+    fig.draw_without_rendering()
+    movable = [t for ax in fig.axes for t in ax.texts if t.get_text() and hasattr(t, "xyann")]
+    ids = {id(t) for t in movable}
+    fixed = [
+        t.get_window_extent(renderer)
+        for t in fig.findobj(lambda a: hasattr(a, "get_text") and bool(a.get_text()))
+        if id(t) not in ids and t.get_visible()
+    ]
+    fixed += [leg.get_window_extent(renderer) for leg in fig.legends]
+    fixed += [ax.get_legend().get_window_extent(renderer) for ax in fig.axes if ax.get_legend()]
+    marks = _marker_boxes(fig)
+    placed: list[Any] = []
+    for text in movable:
+        frame = text.axes.get_window_extent(renderer)
+        first = (text.xyann, text.get_ha(), text.get_va())
+        choices = [first] + [(offset, "center", "center") for offset in _PLACES]
+        best, best_cost = first, float("inf")
+        for choice in choices:
+            text.xyann, ha, va = choice
+            text.set_ha(ha)
+            text.set_va(va)
+            box = text.get_window_extent(renderer)
+            inside = frame.x0 <= box.x0 and box.x1 <= frame.x1 and frame.y0 <= box.y0
+            cost = sum(_overlap(box, other) for other in fixed + placed)
+            cost += 0.25 * sum(_overlap(box, mark, 0.0) for mark in marks)
+            cost += 0.0 if inside and box.y1 <= frame.y1 else 1e6
+            if cost < best_cost:
+                best, best_cost = choice, cost
+            if cost == 0:
+                break
+        text.xyann, ha, va = best
+        text.set_ha(ha)
+        text.set_va(va)
+        text.set_zorder(7)  # above the curves it sits beside
+        placed.append(text.get_window_extent(renderer))
+
+
+def _tidy(fig: Any) -> None:
+    """Legends aside, then the point labels where nothing overprints them."""
+    _legends_aside(fig)
+    _place_labels(fig)
+
+
 def _inline_svg(svg: str, prefix: str, width_in: float) -> str:
     """A matplotlib SVG document as an element for an HTML page.
 
@@ -519,6 +628,9 @@ def _inline_svg(svg: str, prefix: str, width_in: float) -> str:
     start = svg.index("<svg")
     svg = svg[start:]
     svg = re.sub(r"<metadata>.*?</metadata>\s*", "", svg, flags=re.S)
+    # Mathematics is a <text> of <tspan>s: the white space between them would be text
+    # of the page's font size, and swell the label's box beyond its glyphs.
+    svg = re.sub(r"(<text>|</tspan>)\s+(?=<tspan|</text>)", r"\1", svg)
     seen: dict[str, int] = {}
 
     def unique(m: re.Match[str]) -> str:
@@ -908,11 +1020,15 @@ def _section_why(page: _Page) -> str:
 def _section_definitions(page: _Page) -> str:
     curve = BSpline.clamped(EIGHT, 3)
     kv = curve.knot_vector
-    distinct = kv.distinct()
-    points = np.asarray(curve(distinct))
+    exact = symbolic.curve_pieces(symbolic.knot_vector("clamped", len(EIGHT), 3), 3)
+    distinct = sorted(set(exact.knots))
+    points = [_exact_point(exact, t, EIGHT) for t in distinct]
+    core = np.asarray(curve(np.array([float(t) for t in distinct])))
     rows = "".join(
-        f"<tr><td>{_m(f'P({t:g})')}</td><td>{_vec(pt)}</td></tr>" for t, pt in zip(distinct, points)
+        f"<tr><td>{_m(f'P({_num_html(t)})')}</td><td>{_m(_point_html(pt))}</td></tr>"
+        for t, pt in zip(distinct, points)
     )
+    worst = float(np.abs(np.array(points, dtype=float) - core).max())
     spans = [f"[{kv[j]:g}, {kv[j + 1]:g})" for j in range(len(kv) - 1) if kv[j] < kv[j + 1]]
     out = [
         "<ul>"
@@ -924,8 +1040,14 @@ def _section_definitions(page: _Page) -> str:
         f"{', '.join(spans)} (the last closed on the right, so that u = {kv[-1]:g} "
         "evaluates);</li>"
         f"<li><b>knot point</b>: the point {_m('P(u<sub>i</sub>)')} of the curve at a knot "
-        "(computed by knotwork):"
-        f'<table class="small">{rows}</table></li></ul>'
+        "(exactly, by <code>knotwork.notes.symbolic.curve_pieces</code>):"
+        f'<table class="small">{rows}</table></li></ul>',
+        page.close(
+            "the exact knot points against the float core",
+            worst,
+            len(points),
+            "P(u<sub>i</sub>) at every distinct knot, against <code>BSpline.clamped</code>",
+        ),
     ]
     uniform = ["0", "0.2", "0.4", "0.6"]
     nonuniform = ["0", "0.1", "0.3", "0.4", "0.8"]
@@ -974,8 +1096,7 @@ def _section_knot_types(page: _Page) -> str:
         "<p>The notes' uniform knot vectors and knotwork's names for them: non-periodic "
         "(open) = <code>clamped</code>, periodic (non-open) = <code>unclamped</code>, "
         "closed periodic = <code>closed</code>; non-uniform = any non-decreasing vector. "
-        "Each rule, step by step (<code>knotwork.notes.explain.knots</code>), in the notes' "
-        "order notation:</p>"
+        "Each rule, step by step (<code>knotwork.notes.explain.knots</code>):</p>"
     ]
     cases = (
         ("clamped", 4, 1, "Non-periodic (open, clamped) uniform, degree 1, 4 points"),
@@ -983,7 +1104,7 @@ def _section_knot_types(page: _Page) -> str:
         ("closed", 6, 3, "Closed periodic, degree 3, 6 points (the notes' k = 4, n = 5)"),
     )
     for k, (kind, n, p, title) in enumerate(cases):
-        d = explain.knots(kind, n, p, notation="order")  # type: ignore[arg-type]
+        d = explain.knots(kind, n, p, notation=page.notation)  # type: ignore[arg-type]
         summary = f"{title}: {_vec(d.result)}"
         out.append(_details(summary, to_html(d), open_=k == 0))
     pts = np.array(SIX, dtype=float)
@@ -1050,22 +1171,33 @@ def _section_knot_types(page: _Page) -> str:
     return "".join(out)
 
 
+def _recursion_html(page: _Page) -> str:
+    """(1.1) and (1.2) in the page's notation (order k: the notes' own form)."""
+    order = page.notation == "order"
+    near, far = ("i+k&minus;1", "i+k") if order else ("i+p", "i+p+1")
+    return (
+        '<div class="result"><table class="eqs"><tr><td class="l">'
+        f"{page.N('i', 'p')}(u)</td><td>=</td><td>"
+        '<span class="fr"><span class="nu">u &minus; u<sub>i</sub></span><span class="de">'
+        f"u<sub>{near}</sub> &minus; u<sub>i</sub></span></span> {page.N('i', 'p-1')}(u)"
+        f' + <span class="fr"><span class="nu">u<sub>{far}</sub> &minus; u</span>'
+        f'<span class="de">u<sub>{far}</sub> &minus; u<sub>i+1</sub></span></span> '
+        f"{page.N('i+1', 'p-1')}(u)</td><td class='c'>(1.1)</td></tr>"
+        f'<tr><td class="l">{page.N("i", 0)}(u)</td><td>=</td><td>1 for u<sub>i</sub> &le; u '
+        "&lt; u<sub>i+1</sub>, 0 otherwise</td><td class='c'>(1.2), half-open: see the "
+        "<a href='#errata'>errata</a></td></tr></table></div>"
+    )
+
+
 def _section_cox_de_boor(page: _Page) -> str:
     out = [
-        "<p>The basis functions by the Cox-de Boor recursion, in the notes' order notation:</p>",
-        '<div class="result"><table class="eqs"><tr><td class="l">'
-        "N<sub>i,k</sub>(u)</td><td>=</td><td>"
-        '<span class="fr"><span class="nu">u &minus; u<sub>i</sub></span><span class="de">'
-        "u<sub>i+k&minus;1</sub> &minus; u<sub>i</sub></span></span> N<sub>i,k&minus;1</sub>(u)"
-        ' + <span class="fr"><span class="nu">u<sub>i+k</sub> &minus; u</span>'
-        '<span class="de">u<sub>i+k</sub> &minus; u<sub>i+1</sub></span></span> '
-        "N<sub>i+1,k&minus;1</sub>(u)</td><td class='c'>(1.1)</td></tr>"
-        '<tr><td class="l">N<sub>i,1</sub>(u)</td><td>=</td><td>1 for u<sub>i</sub> &le; u '
-        "&lt; u<sub>i+1</sub>, 0 otherwise</td><td class='c'>(1.2), half-open: see the "
-        "<a href='#errata'>errata</a></td></tr></table></div>",
+        "<p>The basis functions by the Cox-de Boor recursion:</p>",
+        _recursion_html(page),
         "<p>with 0/0 = 0. The notes' first example, four knots 0, 1, 2, 3 and degree 0: "
         "spans [0, 1), [1, 2), [2, 3):</p>",
-        f'<div class="result">{to_html(symbolic.basis_pieces([0, 1, 2, 3], 0), "order")}</div>',
+        '<div class="result">'
+        + to_html(symbolic.basis_pieces([0, 1, 2, 3], 0), page.notation)
+        + "</div>",
     ]
     knots = symbolic.knot_vector("clamped", 5, 3)
     u = Fraction(1, 2)
@@ -1088,10 +1220,11 @@ def _section_cox_de_boor(page: _Page) -> str:
             cls = ' class="nz"' if value else ""
             cells.append(f"<td{cls}>{_num_html(value)}</td>")
         cells += ["<td></td>"] * q
-        body.append(f"<tr><th>k = {q + 1}</th>{''.join(cells)}</tr>")
+        row = f"k = {q + 1}" if page.notation == "order" else f"p = {q}"
+        body.append(f"<tr><th>{row}</th>{''.join(cells)}</tr>")
     out.append(
         "<p>The triangular scheme: order 1 first, then 2, &hellip; up to <i>k</i>; each "
-        "row from the one above. Here the exact values N<sub>i,k</sub>(1/2) on the knots "
+        f"row from the one above. Here the exact values {page.N('i', 'p')}(1/2) on the knots "
         f"{_vec(knots)} (degree 3, five points), next to which the float core's "
         "<code>basis_triangle</code> was compared:</p>"
         f'<table class="triangle"><thead><tr><th></th>{header}</tr></thead>'
@@ -1110,14 +1243,27 @@ def _section_cox_de_boor(page: _Page) -> str:
     kv = [float(x) for x in knots]
 
     def draw(axes: Any) -> None:
-        plot.basis(kv, 3, ax=list(axes), all_degrees=True)
+        plot.basis(kv, 3, ax=list(axes), all_degrees=True, notation=page.notation)
 
-    out.append(page.figure("triangle", draw, knots=_vec(kv)))
+    rows = "order k = 1 .. 4" if page.notation == "order" else "degree p = 0 .. 3"
+    out.append(page.figure("triangle", draw, knots=_vec(kv), rows=rows))
     return "".join(out)
 
 
 def _num_html(q: Fraction) -> str:
     return _finish(_HTML.num(q))
+
+
+def _exact_point(
+    pieces: CurvePieces, u: Fraction, points: Sequence[Sequence[int]]
+) -> tuple[Fraction, ...]:
+    """P(u), exactly, for integer control points."""
+    weights = pieces.weights_at(u)
+    return tuple(sum((w * p[d] for w, p in zip(weights, points)), Fraction(0)) for d in range(2))
+
+
+def _point_html(pt: Sequence[Fraction]) -> str:
+    return "(" + ", ".join(_num_html(x) for x in pt) + ")"
 
 
 def _exercise(
@@ -1163,12 +1309,12 @@ def _exercise(
             ),
         )
     )
-    d = explain.basis(knots, degree, notation="order")
+    d = explain.basis(knots, degree, notation=page.notation)
     out.append(_details("The whole derivation, the notes' triangular scheme", to_html(d), open_))
     curve = d.data["curve"]
     assert isinstance(curve, CurvePieces)
     if not open_:  # an open derivation ends with the curve already
-        out.append(f'<div class="result">{to_html(curve, "order")}</div>')
+        out.append(f'<div class="result">{to_html(curve, page.notation)}</div>')
     if expected is not None:
         out.append(
             page.exact(
@@ -1183,7 +1329,7 @@ def _exercise(
             "exact basis functions against the float core",
             diff,
             count,
-            "every N<sub>i,k</sub> at rational u on every span, against "
+            f"every {page.N('i', 'p')} at rational u on every span, against "
             "<code>knotwork.basis</code>",
         )
     )
@@ -1283,7 +1429,7 @@ def _section_periodic(page: _Page) -> str:
         local.append(piece.polynomial.shifted(3))
     unit = (Fraction(0), Fraction(1))
     rows = "".join(
-        f'<tr><td class="l">N<sub>{i},4</sub>(u)</td><td>=</td><td>'
+        f'<tr><td class="l">{page.N(i, 3)}(u)</td><td>=</td><td>'
         f"{_finish(render_poly(poly, _HTML, unit, (unit[0], unit[1])))}"
         "</td></tr>"
         for i, poly in enumerate(local)
@@ -1296,7 +1442,7 @@ def _section_periodic(page: _Page) -> str:
         "(u &rarr; u &minus; 3):</p>",
         f'<div class="result"><table class="eqs">{rows}</table></div>',
         page.exact(
-            "the four normalised functions are the notes' N<sub>0,4</sub> .. N<sub>3,4</sub>",
+            f"the four normalised functions are the notes' {page.N(0, 3)} .. {page.N(3, 3)}",
             local == _NOTES_UNIFORM,
             "exact coefficients against 1/6 (1 &minus; u)<sup>3</sup>, 1/6 (3u<sup>3</sup> "
             "&minus; 6u<sup>2</sup> + 4), 1/6 (&minus;3u<sup>3</sup> + 3u<sup>2</sup> + 3u + 1), "
@@ -1304,7 +1450,7 @@ def _section_periodic(page: _Page) -> str:
         ),
     ]
     m = symbolic.uniform_matrix(3)
-    out.append(f'<div class="result">{to_html(m, "order")}</div>')
+    out.append(f'<div class="result">{to_html(m, page.notation)}</div>')
     out.append(
         page.exact(
             "<code>uniform_matrix(3)</code> is the notes' M",
@@ -1344,10 +1490,10 @@ def _section_periodic(page: _Page) -> str:
     out.append(
         "<p>Closed periodic (the notes' k = 4, n = 5): "
         + _m(
-            "P(u) = &sum;<sub>i=0</sub><sup>n</sup> N<sub>0,k</sub>((u &minus; i) mod (n + 1)) "
+            f"P(u) = &sum;<sub>i=0</sub><sup>n</sup> {page.N(0, 'p')}((u &minus; i) mod (n + 1)) "
             "p<sub>i</sub>, 0 &le; u &le; n + 1"
         )
-        + ", with N<sub>0,4</sub> the uniform cubic on the knots 0 .. 4:</p>"
+        + f", with {page.N(0, 3)} the uniform cubic on the knots 0 .. 4:</p>"
     )
     out.append(
         page.close(
@@ -1360,7 +1506,7 @@ def _section_periodic(page: _Page) -> str:
     from .. import plot
 
     def draw(axes: Any) -> None:
-        plot.basis([float(x) for x in knots], 3, ax=axes[0])
+        plot.basis([float(x) for x in knots], 3, ax=axes[0], notation=page.notation)
         plot.bspline(closed, ax=axes[1])
 
     out.append(page.figure("periodic", draw))
@@ -1479,7 +1625,7 @@ def _erratum_closed_span(page: _Page) -> str:
     sums = basis(knots, 0, at).sum(axis=1)
     return (
         f"<p>On the notes' knots {_vec(knots)} at u = 0, 1, 2, 3 the closed rule makes "
-        f"&sum; N<sub>i,1</sub>(u) = {', '.join(str(c) for c in closed_rule)}; knotwork's "
+        f"&sum; {page.N('i', 0)}(u) = {', '.join(str(c) for c in closed_rule)}; knotwork's "
         "half-open spans, the last one closed on the right: "
         f"<b class='value'>{', '.join(f'{x:g}' for x in sums)}</b>.</p>"
         + page.verdict(
@@ -1500,7 +1646,7 @@ def _erratum_domain(page: _Page) -> str:
     core = float(basis([float(i) for i in range(8)], 3, 0.5).sum())
     return (
         "<p>On the periodic knots 0 &hellip; 7 of the cubic, "
-        f"&sum; N<sub>i,4</sub>(1/2) = <b class='value'>{_num_html(outside)}</b> "
+        f"&sum; {page.N('i', 3)}(1/2) = <b class='value'>{_num_html(outside)}</b> "
         f"(the float core: {core:.6g}): u = 1/2 lies in [u<sub>0</sub>, u<sub>m</sub>] "
         "but not in the domain [u<sub>3</sub>, u<sub>4</sub>] = [3, 4], where the four "
         "functions sum to 1. On clamped knots the two coincide.</p>"
@@ -1585,7 +1731,7 @@ def _erratum_stray_sum(page: _Page) -> str:
         "<p>The exercise needs no such term: its three functions sum to exactly "
         f"<b class='value'>{_finish(render_poly(total, _HTML))}</b>.</p>"
         + page.exact(
-            "N<sub>0,3</sub> + N<sub>1,3</sub> + N<sub>2,3</sub> = 1",
+            f"{page.N(0, 2)} + {page.N(1, 2)} + {page.N(2, 2)} = 1",
             total == Polynomial((1,)),
             "the exact sum of the degree 2 exercise's functions",
         )
@@ -1632,12 +1778,30 @@ _SECTIONS: tuple[tuple[str, str, Callable[[_Page], str]], ...] = (
     ("errata", "Errata", _section_errata),
 )
 
+#: The page's one statement of its notation, at the top.
+_NOTATION_WORDS: dict[str, str] = {
+    "order": "Notation: as in the notes, a B-spline's <b>order</b> k = degree + 1; "
+    "N<sub>i,k</sub> is the basis function of order k (degree k &minus; 1), on every line "
+    "and in every figure of this page (<code>knotwork tour --notation degree</code> writes "
+    "the page by degree).",
+    "degree": "Notation: by <b>degree</b> p, as knotwork's API and The NURBS Book; "
+    "N<sub>i,p</sub> is the basis function of degree p (the notes' order k = p + 1), on "
+    "every line and in every figure of this page (<code>knotwork tour</code> writes it in "
+    "the notes' order notation).",
+}
+
 # The page's style sheet, a real file shipped beside this module (package data).
 _STYLE = resources.files("knotwork.notes").joinpath("tour.css").read_text(encoding="utf-8")
 
 
-def build_tour() -> Tour:
+def build_tour(notation: Notation = "order") -> Tour:
     """Compute every section of the tour and return the page with its checks.
+
+    Parameters
+    ----------
+    notation : {"order", "degree"}, optional
+        How the page names a basis function: by the notes' order ``k`` (``N_{i,k}``,
+        the default) or by degree ``p`` (``N_{i,p}``), in the text and every figure.
 
     Returns
     -------
@@ -1658,8 +1822,9 @@ def build_tour() -> Tour:
             "pip install 'knotwork[plot]' (or pip install matplotlib)",
             name="matplotlib",
         ) from None
+    nt = check_notation(notation)
     start = time.perf_counter()
-    page = _Page()
+    page = _Page(nt)
     bodies = []
     for anchor, title, build in _SECTIONS:
         page.current = title
@@ -1694,8 +1859,8 @@ def build_tour() -> Tour:
         "<p>The lecture notes &ldquo;Bezier vs B-Spline&rdquo;, in order, computed by "
         f"knotwork {_esc(__version__)}: every formula derived exactly, every exercise "
         "solved and checked against the float core, every property measured, every "
-        "figure drawn, and the notes' errata with the right values. The notes count the "
-        "<i>order</i> k = degree + 1; so does this page where it quotes them.</p>"
+        "figure drawn, and the notes' errata with the right values.</p>"
+        f'<p class="notation">{_NOTATION_WORDS[nt]}</p>'
         f'<p class="summary {cls}">{verdict} Computed in {seconds:.1f} s.</p>'
         f'<nav class="toc"><ol>{toc}</ol></nav></header>'
         + "".join(bodies)
@@ -1706,20 +1871,22 @@ def build_tour() -> Tour:
     return Tour(document, checks, seconds)
 
 
-def write_tour(out: str | Path = DEFAULT_DIR) -> tuple[Path, Tour]:
+def write_tour(out: str | Path = DEFAULT_DIR, notation: Notation = "order") -> tuple[Path, Tour]:
     """Write the tour to ``out/index.html`` (the folder is created) and return its path.
 
     Parameters
     ----------
     out : str or Path, optional
         The folder, ``./knotwork-tour`` by default.
+    notation : {"order", "degree"}, optional
+        As in :func:`build_tour`.
 
     Returns
     -------
     (Path, Tour)
         The absolute path of ``index.html``, and the page with its checks.
     """
-    tour = build_tour()
+    tour = build_tour(notation)
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
     path = (folder / "index.html").resolve()
