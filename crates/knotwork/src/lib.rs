@@ -45,7 +45,7 @@ pub mod wrap;
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
 
-pub use bezier::Bezier;
+pub use bezier::{Bezier, BezierPiece};
 pub use bspline::{BSpline, DeBoorNet};
 pub use error::{Error, ErrorKind, Result, Value};
 pub use knots::KnotVector;

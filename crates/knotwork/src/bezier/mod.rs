@@ -8,8 +8,11 @@
 
 mod degree;
 mod fast;
+pub(crate) mod piece;
 
 pub(crate) use fast::ipow;
+pub use piece::BezierPiece;
+pub(crate) use piece::Work as PieceWork;
 
 use crate::bspline::BSpline;
 use crate::error::{Error, Result};
@@ -203,6 +206,11 @@ impl Bezier {
             control,
             dim: out_dim,
         })
+    }
+
+    /// The curve as the one Bezier piece on `[0, 1]` (weights 1).
+    pub fn to_piece(&self) -> BezierPiece {
+        BezierPiece::polynomial(0.0, 1.0, &self.control, self.dim)
     }
 
     /// The same curve as a clamped B-spline on knots `0 (n+1 times), 1 (n+1 times)`:

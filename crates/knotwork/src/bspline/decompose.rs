@@ -1,7 +1,7 @@
 //! Bezier decomposition (The NURBS Book, A5.6) and its inverse.
 
 use super::BSpline;
-use crate::bezier::Bezier;
+use crate::bezier::{Bezier, BezierPiece};
 use crate::error::{Error, ErrorKind, Result};
 use crate::knots::KnotVector;
 use crate::options::Breaks;
@@ -16,6 +16,18 @@ pub struct BezierSegment {
     pub end: f64,
     /// The segment as a Bezier curve of the same degree.
     pub curve: Bezier,
+}
+
+impl BezierSegment {
+    /// The segment as the shared piece type on `[start, end]`.
+    pub fn to_piece(&self) -> BezierPiece {
+        BezierPiece::polynomial(
+            self.start,
+            self.end,
+            self.curve.control_points(),
+            self.curve.dim(),
+        )
+    }
 }
 
 impl BSpline {

@@ -5,9 +5,10 @@
 //!
 //! - [`ParamCurve`]: what a curve type must provide: its dimension, its domain,
 //!   derivatives at many parameters, its polynomial (or rational) Bezier [`Piece`]s
-//!   in parameter order, and its control polygon. [`BSpline`] and [`Bezier`] implement
-//!   it here; a NURBS type implements it by handing out rational pieces
-//!   ([`Piece::rational`]), and every query below then works for it unchanged.
+//!   (the one piece type of the crate, [`crate::BezierPiece`], from each class's
+//!   `to_piece`) in parameter order, and its control polygon. [`BSpline`] and
+//!   [`Bezier`] implement it here; a NURBS type implements it by handing out rational
+//!   pieces ([`Piece::rational`]), and every query below then works for it unchanged.
 //! - [`CurveGeometry`]: the queries themselves, as default methods, implemented for
 //!   every [`ParamCurve`] (`use knotwork::geometry::CurveGeometry;`).
 //!
@@ -115,11 +116,10 @@ impl ParamCurve for BSpline {
 
     /// The Bezier segments of [`BSpline::to_beziers`] (The NURBS Book, A5.6).
     fn pieces(&self) -> Result<Vec<Piece>> {
-        let d = BSpline::dim(self);
         Ok(self
             .to_beziers()?
             .iter()
-            .map(|s| Piece::polynomial(s.start, s.end, s.curve.control_points(), d))
+            .map(crate::bspline::BezierSegment::to_piece)
             .collect())
     }
 
@@ -168,12 +168,7 @@ impl ParamCurve for Bezier {
     }
 
     fn pieces(&self) -> Result<Vec<Piece>> {
-        Ok(vec![Piece::polynomial(
-            0.0,
-            1.0,
-            self.control_points(),
-            Bezier::dim(self),
-        )])
+        Ok(vec![self.to_piece()])
     }
 
     fn control_polygon(&self) -> &[f64] {

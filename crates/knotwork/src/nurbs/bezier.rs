@@ -1,18 +1,20 @@
 //! Rational Bezier curves: the segments of a NURBS curve (The NURBS Book, sec. 4.2).
+//! Their homogeneous form is the shared [`BezierPiece`] (`bezier/piece.rs`).
 
-use super::{check_weights, homogenize, Nurbs};
-use crate::bezier::Bezier;
+use super::{check_weights, Nurbs};
+use crate::bezier::{Bezier, BezierPiece};
 use crate::error::Result;
 use crate::knots::KnotVector;
 use crate::points::check_points;
 
 /// A rational Bezier curve `C(u) = sum_i B_{n,i}(u) w_i P_i / sum_i B_{n,i}(u) w_i` on
-/// `[0, 1]`, kept with its homogeneous Bezier curve on the points `(w_i P_i, w_i)`.
+/// `[0, 1]`: the rational [`BezierPiece`] on the points `(w_i P_i, w_i)`, with the
+/// Cartesian points and the weights it was made from kept for the accessors.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RationalBezier {
     control: Vec<f64>,
     weights: Vec<f64>,
-    homog: Bezier,
+    piece: BezierPiece,
 }
 
 /// One rational Bezier segment of a NURBS curve: the curve on `[start, end]`,
@@ -27,17 +29,28 @@ pub struct RationalBezierSegment {
     pub curve: RationalBezier,
 }
 
+impl RationalBezierSegment {
+    /// The segment as the shared piece type on `[start, end]`.
+    pub fn to_piece(&self) -> BezierPiece {
+        self.curve.piece.on(self.start, self.end)
+    }
+}
+
 impl RationalBezier {
     /// A rational Bezier curve from `n + 1` control points of dimension `dim` (flat,
     /// row-major) and as many finite, positive weights.
     pub fn new(control: Vec<f64>, dim: usize, weights: Vec<f64>) -> Result<Self> {
         let n = check_points("control_points", &control, dim)?;
         check_weights(&weights, n)?;
-        let homog = Bezier::new(homogenize(&control, dim, &weights), dim + 1)?;
+        let piece = BezierPiece::rational(0.0, 1.0, &control, &weights, dim)?;
+        // The homogeneous points are the curve's too: finite (`w_i P_i` may overflow)
+        // and within the degree limit, as for any Bezier curve.
+        check_points("control_points", piece.homogeneous(), dim + 1)?;
+        crate::validate::max_degree("control_points", n, n - 1)?;
         Ok(RationalBezier {
             control,
             weights,
-            homog,
+            piece,
         })
     }
 
@@ -58,12 +71,12 @@ impl RationalBezier {
 
     /// The degree `n`.
     pub fn degree(&self) -> usize {
-        self.homog.degree()
+        self.piece.degree()
     }
 
     /// The dimension of the (Cartesian) points.
     pub fn dim(&self) -> usize {
-        self.homog.dim() - 1
+        self.piece.dim()
     }
 
     /// The number of control points.
@@ -82,13 +95,19 @@ impl RationalBezier {
     }
 
     /// The homogeneous Bezier curve on `(w_i P_i, w_i)`.
-    pub fn homogeneous(&self) -> &Bezier {
-        &self.homog
+    pub fn homogeneous(&self) -> Result<Bezier> {
+        self.piece.homogeneous_curve()
     }
 
-    /// The point at `u` in `[0, 1]`: de Casteljau on the homogeneous points, projected.
+    /// The curve as the shared piece type on `[0, 1]`.
+    pub fn piece(&self) -> &BezierPiece {
+        &self.piece
+    }
+
+    /// The point at `u` in `[0, 1]`: de Casteljau on the homogeneous points (the
+    /// curve classes' step, `bezier/fast.rs`), projected.
     pub fn point(&self, u: f64) -> Result<Vec<f64>> {
-        let h = self.homog.point(u)?;
+        let h = self.homogeneous()?.point(u)?;
         let d = self.dim();
         Ok(h[..d].iter().map(|x| x / h[d]).collect())
     }

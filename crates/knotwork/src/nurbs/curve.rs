@@ -3,7 +3,7 @@
 
 use std::ops::Range;
 
-use super::Nurbs;
+use super::{Nurbs, RationalBezierSegment};
 use crate::error::Result;
 use crate::geometry::{check_in_domain, ParamCurve, Piece};
 
@@ -26,19 +26,11 @@ impl ParamCurve for Nurbs {
     /// The rational Bezier segments of [`Nurbs::to_beziers`] (A5.6 on the homogeneous
     /// curve), with their positive weights.
     fn pieces(&self) -> Result<Vec<Piece>> {
-        let d = Nurbs::dim(self);
-        self.to_beziers()?
+        Ok(self
+            .to_beziers()?
             .iter()
-            .map(|s| {
-                Piece::rational(
-                    s.start,
-                    s.end,
-                    s.curve.control_points(),
-                    s.curve.weights(),
-                    d,
-                )
-            })
-            .collect()
+            .map(RationalBezierSegment::to_piece)
+            .collect())
     }
 
     fn control_polygon(&self) -> &[f64] {

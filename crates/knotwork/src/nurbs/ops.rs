@@ -218,7 +218,10 @@ impl Nurbs {
         if scaled.len() < curves.len() {
             scaled.extend_from_slice(&curves[scaled.len()..]);
         }
-        let homog: Vec<_> = scaled.iter().map(|c| c.homogeneous().clone()).collect();
+        let homog = scaled
+            .iter()
+            .map(RationalBezier::homogeneous)
+            .collect::<Result<Vec<_>>>()?;
         Nurbs::from_homogeneous(BSpline::from_beziers(&homog, breaks, f64::INFINITY)?)
     }
 
