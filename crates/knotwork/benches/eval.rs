@@ -94,15 +94,15 @@ fn derivatives(c: &mut Criterion) {
     let m = 1_000_000;
     let (sorted, random) = params(&cu, m);
     g.throughput(Throughput::Elements(m as u64));
-    for order in [1usize, 2] {
-        let mut out = vec![0.0; (order + 1) * m * 3];
+    for nu in [1usize, 2] {
+        let mut out = vec![0.0; (nu + 1) * m * 3];
         for (name, us) in [("sorted", &sorted), ("random", &random)] {
             g.bench_with_input(
-                BenchmarkId::new(format!("order{order}/{name}"), m),
+                BenchmarkId::new(format!("nu{nu}/{name}"), m),
                 us,
                 |b, us| {
                     b.iter(|| {
-                        cu.derivatives_into(black_box(us), order, &mut out, Extrapolate::No)
+                        cu.derivatives_into(black_box(us), nu, &mut out, Extrapolate::No)
                             .unwrap()
                     })
                 },

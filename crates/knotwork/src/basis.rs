@@ -330,13 +330,13 @@ pub fn dense_into(knots: &KnotVector, degree: usize, us: &[f64], out: &mut [f64]
     dense_derivatives_into(knots, degree, us, 0, out)
 }
 
-/// Dense derivatives `(order + 1, us.len(), n_basis)` into `out`, for `u` anywhere in the
+/// Dense derivatives `(nu + 1, us.len(), n_basis)` into `out`, for `u` anywhere in the
 /// knot range.
 pub fn dense_derivatives_into(
     knots: &KnotVector,
     degree: usize,
     us: &[f64],
-    order: usize,
+    nu: usize,
     out: &mut [f64],
 ) -> Result<()> {
     let padded = Padded::new(knots, degree)?;
@@ -344,14 +344,14 @@ pub fn dense_derivatives_into(
     check_params(us, v[0], v[v.len() - 1])?;
     let n = padded.n_real();
     let q = degree + 1;
-    check_len("out", out.len(), (order + 1) * us.len() * n)?;
+    check_len("out", out.len(), (nu + 1) * us.len() * n)?;
     out.fill(0.0);
     let mut s = BasisScratch::new(degree);
-    let mut ders = vec![0.0; (order + 1) * q];
+    let mut ders = vec![0.0; (nu + 1) * q];
     for (row, &u) in us.iter().enumerate() {
         let (span, first) = padded.span(knots.basis_span(u, degree)?);
-        derivatives_into(&padded.knots, span, u, degree, order, &mut ders, &mut s);
-        for k in 0..=order {
+        derivatives_into(&padded.knots, span, u, degree, nu, &mut ders, &mut s);
+        for k in 0..=nu {
             for j in 0..q {
                 let i = first + j as isize;
                 if i >= 0 && (i as usize) < n {
@@ -364,19 +364,19 @@ pub fn dense_derivatives_into(
 }
 
 /// The sparse basis: for each `u` in the domain `[t_p, t_n]`, the index of the first
-/// non-zero function (`span - degree`) and the `degree + 1` values, or with `order > 0`
-/// the derivatives `(order + 1, us.len(), degree + 1)`.
+/// non-zero function (`span - degree`) and the `degree + 1` values, or with `nu > 0`
+/// the derivatives `(nu + 1, us.len(), degree + 1)`.
 pub fn sparse_into(
     knots: &KnotVector,
     degree: usize,
     us: &[f64],
-    order: usize,
+    nu: usize,
     first: &mut [usize],
     values: &mut [f64],
 ) -> Result<()> {
     let (a, b) = knots.domain(degree)?;
     check_params(us, a, b)?;
-    sparse_rows(knots, degree, us, order, first, values)
+    sparse_rows(knots, degree, us, nu, first, values)
 }
 
 /// [`sparse_into`] for any finite `u`: outside the domain the polynomials of its first
@@ -386,13 +386,13 @@ pub fn sparse_extrapolated_into(
     knots: &KnotVector,
     degree: usize,
     us: &[f64],
-    order: usize,
+    nu: usize,
     first: &mut [usize],
     values: &mut [f64],
 ) -> Result<()> {
     knots.domain(degree)?;
     check_finite(us)?;
-    sparse_rows(knots, degree, us, order, first, values)
+    sparse_rows(knots, degree, us, nu, first, values)
 }
 
 /// The rows of [`sparse_into`], for checked parameters.
@@ -400,22 +400,22 @@ fn sparse_rows(
     knots: &KnotVector,
     degree: usize,
     us: &[f64],
-    order: usize,
+    nu: usize,
     first: &mut [usize],
     values: &mut [f64],
 ) -> Result<()> {
     let q = degree + 1;
     check_len("first", first.len(), us.len())?;
-    check_len("values", values.len(), (order + 1) * us.len() * q)?;
+    check_len("values", values.len(), (nu + 1) * us.len() * q)?;
     let t = knots.values();
     let hi = t.len() - degree - 2;
     let mut s = BasisScratch::new(degree);
-    let mut ders = vec![0.0; (order + 1) * q];
+    let mut ders = vec![0.0; (nu + 1) * q];
     for (row, &u) in us.iter().enumerate() {
         let span = find_span(t, degree, hi, u);
         first[row] = span - degree;
-        derivatives_into(t, span, u, degree, order, &mut ders, &mut s);
-        for k in 0..=order {
+        derivatives_into(t, span, u, degree, nu, &mut ders, &mut s);
+        for k in 0..=nu {
             values[(k * us.len() + row) * q..][..q].copy_from_slice(&ders[k * q..][..q]);
         }
     }

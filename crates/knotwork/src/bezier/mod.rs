@@ -79,26 +79,26 @@ impl Bezier {
         Ok(())
     }
 
-    /// Points and derivatives up to `order` at every `u` into `out`, laid out
-    /// `(order + 1, us.len(), dim)`: order `k` is the `k`-th hodograph's value
+    /// Points and derivatives up to `nu` at every `u` into `out`, laid out
+    /// `(nu + 1, us.len(), dim)`: derivative `k` is the `k`-th hodograph's value
     /// ([`Self::derivative`]), bit for bit, or `±inf` where it overflows `f64`
     /// (docs/accuracy.md, "Overflow"). `u` must lie in `[0, 1]` unless `extrapolate`.
     /// On error `out` is untouched.
     pub fn derivatives_into(
         &self,
         us: &[f64],
-        order: usize,
+        nu: usize,
         out: &mut [f64],
         extrapolate: Extrapolate,
     ) -> Result<()> {
         check_parameters(us, extrapolate).map_err(Error::offering_extrapolation)?;
         let (m, d) = (us.len(), self.dim);
-        crate::basis::check_len("out", out.len(), (order + 1) * m * d)?;
+        crate::basis::check_len("out", out.len(), (nu + 1) * m * d)?;
         if m == 0 {
             return Ok(());
         }
         // Orders past the degree are zero.
-        let top = order.min(self.degree());
+        let top = nu.min(self.degree());
         out[(top + 1) * m * d..].fill(0.0);
         let mut hodograph = self.clone();
         for (k, slab) in out.chunks_exact_mut(m * d).take(top + 1).enumerate() {
@@ -156,11 +156,11 @@ impl Bezier {
 
     /// The hodograph: the derivative `P'(u) = n sum_i B_{n-1,i}(u) (p_{i+1} - p_i)`,
     /// a Bezier curve of degree `n - 1` (a degree-0 curve's derivative is the zero
-    /// curve of degree 0). `order` applies it repeatedly.
-    pub fn derivative(&self, order: usize) -> Bezier {
+    /// curve of degree 0). `nu` applies it repeatedly.
+    pub fn derivative(&self, nu: usize) -> Bezier {
         let mut curve = self.clone();
         // Past degree + 1 steps the curve is the zero point of degree 0, which stays itself.
-        for _ in 0..order.min(self.degree() + 1) {
+        for _ in 0..nu.min(self.degree() + 1) {
             curve = curve.hodograph();
         }
         curve

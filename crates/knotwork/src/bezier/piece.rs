@@ -175,9 +175,9 @@ impl BezierPiece {
     }
 
     /// The point and its derivatives with respect to the curve parameter, up to
-    /// `order`, at `u` in `[start, end]` (clamped), into `out` (`(order + 1) * dim`).
-    pub fn derivatives_at(&self, u: f64, order: usize, out: &mut [f64]) {
-        self.derivs(self.local(u), order, &mut Work::default(), out);
+    /// `nu`, at `u` in `[start, end]` (clamped), into `out` (`(nu + 1) * dim`).
+    pub fn derivatives_at(&self, u: f64, nu: usize, out: &mut [f64]) {
+        self.derivs(self.local(u), nu, &mut Work::default(), out);
     }
 
     /// The curve parameter of the local `t`.
@@ -202,16 +202,16 @@ impl BezierPiece {
     }
 
     /// The point and the derivatives with respect to the curve parameter `u`, up to
-    /// `order`, at the local parameter `t`, into `out` (`(order + 1) * dim`).
+    /// `nu`, at the local parameter `t`, into `out` (`(nu + 1) * dim`).
     ///
     /// De Casteljau's algorithm run to level `n - k` leaves `k + 1` points whose `k`-th
     /// forward difference times `n! / (n - k)!` is the `k`-th derivative (Farin, 5th ed.,
     /// eq. (5.23)); in homogeneous coordinates, then projected by
     /// `C^(k) = (A^(k) - sum_{i=1..k} C(k,i) w^(i) C^(k-i)) / w` (The NURBS Book, eq. (4.8)).
-    pub(crate) fn derivs(&self, t: f64, order: usize, work: &mut Work, out: &mut [f64]) {
+    pub(crate) fn derivs(&self, t: f64, nu: usize, work: &mut Work, out: &mut [f64]) {
         let (d, s) = (self.dim, self.dim + 1);
         let n = self.degree();
-        let top = order.min(n);
+        let top = nu.min(n);
         let Work { a, b, hd } = work;
         a.clear();
         a.extend_from_slice(&self.h);
@@ -224,7 +224,7 @@ impl BezierPiece {
             }
         }
         hd.clear();
-        hd.resize((order + 1) * s, 0.0);
+        hd.resize((nu + 1) * s, 0.0);
         let scale = 1.0 / (self.end - self.start);
         for k in 0..=top {
             b.clear();
@@ -253,13 +253,13 @@ impl BezierPiece {
             }
         }
         if !self.rational {
-            for k in 0..=order {
+            for k in 0..=nu {
                 out[k * d..(k + 1) * d].copy_from_slice(&hd[k * s..k * s + d]);
             }
             return;
         }
         let w0 = hd[d];
-        for k in 0..=order {
+        for k in 0..=nu {
             for c in 0..d {
                 let mut v = hd[k * s + c];
                 let mut binom = 1.0;

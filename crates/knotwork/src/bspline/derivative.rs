@@ -5,7 +5,7 @@ use crate::error::{Error, Result};
 use crate::knots::KnotVector;
 
 impl BSpline {
-    /// The `order`-th derivative as a B-spline of degree `degree - order` (The NURBS
+    /// The `nu`-th derivative as a B-spline of degree `degree - nu` (The NURBS
     /// Book, eq. (3.8) p. 97): `Q_i = p (P_{i+1} - P_i) / (t_{i+p+1} - t_{i+1})` on the
     /// knots `t_1 .. t_{m-1}`. The derivative of a degree-0 curve is the zero curve.
     ///
@@ -13,10 +13,10 @@ impl BSpline {
     /// function of `Q_i` has empty support: it is dropped together with one copy of the
     /// knot, which leaves every other basis function unchanged and keeps the knots valid
     /// (multiplicity at most the new degree + 1).
-    pub fn derivative(&self, order: usize) -> Result<BSpline> {
+    pub fn derivative(&self, nu: usize) -> Result<BSpline> {
         let mut curve = self.clone();
         // Past degree + 1 steps the curve is the zero curve of degree 0, which stays itself.
-        for _ in 0..order.min(self.degree + 1) {
+        for _ in 0..nu.min(self.degree + 1) {
             curve = curve.first_derivative()?;
         }
         Ok(curve)

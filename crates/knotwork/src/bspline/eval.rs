@@ -256,25 +256,25 @@ impl BSpline {
         o.copy_from_slice(&work[p * d..]);
     }
 
-    /// Points and derivatives up to `order` at every `u`, into `out` laid out
-    /// `(order + 1, us.len(), dim)`: `out[k]` holds the `k`-th derivatives, the values
+    /// Points and derivatives up to `nu` at every `u`, into `out` laid out
+    /// `(nu + 1, us.len(), dim)`: `out[k]` holds the `k`-th derivatives, the values
     /// of the derivative curve `P^(k)` (The NURBS Book, eq. (3.8); kept once built),
     /// each by the kernel of its degree. Derivatives above the degree are zero.
     pub fn derivatives_into(
         &self,
         us: &[f64],
-        order: usize,
+        nu: usize,
         out: &mut [f64],
         extrapolate: Extrapolate,
     ) -> Result<()> {
         self.check_parameters(us, extrapolate)
             .map_err(Error::offering_extrapolation)?;
-        check_len("out", out.len(), (order + 1) * us.len() * self.dim)?;
+        check_len("out", out.len(), (nu + 1) * us.len() * self.dim)?;
         let (m, d) = (us.len(), self.dim);
         if m == 0 {
             return Ok(());
         }
-        let top = order.min(self.degree);
+        let top = nu.min(self.degree);
         // Every derivative curve that `f64` holds (the others' control points overflow:
         // knots 1e-200 apart, or coordinates near 1e300).
         let mut curves = vec![self];

@@ -40,12 +40,12 @@ impl Frames {
     fn new<C: ParamCurve + ?Sized>(
         curve: &C,
         us: &[f64],
-        order: usize,
+        nu: usize,
         what: &'static str,
     ) -> Result<Frames> {
         let (m, d) = (us.len(), curve.dim());
-        let mut ders = vec![0.0; (order + 1) * m * d];
-        curve.eval_derivatives(us, order, &mut ders)?;
+        let mut ders = vec![0.0; (nu + 1) * m * d];
+        curve.eval_derivatives(us, nu, &mut ders)?;
         // A derivative beyond float64 is ±inf (docs/accuracy.md, "Overflow"), from which
         // no frame follows (inf / inf): the typed error names the parameter instead.
         for (k, slab) in ders.chunks_exact(m * d).enumerate() {

@@ -73,10 +73,10 @@ pub trait ParamCurve {
     /// The parameter domain `[a, b]`.
     fn domain(&self) -> (f64, f64);
 
-    /// The point and its derivatives up to `order` at every `u` of the domain, into
-    /// `out` laid out `(order + 1, us.len(), dim)`: `out[k]` holds the `k`-th
+    /// The point and its derivatives up to `nu` at every `u` of the domain, into
+    /// `out` laid out `(nu + 1, us.len(), dim)`: `out[k]` holds the `k`-th
     /// derivative vectors.
-    fn eval_derivatives(&self, us: &[f64], order: usize, out: &mut [f64]) -> Result<()>;
+    fn eval_derivatives(&self, us: &[f64], nu: usize, out: &mut [f64]) -> Result<()>;
 
     /// The curve as Bezier pieces (polynomial or rational) in parameter order, covering
     /// the domain without gaps: piece `i` is the curve on `[start_i, end_i]` with
@@ -108,9 +108,9 @@ impl ParamCurve for BSpline {
         BSpline::domain(self)
     }
 
-    fn eval_derivatives(&self, us: &[f64], order: usize, out: &mut [f64]) -> Result<()> {
+    fn eval_derivatives(&self, us: &[f64], nu: usize, out: &mut [f64]) -> Result<()> {
         // The geometric queries take no `extrapolate`.
-        self.derivatives_into(us, order, out, crate::Extrapolate::No)
+        self.derivatives_into(us, nu, out, crate::Extrapolate::No)
             .map_err(Error::without_extrapolation)
     }
 
@@ -163,8 +163,8 @@ impl ParamCurve for Bezier {
 
     /// The `k`-th derivative is the `k`-th hodograph, evaluated by de Casteljau
     /// (Farin, *Curves and Surfaces for CAGD*, 5th ed., 4.3 and 5.3).
-    fn eval_derivatives(&self, us: &[f64], order: usize, out: &mut [f64]) -> Result<()> {
-        self.derivatives_into(us, order, out, crate::Extrapolate::No)
+    fn eval_derivatives(&self, us: &[f64], nu: usize, out: &mut [f64]) -> Result<()> {
+        self.derivatives_into(us, nu, out, crate::Extrapolate::No)
     }
 
     fn pieces(&self) -> Result<Vec<Piece>> {

@@ -169,9 +169,9 @@ impl<'a> PieceEval<'a> {
         }
     }
 
-    /// Point and derivatives up to `order` at the curve parameter `u`.
-    pub(crate) fn derivs(&mut self, u: f64, order: usize, out: &mut [f64]) {
+    /// Point and derivatives up to `nu` at the curve parameter `u`.
+    pub(crate) fn derivs(&mut self, u: f64, nu: usize, out: &mut [f64]) {
         let p = &self.pieces[locate(self.pieces, u)];
-        p.derivs(p.local(u), order, &mut self.work, out);
+        p.derivs(p.local(u), nu, &mut self.work, out);
     }
 }

@@ -17,9 +17,9 @@ impl ParamCurve for Nurbs {
     }
 
     /// Rational derivatives by A4.2 ([`Nurbs::derivatives_into`]).
-    fn eval_derivatives(&self, us: &[f64], order: usize, out: &mut [f64]) -> Result<()> {
+    fn eval_derivatives(&self, us: &[f64], nu: usize, out: &mut [f64]) -> Result<()> {
         // The geometric queries take no `extrapolate`.
-        self.derivatives_into(us, order, out, crate::Extrapolate::No)
+        self.derivatives_into(us, nu, out, crate::Extrapolate::No)
             .map_err(crate::Error::without_extrapolation)
     }
 

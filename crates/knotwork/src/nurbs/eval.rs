@@ -37,8 +37,8 @@ impl Nurbs {
         Ok(())
     }
 
-    /// Points and derivatives up to `order` at every `u`, into `out` laid out
-    /// `(order + 1, us.len(), dim)`: `out[k]` holds the `k`-th derivatives.
+    /// Points and derivatives up to `nu` at every `u`, into `out` laid out
+    /// `(nu + 1, us.len(), dim)`: `out[k]` holds the `k`-th derivatives.
     ///
     /// The NURBS Book, A4.2 (eq. (4.8), p. 127): with `A^(k)` and `w^(k)` the derivatives
     /// of the homogeneous curve `C^w = (A, w)` (A3.2),
@@ -48,21 +48,20 @@ impl Nurbs {
     pub fn derivatives_into(
         &self,
         us: &[f64],
-        order: usize,
+        nu: usize,
         out: &mut [f64],
         extrapolate: Extrapolate,
     ) -> Result<()> {
         let (d, hd, m) = (self.dim(), self.dim() + 1, us.len());
-        check_len("out", out.len(), (order + 1) * m * d)?;
-        let mut h = vec![0.0; (order + 1) * m * hd];
-        self.homog
-            .derivatives_into(us, order, &mut h, extrapolate)?;
+        check_len("out", out.len(), (nu + 1) * m * d)?;
+        let mut h = vec![0.0; (nu + 1) * m * hd];
+        self.homog.derivatives_into(us, nu, &mut h, extrapolate)?;
         check_projectable(us, &h[..m * hd], hd)?;
-        let binom = binomials(order);
+        let binom = binomials(nu);
         let mut v = vec![0.0; d];
         for row in 0..m {
             let w0 = h[row * hd + d];
-            for k in 0..=order {
+            for k in 0..=nu {
                 let hk = &h[(k * m + row) * hd..][..hd];
                 v.copy_from_slice(&hk[..d]);
                 for i in 1..=k {
@@ -70,7 +69,7 @@ impl Nurbs {
                     if wi == 0.0 {
                         continue;
                     }
-                    let c = binom[k * (order + 1) + i] * wi;
+                    let c = binom[k * (nu + 1) + i] * wi;
                     let prev = &out[((k - i) * m + row) * d..][..d];
                     for (vc, &pc) in v.iter_mut().zip(prev) {
                         *vc -= c * pc;
@@ -81,36 +80,34 @@ impl Nurbs {
                     *oc = vc / w0;
                 }
             }
-            let finite = (0..=order).all(|k| {
+            let finite = (0..=nu).all(|k| {
                 let o = &out[(k * m + row) * d..][..d];
                 o.iter().all(|x| x.is_finite())
             });
             if !finite {
-                self.wide_row(us[row], order, &binom, &mut out[row * d..], m);
+                self.wide_row(us[row], nu, &binom, &mut out[row * d..], m);
             }
         }
         Ok(())
     }
 
     /// A4.2 at one `u` in [`Wide`] arithmetic, from the homogeneous curve's
-    /// [`Wide`] derivatives, into `out` (`out[k * stride * d..][..d]` for order `k`):
+    /// [`Wide`] derivatives, into `out` (`out[k * stride * d..][..d]` for derivative `k`):
     /// where the `f64` quotients overflow (`inf - inf` was NaN), `±inf` with the exact
     /// value's sign, or the finite value where only an intermediate overflowed.
-    fn wide_row(&self, u: f64, order: usize, binom: &[f64], out: &mut [f64], stride: usize) {
+    fn wide_row(&self, u: f64, nu: usize, binom: &[f64], out: &mut [f64], stride: usize) {
         let d = self.dim();
-        let h: Vec<Vec<Wide>> = (0..=order)
-            .map(|k| self.homog.wide_derivative(u, k))
-            .collect();
+        let h: Vec<Vec<Wide>> = (0..=nu).map(|k| self.homog.wide_derivative(u, k)).collect();
         let (w0, zero) = (h[0][d], Wide::of(0.0));
-        let mut ders: Vec<Vec<Wide>> = Vec::with_capacity(order + 1);
-        for k in 0..=order {
+        let mut ders: Vec<Vec<Wide>> = Vec::with_capacity(nu + 1);
+        for k in 0..=nu {
             let mut v = h[k][..d].to_vec();
             for i in 1..=k {
                 let wi = h[i][d];
                 if wi == zero {
                     continue;
                 }
-                let c = Wide::of(binom[k * (order + 1) + i]) * wi;
+                let c = Wide::of(binom[k * (nu + 1) + i]) * wi;
                 for (vc, &pc) in v.iter_mut().zip(&ders[k - i]) {
                     *vc = *vc - c * pc;
                 }
@@ -123,11 +120,11 @@ impl Nurbs {
         }
     }
 
-    /// The point and its derivatives up to `order` at one `u`: `order + 1` vectors.
-    pub fn derivatives(&self, u: f64, order: usize) -> Result<Vec<Vec<f64>>> {
+    /// The point and its derivatives up to `nu` at one `u`: `nu + 1` vectors.
+    pub fn derivatives(&self, u: f64, nu: usize) -> Result<Vec<Vec<f64>>> {
         let d = self.dim();
-        let mut out = vec![0.0; (order + 1) * d];
-        self.derivatives_into(&[u], order, &mut out, Extrapolate::No)?;
+        let mut out = vec![0.0; (nu + 1) * d];
+        self.derivatives_into(&[u], nu, &mut out, Extrapolate::No)?;
         Ok(out.chunks_exact(d).map(<[f64]>::to_vec).collect())
     }
 }
