@@ -37,6 +37,30 @@ pub fn finite(argument: &'static str, kind: ErrorKind, values: &[f64]) -> Result
     })
 }
 
+/// The end point `end` of one curve and the start `start` of the next meet within
+/// `tol` (the distance without overflow), the rule for joining curves end to start;
+/// `index` names the later curve of a list.
+pub fn meet(
+    argument: &'static str,
+    index: Option<usize>,
+    end: &[f64],
+    start: &[f64],
+    tol: f64,
+) -> Result<()> {
+    let gap = crate::geometry::dist(end, start);
+    if gap.is_nan() || gap > tol {
+        return Err(Error::Gap {
+            argument,
+            index,
+            end: end.to_vec(),
+            start: start.to_vec(),
+            gap,
+            tol,
+        });
+    }
+    Ok(())
+}
+
 /// How sorted values must be.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Order {

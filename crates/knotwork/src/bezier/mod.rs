@@ -184,13 +184,7 @@ impl Bezier {
     /// The same curve traversed backwards: the control points in reverse order
     /// (the notes: reversing the points gives the same curve).
     pub fn reversed(&self) -> Bezier {
-        let control = self
-            .control
-            .chunks_exact(self.dim)
-            .rev()
-            .flatten()
-            .copied()
-            .collect();
+        let control = crate::bspline::reversed_points(&self.control, self.dim);
         Bezier {
             control,
             dim: self.dim,

@@ -124,17 +124,7 @@ impl BSpline {
             }
             let end = &control[control.len() - d..];
             let start = &c.control_points()[..d];
-            let gap = distance(end, start);
-            if gap > tol {
-                return Err(Error::Gap {
-                    argument: "curves",
-                    index: Some(i),
-                    end: end.to_vec(),
-                    start: start.to_vec(),
-                    gap,
-                    tol,
-                });
-            }
+            crate::validate::meet("curves", Some(i), end, start, tol)?;
             control.extend_from_slice(&c.control_points()[d..]);
         }
         let mut knots = vec![breaks[0]; p + 1];

@@ -89,13 +89,7 @@ impl BSpline {
                 image: knots[i],
             });
         }
-        let control = self
-            .control
-            .chunks_exact(self.dim)
-            .rev()
-            .flatten()
-            .copied()
-            .collect();
+        let control = reversed_points(&self.control, self.dim);
         Ok(BSpline {
             knots: KnotVector::new(knots)?,
             control,
@@ -105,6 +99,12 @@ impl BSpline {
             forms: Default::default(),
         })
     }
+}
+
+/// The points of `points` (`dim` values each) in reverse order: the control points of
+/// the same curve traversed backwards.
+pub(crate) fn reversed_points(points: &[f64], dim: usize) -> Vec<f64> {
+    points.chunks_exact(dim).rev().flatten().copied().collect()
 }
 
 #[cfg(test)]

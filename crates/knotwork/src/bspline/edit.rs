@@ -104,17 +104,7 @@ impl BSpline {
         let right = other.clamped_form()?;
         let end = &left.control[left.control.len() - d..];
         let start = &right.control[..d];
-        let gap = super::distance(end, start);
-        if gap.is_nan() || gap > tol {
-            return Err(Error::Gap {
-                argument: "other",
-                index: None,
-                end: end.to_vec(),
-                start: start.to_vec(),
-                gap,
-                tol,
-            });
-        }
+        crate::validate::meet("other", None, end, start, tol)?;
         let (_, b) = left.domain();
         let (c, _) = right.domain();
         let t = left.knots.values();

@@ -28,6 +28,7 @@ use crate::points::check_points;
 
 pub(crate) use decompose::distance;
 pub use decompose::BezierSegment;
+pub(crate) use derivative::reversed_points;
 pub(crate) use edit::affine_points;
 pub(crate) use eval::for_chunks;
 pub use eval::{DeBoorNet, PARALLEL_MIN};

@@ -10,7 +10,7 @@
 //! points wrap up to rounding; the wrap is then made exact.
 
 use super::BSpline;
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{ErrorKind, Result};
 use crate::knots::KnotVector;
 
 impl BSpline {
@@ -22,14 +22,7 @@ impl BSpline {
 
     /// `u` checked finite and wrapped into `[a, b)`.
     pub(crate) fn wrap_checked(&self, u: f64) -> Result<f64> {
-        if !u.is_finite() {
-            return Err(Error::NonFinite {
-                argument: "u",
-                index: 0,
-                value: u,
-                kind: ErrorKind::Parameter,
-            });
-        }
+        crate::validate::finite("u", ErrorKind::Parameter, &[u])?;
         let (a, b) = self.domain();
         let w = a + (u - a).rem_euclid(b - a);
         Ok(if w >= b { a } else { w })

@@ -60,14 +60,7 @@ impl BSpline {
     }
 
     fn check_removable(&self, u: f64) -> Result<()> {
-        if !u.is_finite() {
-            return Err(Error::NonFinite {
-                argument: "u",
-                index: 0,
-                value: u,
-                kind: ErrorKind::Parameter,
-            });
-        }
+        crate::validate::finite("u", ErrorKind::Parameter, &[u])?;
         let (a, b) = self.domain();
         if self.knots.multiplicity(u) == 0 {
             return Err(Error::NotAKnot { u });

@@ -1,7 +1,7 @@
 //! Rational Bezier curves: the segments of a NURBS curve (The NURBS Book, sec. 4.2).
 //! Their homogeneous form is the shared [`BezierPiece`] (`bezier/piece.rs`).
 
-use super::{check_weights, Nurbs};
+use super::{check_weights, dehomogenize, Nurbs};
 use crate::bezier::{Bezier, BezierPiece};
 use crate::error::Result;
 use crate::knots::KnotVector;
@@ -56,17 +56,8 @@ impl RationalBezier {
 
     /// The curve whose homogeneous form is `homog` (weights in the last coordinate).
     pub fn from_homogeneous(homog: &Bezier) -> Result<Self> {
-        let hd = homog.dim();
-        let d = hd - 1;
-        let h = homog.control_points();
-        let weights: Vec<f64> = h.chunks_exact(hd).map(|p| p[d]).collect();
-        check_weights(&weights, weights.len())?;
-        let control: Vec<f64> = h
-            .chunks_exact(hd)
-            .flat_map(|p| p[..d].iter().map(move |&x| x / p[d]))
-            .collect();
-        crate::validate::finite("control_points", crate::ErrorKind::ControlPoint, &control)?;
-        RationalBezier::new(control, d, weights)
+        let (control, weights) = dehomogenize(homog.control_points(), homog.dim())?;
+        RationalBezier::new(control, homog.dim() - 1, weights)
     }
 
     /// The degree `n`.

@@ -165,14 +165,7 @@ impl Nurbs {
             });
         }
         let d = hd - 1;
-        let h = homog.control_points();
-        let weights: Vec<f64> = h.chunks_exact(hd).map(|p| p[d]).collect();
-        check_weights(&weights, weights.len())?;
-        let control: Vec<f64> = h
-            .chunks_exact(hd)
-            .flat_map(|p| p[..d].iter().map(move |&x| x / p[d]))
-            .collect();
-        validate::finite("control_points", ErrorKind::ControlPoint, &control)?;
+        let (control, weights) = dehomogenize(homog.control_points(), hd)?;
         let ctor = if homog.is_periodic() {
             Nurbs::new_periodic
         } else {
@@ -283,6 +276,21 @@ impl Nurbs {
 pub(crate) use crate::validate::weights as check_weights;
 
 /// The homogeneous points `(w_i P_i, w_i)`, flat, `dim + 1` per point.
+/// The Cartesian points `P_i = (w_i P_i) / w_i` and the weights of the homogeneous
+/// points `h` (`hd = dim + 1` values each, the weight last), checked: the weights
+/// finite and positive, then the points finite (a division may overflow).
+pub(crate) fn dehomogenize(h: &[f64], hd: usize) -> Result<(Vec<f64>, Vec<f64>)> {
+    let d = hd - 1;
+    let weights: Vec<f64> = h.chunks_exact(hd).map(|p| p[d]).collect();
+    check_weights(&weights, weights.len())?;
+    let control: Vec<f64> = h
+        .chunks_exact(hd)
+        .flat_map(|p| p[..d].iter().map(move |&x| x / p[d]))
+        .collect();
+    validate::finite("control_points", ErrorKind::ControlPoint, &control)?;
+    Ok((control, weights))
+}
+
 pub(crate) fn homogenize(control: &[f64], dim: usize, weights: &[f64]) -> Vec<f64> {
     let mut out = Vec::with_capacity(control.len() + weights.len());
     for (p, &w) in control.chunks_exact(dim).zip(weights) {

@@ -10,9 +10,10 @@
 //! invariant, sec. 4.2).
 
 use super::{homogenize, Nurbs, RationalBezier, RationalBezierSegment};
-use crate::bspline::{distance, BSpline};
+use crate::bspline::BSpline;
 use crate::error::{Error, Result};
 use crate::options::Breaks;
+use crate::validate;
 
 /// The result of a knot removal (or degree reduction) of a NURBS curve.
 #[derive(Debug, Clone, PartialEq)]
@@ -201,17 +202,7 @@ impl Nurbs {
             let d = c.dim();
             let end = &prev.control_points()[prev.control_points().len() - d..];
             let start = &c.control_points()[..d];
-            let gap = distance(end, start);
-            if gap.is_nan() || gap > tol {
-                return Err(Error::Gap {
-                    argument: "curves",
-                    index: Some(i),
-                    end: end.to_vec(),
-                    start: start.to_vec(),
-                    gap,
-                    tol,
-                });
-            }
+            validate::meet("curves", Some(i), end, start, tol)?;
             let factor = prev.weights()[prev.n_control() - 1] / c.weights()[0];
             scaled.push(c.scaled_weights(factor)?);
         }
@@ -300,17 +291,7 @@ impl Nurbs {
         let right = other.clamped_form()?;
         let end = &left.control[left.control.len() - d..];
         let start = &right.control[..d];
-        let gap = distance(end, start);
-        if gap.is_nan() || gap > tol {
-            return Err(Error::Gap {
-                argument: "other",
-                index: None,
-                end: end.to_vec(),
-                start: start.to_vec(),
-                gap,
-                tol,
-            });
-        }
+        validate::meet("other", None, end, start, tol)?;
         let factor = left.weights[left.n_control() - 1] / right.weights[0];
         let weights: Vec<f64> = right.weights.iter().map(|w| w * factor).collect();
         let right_h = BSpline::new(
