@@ -636,9 +636,8 @@ def smooth(
         q, as_degree(degree), n, method, u, _weights(weights), lam_value, penalty
     )
     curve = _bspline(core, scalar)
-    if full_output:
-        return SmoothingFit(curve, float(lam_used), float(gcv), float(dof), float(rss))
-    return curve
+    result = SmoothingFit(curve, float(lam_used), float(gcv), float(dof), float(rss))
+    return result if full_output else curve
 
 
 def fit_bezier(
