@@ -174,13 +174,12 @@ def _numbers_at(query: Callable[[Floats], Floats], u: ArrayLike) -> Floats:
 
 
 def _cut(
-    curve: object, query: str, point: ArrayLike, axis: ArrayLike, axis_name: str, tol: float
+    query: Any, dim: int, point: ArrayLike, axis: ArrayLike, axis_name: str, tol: float
 ) -> Any:
-    """The core's intersections ``query`` with the line (2-D) or plane (3-D) through
-    ``point`` along (normal to) ``axis``."""
-    dim = 2 if query == "intersect_line" else 3
+    """The core's intersections ``query`` with the line (``dim`` 2) or plane (``dim`` 3)
+    through ``point`` along (normal to) ``axis``, the vectors and ``tol`` checked first."""
     p, a = _vector(point, "point", dim), _vector(axis, axis_name, dim)
-    return getattr(_core(curve), query)(p, a, _tol(tol))
+    return query(p, a, _tol(tol))
 
 
 class GeometryMixin:
@@ -665,7 +664,8 @@ class GeometryMixin:
         >>> hits.u.round(12).tolist(), hits.t.round(12).tolist()
         ([0.25, 0.75], [-0.5, 0.5])
         """
-        return LineIntersections(*_cut(self, "intersect_line", point, direction, "direction", tol))
+        cut = _cut(_core(self).intersect_line, 2, point, direction, "direction", tol)
+        return LineIntersections(*cut)
 
     def intersect_plane(
         self, point: ArrayLike, normal: ArrayLike, *, tol: float = 1e-10
@@ -691,4 +691,5 @@ class GeometryMixin:
         >>> hits.u.round(12).tolist(), hits.points.round(12).tolist()
         ([0.5], [[1.0, 0.25, 0.0]])
         """
-        return PlaneIntersections(*_cut(self, "intersect_plane", point, normal, "normal", tol))
+        cut = _cut(_core(self).intersect_plane, 3, point, normal, "normal", tol)
+        return PlaneIntersections(*cut)
