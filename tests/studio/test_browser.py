@@ -963,3 +963,81 @@ def test_an_edit_keeps_the_curve_and_rings_the_new_points(page: Page, op: str) -
     assert [int(rings.nth(k).get_attribute("data-index") or -1) for k in range(len(fresh))] == fresh
     assert page.locator("#before-polygon").count() == 1
     _shot(page, f"edit-{op}")
+
+
+# --------------------------------------------------------------------------------------
+# Issue 15, item 7: the layout at 1024 x 700, refitted on resize, labels that never overlap
+# --------------------------------------------------------------------------------------
+
+_OVERLAPS = """(svg) => {
+    const boxes = [...document.querySelectorAll(`#${svg} text`)]
+        .filter((t) => t.textContent && t.closest('[display="none"]') === null)
+        .map((t) => ({text: t.textContent, box: t.getBoundingClientRect()}))
+        .filter((b) => b.box.width > 0 && b.box.height > 0);
+    const out = [];
+    for (let i = 0; i < boxes.length; i++) for (let j = i + 1; j < boxes.length; j++) {
+        const a = boxes[i].box, b = boxes[j].box;
+        const w = Math.min(a.right, b.right) - Math.max(a.left, b.left);
+        const h = Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top);
+        if (w > 0.5 && h > 0.5) out.push([boxes[i].text, boxes[j].text, w * h]);
+    }
+    return {count: boxes.length, overlaps: out};
+}"""
+
+
+def _no_overlaps(pg: Page, where: str) -> None:
+    for svg in ("view", "basis"):
+        found = pg.evaluate(_OVERLAPS, svg)
+        assert found["count"] > 0, (where, svg)
+        assert found["overlaps"] == [], (where, svg, found["overlaps"])
+
+
+def _inside(pg: Page, selector: str, width: int, height: int) -> None:
+    box = pg.locator(selector).bounding_box()
+    assert box is not None, selector
+    assert box["x"] >= 0 and box["y"] >= 0, (selector, box)
+    assert box["x"] + box["width"] <= width + 0.5, (selector, box)
+    assert box["y"] + box["height"] <= height + 0.5, (selector, box)
+
+
+def test_the_layout_fits_1024_by_700_and_refits(page: Page, base_url: str) -> None:
+    page.set_viewport_size({"width": 1024, "height": 700})
+    page.wait_for_timeout(150)
+    _settle(page)
+    assert page.evaluate("() => document.documentElement.scrollWidth") <= 1024
+    assert page.evaluate("() => document.documentElement.scrollHeight") <= 700
+    for selector in ("#view", "#basis", "header", "#panel"):
+        _inside(page, selector, 1024, 700)
+    view = page.locator("#view").bounding_box()
+    assert view is not None
+    # every control point and the curve drawn inside the view
+    for k in range(page.locator("circle.cp").count()):
+        x, y = _centre(page, f'circle.cp[data-index="{k}"]')
+        assert (
+            view["x"] < x < view["x"] + view["width"] and view["y"] < y < view["y"] + view["height"]
+        )
+    small = _state(page, "S.view.scale")
+    _shot(page, "layout-1024x700")
+    page.set_viewport_size({"width": 1400, "height": 900})
+    page.wait_for_timeout(150)
+    _settle(page)
+    assert _state(page, "S.view.scale") > small  # refitted to the larger view
+    _inside(page, 'circle.cp[data-index="7"]', 1400, 900)
+
+
+def test_no_two_labels_overlap_in_any_preset(page: Page, base_url: str) -> None:
+    from knotwork.studio.presets import PRESETS
+
+    page.set_viewport_size({"width": 1024, "height": 700})
+    for preset in PRESETS:
+        page.goto("about:blank")
+        _open(page, base_url + f"#preset={preset['name']}")
+        _no_overlaps(page, preset["name"])
+    # the two collisions the issue names: p3 / u=2 and P(5) / p7 on the notes' cubic
+    page.goto("about:blank")
+    _open(page, base_url + "#preset=cubic-8-points")
+    page.fill("#u", "1")
+    _settle(page)
+    _no_overlaps(page, "u = 5")
+    _drag(page, 'circle.cp[data-index="3"]', 40, 30)
+    _no_overlaps(page, "after a drag")

@@ -255,7 +255,7 @@
     const sx = (w - 2 * m) / Math.max(x1 - x0, 1e-9), sy = (h - 2 * m) / Math.max(y1 - y0, 1e-9);
     let scale = Math.min(sx, sy);
     if (!Number.isFinite(scale) || scale <= 0) scale = 50;
-    S.view = { scale, ox: w / 2 - scale * (x0 + x1) / 2, oy: h / 2 + scale * (y0 + y1) / 2 };
+    S.view = { scale, ox: w / 2 - scale * (x0 + x1) / 2, oy: h / 2 + scale * (y0 + y1) / 2, fitted: true };
   }
   const toScreen = ([x, y]) => [S.view.ox + S.view.scale * x, S.view.oy - S.view.scale * y];
   const toWorld = (sx, sy) => [(sx - S.view.ox) / S.view.scale, (S.view.oy - sy) / S.view.scale];
@@ -489,13 +489,16 @@
     t.setAttribute("x", 0); t.setAttribute("y", 0);
     const b = t.getBBox();
     const w = b.width, h = b.height, base = -b.y;   // base: the baseline below the box's top
+    const size = viewSize(svg);
     let best = null;
     for (const ring of [1, 1.9, 2.9, 4]) {
       const d = 8 * ring;
       const spots = [[d, -d], [d, d + h * 0.6], [-d - w, -d], [-d - w, d + h * 0.6], [d + 2, h / 3], [-d - 2 - w, h / 3], [-w / 2, -d - 2], [-w / 2, d + h]];
       for (const [dx, dy] of spots) {
         const box = { x0: x + dx, y0: y + dy - base, x1: x + dx + w, y1: y + dy - base + h };
-        let cost = 0;
+        // outside the drawing: as bad as covering a label of its own size
+        const inside = overlap(box, { x0: 0, y0: 0, x1: size.w, y1: size.h });
+        let cost = w * h - inside;
         for (const o of boxes) cost += overlap(box, o);
         if (!best || cost < best.cost) best = { cost, box, dx, dy };
         if (cost === 0) break;
@@ -824,7 +827,7 @@
       drawPoints();
       propose(spec, "control_points", { transient: true });
     } else if (d.kind === "pan" && d.moved) {
-      S.view = { scale: d.view.scale, ox: d.view.ox + dx, oy: d.view.oy + dy };
+      S.view = { scale: d.view.scale, ox: d.view.ox + dx, oy: d.view.oy + dy, fitted: false };
       draw();
     }
   }
@@ -898,7 +901,7 @@
     const [wx, wy] = toWorld(sx, sy);
     const f = Math.exp(-evt.deltaY * 0.0015);
     const scale = S.view.scale * f;
-    S.view = { scale, ox: sx - scale * wx, oy: sy + scale * wy };
+    S.view = { scale, ox: sx - scale * wx, oy: sy + scale * wy, fitted: false };
     draw();
   }
 
@@ -1167,7 +1170,13 @@
     $("export-png").addEventListener("click", exportPNG);
     $("share").addEventListener("click", share);
     $("fit").addEventListener("click", () => { fit(); draw(); });
-    window.addEventListener("resize", () => { if (S.resp) draw(); });
+    // a new window size refits the curve, unless the user has panned or zoomed it
+    window.addEventListener("resize", () => {
+      if (!S.resp) return;
+      if (!S.view || S.view.fitted) fit();
+      basisDrawn = null;
+      draw();
+    });
     window.addEventListener("hashchange", async () => {
       const data = readHash();
       if (data && S.model && (data.preset || !sameJSON(data.curve, hashState().curve))) await openState(data);
