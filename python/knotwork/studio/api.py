@@ -57,6 +57,7 @@ __all__ = [
     "DEFAULT_SPEC",
     "Built",
     "build",
+    "curve_of",
     "curve_view",
     "edit",
     "error_field",
@@ -864,6 +865,16 @@ def _curve_object(built: Built) -> Any:
     if built.rational is not None:
         return built.rational
     return built.bezier if built.bezier is not None else built.spline
+
+
+def curve_of(spec: CurveSpec) -> Bezier | BSpline | NURBS:
+    """The knotwork curve ``spec`` describes (what the page draws and saves).
+
+    >>> curve_of(CurveSpec(kind="bezier", control_points=[[0, 0], [1, 1]]))
+    <Bezier degree=1 dim=2>
+    """
+    result: Bezier | BSpline | NURBS = _curve_object(build(spec))
+    return result
 
 
 def save_document(spec: CurveSpec) -> dict[str, Any]:
