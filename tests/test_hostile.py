@@ -251,6 +251,8 @@ TABLE: list[Row] = [
     Row("c.derivative(-1)", "ParameterError", "nu", "-1"),
     Row("c.derivative(10**12)", "answer", None, None, kind=HANG),
     Row("b.derivative(-2)", "ParameterError", "nu", "-2"),
+    # The hodograph's n (p_1 - p_0) = (-2 MAX, 2 MAX) is beyond float64: no finite curve is the derivative (it had inf control points).
+    Row("kw.Bezier([[1.7976931348623157e308, -1.7976931348623157e308], [-1.7976931348623157e308, 1.7976931348623157e308]]).derivative()", "ControlPointError", "control_points", "-inf", kind=WRONG),
     Row("c.split(nan)", "DomainError", "u", "nan"),
     Row("c.split(0.0)", "DomainError", "u", "0"),
     Row("b.split(nan)", "ParameterError", "u", "nan"),

@@ -337,10 +337,9 @@ impl PyBezier {
         Ok((PyBezier { inner: a }, PyBezier { inner: b }))
     }
 
-    fn derivative(&self, nu: usize) -> Self {
-        PyBezier {
-            inner: self.inner.derivative(nu),
-        }
+    fn derivative(&self, py: Python<'_>, nu: usize) -> PyResult<Self> {
+        let inner = self.inner.derivative(nu).map_err(|e| core_err(py, e))?;
+        Ok(PyBezier { inner })
     }
 
     fn reversed(&self) -> Self {

@@ -237,6 +237,30 @@ fn fuzz_bezier_overflow_is_signed_inf_and_in_the_domain_exact() {
     force::set(Kernel::Auto, false);
 }
 
+/// `Bezier::derivative` on coordinates near `±f64::MAX` (issue 10): the hodograph of
+/// `(m, -m), (-m, m)` is `(-2m, 2m)`, beyond float64, so no finite curve is its
+/// derivative; it was returned with `±inf` control points. Now a typed error names the
+/// control points, the rule and the first value; a derivative that fits is built.
+#[test]
+fn bezier_derivative_beyond_float64_is_a_typed_error() {
+    let m = f64::MAX;
+    let b = Bezier::new(vec![m, -m, -m, m], 2).unwrap();
+    let e = b.derivative(1).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::ControlPoint);
+    assert_eq!(
+        (e.argument(), e.rule(), e.to_string().contains("inf")),
+        ("control_points", "representable", true)
+    );
+    // (m/2, -m/2) to (-m/2, m/2): the derivative (-m, m) fits exactly; the second is 0.
+    let half = Bezier::new(vec![m / 2.0, -m / 2.0, -m / 2.0, m / 2.0], 2).unwrap();
+    assert_eq!(half.derivative(1).unwrap().control_points(), &[-m, m]);
+    assert_eq!(half.derivative(2).unwrap().control_points(), &[0.0, 0.0]);
+    // A cubic m (1 - 2u)^3 in 1-D: 3 (p_1 - p_0) = -6m overflows at the first order.
+    let cubic = Bezier::new(vec![m, -m, m, -m], 1).unwrap();
+    assert!(cubic.derivative(3).is_err());
+    assert_eq!(cubic.derivative(0).unwrap(), cubic);
+}
+
 /// The fuzz findings `basis_dense 10508010533916534070`, `13513055313211678445`:
 /// A2.3 on knots `1e-200` apart (its coefficients `1 / h^k` overflow, then `inf - inf`).
 /// On `[0, h]` the basis is Bernstein's: `N_{i,3}^(k)(0) = 3! / (3 - k)! / h^k

@@ -982,7 +982,7 @@ proptest! {
             let mut ders = vec![0.0; (top + 1) * dim];
             spline.derivatives_into(&[u], top, &mut ders, Extrapolate::No).unwrap();
             for k in 1..=top {
-                let hodo = bez.derivative(k).point(u).unwrap();
+                let hodo = bez.derivative(k).unwrap().point(u).unwrap();
                 let scale = bezier_scale(n, k, &pts);
                 prop_assert!(close(&hodo, &ders[k * dim..][..dim], REL * scale),
                     "D_{k}({u}): hodograph {hodo:?} vs A3.2 {:?}", &ders[k * dim..][..dim]);
@@ -1000,13 +1000,13 @@ proptest! {
         let c = bezier_as_curve(dim, &pts);
         let u = 0.1 + 0.8 * frac;
         let cap = 0.5 * u.min(1.0 - u);
-        let d = |k: usize, x: f64| bez.derivative(k).point(x).unwrap();
+        let d = |k: usize, x: f64| bez.derivative(k).unwrap().point(x).unwrap();
         for k in 1..=n.min(3) {
             check_fd(&d, &|k, _| bezier_scale(n, k, &pts), &|k| c.derivative_bound(k), n, k, u, cap, "hodograph")?;
         }
         if n >= 1 {
             let nf = n as f64;
-            let d1 = bez.derivative(1);
+            let d1 = bez.derivative(1).unwrap();
             let start: Vec<f64> = (0..dim).map(|j| nf * (pts[dim + j] - pts[j])).collect();
             let end: Vec<f64> = (0..dim).map(|j| nf * (pts[n * dim + j] - pts[(n - 1) * dim + j])).collect();
             prop_assert_eq!(d1.point(0.0).unwrap(), start);

@@ -461,7 +461,7 @@ fn bezier_end_points_and_end_derivatives() {
     let bez = Bezier::new(p.concat(), 2).unwrap();
     assert_eq!(bez.point(0.0).unwrap(), p[0]);
     ulps(&bez.point(1.0).unwrap(), &p[4], 2.0, 7.0, "P(1)");
-    let d1 = bez.derivative(1);
+    let d1 = bez.derivative(1).unwrap();
     assert_eq!(d1.degree(), 3);
     assert_eq!(
         d1.point(0.0).unwrap(),
@@ -474,11 +474,11 @@ fn bezier_end_points_and_end_derivatives() {
         8.0,
         "P'(1)",
     );
-    let d2 = bez.derivative(2);
+    let d2 = bez.derivative(2).unwrap();
     let want = [0, 1].map(|c| n * (n - 1.) * (p[2][c] - 2. * p[1][c] + p[0][c]));
     assert_eq!(d2.point(0.0).unwrap(), want);
     // Derivatives beyond the degree vanish.
-    assert_eq!(bez.derivative(5).control_points(), &[0., 0.]);
+    assert_eq!(bez.derivative(5).unwrap().control_points(), &[0., 0.]);
 }
 
 /// Notes: reversing the control points gives the same curve, traversed backwards.

@@ -115,7 +115,10 @@ class Bezier(Curve):
         (``order=``, the old name of ``nu``, warns).
 
         The end tangent is ``n (p_1 - p_0)`` (the notes print ``p_1 - p_0``: the direction
-        is right, the length is not).
+        is right, the length is not). Raises ``ControlPointError`` (rule
+        ``representable``) where a coefficient ``n (p_{i+1} - p_i)`` is beyond float64
+        (coordinates near ``±1.8e308``): no finite curve is that derivative;
+        ``curve(u, nu)`` and ``derivatives`` still give its values, ``±inf`` included.
 
         Examples
         --------

@@ -15,7 +15,7 @@ pub use piece::BezierPiece;
 pub(crate) use piece::Work as PieceWork;
 
 use crate::bspline::BSpline;
-use crate::error::{Error, Result};
+use crate::error::{Error, ErrorKind, Result};
 use crate::knots::KnotVector;
 use crate::options::Extrapolate;
 use crate::points::check_points;
@@ -104,7 +104,7 @@ impl Bezier {
         for (k, slab) in out.chunks_exact_mut(m * d).take(top + 1).enumerate() {
             let h = &hodograph;
             crate::bspline::for_chunks(us, slab, d, |u, o| self.derivative_chunk(h, k, u, o));
-            hodograph = hodograph.derivative(1);
+            hodograph = hodograph.hodograph();
         }
         Ok(())
     }
@@ -157,7 +157,28 @@ impl Bezier {
     /// The hodograph: the derivative `P'(u) = n sum_i B_{n-1,i}(u) (p_{i+1} - p_i)`,
     /// a Bezier curve of degree `n - 1` (a degree-0 curve's derivative is the zero
     /// curve of degree 0). `nu` applies it repeatedly.
-    pub fn derivative(&self, nu: usize) -> Bezier {
+    ///
+    /// Fails ([`Error::Unrepresentable`], a control-point error) where a control point
+    /// of the derivative is beyond float64 (coordinates near `±f64::MAX`, whose
+    /// differences `p_{i+1} - p_i` overflow): `n (p_{i+1} - p_i)` is then the exact
+    /// coefficient's rounding only if it fits, and `|p_{i+1} - p_i| > f64::MAX` means it
+    /// does not (`n >= 1`), so no finite curve is right. `derivatives_into` evaluates
+    /// such derivatives at parameters without building the curve.
+    pub fn derivative(&self, nu: usize) -> Result<Bezier> {
+        let curve = self.hodograph_of_order(nu);
+        if let Some(&value) = curve.control.iter().find(|v| !v.is_finite()) {
+            return Err(Error::Unrepresentable {
+                argument: "control_points",
+                what: "must give a derivative whose control points fit float64",
+                value,
+                kind: ErrorKind::ControlPoint,
+            });
+        }
+        Ok(curve)
+    }
+
+    /// The `nu`-th hodograph as float64 holds it (`±inf` where it overflows).
+    fn hodograph_of_order(&self, nu: usize) -> Bezier {
         let mut curve = self.clone();
         // Past degree + 1 steps the curve is the zero point of degree 0, which stays itself.
         for _ in 0..nu.min(self.degree() + 1) {
@@ -255,7 +276,7 @@ mod tests {
     fn hodograph_of_cubic() {
         // End tangent n (P1 - P0) (the notes print P1 - P0: erratum of length).
         let b = Bezier::new(vec![0.0, 0.0, 1.0, 1.0, 2.0, 1.0, 3.0, 0.0], 2).unwrap();
-        assert_eq!(b.derivative(1).point(0.0).unwrap(), vec![3.0, 3.0]);
-        assert_eq!(b.derivative(4).control_points(), &[0.0, 0.0]);
+        assert_eq!(b.derivative(1).unwrap().point(0.0).unwrap(), vec![3.0, 3.0]);
+        assert_eq!(b.derivative(4).unwrap().control_points(), &[0.0, 0.0]);
     }
 }
