@@ -576,6 +576,29 @@ def test_intersection_errors() -> None:
         PARABOLA.intersect_line([0, 0], [0, 0])
 
 
+@pytest.mark.parametrize("tol", [1.0, 1e-3, 1e-6, 1e-12])
+def test_huge_curve_beside_a_small_one_is_refused_at_once(tol: float) -> None:
+    """The fuzz finding ``intersect 1243262039177389929``: near its ends the quintic
+    (control points ``-1e300`` and ``1e154``) leaves the cubic's region within ``2**-52``
+    of its parameter range, so no subdivision brings it within ``tol`` there. The call
+    took 1.2 s at ``tol=1e-6`` and said the curves coincide at ``1e-12``; it is now a
+    typed error on ``tol`` (the Rust test counts the search's pairs)."""
+    small = [5.388693393145003, 1.6692164348680212, -1.685697871562354, -4.917123389008493]
+    small += [9.306752273135, 2.4109536654779777, 1e-300, 5.439035885430188, 1e-300]
+    small += [9.805782014744409, 3.7973149722974764, 8.377867313083122, -3.670958141569292]
+    small += [6.652785344418653, 7.066803645532385, 7.447794990484525, 6.094039770774902]
+    small += [3.6585265979342267, 5.736146242953788, 2.6771681726855423, 7.6422464033963]
+    small += [-2.921927377529732, 7.988942591284726, 0.5097423696658474]
+    a = BSpline.closed(np.reshape(small, (-1, 2)), 3)
+    huge = [[7.4923980790949365, 1e-300], [6.30956099118157, -4.922276676546846]]
+    huge += [[-1e300, 7.668844415253421], [-9.533714957002182, -4.808817472667011]]
+    huge += [[1e-300, 1e154], [0.23740996175624218, 0.5908701628852224]]
+    b = BSpline([0.0] * 6 + [1.0] * 6, huge, 5)
+    with pytest.raises(ParameterError) as info:
+        a.intersect(b, tol=tol)
+    assert (info.value.argument, info.value.rule, info.value.value) == ("tol", "achievable", tol)
+
+
 @pytest.mark.parametrize("tol", [0.0, -1e-3, float("nan"), float("inf")])
 def test_bad_tolerances_are_typed(tol: float) -> None:
     c = cubic()

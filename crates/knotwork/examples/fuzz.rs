@@ -6,6 +6,7 @@
 //! cargo run --release -p knotwork --example fuzz -- --seconds 60 --seed 1
 //! cargo run --release -p knotwork --example fuzz -- --replay refine 1234567   # one call
 //! cargo run --release -p knotwork --example fuzz -- --seconds 60 --fail-on panic,hang
+//! cargo run --release -p knotwork --example fuzz -- --seconds 300 --entry intersect
 //! ```
 //!
 //! The exit status is 1 when a finding of a kind named by `--fail-on` (default: all
@@ -593,6 +594,8 @@ struct Args {
     seed: u64,
     limit: f64,
     replay: Option<(String, u64)>,
+    /// The entry points to run (`--entry a,b`); empty: all of them.
+    only: Vec<String>,
 }
 
 fn args() -> Args {
@@ -602,6 +605,7 @@ fn args() -> Args {
         seed: 1,
         limit: 5.0,
         replay: None,
+        only: Vec::new(),
     };
     let v: Vec<String> = std::env::args().skip(1).collect();
     let mut i = 0;
@@ -612,6 +616,7 @@ fn args() -> Args {
             "--seed" => a.seed = next(i).parse().expect("--seed N"),
             "--limit" => a.limit = next(i).parse().expect("--limit SECONDS"),
             "--fail-on" => a.fail_on = next(i).split(',').map(String::from).collect(),
+            "--entry" => a.only = next(i).split(',').map(String::from).collect(),
             "--replay" => {
                 a.replay = Some((
                     next(i),
@@ -622,7 +627,8 @@ fn args() -> Args {
                 i += 1;
             }
             other => panic!(
-                "unknown argument {other}: --seconds N --seed N --limit S --replay NAME SEED"
+                "unknown argument {other}: --seconds N --seed N --limit S --fail-on KINDS \
+                 --entry NAMES --replay NAME SEED"
             ),
         }
         i += 2;
@@ -636,7 +642,11 @@ type Current = Arc<Mutex<Option<(usize, u64, Instant)>>>;
 fn main() {
     let a = args();
     std::panic::set_hook(Box::new(|_| {}));
-    let table = entries();
+    let mut table = entries();
+    if !a.only.is_empty() {
+        table.retain(|(n, _)| a.only.iter().any(|o| o == n));
+        assert!(!table.is_empty(), "--entry names no entry point");
+    }
     if let Some((name, seed)) = a.replay {
         let (n, e) = table
             .iter()

@@ -80,7 +80,7 @@ pub struct PlaneIntersection {
 /// Pairs examined at most, per pair of pieces, before the curves are declared
 /// coincident there.
 const MAX_PAIRS: usize = 100_000;
-/// Halvings of a pair at most (parameter widths `2^-52` of a piece).
+/// Halvings of a piece at most in a pair's search (parameter widths `2^-52` of it).
 const MAX_DEPTH: usize = 52;
 /// Halvings of a piece in the search for its own loops.
 const MAX_SELF_DEPTH: usize = 24;
@@ -95,17 +95,7 @@ pub(crate) fn intersect_line<C: ParamCurve + ?Sized>(
     direction: &[f64],
     tol: f64,
 ) -> Result<Vec<LineIntersection>> {
-    check_dim("intersect_line", curve.dim(), &[2])?;
-    check_tol("tol", tol)?;
-    check_vector("point", point, 2)?;
-    check_vector("direction", direction, 2)?;
-    let len = norm(direction);
-    if len == 0.0 {
-        return Err(Error::ZeroVector {
-            argument: "direction",
-            value: direction.to_vec(),
-        });
-    }
+    let len = checked_flat(curve.dim(), tol, point, "direction", direction)?;
     let n = [-direction[1] / len, direction[0] / len];
     let hits = hyperplane(curve, point, &n, tol, "line")?;
     Ok(hits
@@ -143,22 +133,42 @@ pub(crate) fn intersect_plane<C: ParamCurve + ?Sized>(
     normal: &[f64],
     tol: f64,
 ) -> Result<Vec<PlaneIntersection>> {
-    check_dim("intersect_plane", curve.dim(), &[3])?;
-    check_tol("tol", tol)?;
-    check_vector("point", point, 3)?;
-    check_vector("normal", normal, 3)?;
-    let len = norm(normal);
-    if len == 0.0 {
-        return Err(Error::ZeroVector {
-            argument: "normal",
-            value: normal.to_vec(),
-        });
-    }
+    let len = checked_flat(curve.dim(), tol, point, "normal", normal)?;
     let n: Vec<f64> = normal.iter().map(|x| x / len).collect();
     Ok(hyperplane(curve, point, &n, tol, "plane")?
         .into_iter()
         .map(|(u, point)| PlaneIntersection { u, point })
         .collect())
+}
+
+/// The checks of a line's or a plane's intersection: the curve's dimension (2 for a
+/// line, given by its `"direction"`; 3 for a plane, by its `"normal"`), `tol`, the
+/// point and that vector (finite, of that dimension, not zero). Returns its length.
+fn checked_flat(
+    dim: usize,
+    tol: f64,
+    point: &[f64],
+    argument: &'static str,
+    v: &[f64],
+) -> Result<f64> {
+    let (operation, dims): (_, &'static [usize]) = if argument == "direction" {
+        ("intersect_line", &[2])
+    } else {
+        ("intersect_plane", &[3])
+    };
+    check_dim(operation, dim, dims)?;
+    let want = dims[0];
+    check_tol("tol", tol)?;
+    check_vector("point", point, want)?;
+    check_vector(argument, v, want)?;
+    let len = norm(v);
+    if len == 0.0 {
+        return Err(Error::ZeroVector {
+            argument,
+            value: v.to_vec(),
+        });
+    }
+    Ok(len)
 }
 
 fn check_vector(argument: &'static str, v: &[f64], dim: usize) -> Result<()> {
@@ -317,7 +327,7 @@ where
         d,
         tol,
     };
-    Ok(solver.solve(&search, None, tally))
+    solver.solve(&search, None, tally)
 }
 
 /// The subdivision search over every pair of pieces of `pa` and `pb` whose boxes come
@@ -356,7 +366,7 @@ pub(crate) fn self_intersections<C: ParamCurve + ?Sized>(
     } else {
         None
     };
-    Ok(solver.solve(&search, Some(period), &mut Tally::default()))
+    solver.solve(&search, Some(period), &mut Tally::default())
 }
 
 /// The subdivision search for self-intersections: pairs of distinct pieces whose boxes
@@ -445,12 +455,19 @@ struct Search {
     d: usize,
     tol: f64,
     roots: Vec<(Piece, Piece)>,
-    stack: Vec<(Piece, Piece, usize)>,
+    /// Pairs to examine, with the halvings of each piece so far.
+    stack: Vec<(Piece, Piece, (usize, usize))>,
     leaves: Vec<(f64, f64)>,
+    /// For each leaf, the flatness of a piece in it that could not be halved further
+    /// while farther than `tol` from its chord (0 where none): the leaf's candidate
+    /// is then only as good as that.
+    unresolved: Vec<f64>,
     /// The parameter rectangle of each leaf's pair of pieces.
     cells: Vec<Cell>,
     lo: [Vec<f64>; 2],
     hi: [Vec<f64>; 2],
+    /// Pairs examined, over every root pair (a measure of the work, for tests).
+    pairs: usize,
 }
 
 impl Search {
@@ -461,9 +478,11 @@ impl Search {
             roots: Vec::new(),
             stack: Vec::new(),
             leaves: Vec::new(),
+            unresolved: Vec::new(),
             cells: Vec::new(),
             lo: [vec![0.0; d], vec![0.0; d]],
             hi: [vec![0.0; d], vec![0.0; d]],
+            pairs: 0,
         }
     }
 
@@ -474,7 +493,7 @@ impl Search {
     /// Searches every pair pushed, each with its own budget.
     fn run(&mut self) -> Result<()> {
         for (a, b) in std::mem::take(&mut self.roots) {
-            self.stack.push((a, b, 0));
+            self.stack.push((a, b, (0, 0)));
             self.drain()?;
         }
         Ok(())
@@ -486,6 +505,7 @@ impl Search {
         let mut buf = vec![0.0; 4 * d];
         while let Some((a, b, depth)) = self.stack.pop() {
             count += 1;
+            self.pairs += 1;
             if count > MAX_PAIRS {
                 return Err(Error::Coincide {
                     u: a.start,
@@ -501,7 +521,8 @@ impl Search {
                 continue;
             }
             let (fa, fb) = (a.flatness(), b.flatness());
-            if (fa <= tol && fb <= tol) || depth >= MAX_DEPTH {
+            let (ea, eb) = (extent(lo0, hi0), extent(lo1, hi1));
+            let Some((split_a, split_b)) = halvings(fa, fb, ea, eb, depth, tol) else {
                 let (p1, rest) = buf.split_at_mut(d);
                 let (q1, rest) = rest.split_at_mut(d);
                 let (p2, q2) = rest.split_at_mut(d);
@@ -512,32 +533,24 @@ impl Search {
                 let (s, t, dist) = segments_closest(p1, q1, p2, q2);
                 if dist <= tol + fa + fb {
                     self.leaves.push((a.global(s), b.global(t)));
+                    self.unresolved.push(stuck_flatness(fa, fb, depth).max(0.0));
                     self.cells.push([a.start, a.end, b.start, b.end]);
                 }
                 continue;
-            }
-            // A flat piece is still halved while it is the larger of the two, so that
-            // the boxes stay comparable and keep culling (a long straight piece's box
-            // would otherwise overlap every part of the other curve).
-            let (ea, eb) = (extent(lo0, hi0), extent(lo1, hi1));
-            match (fa > tol || ea > eb, fb > tol || eb > ea) {
-                (true, true) => {
-                    let (a0, a1) = a.split(0.5);
-                    let (b0, b1) = b.split(0.5);
-                    self.stack.push((a0.clone(), b0.clone(), depth + 1));
-                    self.stack.push((a0, b1.clone(), depth + 1));
-                    self.stack.push((a1.clone(), b0, depth + 1));
-                    self.stack.push((a1, b1, depth + 1));
+            };
+            let (da, db) = (depth.0 + split_a as usize, depth.1 + split_b as usize);
+            let halves = |p: Piece, split: bool| {
+                if split {
+                    let (l, r) = p.split(0.5);
+                    vec![l, r]
+                } else {
+                    vec![p]
                 }
-                (true, false) | (false, false) => {
-                    let (a0, a1) = a.split(0.5);
-                    self.stack.push((a0, b.clone(), depth + 1));
-                    self.stack.push((a1, b, depth + 1));
-                }
-                _ => {
-                    let (b0, b1) = b.split(0.5);
-                    self.stack.push((a.clone(), b0, depth + 1));
-                    self.stack.push((a, b1, depth + 1));
+            };
+            let bs = halves(b, split_b);
+            for x in halves(a, split_a) {
+                for y in &bs {
+                    self.stack.push((x.clone(), y.clone(), (da, db)));
                 }
             }
         }
@@ -545,22 +558,102 @@ impl Search {
     }
 }
 
-/// The diagonal of a box.
+/// Which pieces of a pair to halve (`None`: neither, the pair is a leaf), from their
+/// flatness, their boxes' diagonals and their halvings so far (`depth`).
+///
+/// A piece is halved while it is not within `tol` of its chord and has been halved
+/// fewer than `MAX_DEPTH` times (its parameter width is then `2^-52` of its piece's:
+/// halving cannot refine it further). A flat piece is still halved while it is the
+/// larger of the two, so that the boxes stay comparable and keep culling (a long
+/// straight piece's box would otherwise overlap every part of the other curve); and
+/// of two pieces that both need halving, only the larger is halved while its box is
+/// more than twice the other's: halving the small one cannot separate it from a box
+/// that covers both halves, and would multiply the pairs by the halvings the large one
+/// still needs (a piece with coordinates near `1e300` against one near `1`: the large
+/// piece's end region shrinks to the small curve's size only after tens of halvings,
+/// and halving both made their product of pairs).
+fn halvings(
+    fa: f64,
+    fb: f64,
+    ea: f64,
+    eb: f64,
+    depth: (usize, usize),
+    tol: f64,
+) -> Option<(bool, bool)> {
+    let (open_a, open_b) = (depth.0 < MAX_DEPTH, depth.1 < MAX_DEPTH);
+    // Beside a piece that can no longer be halved, the leaf test is no tighter than
+    // its flatness: halving the other piece below that only multiplies the pairs.
+    let floor = tol.max(stuck_flatness(fa, fb, depth));
+    let rough_a = open_a && fa > floor;
+    let rough_b = open_b && fb > floor;
+    if !rough_a && !rough_b {
+        return None;
+    }
+    let want_a = rough_a || (open_a && ea > eb);
+    let want_b = rough_b || (open_b && eb > ea);
+    Some(match (want_a, want_b) {
+        (true, true) if ea > 2.0 * eb => (true, false),
+        (true, true) if eb > 2.0 * ea => (false, true),
+        pair => pair,
+    })
+}
+
+/// The largest flatness of the pieces of a pair that have been halved `MAX_DEPTH`
+/// times (`-inf` if neither has).
+fn stuck_flatness(fa: f64, fb: f64, depth: (usize, usize)) -> f64 {
+    let a = if depth.0 >= MAX_DEPTH {
+        fa
+    } else {
+        f64::NEG_INFINITY
+    };
+    let b = if depth.1 >= MAX_DEPTH {
+        fb
+    } else {
+        f64::NEG_INFINITY
+    };
+    a.max(b)
+}
+
+/// The size of a box: its largest half-side, `(hi - lo) / 2` in the coordinate where
+/// that is largest. Halved before subtracting, so that boxes spanning `±f64::MAX`
+/// stay finite (their diagonal was `inf`, and two infinite boxes compared equal).
 fn extent(lo: &[f64], hi: &[f64]) -> f64 {
     lo.iter()
         .zip(hi)
-        .map(|(a, b)| (b - a) * (b - a))
-        .sum::<f64>()
-        .sqrt()
+        .map(|(a, b)| 0.5 * b - 0.5 * a)
+        .fold(0.0, f64::max)
 }
 
 /// The closest points of the segments `p1 q1` and `p2 q2`: `(s, t, distance)`
-/// (Ericson, *Real-Time Collision Detection*, 5.1.9).
+/// (Ericson, *Real-Time Collision Detection*, 5.1.9). The offsets are scaled by a
+/// power of two near the largest of them first (exact), so that their squares neither
+/// overflow (segments `1e200` long gave `inf / inf`, a NaN distance, and the pair
+/// was dropped) nor underflow.
 fn segments_closest(p1: &[f64], q1: &[f64], p2: &[f64], q2: &[f64]) -> (f64, f64, f64) {
     let d = p1.len();
+    let mut big = 0.0f64;
+    for k in 0..d {
+        for x in [q1[k] - p1[k], q2[k] - p2[k], p1[k] - p2[k]] {
+            big = big.max(x.abs());
+        }
+    }
+    if big == 0.0 {
+        return (0.0, 0.0, 0.0);
+    }
+    if !big.is_finite() {
+        // Offsets beyond float64 (coordinates ±MAX): the same computation on halves.
+        let half = |v: &[f64]| v.iter().map(|x| 0.5 * x).collect::<Vec<f64>>();
+        let (s, t, dist) = segments_closest(&half(p1), &half(q1), &half(p2), &half(q2));
+        return (s, t, 2.0 * dist);
+    }
+    // 1 / big: the offsets at most 1 in size, so that their products cannot overflow
+    // (the parameters are ratios of them: any scale gives the same ones).
+    let scale = 1.0 / big;
     let (mut a, mut e, mut f, mut c, mut b) = (0.0, 0.0, 0.0, 0.0, 0.0);
     for k in 0..d {
-        let (d1, d2, r) = (q1[k] - p1[k], q2[k] - p2[k], p1[k] - p2[k]);
+        let d1 = (q1[k] - p1[k]) * scale;
+        let d2 = (q2[k] - p2[k]) * scale;
+        let r = (p1[k] - p2[k]) * scale;
         a += d1 * d1;
         e += d2 * d2;
         f += d2 * r;
@@ -590,12 +683,21 @@ fn segments_closest(p1: &[f64], q1: &[f64], p2: &[f64], q2: &[f64]) -> (f64, f64
         }
         (s, t)
     };
-    let mut dist2 = 0.0;
-    for k in 0..d {
-        let x = p1[k] + s * (q1[k] - p1[k]) - p2[k] - t * (q2[k] - p2[k]);
-        dist2 += x * x;
+    // The gap in the original units (its scaled square could underflow beside a long
+    // segment's), its norm scaled by its own largest component.
+    let gap: Vec<f64> = (0..d)
+        .map(|k| (p1[k] - p2[k]) + s * (q1[k] - p1[k]) - t * (q2[k] - p2[k]))
+        .collect();
+    (s, t, robust_norm(&gap))
+}
+
+/// `|x|` without overflow or underflow of the squares (scaled by the largest `|x_k|`).
+fn robust_norm(x: &[f64]) -> f64 {
+    let m = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if m == 0.0 || !m.is_finite() {
+        return m;
     }
-    (s, t, dist2.sqrt())
+    m * x.iter().map(|v| (v / m) * (v / m)).sum::<f64>().sqrt()
 }
 
 /// Refinement and merging of the candidates.
@@ -639,26 +741,43 @@ impl Solver<'_> {
         search: &Search,
         diagonal: Option<Option<f64>>,
         tally: &mut Tally,
-    ) -> Vec<CurveIntersection> {
-        let found = self.refined(&search.leaves, diagonal);
+    ) -> Result<Vec<CurveIntersection>> {
+        let found = self.refined(search, diagonal)?;
         let mut kept = self.merge(&found, &search.cells, tally);
         kept.sort_by(|x, y| x.0.total_cmp(&y.0));
         let mut ea = PieceEval::new(self.a);
-        kept.into_iter()
+        Ok(kept
+            .into_iter()
             .map(|(u, v, _)| {
                 let mut point = vec![0.0; self.d];
                 ea.derivs(u, 0, &mut point);
                 CurveIntersection { u, v, point }
             })
-            .collect()
+            .collect())
     }
 
     /// The candidates refined, those within `tol` (off the diagonal), in order.
-    fn refined(&self, leaves: &[(f64, f64)], diagonal: Option<Option<f64>>) -> Vec<Point> {
+    ///
+    /// Fails ([`Error::BelowRounding`] on `tol`) where a candidate whose leaf holds a
+    /// piece that halving could not bring within `tol` of its chord does not refine
+    /// to a point within `tol`: the curve there moves farther than `tol` between
+    /// parameters `2^-52` of its piece apart (coordinates near `1e300` beside ones
+    /// near 1, or a `tol` below the coordinates' rounding), so the search can neither
+    /// find an intersection there nor rule one out.
+    fn refined(&self, search: &Search, diagonal: Option<Option<f64>>) -> Result<Vec<Point>> {
         let (mut ea, mut eb, mut pair) = self.evaluators();
         let mut found: Vec<Point> = Vec::new();
-        for &(s0, t0) in leaves {
+        for (&(s0, t0), &rough) in search.leaves.iter().zip(&search.unresolved) {
             let Some((mut s, mut t, gap)) = self.refine(&mut ea, &mut eb, &mut pair, s0, t0) else {
+                if rough > self.tol {
+                    return Err(Error::BelowRounding {
+                        argument: "tol",
+                        value: self.tol,
+                        floor: rough,
+                        reason: "the curves move farther than that between the closest \
+                                 parameters the search can tell apart",
+                    });
+                }
                 continue;
             };
             if let Some(period) = diagonal {
@@ -688,7 +807,7 @@ impl Solver<'_> {
             found.push((s, t, gap));
         }
         found.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
-        found
+        Ok(found)
     }
 
     /// Whether the curves stay within `tol` along the straight path from `(s0, t0)` to
@@ -931,7 +1050,7 @@ mod tests {
             tol,
         };
         let diagonal = b.is_none().then_some(None);
-        let found = solver.refined(&search.leaves, diagonal);
+        let found = solver.refined(&search, diagonal).unwrap();
         let mut tally = Tally::default();
         let by_region = solver.merge(&found, &search.cells, &mut tally);
         let full = merge_full_scan(&solver, &found);
@@ -1022,6 +1141,82 @@ mod tests {
             large <= 12 * small,
             "{small} tests at n = 300, {large} at n = 3000"
         );
+    }
+
+    /// The fuzz finding `intersect 1243262039177389929`: a closed cubic near 1 against
+    /// a quintic whose control points hold `-1e300` and `1e154`. Near its ends the
+    /// quintic leaves the small curve's region within `2^-52` of its parameter range,
+    /// so no halving makes it flat; the search halved the small curve to `tol` beside
+    /// it (456,636 pairs at `tol = 1e-6`, 1.2 s; at `1e-12` the pair budget ran out and
+    /// the call said the curves coincide). A chord `1e269` long beside an offset of
+    /// `1e92` also had flatness 0 (the scaled square underflowed), and the closest
+    /// points of two such chords a NaN distance. Now the work does not depend on `tol`
+    /// and the call is a typed error on `tol`: it cannot be met there.
+    #[test]
+    fn huge_beside_small_is_bounded_work_and_a_typed_error() {
+        let pa = vec![
+            5.388693393145003,
+            1.6692164348680212,
+            -1.685697871562354,
+            -4.917123389008493,
+            9.306752273135,
+            2.4109536654779777,
+            1e-300,
+            5.439035885430188,
+            1e-300,
+            9.805782014744409,
+            3.7973149722974764,
+            8.377867313083122,
+            -3.670958141569292,
+            6.652785344418653,
+            7.066803645532385,
+            7.447794990484525,
+            6.094039770774902,
+            3.6585265979342267,
+            5.736146242953788,
+            2.6771681726855423,
+            7.6422464033963,
+            -2.921927377529732,
+            7.988942591284726,
+            0.5097423696658474,
+        ];
+        let a = crate::BSpline::closed(pa, 2, 3).unwrap();
+        let knots = crate::KnotVector::new([[0.0; 6], [1.0; 6]].concat()).unwrap();
+        let pb = vec![
+            7.4923980790949365,
+            1e-300,
+            6.30956099118157,
+            -4.922276676546846,
+            -1e300,
+            7.668844415253421,
+            -9.533714957002182,
+            -4.808817472667011,
+            1e-300,
+            1e154,
+            0.23740996175624218,
+            0.5908701628852224,
+        ];
+        let b = crate::BSpline::new(knots, pb, 2, 5).unwrap();
+        let (pa, pb) = (a.pieces().unwrap(), b.pieces().unwrap());
+        for tol in [1.0, 1e-3, 1e-6, 1e-12] {
+            let pairs = searched(&pa, &pb, 2, tol).unwrap().pairs;
+            assert!(pairs < 5_000, "tol {tol}: {pairs} pairs");
+            let e = intersect(&a, &b, tol).unwrap_err();
+            assert_eq!((e.argument(), e.rule()), ("tol", "achievable"), "{e}");
+        }
+    }
+
+    #[test]
+    fn flatness_and_chord_distance_beside_huge_offsets() {
+        // (0, 0), (5e268, 1e92), (1e269, 0): the middle point is 1e92 off the chord.
+        let p = Piece::polynomial(0., 1., &[0., 0., 5e268, 1e92, 1e269, 0.], 2);
+        assert_eq!(p.flatness(), 1e92);
+        // Two chords 1e269 long, 3 apart: distance 3 (was NaN).
+        let (_, _, d) = segments_closest(&[0., 0.], &[1e269, 0.], &[2., 3.], &[2., 1e269]);
+        assert_eq!(d, 3.0);
+        let m = f64::MAX;
+        let (_, _, d) = segments_closest(&[-m, 0.], &[m, 0.], &[0., 1.], &[0., 2.]);
+        assert_eq!(d, 1.0);
     }
 
     #[test]

@@ -118,8 +118,21 @@ pub(crate) fn segment_distance(a: &[f64], b: &[f64], q: &[f64]) -> (f64, f64) {
     if m == 0.0 || !m.is_finite() {
         return (if m == 0.0 { 0.0 } else { f64::INFINITY }, 0.0);
     }
-    let (dist2, s, _) = segment_distance2(a, b, q, 1.0 / m);
-    (m * dist2.sqrt(), s)
+    let (_, s, _) = segment_distance2(a, b, q, 1.0 / m);
+    // The offset in the original units: its square scaled by `1 / m` could underflow
+    // (a point `1e92` off a chord `1e269` long was at distance 0, so a piece of that
+    // shape counted as flat).
+    let e: Vec<f64> = (0..a.len())
+        .map(|c| a[c] + s * (b[c] - a[c]) - q[c])
+        .collect();
+    let big = e.iter().fold(0.0f64, |x, v| x.max(v.abs()));
+    if big == 0.0 || !big.is_finite() {
+        return (big, s);
+    }
+    (
+        big * e.iter().map(|v| (v / big) * (v / big)).sum::<f64>().sqrt(),
+        s,
+    )
 }
 
 /// The squared distance of [`segment_distance`] with every offset from `a` multiplied
