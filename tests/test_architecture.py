@@ -121,9 +121,10 @@ SUBPACKAGES = {m for m, p in MODULES.items() if p.name == "__init__.py" and m !=
 LIBRARY_ROOMS = {"library", "knotwork.curves", "knotwork.interop", "knotwork.io"}
 INTEROP = "knotwork.interop"
 # The other libraries whose curves knotwork.interop converts, the file-format libraries
-# of knotwork.io, matplotlib (knotwork.plot) and dask (knotwork.dask): optional extras,
-# imported when called.
-PEERS = {"scipy", "geomdl", "rhino3dm", "OCP", "ezdxf", "svgelements", "matplotlib", "dask"}
+# of knotwork.io, matplotlib (knotwork.plot), dask (knotwork.dask) and anywidget (the
+# studio's notebook widget): optional extras, imported when called.
+PEERS = {"scipy", "geomdl", "rhino3dm", "OCP"}  # the curves of other libraries
+PEERS |= {"ezdxf", "svgelements", "matplotlib", "dask", "anywidget"}  # and the other extras
 
 
 def _room(module: str) -> str:
