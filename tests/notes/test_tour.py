@@ -23,6 +23,7 @@ pytest.importorskip("matplotlib")
 
 from knotwork.cli import build_parser, main
 from knotwork.notes import errata, explain, symbolic
+from knotwork.notes.presets import PRESETS
 from knotwork.notes.tour import DEFAULT_DIR, to_html
 
 VOID = {"meta", "br", "hr", "img", "input", "link", "wbr", "col", "source", "area", "base"}
@@ -141,15 +142,61 @@ def test_well_formed(page: tuple[str, _Page]) -> None:
     assert "\ue000" not in text and "\ue001" not in text
 
 
+STUDIO_LINK = re.compile(r"^http://127\.0\.0\.1:8765/\?preset=([a-z0-9-]+)$")
+
+
 def test_nothing_external(page: tuple[str, _Page]) -> None:
     text, parser = page
-    for tag, attr, value in parser.links:
-        assert value.startswith("#"), (tag, attr, value)
+    for tag, _attr, value in parser.links:
+        # In-page anchors, and the links to the local studio's presets (never fetched).
+        assert value.startswith("#") or (tag == "a" and STUDIO_LINK.match(value)), value
     for tag in ("script", "link", "img", "iframe", "object", "embed"):
         assert tag not in parser.tags
-    # The only URLs are the XML namespaces of the inline SVG (never fetched).
+    # The other URLs are the XML namespaces of the inline SVG (never fetched).
     urls = set(re.findall(r"https?://[^\s\"'<>)]+", text))
+    urls = {u for u in urls if not STUDIO_LINK.match(u)}
     assert urls <= {"http://www.w3.org/2000/svg", "http://www.w3.org/1999/xlink"}
+
+
+def test_every_figure_links_to_its_studio_preset(page: tuple[str, _Page]) -> None:
+    text, _ = page
+    figures = re.findall(r"<figure.*?</figure>", text, flags=re.S)
+    for figure in figures:
+        links = re.findall(r'<a class="live" href="([^"]+)"', figure)
+        assert len(links) == 1, figure[-300:]
+        match = STUDIO_LINK.match(links[0])
+        assert match and match.group(1) in PRESETS, links[0]
+
+
+def test_what_the_notes_have(page: tuple[str, _Page]) -> None:
+    text, parser = page
+    # The motivation: pieces joined by hand have kinks, the B-spline's pieces are C2.
+    why = parser.section_text("why-bsplines")
+    assert "joined by hand have kinks; the B-spline's Bezier pieces are C2: " in why
+    # The degree 0 basis is drawn: N_{i,1} in the notes' order notation.
+    assert re.search(r"<!-- \$N_\{2,1\}\$ -->", text)
+    # Each exercise has a figure of its curve.
+    for sid in ("ex-degree2-3points", "ex-degree1-4points", "ex-degree3-5points"):
+        section = text[text.index(f'id="{sid}"') :]
+        section = section[: section.index("</section>")]
+        assert "<figure" in section and "?preset=" + sid in section, sid
+
+
+def test_the_drawn_bezier_polygons_are_the_segments_own() -> None:
+    # The uniform cubic's segment on P_{i-1} .. P_{i+2} has the Bezier points
+    # (P_{i-1} + 4 P_i + P_{i+1}) / 6, (2 P_i + P_{i+1}) / 3, (P_i + 2 P_{i+1}) / 3,
+    # (P_i + 4 P_{i+1} + P_{i+2}) / 6 (the notes' matrix M times the Bernstein change of
+    # basis); the fourth segment of the clamped cubic on ten points is uniform (knots 1 .. 6).
+    import numpy as np
+
+    from knotwork import BSpline
+    from knotwork.notes.presets import NECK
+
+    p = np.array(NECK[:10], dtype=float)
+    pieces = BSpline.clamped(p, 3).to_beziers()
+    a, b, c, d = p[3], p[4], p[5], p[6]
+    expected = [(a + 4 * b + c) / 6, (2 * b + c) / 3, (b + 2 * c) / 3, (b + 4 * c + d) / 6]
+    assert np.allclose(pieces[3].control_points, expected, rtol=0, atol=1e-14)
 
 
 def test_every_figure_is_inline_svg(page: tuple[str, _Page]) -> None:

@@ -43,7 +43,7 @@ from ..knots import KnotVector, basis, basis_function, basis_triangle
 from . import errata, explain, symbolic
 from .check import Report, check
 from .explain import Derivation
-from .presets import CUBIC, EIGHT, NECK, QUADRATIC, SIX, TEN
+from .presets import CUBIC, EIGHT, EXERCISE_POINTS, NECK, PRESETS, QUADRATIC, SIX, STUDIO_URL, TEN
 from .symbolic import (
     BasisFunction,
     BasisFunctions,
@@ -65,7 +65,8 @@ Floats = np.ndarray[Any, np.dtype[np.float64]]
 Exact = Union[int, Fraction, str]
 
 # The figures of the tour, in page order: the caption (a section fills its ``{name}``
-# fields), the size in inches and the grid of axes that ``draw`` is given.
+# fields), the size in inches and the grid of axes that ``draw`` is given. Each links to
+# the studio preset of the same name (knotwork.notes.presets), or of _FIGURE_PRESETS.
 _FIGURES: dict[str, tuple[str, tuple[float, float], tuple[int, int]]] = {
     "bezier": (
         "Bezier curves of degree 2 and 3 with their control polygons and convex hulls "
@@ -97,6 +98,13 @@ _FIGURES: dict[str, tuple[str, tuple[float, float], tuple[int, int]]] = {
         (10.0, 3.8),
         (1, 2),
     ),
+    "joined": (
+        "Joining Bezier pieces by hand: three cubics on ten points, each joint a kink "
+        "(left); the cubic B-spline on the same points is seven cubic Bezier pieces, their "
+        "control polygons drawn, joined with C<sup>2</sup> continuity by construction (right).",
+        (10.0, 3.8),
+        (1, 2),
+    ),
     "eight": (
         "The cubic B-spline on 8 points: five Bezier segments, knot points "
         "P(u<sub>i</sub>) marked (<code>knotwork.plot.bspline</code>).",
@@ -107,6 +115,18 @@ _FIGURES: dict[str, tuple[str, tuple[float, float], tuple[int, int]]] = {
         "Clamped, unclamped and closed cubic curves on the same six points "
         "(<code>knotwork.plot.compare_kinds</code>).",
         (7.0, 4.6),
+        (1, 1),
+    ),
+    "degree0": (
+        "The basis of degree 0 (order 1) on the knots 0, 1, 2, 3: one step per span, "
+        "half-open (<code>knotwork.plot.basis</code>).",
+        (7.0, 2.4),
+        (1, 1),
+    ),
+    "exercise": (
+        "The curve of the exercise on the control points {points}: its segments coloured, "
+        "knot points marked.",
+        (6.0, 3.2),
         (1, 1),
     ),
     "triangle": (
@@ -422,8 +442,9 @@ def _code(s: str) -> str:
 class _Page:
     """Collects sections, figures and checks."""
 
-    def __init__(self, notation: Notation = "order") -> None:
+    def __init__(self, notation: Notation = "order", studio: str = STUDIO_URL) -> None:
         self.notation: Notation = notation
+        self.studio = studio
         self.sections: list[tuple[str, str, str]] = []  # (anchor, title, body)
         self.checks: list[TourCheck] = []
         self.n_figures = 0
@@ -487,11 +508,19 @@ class _Page:
         )
 
     # figures --------------------------------------------------------------------------
-    def figure(self, name: str, draw: Callable[[Any], object], **fields: object) -> str:
+    def figure(
+        self, name: str, draw: Callable[[Any], object], preset: str | None = None, **fields: object
+    ) -> str:
         """Figure ``name`` of :data:`_FIGURES`, drawn by ``draw(axes)`` (one Axes, or an
-        array for a grid), inline as SVG; ``fields`` fill its caption."""
+        array for a grid), inline as SVG; ``fields`` fill its caption; it links to the
+        studio's ``preset`` (by default the preset named ``name``)."""
         template, size, grid = _FIGURES[name]
-        caption = template.format(**fields)
+        live = PRESETS[preset or name]
+        caption = (
+            template.format(**fields)
+            + f' <a class="live" href="{_esc(live.url(self.studio))}" data-preset="{live.name}">'
+            "live in the studio</a>"
+        )
         import matplotlib
         from matplotlib.figure import Figure
 
@@ -797,7 +826,7 @@ def _section_bernstein(page: _Page) -> str:
         plot.bezier(Bezier(QUADRATIC), ax=axes[0])
         plot.bezier(Bezier(CUBIC), ax=axes[1])
 
-    out.append(page.figure("bezier", draw))
+    out.append(page.figure("bezier", draw, preset="bezier-cubic"))
     return "".join(out)
 
 
@@ -910,7 +939,7 @@ def _section_bezier_properties(page: _Page) -> str:
         plot.bezier(rev, ax=axes[1])
         axes[1].set_title("the same curve, control points reversed")
 
-    out.append(page.figure("bezier-reversed", draw))
+    out.append(page.figure("bezier-reversed", draw, preset="bezier-cubic"))
     return "".join(out)
 
 
@@ -919,6 +948,80 @@ def _segment_gap(xy: Floats, a: Floats, b: Floats) -> float:
     seg = a + np.linspace(0.0, 1.0, 201)[:, None] * (b - a)
     gaps = np.sqrt(((seg[:, None, :] - xy[None, :, :]) ** 2).sum(axis=-1)).min(axis=1)
     return float(gaps.max())
+
+
+def _joint_kinks(pieces: Sequence[Bezier]) -> list[float]:
+    """The angle, in degrees, between the end tangent of each piece and the start
+    tangent of the next (0 where they join smoothly)."""
+    out = []
+    for a, b in zip(pieces[:-1], pieces[1:]):
+        pa, pb = a.control_points, b.control_points
+        t0, t1 = pa[-1] - pa[-2], pb[1] - pb[0]
+        cos = float(t0 @ t1 / (np.linalg.norm(t0) * np.linalg.norm(t1)))
+        out.append(float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))))
+    return out
+
+
+def _c2_defect(pieces: Sequence[Bezier]) -> float:
+    """The largest failure of the C0, C1 and C2 joint conditions of consecutive cubic
+    Bezier pieces on equal spans: p3 = q0, p3 - p2 = q1 - q0, p1 - 2 p2 + p3 = q0 - 2 q1 + q2."""
+    worst = 0.0
+    for a, b in zip(pieces[:-1], pieces[1:]):
+        p, q = a.control_points, b.control_points
+        for lhs, rhs in (
+            (p[3], q[0]),
+            (p[3] - p[2], q[1] - q[0]),
+            (p[1] - 2 * p[2] + p[3], q[0] - 2 * q[1] + q[2]),
+        ):
+            worst = max(worst, float(np.abs(lhs - rhs).max()))
+    return worst
+
+
+def _joined_by_hand(page: _Page) -> str:
+    from .. import plot
+
+    ten = np.array(NECK[:10], dtype=float)
+    by_hand = [Bezier(ten[j : j + 4]) for j in (0, 3, 6)]
+    kinks = _joint_kinks(by_hand)
+    spline = BSpline.clamped(ten, 3)
+    pieces = spline.to_beziers()
+    defect = _c2_defect(pieces)
+    out = [
+        "<p>Low-degree Bezier pieces can be joined instead, but continuity at each joint "
+        "must then be arranged by hand: for cubic pieces on equal spans, C<sup>1</sup> "
+        "needs p<sub>3</sub> &minus; p<sub>2</sub> = q<sub>1</sub> &minus; q<sub>0</sub> and "
+        "C<sup>2</sup> p<sub>1</sub> &minus; 2p<sub>2</sub> + p<sub>3</sub> = q<sub>0</sub> "
+        "&minus; 2q<sub>1</sub> + q<sub>2</sub>, at every joint: tedious, as the notes say. "
+        "Three cubics on ten points, joined end to end, meet at kinks; the B-spline's own "
+        "Bezier pieces (<code>BSpline.to_beziers</code>) satisfy every condition:</p>",
+        page.verdict(
+            "the pieces joined by hand have kinks; the B-spline's Bezier pieces are C<sup>2</sup>",
+            min(kinks) > 1.0 and defect <= 1e-12,
+            f"kinks of {', '.join(f'{k:.1f}&deg;' for k in kinks)}; largest C<sup>0</sup>/"
+            f"C<sup>1</sup>/C<sup>2</sup> defect of the {len(pieces)} pieces {defect:.1e}",
+            "the angle between the tangents at each joint; the joint conditions above",
+        ),
+    ]
+
+    def draw(axes: Any) -> None:
+        for k, piece in enumerate(by_hand):
+            xy = np.asarray(piece(np.linspace(0.0, 1.0, 100)))
+            cp = piece.control_points
+            colour = plot.PALETTE[k]
+            axes[0].plot(xy[:, 0], xy[:, 1], color=colour, linewidth=2.2, label=f"piece {k + 1}")
+            axes[0].plot(cp[:, 0], cp[:, 1], "--o", color=colour, markersize=3, linewidth=0.8)
+        axes[0].set_title("three cubic Bezier pieces, joined by hand")
+        axes[0].set_aspect("equal", adjustable="datalim")
+        axes[0].legend(fontsize=7)
+        plot.bspline(spline, ax=axes[1])
+        for k, piece in enumerate(pieces):
+            cp = piece.control_points
+            axes[1].plot(cp[:, 0], cp[:, 1], ":s", color=plot.PALETTE[k], markersize=3,
+                         linewidth=1.0, label="Bezier polygons" if k == 0 else None)  # fmt: skip
+        axes[1].legend(fontsize=7)
+
+    out.append(page.figure("joined", draw))
+    return "".join(out)
 
 
 def _section_why(page: _Page) -> str:
@@ -951,6 +1054,7 @@ def _section_why(page: _Page) -> str:
         plot.bspline(spl, ax=axes[1])
 
     out.append(page.figure("neck", draw_neck))
+    out.append(_joined_by_hand(page))
     # Global versus local modification.
     new = pts[5] + (0.0, 2.0)
     moved = pts.copy()
@@ -1167,7 +1271,7 @@ def _section_knot_types(page: _Page) -> str:
     def draw(ax: Any) -> None:
         plot.compare_kinds(pts, 3, ax=ax)
 
-    out.append(page.figure("kinds", draw))
+    out.append(page.figure("kinds", draw, preset="kinds-clamped"))
     return "".join(out)
 
 
@@ -1190,6 +1294,8 @@ def _recursion_html(page: _Page) -> str:
 
 
 def _section_cox_de_boor(page: _Page) -> str:
+    from .. import plot
+
     out = [
         "<p>The basis functions by the Cox-de Boor recursion:</p>",
         _recursion_html(page),
@@ -1199,6 +1305,11 @@ def _section_cox_de_boor(page: _Page) -> str:
         + to_html(symbolic.basis_pieces([0, 1, 2, 3], 0), page.notation)
         + "</div>",
     ]
+
+    def draw_degree0(ax: Any) -> None:
+        plot.basis([0.0, 1.0, 2.0, 3.0], 0, ax=ax, notation=page.notation)
+
+    out.append(page.figure("degree0", draw_degree0))
     knots = symbolic.knot_vector("clamped", 5, 3)
     u = Fraction(1, 2)
     tri = symbolic.exact_triangle(knots, 3)
@@ -1238,8 +1349,6 @@ def _section_cox_de_boor(page: _Page) -> str:
             "every non-zero entry of the triangle at u = 1/2",
         )
     )
-    from .. import plot
-
     kv = [float(x) for x in knots]
 
     def draw(axes: Any) -> None:
@@ -1347,6 +1456,7 @@ def _exercise(
     )
     if extra is not None:
         out.append(extra())
+    out.append(_exercise_figure(page, knots, degree, curve))
     passed = all(c.passed for c in page.checks[start:])
     status = "passed" if passed else "failed"
     badge = "all checks passed" if passed else "FAILED"
@@ -1354,6 +1464,27 @@ def _exercise(
         f'<section class="exercise {status}" id="{anchor}" data-status="{status}">'
         f'<h3>{title} <span class="tag {status}">{badge}</span></h3>{"".join(out)}</section>'
     )
+
+
+def _exercise_figure(page: _Page, knots: Sequence[int], degree: int, pieces: CurvePieces) -> str:
+    """The exercise's curve on its preset's points, drawn, and checked exactly first."""
+    from .. import plot
+
+    n_points = len(knots) - degree - 1
+    points = EXERCISE_POINTS[n_points]
+    diff, count = _curve_difference(pieces, degree, points)
+    check = page.close(
+        "the drawn curve, exactly against the float core",
+        diff,
+        count,
+        f"P(u) with the figure's control points {_esc(points)}",
+    )
+
+    def draw(ax: Any) -> None:
+        plot.bspline(BSpline(knots, points, degree), ax=ax)
+
+    name = f"ex-degree{degree}-{n_points}points"
+    return check + page.figure("exercise", draw, preset=name, points=_esc(points))
 
 
 def _section_exercises(page: _Page) -> str:
@@ -1794,7 +1925,7 @@ _NOTATION_WORDS: dict[str, str] = {
 _STYLE = resources.files("knotwork.notes").joinpath("tour.css").read_text(encoding="utf-8")
 
 
-def build_tour(notation: Notation = "order") -> Tour:
+def build_tour(notation: Notation = "order", studio: str = STUDIO_URL) -> Tour:
     """Compute every section of the tour and return the page with its checks.
 
     Parameters
@@ -1802,6 +1933,9 @@ def build_tour(notation: Notation = "order") -> Tour:
     notation : {"order", "degree"}, optional
         How the page names a basis function: by the notes' order ``k`` (``N_{i,k}``,
         the default) or by degree ``p`` (``N_{i,p}``), in the text and every figure.
+    studio : str, optional
+        Where the studio runs: each figure links to ``studio?preset=NAME``
+        (``knotwork studio --port 8765`` serves the default).
 
     Returns
     -------
@@ -1824,7 +1958,7 @@ def build_tour(notation: Notation = "order") -> Tour:
         ) from None
     nt = check_notation(notation)
     start = time.perf_counter()
-    page = _Page(nt)
+    page = _Page(nt, studio)
     bodies = []
     for anchor, title, build in _SECTIONS:
         page.current = title
