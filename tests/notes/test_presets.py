@@ -59,8 +59,20 @@ def test_every_spec_is_a_studio_request() -> None:
         models.CurveSpec.model_validate(dict(p.spec), strict=True)
 
 
+def test_every_link_names_a_preset_of_the_studio() -> None:
+    studio = pytest.importorskip("knotwork.studio.presets")
+    names = {p["name"] for p in studio.PRESETS}
+    for p in PRESETS.values():
+        assert p.studio in names, (p.name, p.studio)
+        live = studio.preset(p.studio)["curve"]
+        # The studio shows the same construction: the same kind and degree of curve.
+        assert live.get("kind", "bspline") == p.spec["kind"], p.name
+        if p.spec["kind"] == "bspline" and p.name not in ("degrees",):
+            assert live["degree"] == p.spec["degree"], p.name
+
+
 def test_urls_and_names() -> None:
-    assert PRESETS["hull"].url("http://localhost:9/") == "http://localhost:9/?preset=hull"
+    assert PRESETS["hull"].url("http://localhost:9/") == "http://localhost:9/#preset=convex-hull"
     with pytest.raises(ParameterError) as info:
         presets.preset("nope")
     assert (info.value.argument, info.value.rule, info.value.value) == ("preset", "one_of", "nope")

@@ -142,7 +142,7 @@ def test_well_formed(page: tuple[str, _Page]) -> None:
     assert "\ue000" not in text and "\ue001" not in text
 
 
-STUDIO_LINK = re.compile(r"^http://127\.0\.0\.1:8765/\?preset=([a-z0-9-]+)$")
+STUDIO_LINK = re.compile(r"^http://127\.0\.0\.1:8765/#preset=([a-z0-9.-]+)$")
 
 
 def test_nothing_external(page: tuple[str, _Page]) -> None:
@@ -164,8 +164,9 @@ def test_every_figure_links_to_its_studio_preset(page: tuple[str, _Page]) -> Non
     for figure in figures:
         links = re.findall(r'<a class="live" href="([^"]+)"', figure)
         assert len(links) == 1, figure[-300:]
-        match = STUDIO_LINK.match(links[0])
-        assert match and match.group(1) in PRESETS, links[0]
+        assert STUDIO_LINK.match(links[0]), links[0]
+        named = re.search(r'data-preset="([^"]+)"', figure)
+        assert named and PRESETS[named.group(1)].url() == links[0]
 
 
 def test_what_the_notes_have(page: tuple[str, _Page]) -> None:
@@ -179,7 +180,7 @@ def test_what_the_notes_have(page: tuple[str, _Page]) -> None:
     for sid in ("ex-degree2-3points", "ex-degree1-4points", "ex-degree3-5points"):
         section = text[text.index(f'id="{sid}"') :]
         section = section[: section.index("</section>")]
-        assert "<figure" in section and "?preset=" + sid in section, sid
+        assert "<figure" in section and f'data-preset="{sid}"' in section, sid
 
 
 def test_the_drawn_bezier_polygons_are_the_segments_own() -> None:

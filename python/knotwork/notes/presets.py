@@ -3,10 +3,10 @@ opens them.
 
 Each :class:`Preset` holds a curve as the studio's request describes it (the fields of
 ``knotwork.studio.models.CurveSpec``: ``kind``, ``knot_type``, ``degree``,
-``control_points``, ``knots``, ``t``, ``selected``), so that one name means the same
-curve on the tour's page and in the studio. The studio addresses a preset as
-``?preset=NAME`` (:meth:`Preset.url`); each figure of the tour links to the preset that
-shows it live.
+``control_points``, ``knots``, ``t``, ``selected``), and ``studio``, the name of the
+studio's own preset (``knotwork.studio.presets``) that shows the same construction live:
+the studio opens it at ``#preset=NAME`` (:meth:`Preset.url`), and each figure of the
+tour links there.
 
 Examples
 --------
@@ -14,7 +14,7 @@ Examples
 >>> PRESETS["eight"].curve().knots.tolist()
 [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 5.0, 5.0, 5.0]
 >>> PRESETS["eight"].url()
-'http://127.0.0.1:8765/?preset=eight'
+'http://127.0.0.1:8765/#preset=cubic-8-points'
 """
 
 from __future__ import annotations
@@ -70,6 +70,7 @@ class Preset:
     name: str
     title: str
     spec: Mapping[str, Any] = field(default_factory=dict)
+    studio: str = ""
 
     def curve(self) -> Curve:
         """The curve itself, built by the library as the studio builds it."""
@@ -88,51 +89,64 @@ class Preset:
         return BSpline.clamped(points, degree)
 
     def url(self, base: str = STUDIO_URL) -> str:
-        """The studio's address of this preset, ``base?preset=NAME``."""
-        return f"{base}?preset={quote(self.name)}"
+        """The studio's address of its preset that shows this curve, ``base#preset=NAME``."""
+        return f"{base}#preset={quote(self.studio)}"
 
 
-def _bezier(name: str, title: str, points: list[list[int]], **extra: Any) -> Preset:
-    return Preset(name, title, {"kind": "bezier", "control_points": points, **extra})
+def _bezier(name: str, title: str, points: list[list[int]], live: str, **extra: Any) -> Preset:
+    return Preset(name, title, {"kind": "bezier", "control_points": points, **extra}, live)
 
 
 def _spline(
-    name: str, title: str, points: list[list[int]], degree: int, kind: str = "clamped", **extra: Any
+    name: str,
+    title: str,
+    points: list[list[int]],
+    degree: int,
+    live: str,
+    kind: str = "clamped",
+    **extra: Any,
 ) -> Preset:
     spec = {"kind": "bspline", "knot_type": kind, "degree": degree, "control_points": points}
-    return Preset(name, title, {**spec, **extra})
+    return Preset(name, title, {**spec, **extra}, live)
 
 
 def _exercise(knots: list[int], degree: int) -> Preset:
     n_points = len(knots) - degree - 1
     name = f"ex-degree{degree}-{n_points}points"
     title = f"The exercise of degree {degree} on {n_points} points, knots {tuple(knots)}"
-    return _spline(name, title, EXERCISE_POINTS[n_points], degree, "custom", knots=knots)
+    live = f"exercise-degree-{degree}-{n_points}-points"
+    return _spline(name, title, EXERCISE_POINTS[n_points], degree, live, "custom", knots=knots)
 
 
 _ALL = (
-    _bezier("bezier-quadratic", "A Bezier curve of degree 2", QUADRATIC),
-    _bezier("bezier-cubic", "A Bezier curve of degree 3", CUBIC),
-    _bezier("de-casteljau", "De Casteljau's construction on the cubic", CUBIC, t=0.25),
-    _bezier("neck-bezier", "Twelve points: the Bezier curve of degree 11", NECK),
-    _spline("neck", "Twelve points: the cubic B-spline", NECK, 3),
-    _spline("joined", "Joined cubic Bezier pieces: the cubic B-spline on 7 points", NECK[:7], 3),
-    _spline("modification", "Local modification: moving P_5", NECK, 3, selected=5),
-    _spline("eight", "The cubic B-spline on 8 points: five Bezier segments", EIGHT, 3),
-    _spline("kinds-clamped", "The clamped cubic on six points", SIX, 3),
-    _spline("kinds-unclamped", "The unclamped (periodic) cubic on six points", SIX, 3, "unclamped"),
-    _spline("closed", "The closed cubic on six points", SIX, 3, "closed"),
-    _spline("degree0", "Degree 0: the basis of order k = 1", EXERCISE_POINTS[3], 0, "unclamped"),
-    _spline(
-        "triangle",
-        "The cubic on five points, knots (0, 0, 0, 0, 1, 2, 2, 2, 2)",
-        EXERCISE_POINTS[5],
-        3,
+    _bezier("bezier-quadratic", "A Bezier curve of degree 2", QUADRATIC, "de-casteljau-0.5"),
+    _bezier("bezier-cubic", "A Bezier curve of degree 3", CUBIC, "de-casteljau-0.5"),
+    _bezier("de-casteljau", "De Casteljau's construction", CUBIC, "de-casteljau-0.25", t=0.25),
+    _bezier(
+        "neck-bezier", "Twelve points: the Bezier curve of degree 11", NECK, "bezier-degree-11"
     ),
-    _spline("periodic", "The periodic uniform cubic on four points", CUBIC, 3, "unclamped"),
-    _spline("degrees", "Degree 3 on ten points (try 5 and 7)", TEN, 3),
-    _spline("local", "Local modification: moving P_2", EIGHT, 3, selected=2),
-    _spline("hull", "The strong convex hull at u = 2.5", EIGHT, 3, t=0.5),
+    _spline("neck", "Twelve points: the cubic B-spline", NECK, 3, "cubic-8-points"),
+    _spline("joined", "The cubic B-spline's Bezier pieces", NECK[:10], 3, "cubic-8-points"),
+    _spline("modification", "Moving P_5", NECK, 3, "local-modification", selected=5),
+    _spline("eight", "The cubic B-spline on 8 points", EIGHT, 3, "cubic-8-points"),
+    _spline("kinds-clamped", "The clamped cubic on six points", SIX, 3, "open-uniform"),
+    _spline("kinds-unclamped", "The periodic cubic", SIX, 3, "periodic-uniform", "unclamped"),
+    _spline("closed", "The closed cubic on six points", SIX, 3, "closed-periodic", "closed"),
+    _spline("degree0", "Degree 0", EXERCISE_POINTS[3], 0, "degree-0", "unclamped"),
+    _spline(
+        "triangle", "The cubic on five points", EXERCISE_POINTS[5], 3, "exercise-degree-3-5-points"
+    ),
+    _spline(
+        "periodic",
+        "The periodic cubic on 4 points",
+        CUBIC,
+        3,
+        "periodic-cubic-4-points",
+        "unclamped",
+    ),
+    _spline("degrees", "Degree 3 on ten points (try 5 and 7)", TEN, 3, "degree-3"),
+    _spline("local", "Moving P_2", EIGHT, 3, "local-modification", selected=2),
+    _spline("hull", "The strong convex hull at u = 2.5", EIGHT, 3, "convex-hull", t=0.5),
     _exercise([0, 0, 0, 1, 1, 1], 2),
     _exercise([0, 0, 1, 2, 3, 3], 1),
     _exercise([0, 0, 0, 0, 1, 2, 2, 2, 2], 3),

@@ -1053,7 +1053,7 @@ def _section_why(page: _Page) -> str:
         plot.bezier(bez, hull=False, ax=axes[0])
         plot.bspline(spl, ax=axes[1])
 
-    out.append(page.figure("neck", draw_neck))
+    out.append(page.figure("neck", draw_neck, preset="neck-bezier"))
     out.append(_joined_by_hand(page))
     # Global versus local modification.
     new = pts[5] + (0.0, 2.0)
