@@ -118,7 +118,13 @@ def _graph() -> dict[str, set[str]]:
 
 
 SUBPACKAGES = {m for m, p in MODULES.items() if p.name == "__init__.py" and m != FRONT_DOOR}
-LIBRARY_ROOMS = {"library", "knotwork.curves", "knotwork.interop", "knotwork.io"}
+LIBRARY_ROOMS = {
+    "library",
+    "knotwork.curves",
+    "knotwork.surfaces",
+    "knotwork.interop",
+    "knotwork.io",
+}
 INTEROP = "knotwork.interop"
 # The other libraries whose curves knotwork.interop converts, the file-format libraries
 # of knotwork.io, matplotlib (knotwork.plot), dask (knotwork.dask) and anywidget (the

@@ -37,6 +37,7 @@ from .knots import (
     basis_triangle,
 )
 from .notes.check import check
+from .surfaces import BezierSurface, BSplineSurface, NURBSSurface
 
 # One version source: the workspace's in Cargo.toml, compiled into the extension (and
 # written by maturin into the wheel's metadata, which pyproject.toml leaves dynamic).
@@ -96,7 +97,9 @@ __all__ = [
     "MAX_THREADS",
     "NURBS",
     "BSpline",
+    "BSplineSurface",
     "Bezier",
+    "BezierSurface",
     "ControlPointError",
     "CurveError",
     "DeBoorNet",
@@ -105,6 +108,7 @@ __all__ = [
     "FormatError",
     "KnotError",
     "KnotVector",
+    "NURBSSurface",
     "ParameterError",
     "RationalDeBoorNet",
     "ShapeError",

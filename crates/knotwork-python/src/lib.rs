@@ -17,6 +17,7 @@ mod kernels;
 mod nurbs;
 mod ops;
 mod package;
+mod surface;
 
 use convert::{array1, array2, array3, computed, core_err, derivatives_shape, points, Floats};
 use knotwork::{basis, BSpline, Bezier, KnotDomain, KnotVector};
@@ -378,6 +379,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     analysis::register(m)?;
     package::register(m)?;
     kernels::register(m)?;
+    surface::register(m)?;
     m.add("PARALLEL_MIN", knotwork::bspline::PARALLEL_MIN)?;
     m.add("MAX_DEGREE", knotwork::validate::MAX_DEGREE)?;
     m.add("MAX_VALUES", knotwork::validate::MAX_VALUES)?;

@@ -805,6 +805,17 @@ pub enum Error {
         /// The knots used.
         knots: usize,
     },
+    /// A rule of the curves broken in one direction of a surface (its knots, degree,
+    /// parameters or the net's rows along it): `argument` is the surface's own name of
+    /// the argument (`"knots_u"`, `"degree_v"`, `"v"`), `source` the curve rule.
+    InDirection {
+        /// The surface's argument, e.g. `"knots_v"`.
+        argument: &'static str,
+        /// `"u"` or `"v"`.
+        direction: &'static str,
+        /// The rule broken, as a curve states it.
+        source: Box<Error>,
+    },
 }
 
 impl Error {
@@ -847,6 +858,7 @@ impl Error {
             | Error::Unsorted { kind, .. }
             | Error::TooLarge { kind, .. }
             | Error::Dimension { kind, .. } => *kind,
+            Error::InDirection { source, .. } => source.kind(),
             Error::DegreeTooLow { .. }
             | Error::ReductionExceedsTol { .. }
             | Error::Incompatible { .. }
@@ -936,6 +948,7 @@ impl Error {
             Error::DegreeTooLow { argument, .. } => argument,
             Error::ReductionExceedsTol { .. } | Error::ToleranceNotReached { .. } => "tol",
             Error::ResidualNotReached { .. } => "s",
+            Error::InDirection { argument, .. } => argument,
             Error::Collinear { .. } => "p1",
             Error::Empty { argument, .. } => argument,
             Error::Incompatible { argument, .. } => argument,
@@ -1076,6 +1089,7 @@ impl Error {
             Error::IllConditioned { .. } => "well_conditioned",
             Error::UnknownParametrization { .. } => "known_name",
             Error::ToleranceNotReached { .. } | Error::ResidualNotReached { .. } => "reachable",
+            Error::InDirection { source, .. } => source.rule(),
             Error::Collinear { .. } => "not_collinear",
             Error::Overflow { .. } => "finite_result",
             Error::Unsorted { strict: false, .. } => "non_decreasing",
@@ -1153,6 +1167,7 @@ impl Error {
             Error::MoreControlsThanPoints { n_control, .. } => Value::Count(*n_control),
             Error::ToleranceNotReached { distance, .. } => Value::Float(*distance),
             Error::ResidualNotReached { s, .. } => Value::Float(*s),
+            Error::InDirection { source, .. } => source.value(),
             Error::Collinear { point } => Value::Floats(point.clone()),
             Error::Overflow { value, .. } => Value::Float(*value),
             Error::NonFinite { value, .. }
@@ -1602,6 +1617,9 @@ impl fmt::Display for Error {
                 f,
                 "p0, p1 = {point:?} and p2 must not lie on one line (no circle passes through them)"
             ),
+            Error::InDirection { argument, direction, source } => {
+                write!(f, "{argument} (the surface's {direction} direction): {source}")
+            }
             Error::ResidualNotReached { s, rss, knots } => write!(
                 f,
                 "s = {s:e} is not reached: with {knots} knots the residual is {rss:e} (allow more knots with max_knots, or ask for a larger s)"

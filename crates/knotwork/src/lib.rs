@@ -35,6 +35,7 @@ pub mod nurbs;
 pub mod options;
 mod points;
 mod span_lookup;
+pub mod surface;
 pub mod threads;
 pub mod validate;
 mod wide;

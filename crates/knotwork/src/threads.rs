@@ -76,13 +76,14 @@ pub fn num_threads() -> usize {
 
 /// Runs `work` on matching chunks of `chunk` parameters and `chunk * width` outputs, on
 /// the configured threads (in order on the calling thread without the `parallel`
-/// feature). The chunks are the same either way, so the results are too.
-pub(crate) fn for_each_chunk(
-    us: &[f64],
+/// feature). The chunks are the same either way, so the results are too. A parameter
+/// is any item (a `u`, a surface's `[u, v]` pair).
+pub(crate) fn for_each_chunk<T: Sync>(
+    us: &[T],
     out: &mut [f64],
     chunk: usize,
     width: usize,
-    work: &(impl Fn(&[f64], &mut [f64]) + Sync),
+    work: &(impl Fn(&[T], &mut [f64]) + Sync),
 ) {
     #[cfg(feature = "parallel")]
     {
