@@ -46,6 +46,7 @@ __all__ = [
     "de_casteljau",
     "local_modification",
     "span_hull",
+    "surface",
 ]
 
 Curve = Union[Bezier, BSpline, NURBS]
@@ -1058,3 +1059,124 @@ def span_hull(curve: Curve, u: float, ax: Axes | None = None) -> Axes:
         graph,
         f"u = {_fmt(u)} in [{_fmt(lo)}, {_fmt(hi)}): the piece lies in the hull of {names}",
     )
+
+
+# --- surfaces (issue 14) -------------------------------------------------------------
+
+
+def _space(values: Floats, u: Floats, v: Floats) -> Floats:
+    """Values of a surface as 3-d points: a scalar one as its graph ``(u, v, S)``, a
+    planar one at height 0, the first three coordinates of any other."""
+    if values.ndim == 2:  # scalar: the graph
+        uu, vv = np.meshgrid(u, v, indexing="ij")
+        return np.stack([uu, vv, values], axis=-1)
+    if values.shape[-1] == 2:
+        return np.concatenate([values, np.zeros((*values.shape[:-1], 1))], axis=-1)
+    return values[..., :3]
+
+
+def surface(
+    surface: Any,
+    *,
+    net: bool = True,
+    isocurves: int = 7,
+    samples: int = 41,
+    ax: Axes | None = None,
+) -> Axes:
+    """A surface in 3-d: the shaded surface (gid ``"surface"``), ``isocurves`` curves
+    of constant u and of constant v (gids ``"isocurve-u-i"``, ``"isocurve-v-j"``) and,
+    with ``net``, the control net (gid ``"control-net"``, its points
+    ``"control-points"``).
+
+    A scalar surface is drawn as its graph ``(u, v, S(u, v))`` with its control values
+    at the Greville abscissae of each direction (that graph is the 3-d surface whose
+    first coordinates are ``u`` and ``v``), a planar one at height 0.
+
+    Parameters
+    ----------
+    surface : BezierSurface, BSplineSurface or NURBSSurface
+    net : bool, optional
+    isocurves : int, optional
+        How many isocurves of each direction, the domain's edges included.
+    samples : int, optional
+        Points per direction of the shaded surface and along each isocurve.
+    ax : mpl_toolkits.mplot3d.Axes3D, optional
+        Axes with ``projection="3d"`` to draw on; a new figure when None.
+
+    Returns
+    -------
+    Axes3D
+        The Axes drawn on.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from knotwork import plot
+    >>> from knotwork.surfaces import torus
+    >>> ax = plot.surface(torus([0, 0, 0], 3, 1), isocurves=5)
+    >>> sorted({(a.get_gid() or "").rstrip("-0123456789") for a in ax.get_children()} - {""})
+    ['control-net', 'control-points', 'isocurve-u', 'isocurve-v', 'surface']
+    >>> plt.close(ax.figure)
+    """
+    from .surfaces import Surface
+
+    if not isinstance(surface, Surface):
+        raise ShapeError(
+            f"surface must be a knotwork surface, got {type(surface).__name__}",
+            argument="surface",
+            rule="surface",
+            value=type(surface).__name__,
+        )
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=(7.0, 5.5), layout="constrained")
+        ax = fig.add_subplot(projection="3d")
+    elif getattr(ax, "name", "") != "3d":
+        raise ShapeError(
+            'ax must be a 3-d Axes (projection="3d")',
+            argument="ax",
+            rule="projection_3d",
+            value=getattr(ax, "name", None),
+        )
+    (a, b), (c, d) = surface.domain_u, surface.domain_v
+    u, v = np.linspace(a, b, samples), np.linspace(c, d, samples)
+    pts = _space(np.asarray(surface(u, v)), u, v)
+    ax3 = cast(Any, ax)
+    ax3.plot_surface(
+        pts[..., 0], pts[..., 1], pts[..., 2], color=CURVE, alpha=0.35, linewidth=0, gid="surface"
+    )
+    for i, t in enumerate(np.linspace(a, b, isocurves)):
+        line = _space(np.asarray(surface(np.array([t]), v)), np.array([t]), v)[0]
+        ax3.plot(*line.T, color=CURVE, linewidth=0.9, gid=f"isocurve-u-{i}")
+    for j, t in enumerate(np.linspace(c, d, isocurves)):
+        line = _space(np.asarray(surface(u, np.array([t]))), u, np.array([t]))[:, 0]
+        ax3.plot(*line.T, color=CURVE, linewidth=0.9, gid=f"isocurve-v-{j}")
+    if net:
+        _draw_net(ax3, surface)
+    names = ("u", "v", "S(u, v)") if surface.dim == 1 else ("x", "y", "z")
+    ax3.set_xlabel(names[0])
+    ax3.set_ylabel(names[1])
+    ax3.set_zlabel(names[2])
+    ax3.set_box_aspect(np.ptp(pts.reshape(-1, 3), axis=0) + 1e-12)
+    p, q = surface.degree
+    ax3.set_title(f"{type(surface).__name__} of degrees ({p}, {q}), {surface.shape} control points")
+    return cast("Axes", ax)
+
+
+def _draw_net(ax: Any, surface: Any) -> None:
+    """The control net's rows and columns and its points."""
+    raw = np.asarray(surface.control_net, dtype=float)
+    if raw.ndim == 2:  # scalar: control values over the Greville abscissae
+        gu = _greville(np.asarray(surface.knots_u), surface.degree_u, raw.shape[0])
+        gv = _greville(np.asarray(surface.knots_v), surface.degree_v, raw.shape[1])
+        ctrl = _space(raw, gu, gv)
+    else:
+        ctrl = _space(raw, np.zeros(0), np.zeros(0))
+    style = {"color": POLYGON, "linewidth": 0.7, "linestyle": "--", "gid": "control-net"}
+    for row in ctrl:
+        ax.plot(*row.T, **style)
+    for column in ctrl.transpose(1, 0, 2):
+        ax.plot(*column.T, **style)
+    flat = ctrl.reshape(-1, 3)
+    ax.scatter(*flat.T, color=POINTS, s=10, depthshade=False, gid="control-points")
