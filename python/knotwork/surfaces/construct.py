@@ -343,10 +343,7 @@ def cylinder(
     >>> bool(abs(math.hypot(x, y) - 2) < 1e-15), float(z)
     (True, 2.5)
     """
-    c = _point(center, "center")
-    r = _radius(radius, "radius")
-    h = as_finite_scalar(height, "height")
-    x, y, z = _axis_frame(axis)
+    c, r, h, (x, y, z) = _solid(center, radius, height, axis)
     s = extrusion(NURBS.circle(c, r, plane=(x, y)), h * z)
     assert isinstance(s, NURBSSurface)
     return s
@@ -367,12 +364,17 @@ def cone(
     >>> bool(abs(math.hypot(x, y) - 1.5) < 1e-15), float(z)
     (True, 1.0)
     """
-    c = _point(center, "center")
-    r = _radius(radius, "radius")
-    h = as_finite_scalar(height, "height")
-    x, _, z = _axis_frame(axis)
+    c, r, h, (x, _, z) = _solid(center, radius, height, axis)
     line = BSpline([0, 0, 1, 1], [c + r * x, c + h * z], 1)
     return revolution(line, c, z)
+
+
+def _solid(
+    center: ArrayLike, radius: float, height: float, axis: ArrayLike
+) -> tuple[Floats, float, float, tuple[Floats, Floats, Floats]]:
+    """A cylinder's or cone's arguments checked: centre, radius, height, axis frame."""
+    c = _point(center, "center")
+    return c, _radius(radius, "radius"), as_finite_scalar(height, "height"), _axis_frame(axis)
 
 
 def _radius(value: Any, argument: str) -> float:
