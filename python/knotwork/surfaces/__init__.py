@@ -2,7 +2,7 @@
 :class:`NURBSSurface`, evaluated on grids and at scattered pairs by the Rust core, and
 the constructions of :mod:`knotwork.surfaces.construct`."""
 
-from .base import Curvatures, FundamentalForms, Surface
+from .base import Curvatures, FundamentalForms, Surface, SurfaceClosestPoint, SurfaceMesh
 from .bspline import BezierSurface, BSplineSurface
 from .construct import (
     bilinear,
@@ -26,6 +26,8 @@ __all__ = [
     "FundamentalForms",
     "NURBSSurface",
     "Surface",
+    "SurfaceClosestPoint",
+    "SurfaceMesh",
     "bilinear",
     "cone",
     "coons",

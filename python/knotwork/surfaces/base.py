@@ -23,9 +23,11 @@ from numpy.typing import ArrayLike
 from .. import _core
 from .._arrays import Floats, as_count, as_flag, as_float_array, frozen, shape_error
 from ..errors import ParameterError, ShapeError
+from ._mesh import SurfaceMesh, tessellate
+from ._queries import SurfaceClosestPoint, closest_point
 from ._svg import surface_svg
 
-__all__ = ["Curvatures", "FundamentalForms", "Surface"]
+__all__ = ["Curvatures", "FundamentalForms", "Surface", "SurfaceClosestPoint", "SurfaceMesh"]
 
 S = TypeVar("S", bound="Surface")
 
@@ -340,6 +342,65 @@ class Surface:
         mean = (e * n - 2 * f * m + g * ll) / (2 * det)
         root = np.sqrt(np.maximum(mean * mean - gaussian, 0.0))
         return Curvatures(gaussian, mean, mean + root, mean - root)
+
+    # --- queries ------------------------------------------------------------------------
+
+    def closest_point(self, points: ArrayLike, *, tol: float = 1e-12) -> SurfaceClosestPoint:
+        """The closest point of the surface to each query point (point inversion).
+
+        The NURBS Book, 6.1: the surface is sampled at ``2 p + 3`` by ``2 q + 3``
+        parameters inside every knot span; Newton's iteration on ``S_u . (S - P) = 0``,
+        ``S_v . (S - P) = 0`` (eqs. (6.6)-(6.8)) starts from the nearest sample of each
+        patch whose control points' box may hold a nearer point (16 patches at most)
+        and from the nearest sample of each edge, clamped to the domain (a closed
+        direction wraps; on an edge the iteration follows the edge), a step that moves
+        away from the query halved, until the point moves by at most ``tol``; the
+        nearest point reached is returned.
+
+        Parameters
+        ----------
+        points : array_like, shape ``(..., dim)`` (``(...)`` for a scalar surface)
+        tol : float, optional
+
+        Returns
+        -------
+        SurfaceClosestPoint
+            ``(u, v, point, distance)``, in the queries' shape.
+
+        Examples
+        --------
+        >>> from knotwork.surfaces import sphere
+        >>> r = sphere([0, 0, 0], 2).closest_point([3, 0, 4])
+        >>> (r.point.round(12) + 0.0).tolist(), round(float(r.distance), 12)
+        ([1.2, 0.0, 1.6], 3.0)
+        """
+        return closest_point(self, points, tol)
+
+    def tessellate(self, tol: float = 1e-3) -> SurfaceMesh:
+        """A triangle mesh within ``tol`` of the surface (chordal deviation).
+
+        Each knot span (a patch) is halved in u and in v until every quad of the grid
+        is within ``tol`` of its bilinear interpolant at its centre and at its edges'
+        midpoints (a measured deviation, not a bound); a span row or column takes the
+        finest level any of its patches needs, so the mesh is one grid and has no
+        cracks. Two triangles per quad, zero-area ones (at a collapsed edge) left out;
+        vertex normals ``S_u x S_v / |S_u x S_v|``, at a pole the mean of the faces'.
+
+        Returns
+        -------
+        SurfaceMesh
+            ``(vertices, faces, normals, uv)``; ``.export(path)`` writes OBJ, STL, PLY
+            or glTF through trimesh (``knotwork[mesh]``).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from knotwork.surfaces import sphere
+        >>> mesh = sphere([0, 0, 0], 1).tessellate(1e-3)
+        >>> mesh.faces.shape[1], bool(np.allclose(np.linalg.norm(mesh.vertices, axis=1), 1))
+        (3, True)
+        """
+        return tessellate(self, tol)
 
     # --- value semantics ----------------------------------------------------------------
 
