@@ -133,3 +133,23 @@ def test_the_list_is_numbered_as_the_tour_numbers_it() -> None:
 def test_doctests() -> None:
     result = doctest.testmod(errata, optionflags=doctest.ELLIPSIS)
     assert result.failed == 0 and result.attempted > 0
+
+
+def test_first_equal_to_last_on_periodic_knots_is_the_closed_curve_erratum() -> None:
+    # The notes: periodic knots "generate closed curves when first = last control points".
+    # Measured here: the periodic cubic on such points does not close (its ends are
+    # (p0 + 4 p1 + p2) / 6 and (p_{n-2} + 4 p_{n-1} + p_n) / 6, by the notes' matrix M).
+    square = [[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0], [0.0, 0.0]]
+    curve = kw.BSpline.unclamped(square, 3)
+    a, b = curve.domain
+    p = np.array(square)
+    assert np.allclose(curve(a), (p[0] + 4 * p[1] + p[2]) / 6)
+    assert np.allclose(curve(b), (p[2] + 4 * p[3] + p[4]) / 6)
+    assert not np.allclose(curve(a), curve(b))
+    e = errata.recognise(curve.knots, 5, 3, control_points=square)
+    assert e is errata.erratum("closed-curve") and "wraps degree points" in e.message()
+    # Clamped knots, or distinct end points: nothing to recognise.
+    assert errata.recognise(eq_1_3(5, 3), 5, 3, control_points=square) is None
+    assert errata.recognise(curve.knots, 5, 3, control_points=[*square[:-1], [1, 1]]) is None
+    with pytest.raises(kw.ControlPointError):
+        errata.recognise(curve.knots, 5, 3, control_points=[[0, 0], ["a", "b"]])

@@ -278,6 +278,7 @@ def test_errata_are_all_listed_once_and_fairly_attributed(page: tuple[str, _Page
     # first = last points do not close a periodic curve.
     assert "u0 < u < um" in section and "(1/2) = 148" in section
     assert "first = last does not close a periodic curve" in section
+    assert "(erratum E7 of the tour)" in section  # recognised where it is typed
     # E1 shows two different messages: the library's rule, then the courseware's name.
     pres = re.findall(r"<pre>(.*?)</pre>", text[text.index('id="erratum-1"') :], flags=re.S)
     core, named = pres[0], pres[1]

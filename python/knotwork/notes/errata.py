@@ -33,7 +33,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from fractions import Fraction
 
-from knotwork.errors import DegreeError, KnotError, ParameterError
+import numpy as np
+
+from knotwork.errors import ControlPointError, DegreeError, KnotError, ParameterError
 
 __all__ = ["ERRATA", "Erratum", "erratum", "recognise"]
 
@@ -58,6 +60,9 @@ class Erratum:
         For a misprinted knot vector: the example's degree and number of control points.
     reason : str
         For a misprinted knot vector: why the printed one is wrong, in a clause.
+    typed : str
+        For an erratum recognised from other input (the control points): what a student
+        who followed the notes there reads.
     """
 
     number: int
@@ -70,6 +75,7 @@ class Erratum:
     n_points: int | None = None
     kind: str | None = None
     reason: str = ""
+    typed: str = ""
 
     @property
     def label(self) -> str:
@@ -87,8 +93,10 @@ class Erratum:
         Raises
         ------
         ParameterError
-            For an erratum that is not a misprinted knot vector.
+            For an erratum that cannot be typed (neither a knot vector nor points).
         """
+        if self.typed:
+            return f"{self.typed} (erratum {self.label} of the tour)"
         if self.printed is None or self.right is None:
             raise ParameterError(
                 f"erratum {self.label} ({self.key}) is not a knot vector that can be typed",
@@ -173,6 +181,10 @@ ERRATA: tuple[Erratum, ...] = (
         "the notes' closed curve P(u) = sum_i N_{0,k}((u - i) mod (n + 1)) p_i wraps the "
         "control polygon around: degree = k - 1 points repeat, the first and last points "
         "need not coincide (and making them coincide does not close a periodic curve)",
+        typed="the first and last control points coincide, as the notes say a closed curve "
+        "needs, but on periodic knots that does not close the curve: the notes' closed curve "
+        "wraps degree points around instead (BSpline.closed on the distinct points, or the "
+        "studio's closed knots)",
     ),
     Erratum(
         8,
@@ -241,7 +253,30 @@ def _count(value: object, name: str, error: type[ParameterError] | type[DegreeEr
     return int(value)
 
 
-def recognise(knots: Iterable[object], n_points: int, degree: int) -> Erratum | None:
+def _closes_by_repeating(exact: tuple[Fraction, ...], points: object) -> bool:
+    """Evenly spaced, distinct knots (periodic uniform) and a first point equal to the last."""
+    try:
+        rows = np.asarray(points, dtype=float)
+    except (TypeError, ValueError):
+        raise ControlPointError(
+            "control_points must be an array of numbers",
+            argument="control_points",
+            rule="numbers",
+            value=None,
+        ) from None
+    steps = {b - a for a, b in zip(exact[:-1], exact[1:])}
+    if len(steps) != 1 or min(steps) <= 0 or rows.ndim == 0 or len(rows) < 3:
+        return False
+    return bool(np.array_equal(rows[0], rows[-1]))
+
+
+def recognise(
+    knots: Iterable[object],
+    n_points: int,
+    degree: int,
+    *,
+    control_points: Iterable[object] | None = None,
+) -> Erratum | None:
     """The erratum of the notes that ``knots`` is, if it is the vector they misprint.
 
     A vector is recognised when it equals (exactly, as numbers) a vector the notes
@@ -258,6 +293,9 @@ def recognise(knots: Iterable[object], n_points: int, degree: int) -> Erratum | 
         The number of control points of the curve they are for.
     degree : int
         The curve's degree (the notes' order ``k`` is ``degree + 1``).
+    control_points : array_like, optional
+        The curve's control points: periodic uniform knots on points whose first equals
+        the last are the notes' "closed when first = last" (erratum E7).
 
     Returns
     -------
@@ -278,6 +316,9 @@ def recognise(knots: Iterable[object], n_points: int, degree: int) -> Erratum | 
     [0, 1, 2, 3, 4, 5, 6, 7]
     >>> recognise([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0], 4, 2) is None  # another degree
     True
+    >>> square = [[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]
+    >>> recognise(range(9), 5, 3, control_points=square).label
+    'E7'
     """
     n = _count(n_points, "n_points", ParameterError)
     p = _count(degree, "degree", DegreeError)
@@ -287,4 +328,6 @@ def recognise(knots: Iterable[object], n_points: int, degree: int) -> Erratum | 
             continue
         if n in (e.n_points, len(exact) - p - 1):
             return e
+    if control_points is not None and _closes_by_repeating(exact, control_points):
+        return erratum("closed-curve")
     return None

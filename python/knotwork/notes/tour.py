@@ -1836,6 +1836,8 @@ def _erratum_closed_curve(page: _Page) -> str:
     cp = closed.control_points
     p = closed.degree
     wraps = closed.n_control == len(six) + p and bool(np.array_equal(cp[:p], cp[-p:]))
+    hit = errata.recognise(repeated.knots, len(six) + 1, p, control_points=repeated.control_points)
+    named = hit.message() if hit is not None else "not recognised"
     return (
         "<p>The periodic cubic on the six points with the first repeated at the end "
         f"(seven points, first = last) starts at {_vec(np.round(repeated(a), 4))} and "
@@ -1850,6 +1852,7 @@ def _erratum_closed_curve(page: _Page) -> str:
             f"gap {gap:.3g} with first = last; seam {seam:.1e} of the closed curve, whose "
             f"first {p} control points repeat as its last {p}",
         )
+        + f"<p>Typed in, such a curve is recognised:</p><pre>{_esc(named)}</pre>"
     )
 
 
