@@ -126,11 +126,13 @@ LIBRARY_ROOMS = {
     "knotwork.io",
 }
 INTEROP = "knotwork.interop"
+SURFACES = "knotwork.surfaces"
 # The other libraries whose curves knotwork.interop converts, the file-format libraries
-# of knotwork.io, matplotlib (knotwork.plot), dask (knotwork.dask) and anywidget (the
-# studio's notebook widget): optional extras, imported when called.
+# of knotwork.io, matplotlib (knotwork.plot), dask (knotwork.dask), anywidget (the
+# studio's notebook widget) and trimesh (surface meshes): optional extras, imported when
+# called.
 PEERS = {"scipy", "geomdl", "rhino3dm", "OCP"}  # the curves of other libraries
-PEERS |= {"ezdxf", "svgelements", "matplotlib", "dask", "anywidget"}  # and the other extras
+PEERS |= {"ezdxf", "svgelements", "matplotlib", "dask", "anywidget", "trimesh"}  # other extras
 
 
 def _room(module: str) -> str:
@@ -289,6 +291,18 @@ def test_interop_never_imports_the_curves() -> None:
         for imp in IMPORTS
         if imp.importer.startswith(INTEROP)
         and any(m.startswith("knotwork.curves") for m in _needs(imp))
+    ]
+    assert bad == []
+
+
+def test_the_curves_and_their_converters_never_import_the_surfaces() -> None:
+    """Surfaces are built on the curves (rows of a net, isocurves, constructions from
+    curves), so curves/, interop/ and io/ import nothing of surfaces/, lazily neither."""
+    bad = [
+        f"{imp.importer}:{imp.line} imports {imp.target}"
+        for imp in IMPORTS
+        if _room(imp.importer) in {"knotwork.curves", INTEROP, "knotwork.io"}
+        and any(m.startswith(SURFACES) for m in _needs(imp))
     ]
     assert bad == []
 
