@@ -35,7 +35,7 @@ type Side<'a> = (usize, &'a [f64]);
 
 /// Work space of one thread.
 struct Sums {
-    /// `(p + 1) x width`: the v sums of each of the span's rows.
+    /// `(q + 1) x width`: the u sums of the span's columns (A3.5's `temp`).
     temp: Vec<f64>,
     /// `(order + 1)^2 x width`: the homogeneous derivatives.
     skl: Vec<f64>,
@@ -55,7 +55,7 @@ impl Sums {
             }
         }
         Sums {
-            temp: vec![0.0; (surface.degree[0] + 1) * width],
+            temp: vec![0.0; (surface.degree[1] + 1) * width],
             skl: vec![0.0; k * k * width],
             binomial,
         }
@@ -169,15 +169,26 @@ impl Surface {
             .map(|(&v, b)| self.basis_at(Direction::V, v, order, b, &mut scratch))
             .collect();
         let row = vs.len() * block;
+        let (w, n_v, ku) = (self.width(), self.net.n_v, order.min(p));
         let work = |chunk: &[f64], o: &mut [f64]| {
             let mut sums = Sums::new(self, order);
             let mut su = BasisScratch::new(p);
             let mut nu = vec![0.0; (order + 1) * (p + 1)];
+            // Every column's u sums at this u, once for all the v of the row.
+            let mut columns = vec![0.0; (ku + 1) * n_v * w];
             for (&u, o) in chunk.iter().zip(o.chunks_exact_mut(row)) {
                 let iu = self.basis_at(Direction::U, u, order, &mut nu, &mut su);
+                for (kk, c) in columns.chunks_exact_mut(n_v * w).enumerate() {
+                    self.column_sums(iu, &nu[kk * (p + 1)..][..p + 1], 0, n_v, c);
+                }
                 let cells = o.chunks_exact_mut(block).zip(basis_v.chunks_exact(rows_v));
                 for ((o, nv), &iv) in cells.zip(&spans_v) {
-                    self.at((iu, &nu), (iv, nv), order, &mut sums, o);
+                    sums.skl.fill(0.0);
+                    for (kk, c) in columns.chunks_exact(n_v * w).enumerate() {
+                        let span = &c[(iv - q) * w..][..(q + 1) * w];
+                        self.along_v(span, (iv, nv), kk, order, &mut sums.skl);
+                    }
+                    self.project_into(order, &sums, o);
                 }
             }
         };
@@ -242,9 +253,29 @@ impl Surface {
         span
     }
 
-    /// The derivatives `(order + 1, order + 1, dim)` at one point from its two bases.
-    fn at(&self, u: Side<'_>, v: Side<'_>, order: usize, sums: &mut Sums, out: &mut [f64]) {
-        self.tensor(u, v, order, sums);
+    /// The derivatives `(order + 1, order + 1, dim)` at one point from its two bases:
+    /// A3.6 in A3.5's order, the u sums of the span's `q + 1` columns first, then the
+    /// v sums of those. A grid computes the u sums of every column once per u
+    /// ([`Self::column_sums`] over all `n_v`) and takes the same `q + 1` of them: the
+    /// same operations in the same order, so the same bits.
+    fn at(&self, (su, nu): Side<'_>, v: Side<'_>, order: usize, sums: &mut Sums, out: &mut [f64]) {
+        let (p, q) = (self.degree[0], self.degree[1]);
+        sums.skl.fill(0.0);
+        for kk in 0..=order.min(p) {
+            self.column_sums(
+                su,
+                &nu[kk * (p + 1)..][..p + 1],
+                v.0 - q,
+                q + 1,
+                &mut sums.temp,
+            );
+            self.along_v(&sums.temp, v, kk, order, &mut sums.skl);
+        }
+        self.project_into(order, sums, out);
+    }
+
+    /// The point's derivatives from the homogeneous sums: A4.4 for a rational surface.
+    fn project_into(&self, order: usize, sums: &Sums, out: &mut [f64]) {
         if self.weights.is_some() {
             project(&sums.skl, order, self.net.dim, &sums.binomial, out);
         } else {
@@ -252,32 +283,30 @@ impl Surface {
         }
     }
 
-    /// A3.6: `SKL[k][l] = sum_r N^(k)_{su-p+r}(u) sum_s N^(l)_{sv-q+s}(v) P_{..}` into
-    /// `sums.skl`, the inner sum along v (the net's rows are contiguous there).
-    fn tensor(&self, (su, nu): Side<'_>, (sv, nv): Side<'_>, order: usize, sums: &mut Sums) {
-        let (p, q) = (self.degree[0], self.degree[1]);
-        let (w, n_v, k) = (self.width(), self.net.n_v, order + 1);
-        let (temp, skl) = (&mut sums.temp, &mut sums.skl);
-        skl.fill(0.0);
+    /// A3.5's inner sum: `T_c = sum_r bu_r P_{su-p+r, c}` for the `n_cols` columns from
+    /// `first`, `r` ascending from zero, into `out` (`n_cols x width`).
+    fn column_sums(&self, su: usize, bu: &[f64], first: usize, n_cols: usize, out: &mut [f64]) {
+        let (p, w, n_v) = (self.degree[0], self.width(), self.net.n_v);
+        let out = &mut out[..n_cols * w];
+        out.fill(0.0);
+        for (r, &b) in bu.iter().enumerate() {
+            let row = &self.homogeneous[((su - p + r) * n_v + first) * w..][..n_cols * w];
+            for (t, x) in out.iter_mut().zip(row) {
+                *t += b * x;
+            }
+        }
+    }
+
+    /// A3.6's outer sums: `SKL[kk][l] += sum_s N^(l)_{sv-q+s}(v) T_s` for every
+    /// `l <= order` from the span's column sums `span` (`(q + 1) x width`).
+    fn along_v(&self, span: &[f64], (_, nv): Side<'_>, kk: usize, order: usize, skl: &mut [f64]) {
+        let (q, w, k) = (self.degree[1], self.width(), order + 1);
         for l in 0..=order.min(q) {
             let bv = &nv[l * (q + 1)..][..q + 1];
-            for r in 0..=p {
-                let row = &self.homogeneous[((su - p + r) * n_v + sv - q) * w..][..(q + 1) * w];
-                let t = &mut temp[r * w..][..w];
-                t.fill(0.0);
-                for (b, point) in bv.iter().zip(row.chunks_exact(w)) {
-                    for (tc, x) in t.iter_mut().zip(point) {
-                        *tc += b * x;
-                    }
-                }
-            }
-            for kk in 0..=order.min(p) {
-                let bu = &nu[kk * (p + 1)..][..p + 1];
-                let o = &mut skl[(kk * k + l) * w..][..w];
-                for (b, t) in bu.iter().zip(temp.chunks_exact(w)) {
-                    for (oc, x) in o.iter_mut().zip(t) {
-                        *oc += b * x;
-                    }
+            let o = &mut skl[(kk * k + l) * w..][..w];
+            for (b, t) in bv.iter().zip(span.chunks_exact(w)) {
+                for (oc, x) in o.iter_mut().zip(t) {
+                    *oc += b * x;
                 }
             }
         }

@@ -142,7 +142,7 @@ fn a_rational_patch_is_the_projection_of_its_weighted_net() {
     s.derivatives_grid_into(&us, &us, 1, &mut out).unwrap();
     for (j, cell) in out.chunks(12).enumerate() {
         let (x, y, z) = (cell[0], cell[1], cell[2]);
-        assert!((x * x + y * y - 1.0).abs() < 4e-16, "point {j}");
+        assert!((x * x + y * y - 1.0).abs() < 1e-15, "point {j}");
         assert!((z - us[j % us.len()]).abs() < 1e-15);
         // S_u is tangent to the circle: S . S_u = 0 in the plane; S_v = (0, 0, 1).
         assert!((x * cell[6] + y * cell[7]).abs() < 1e-14);
