@@ -784,3 +784,23 @@ def test_the_numbers_at_u_are_knotworks(client: TestClient, weights: Any) -> Non
     assert c["basis_sum"] == pytest.approx(1.0, abs=1e-15)
     assert c["derivative"] == curve(c["u"], 1).tolist()
     assert c["function_points"] == list(range(j - 3, j + 1))
+
+
+def test_the_notes_misprinted_knots_are_recognised_where_they_are_typed(
+    client: TestClient,
+) -> None:
+    five = CUBIC8[:5]
+    # the notes' eight knots for a cubic on 5 points: refused, with the right vector
+    spec = {"knot_type": "custom", "knots": [0, 0, 0, 0, 1, 2, 2, 2], "control_points": five}
+    r = client.post("/api/curve", json=spec)
+    assert r.status_code == 422
+    error = r.json()
+    assert error["field"] == "knots" and error["type"] == "KnotError"
+    assert "lecture notes" in error["error"] and "(0, 0, 0, 0, 1, 2, 2, 2, 2)" in error["error"]
+    # the notes' periodic (0, ..., 6, 8): a valid vector, but not the uniform one they mean
+    spec = {"knot_type": "custom", "knots": [0, 1, 2, 3, 4, 5, 6, 8], "control_points": CUBIC8[:4]}
+    body = client.post("/api/curve", json=spec).json()
+    assert "(0, 1, 2, 3, 4, 5, 6, 7)" in body["knots"]["erratum"]
+    assert body["knots"]["values"] == [0, 1, 2, 3, 4, 5, 6, 8]  # drawn as typed
+    right = {**spec, "knots": list(range(8))}
+    assert client.post("/api/curve", json=right).json()["knots"]["erratum"] is None

@@ -854,6 +854,9 @@ def test_tangent_and_curvature_at_u(page: Page) -> None:
     cx, cy = float(circle.get_attribute("cx") or "nan"), float(circle.get_attribute("cy") or "nan")
     assert _near((cx, cy), _screen(page, centre), 1e-6)
     assert f"κ = {float(f'{kappa:.6g}'):g}" in page.inner_text("#num-frame")
+    _check(page, "split")
+    _check(page, "spanpolygons")
+    _shot(page, "pomax")
 
 
 def test_the_continuity_at_each_knot_is_c_p_minus_r(page: Page, base_url: str) -> None:
@@ -1041,3 +1044,18 @@ def test_no_two_labels_overlap_in_any_preset(page: Page, base_url: str) -> None:
     _no_overlaps(page, "u = 5")
     _drag(page, 'circle.cp[data-index="3"]', 40, 30)
     _no_overlaps(page, "after a drag")
+
+
+def test_the_knot_field_names_the_notes_erratum(page: Page, base_url: str) -> None:
+    _open_spec(page, base_url, {"degree": 3, "control_points": EIGHT[:5]})
+    page.fill("#knots", "0, 0, 0, 0, 1, 2, 2, 2")
+    page.press("#knots", "Enter")
+    _settle(page)
+    error = page.inner_text("#knots-error")
+    assert "lecture notes" in error and "(0, 0, 0, 0, 1, 2, 2, 2, 2)" in error
+    _shot(page, "erratum")
+    page.fill("#knots", "0, 0, 0, 0, 1, 2, 2, 2, 2")
+    page.press("#knots", "Enter")
+    _settle(page)
+    assert page.inner_text("#knots-error") == ""
+    assert _state(page, "S.resp.knots.values") == [0, 0, 0, 0, 1, 2, 2, 2, 2]

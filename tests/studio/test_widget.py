@@ -134,4 +134,4 @@ def test_the_front_end_round_trips_a_drag(host: Any) -> None:
         abs=0.01,
     )
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
-    host.screenshot(path=str(ARTIFACTS / "widget.png"))
+    host.locator("#host").screenshot(path=str(ARTIFACTS / "widget.png"))

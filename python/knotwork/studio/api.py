@@ -46,7 +46,7 @@ from ..errors import (
 from ..io import to_dict
 from ..knots import KnotVector
 from ..knots import basis as basis_matrix
-from ..notes import symbolic
+from ..notes import errata, symbolic
 from . import mathml
 from .models import MAX_DEGREE, CurveSpec, KnotType, LoadRequest
 from .presets import NOTES_EIGHT
@@ -169,6 +169,32 @@ def _closed(points: Floats, degree: int, knots: Sequence[float] | None) -> BSpli
     return BSpline(knots, wrapped, degree, periodic=True)
 
 
+def notes_erratum(knots: Sequence[float], n: int, degree: int) -> str | None:
+    """What the lecture notes misprint, if ``knots`` is one of their wrong vectors
+    (``knotwork.notes.errata.recognise``): the message naming the right vector.
+
+    >>> print(notes_erratum([0, 0, 0, 0, 1, 2, 2, 2], 5, 3))  # doctest: +ELLIPSIS
+    (0, 0, 0, 0, 1, 2, 2, 2) is the lecture notes' printed ... (0, 0, 0, 0, 1, 2, 2, 2, 2)
+    """
+    found = errata.recognise(knots, n, degree)
+    return None if found is None else found.message()
+
+
+def _custom(knots: Sequence[float], points: Floats, degree: int, periodic: bool) -> BSpline:
+    """``BSpline(knots, points, degree)``; a refusal of one of the notes' misprinted
+    vectors says so, with the right one (the studio's knot field is where a student
+    types the notes' vectors)."""
+    try:
+        return BSpline(knots, points, degree, periodic=periodic)
+    except KnotError as exc:
+        words = notes_erratum(knots, len(points), degree)
+        if words is None:
+            raise
+        raise KnotError(
+            f"{exc}. {words}", argument=exc.argument, rule=exc.rule, value=exc.value
+        ) from exc
+
+
 def build(spec: CurveSpec) -> Built:
     """The curves of ``spec``, or the knotwork error that says what is wrong."""
     points = np.asarray(spec.control_points, dtype=np.float64).reshape(-1, 2)
@@ -203,7 +229,7 @@ def build(spec: CurveSpec) -> Built:
                     rule="required",
                     value=None,
                 )
-            spline = BSpline(spec.knots, points, p, periodic=spec.periodic)
+            spline = _custom(spec.knots, points, p, spec.periodic)
         if spec.knot_type == "closed":
             stored = (np.arange(spline.n_control, dtype=np.int64) - p) % n
         else:
@@ -618,6 +644,9 @@ def curve_view(spec: CurveSpec) -> dict[str, Any]:
             "knot_points": built.evaluate(breaks).tolist(),
             "as_open": as_open.tolist(),
             "implied": built.bezier is not None,
+            "erratum": notes_erratum(spec.knots, len(built.points), spline.degree)
+            if spec.knot_type == "custom" and spec.knots is not None and built.bezier is None
+            else None,
             "closed_rule": closed_words(len(built.points), spline.degree)
             if spec.knot_type == "closed" and built.bezier is None
             else None,

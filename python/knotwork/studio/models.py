@@ -193,6 +193,9 @@ class KnotInfo(BaseModel):
         default=..., description="knots for the same points as a non-periodic (custom) curve"
     )
     implied: bool = Field(..., description="true for a Bezier curve's implied knots")
+    erratum: Optional[str] = Field(
+        default=None, description="the knots are a vector the notes misprint: what is right"
+    )
     closed_rule: Optional[str] = Field(
         default=None, description="a closed curve: which knots and wrapped points close it"
     )

@@ -768,6 +768,7 @@
     }
     $("polynomial-panel").hidden = !S.layers.polynomial;
     $("closed-note").textContent = r.knots.closed_rule || "";
+    $("erratum-note").textContent = r.knots.erratum || "";
     $("notation").value = S.notation;
     drawNumbers();
     $("source").textContent = S.source ? `— ${S.source}` : (m.name ? `— ${m.name}` : "");

@@ -31,6 +31,7 @@ function render({ model, el: host }) {
   svg.setAttribute("width", W);
   svg.setAttribute("height", H);
   svg.setAttribute("class", "knotwork-widget");
+  svg.style.border = "1px solid #d0d5dd";   // also where the notebook drops the CSS
   const error = document.createElement("div");
   error.className = "knotwork-widget-error";
   host.appendChild(svg);
