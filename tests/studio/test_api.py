@@ -804,3 +804,23 @@ def test_the_notes_misprinted_knots_are_recognised_where_they_are_typed(
     assert body["knots"]["values"] == [0, 1, 2, 3, 4, 5, 6, 8]  # drawn as typed
     right = {**spec, "knots": list(range(8))}
     assert client.post("/api/curve", json=right).json()["knots"]["erratum"] is None
+
+
+def test_first_equal_to_last_on_periodic_knots_is_named_the_notes_erratum(
+    client: TestClient,
+) -> None:
+    # the notes: "used to generate closed curves (when first = last control points)"
+    points = [*CUBIC8[:5], CUBIC8[0]]
+    body = client.post("/api/curve", json={"knot_type": "unclamped", "control_points": points})
+    words = body.json()["knots"]["erratum"]
+    assert "does not close the curve" in words and "wraps degree points" in words
+    ends = (
+        np.asarray(body.json()["pieces"][0]["start"]),
+        np.asarray(body.json()["pieces"][-1]["end"]),
+    )
+    curve = kw.BSpline.unclamped(points, 3)
+    a, b = curve.domain
+    np.testing.assert_allclose(ends, [curve(a), curve(b)], atol=1e-12)
+    assert np.linalg.norm(curve(a) - curve(b)) > 0.1  # open, as the erratum says
+    closed = client.post("/api/curve", json={"knot_type": "closed", "control_points": points[:5]})
+    assert closed.json()["knots"]["erratum"] is None

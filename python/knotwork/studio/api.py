@@ -169,14 +169,17 @@ def _closed(points: Floats, degree: int, knots: Sequence[float] | None) -> BSpli
     return BSpline(knots, wrapped, degree, periodic=True)
 
 
-def notes_erratum(knots: Sequence[float], n: int, degree: int) -> str | None:
-    """What the lecture notes misprint, if ``knots`` is one of their wrong vectors
-    (``knotwork.notes.errata.recognise``): the message naming the right vector.
+def notes_erratum(knots: Sequence[float], points: Floats, degree: int) -> str | None:
+    """What the lecture notes get wrong, if ``knots`` is one of their misprinted vectors
+    or (with ``points`` whose first equals the last, on periodic knots) their "closed
+    when first = last" (``knotwork.notes.errata.recognise``): the message saying what
+    is right.
 
-    >>> print(notes_erratum([0, 0, 0, 0, 1, 2, 2, 2], 5, 3))  # doctest: +ELLIPSIS
+    >>> five = np.array([[0, 0], [1, 2], [3, 2], [4, 0], [5, 1]], dtype=float)
+    >>> print(notes_erratum([0, 0, 0, 0, 1, 2, 2, 2], five, 3))  # doctest: +ELLIPSIS
     (0, 0, 0, 0, 1, 2, 2, 2) is the lecture notes' printed ... (0, 0, 0, 0, 1, 2, 2, 2, 2)
     """
-    found = errata.recognise(knots, n, degree)
+    found = errata.recognise(knots, len(points), degree, control_points=points.tolist())
     return None if found is None else found.message()
 
 
@@ -187,7 +190,7 @@ def _custom(knots: Sequence[float], points: Floats, degree: int, periodic: bool)
     try:
         return BSpline(knots, points, degree, periodic=periodic)
     except KnotError as exc:
-        words = notes_erratum(knots, len(points), degree)
+        words = notes_erratum(knots, points, degree)
         if words is None:
             raise
         raise KnotError(
@@ -644,8 +647,8 @@ def curve_view(spec: CurveSpec) -> dict[str, Any]:
             "knot_points": built.evaluate(breaks).tolist(),
             "as_open": as_open.tolist(),
             "implied": built.bezier is not None,
-            "erratum": notes_erratum(spec.knots, len(built.points), spline.degree)
-            if spec.knot_type == "custom" and spec.knots is not None and built.bezier is None
+            "erratum": notes_erratum(spline.knots.tolist(), built.points, spline.degree)
+            if spec.knot_type in ("custom", "unclamped") and built.bezier is None
             else None,
             "closed_rule": closed_words(len(built.points), spline.degree)
             if spec.knot_type == "closed" and built.bezier is None
