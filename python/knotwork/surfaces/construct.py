@@ -220,8 +220,10 @@ def _axis_frame(axis: ArrayLike) -> tuple[Floats, Floats, Floats]:
             value=tuple(z.tolist()),
         )
     z = z / np.linalg.norm(z)
+    # The coordinate axis least along z, made perpendicular to it (Gram-Schmidt): for
+    # the z axis, x is the x axis, so a solid's seam lies where one expects it.
     helper = np.eye(3)[int(np.argmin(np.abs(z)))]
-    x = np.cross(helper, z)
+    x = helper - (helper @ z) * z
     x /= np.linalg.norm(x)
     return x, np.cross(z, x), z
 
