@@ -68,6 +68,16 @@ impl PyBSpline {
         ))
     }
 
+    /// The closed curve with this open curve's points, `C^continuity` at the seam.
+    fn close(&self, py: Python<'_>, continuity: usize, tol: f64) -> PyResult<Self> {
+        wrap_bspline(py, self.inner.close(continuity, tol))
+    }
+
+    /// FITPACK's periodic insertion (`insert(..., per=True)`) of `u`, `times` times.
+    fn insert_knot_periodic(&self, py: Python<'_>, u: f64, times: usize) -> PyResult<Self> {
+        wrap_bspline(py, self.inner.insert_knot_periodic(u, times))
+    }
+
     /// The parameters of the local extrema of coordinate `coordinate`.
     fn extrema<'py>(
         &self,

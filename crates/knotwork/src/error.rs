@@ -365,6 +365,18 @@ pub enum Error {
         /// The tolerance.
         tol: f64,
     },
+    /// An open curve to be closed whose ends do not meet: its values (`order = 0`) or
+    /// its `order`-th derivatives differ across the seam by more than `tol` allows.
+    SeamGap {
+        /// The derivative order that differs (0: the end points).
+        order: usize,
+        /// The continuity asked for.
+        continuity: usize,
+        /// `|C^(order)(end) - C^(order)(start)|`.
+        gap: f64,
+        /// The tolerance.
+        tol: f64,
+    },
     /// An operation that closed curves do not support.
     ClosedUnsupported {
         /// The operation, e.g. `"degree reduction"`.
@@ -871,7 +883,9 @@ impl Error {
             | Error::TooFew { kind, .. }
             | Error::OptionConflict { kind, .. }
             | Error::Unrepresentable { kind, .. } => *kind,
-            Error::Gap { .. } | Error::Overflow { .. } => ErrorKind::ControlPoint,
+            Error::Gap { .. } | Error::Overflow { .. } | Error::SeamGap { .. } => {
+                ErrorKind::ControlPoint
+            }
             Error::BadInterval { .. }
             | Error::PoleAt { .. }
             | Error::LengthOutOfRange { .. }
@@ -953,6 +967,7 @@ impl Error {
             Error::Empty { argument, .. } => argument,
             Error::Incompatible { argument, .. } => argument,
             Error::Gap { argument, .. } => argument,
+            Error::SeamGap { .. } => "curve",
             Error::ClosedUnsupported { .. } | Error::LiesAlong { .. } => "curve",
             Error::NotInside { argument, .. } => argument,
             Error::BadInterval { .. } => "(u0, u1)",
@@ -1028,6 +1043,8 @@ impl Error {
             Error::Empty { .. } => "non_empty",
             Error::Incompatible { .. } => "same_degree_and_dimension",
             Error::Gap { .. } => "continuous",
+            Error::SeamGap { order: 0, .. } => "ends_meet",
+            Error::SeamGap { .. } => "derivatives_meet",
             Error::ClosedUnsupported { .. } => "open_curve",
             Error::NotInside { .. } => "inside_domain",
             Error::BadInterval { .. } => "interval",
@@ -1123,7 +1140,7 @@ impl Error {
             Error::ReductionExceedsTol { bound, .. } => Value::Float(*bound),
             Error::Empty { .. } => Value::Count(0),
             Error::Incompatible { got_degree, .. } => Value::Count(*got_degree),
-            Error::Gap { gap, .. } => Value::Float(*gap),
+            Error::Gap { gap, .. } | Error::SeamGap { gap, .. } => Value::Float(*gap),
             Error::ClosedUnsupported { .. } => Value::None,
             Error::NotInside { value, .. } => Value::Float(*value),
             Error::BadInterval { u0, u1, .. } => Value::Pair(*u0, *u1),
@@ -1455,6 +1472,19 @@ impl fmt::Display for Error {
                     None => write!(f, "{argument} must start where this curve ends, within tol = {tol}: {end:?} vs {start:?} (gap {gap})"),
                 }
             }
+            Error::SeamGap { order: 0, gap, tol, .. } => write!(
+                f,
+                "curve must end where it starts to be closed, within tol = {tol}: \
+                 |C(end) - C(start)| = {gap}"
+            ),
+            Error::SeamGap { order, continuity, gap, tol } => write!(
+                f,
+                "curve's derivatives of order {order} must agree at its ends to close it with \
+                 continuity {continuity}: |C^({order})(end) - C^({order})(start)| = {gap}, \
+                 and removing the seam knot would move the curve by more than tol = {tol} \
+                 (ask for continuity {} or a larger tol)",
+                order - 1
+            ),
             Error::ClosedUnsupported { operation } => {
                 write!(f, "curve must not be closed: {operation} of closed curves is not supported")
             }

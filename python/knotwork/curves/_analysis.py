@@ -254,3 +254,70 @@ class SplineAnalysis:
             left, tol=1e-9 * max(1.0, float(np.abs(self._core.control_points).max()))
         )
         return joined.reparametrize(x, x + (b - a))  # type: ignore[no-any-return]
+
+    def close(self: A, continuity: int | None = None, *, tol: float | None = None) -> A:
+        """This open curve closed: the closed (periodic) curve with the same points on the
+        same domain, ``C^continuity`` across the seam at the domain's start.
+
+        What Splipy's ``make_periodic(continuity)`` does, but where the ends do not
+        meet it says so instead of averaging them. The curve in clamped form is one
+        period of a closed curve with a seam knot of multiplicity ``degree`` once its
+        end points meet (the seam point is their midpoint); each degree of continuity
+        more is one removal of the seam knot (The NURBS Book, A5.8), which the curve
+        allows exactly where its derivatives of that order agree at the ends. ``tol``
+        bounds how far each step may move the curve (default ``1e-9`` times the
+        largest control-point coordinate). The inverse of :meth:`open_at`.
+
+        Parameters
+        ----------
+        continuity : int, optional
+            ``0 .. degree - 1``; by default ``degree - 1`` (the most a closed curve with
+            a simple seam knot has).
+        tol : float, optional
+
+        Returns
+        -------
+        BSpline
+            Closed (``periodic``).
+
+        Raises
+        ------
+        ControlPointError
+            Rule ``"ends_meet"`` (value: ``|C(b) - C(a)|``) or ``"derivatives_meet"``
+            (value: ``|C^(j)(b) - C^(j)(a)|`` for the first order ``j`` that differs).
+        ParameterError
+            ``continuity`` not below the degree; the curve already closed.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from knotwork import BSpline
+        >>> ring = BSpline.closed([[1, 0], [0, 1], [-1, 0], [0, -1]], 3)
+        >>> again = ring.open_at(1.5).close()
+        >>> again.periodic, again.domain
+        (True, (1.5, 5.5))
+        >>> u = np.linspace(0, 4, 9)
+        >>> bool(np.allclose(again(u), ring(u), rtol=0, atol=1e-14))
+        True
+        >>> from knotwork.errors import ControlPointError
+        >>> try:
+        ...     BSpline.clamped([[0, 0], [1, 1], [2, 0]], 2).close()
+        ... except ControlPointError as e:
+        ...     print(e.argument, e.rule, e.value)
+        curve ends_meet 2.0
+        """
+        if self._core.periodic:
+            raise ParameterError(
+                "close needs an open curve; this one is closed already",
+                argument="curve",
+                rule="open",
+                value=None,
+            )
+        p = int(self._core.degree)
+        r = max(p - 1, 0) if continuity is None else as_count(continuity, "continuity")
+        if tol is None:
+            size = float(np.max(np.abs(self._core.control_points)))
+            limit = 1e-9 * size
+        else:
+            limit = as_finite_scalar(tol, "tol")
+        return self._same(self._core.close(r, limit))

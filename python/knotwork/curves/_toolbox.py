@@ -13,8 +13,8 @@ from typing import Any, ClassVar, Literal, NamedTuple, TypeVar, overload
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .._arrays import Floats, as_affine, as_count, as_params, as_scalar, as_vector
-from ..errors import ControlPointError, KnotError
+from .._arrays import Floats, as_affine, as_count, as_flag, as_params, as_scalar, as_vector
+from ..errors import ControlPointError, KnotError, ParameterError
 from ..knots import KnotVector
 from ._peers import SplinePeerMixin
 from .base import Curve
@@ -88,11 +88,19 @@ class SplineToolbox(SplinePeerMixin, Curve):
 
     # --- knots -------------------------------------------------------------------------
 
-    def insert_knot(self: S, u: float, times: int = 1) -> S:
+    def insert_knot(self: S, u: float, times: int = 1, *, periodic: bool = False) -> S:
         """The same curve with ``u`` inserted ``times`` times (The NURBS Book, A5.1).
 
         ``u`` must lie in the domain (a closed curve wraps it); the multiplicity of ``u``
-        may reach at most ``degree``.
+        may reach at most ``degree``. With ``periodic=True`` a B-spline that is not
+        closed but has periodic knots (``t[i + N] = t[i] + P``, ``N = n_control -
+        degree``) is treated as FITPACK's ``insert`` with ``iopt = 1`` treats it
+        (scipy's ``insert(u, tck, times, per=True)``): after each insertion the first
+        (or last) ``degree`` coefficients and knots are made the periodic copies of the
+        other end's, on the side the new knot reached, so that the result has periodic
+        knots too; where the coefficients did not wrap, the curve changes there, as
+        FITPACK's does. It needs ``degree`` interior knots on one side of ``u``
+        (:class:`~knotwork.errors.KnotError`, rule ``"at_least"``).
 
         Examples
         --------
@@ -102,8 +110,23 @@ class SplineToolbox(SplinePeerMixin, Curve):
         >>> d = c.insert_knot(0.5)
         >>> d.knots.tolist(), bool(np.allclose(c([0.2, 0.7]), d([0.2, 0.7]), atol=1e-15))
         ([0.0, 0.0, 0.0, 0.5, 1.0, 2.0, 2.0, 2.0], True)
+        >>> w = BSpline(np.arange(-2.0, 7.0), [1, 2, 3, 4, 5, 6], 2)   # period 4
+        >>> e = w.insert_knot(3.5, periodic=True)
+        >>> e.knots.tolist()
+        [-1.0, -0.5, 0.0, 1.0, 2.0, 3.0, 3.5, 4.0, 5.0, 6.0]
         """
-        return self._same(self._core.insert_knot(as_scalar(u, "u"), as_count(times, "times")))
+        x, n = as_scalar(u, "u"), as_count(times, "times")
+        if not as_flag(periodic, "periodic"):
+            return self._same(self._core.insert_knot(x, n))
+        if not hasattr(self._core, "insert_knot_periodic"):
+            raise ParameterError(
+                "periodic=True is FITPACK's insertion into a B-spline; a NURBS curve has "
+                "no such form (insert into a closed curve instead)",
+                argument="periodic",
+                rule="bspline",
+                value=True,
+            )
+        return self._same(self._core.insert_knot_periodic(x, n))
 
     def refine(self: S, knots: ArrayLike) -> S:
         """The same curve with all of ``knots`` inserted in one pass (The NURBS Book, A5.4).

@@ -33,7 +33,7 @@ impl BSpline {
     }
 
     /// Checks `u` is in the domain and may be inserted `times` more times.
-    fn check_insertable(&self, u: f64, times: usize) -> Result<()> {
+    pub(super) fn check_insertable(&self, u: f64, times: usize) -> Result<()> {
         let (a, b) = self.domain();
         crate::knots::check_in("u", u, a, b)?;
         let s = self.knots.multiplicity(u);
@@ -49,7 +49,7 @@ impl BSpline {
     }
 
     /// One insertion of `u` (in the domain, multiplicity below `degree`).
-    fn insert_once(&self, u: f64) -> BSpline {
+    pub(super) fn insert_once(&self, u: f64) -> BSpline {
         let (p, d) = (self.degree, self.dim);
         let t = self.knots.values();
         let n = self.n_control();

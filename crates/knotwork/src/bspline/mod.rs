@@ -2,12 +2,15 @@
 //!
 //! - `eval`: points and derivatives at many parameters (de Boor by basis functions);
 //! - `derivative`: the derivative curve and the reversed curve;
-//! - `insert`, `remove`: knot insertion, refinement and removal;
+//! - `insert`, `remove`: knot insertion, refinement and removal; `insert_periodic`:
+//!   FITPACK's insertion on a curve with periodic knots that is not closed;
 //! - `decompose`: Bezier segments and back; `degree`: elevation and reduction;
 //! - `edit`: split, subcurve, join, reparametrisation, affine maps;
-//! - `periodic`: how closed curves take part in all of these;
+//! - `periodic`: how closed curves take part in all of these; `close`: an open curve
+//!   whose ends meet, closed;
 //! - `integrate`: antiderivatives and definite integrals.
 
+mod close;
 mod decompose;
 mod degree;
 mod derivative;
@@ -15,6 +18,7 @@ mod edit;
 mod eval;
 mod fast;
 mod insert;
+mod insert_periodic;
 mod integrate;
 mod periodic;
 mod remove;
@@ -108,6 +112,14 @@ impl BSpline {
                 });
             }
         }
+        self.check_knots_wrap()
+    }
+
+    /// The knots repeat with the period `knots[n_control] - knots[degree]`:
+    /// `t_{i + N} = t_i + P` for `N = n_control - degree` (to rounding).
+    pub(crate) fn check_knots_wrap(&self) -> Result<()> {
+        let (p, n) = (self.degree, self.n_control());
+        let period_points = n - p;
         let t = self.knots.values();
         let (start, end) = (t[p], t[n]);
         let period = end - start;

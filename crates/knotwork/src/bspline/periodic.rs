@@ -45,7 +45,7 @@ impl BSpline {
             let (i, j) = (k.rem_euclid(nn as isize), k.div_euclid(nn as isize));
             t[i as usize] + j as f64 * period
         };
-        let knots: Vec<f64> = (-extra..=m + extra)
+        let mut knots: Vec<f64> = (-extra..=m + extra)
             .map(|k| {
                 if (0..=m).contains(&k) {
                     t[k as usize]
@@ -54,6 +54,11 @@ impl BSpline {
                 }
             })
             .collect();
+        // The stored knots wrap to rounding only (`new_periodic`'s tolerance), so a
+        // shifted copy may fall an ulp below its stored neighbour: keep them sorted.
+        for i in 1..knots.len() {
+            knots[i] = knots[i].max(knots[i - 1]);
+        }
         let n = self.n_control() as isize;
         let mut control = Vec::with_capacity((n + 2 * extra) as usize * d);
         for k in -extra..n + extra {
