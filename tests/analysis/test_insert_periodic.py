@@ -127,12 +127,15 @@ def test_too_few_interior_knots_is_refused_as_fitpack_refuses():
     t = np.arange(-3.0, 8.0)
     c = np.arange(7.0)
     curve = kw.BSpline(t, c, 3)
+    before = (curve.knots.copy(), curve.control_points.copy())
     for x in (1.0, 2.5):
         with pytest.raises(ValueError):
             _fitpack(x, t, c, 3, 1)
         with pytest.raises(KnotError) as info:
             curve.insert_knot(x, periodic=True)
         assert (info.value.argument, info.value.rule, info.value.value) == ("knots", "at_least", 2)
+    assert np.array_equal(curve.knots, before[0])
+    assert np.array_equal(curve.control_points, before[1])
     tt, _ = _fitpack(0.5, t, c, 3, 1)
     np.testing.assert_array_equal(curve.insert_knot(0.5, periodic=True).knots, tt)
 
