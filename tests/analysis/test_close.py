@@ -134,3 +134,25 @@ def test_refusals():
         assert t.value.argument == "tol"
     with pytest.raises(DegreeError):
         kw.BSpline([0, 1, 2], [[0, 0], [0, 0]], 0).close()
+
+
+@pytest.mark.parametrize("p", [2, 3, 4])
+def test_splipy_make_periodic_agrees_where_its_merge_is_exact(p):  # type: ignore[no-untyped-def]
+    # Splipy's make_periodic(c) merges the first and last c + 1 control points by fixed
+    # weights; for c = 0 (the ends' midpoint) and c = 1 (the inner neighbours kept)
+    # that is the exact removal of the seam knot, and its curve is knotwork's. (For
+    # c >= 2 its weights are not the removal's: on the open form of a C^2 closed curve
+    # it moves the curve (by 0.026 on the cubic ring of docs/analysis.md), where
+    # knotwork's close keeps it to rounding: test_open_then_close_is_the_same_curve.)
+    splipy = pytest.importorskip("splipy")
+    rng = np.random.default_rng([20261222, 1613, p])
+    ring = _closed(rng, p)
+    opened = ring.open_at(float(rng.uniform(*ring.domain)))
+    u = np.linspace(*opened.domain, 301)
+    size = float(np.abs(ring.control_points).max())
+    for r in (0, 1):
+        basis = splipy.BSplineBasis(p + 1, opened.knots)
+        peer = splipy.Curve(basis, np.array(opened.control_points)).make_periodic(r)
+        ours = opened.close(r)
+        np.testing.assert_allclose(ours(u), peer(u), rtol=0, atol=1e-13 * size)
+        assert ours.n_control - p == len(peer.controlpoints)
