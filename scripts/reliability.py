@@ -323,21 +323,28 @@ def fuzz_section(py: dict[str, Any] | None, rust: dict[str, Any] | None) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _unavailable(head: str, report: dict[str, Any] | None, what: str, source: str) -> str | None:
+    """The section's text when its source is missing or failed, else None."""
+    if report is None:
+        return head + _missing(what, source)
+    if "error" in report:
+        return head + f"_{source.split()[0]} failed: {report['error']}_\n"
+    return None
+
+
 def kernels_section(k: dict[str, Any] | None) -> str:
     head = "## Kernel paths forced, references compared\n\n"
-    if k is None:
-        return head + _missing("kernel report", "scripts/kernel_report.py --json")
-    if "error" in k:
-        return head + f"_scripts/kernel_report.py failed: {k['error']}_\n"
+    gone = _unavailable(head, k, "kernel report", "scripts/kernel_report.py --json")
+    if gone is not None or k is None:
+        return gone or head
     return head + "```json\n" + json.dumps(k, indent=1)[:6000] + "\n```\n"
 
 
 def growth_section(g: dict[str, Any] | None) -> str:
     head = "## Growth exponents (bench/growth.py)\n\n"
-    if g is None:
-        return head + _missing("growth benchmark", "bench/growth.py")
-    if "error" in g:
-        return head + f"_bench/growth.py failed: {g['error']}_\n"
+    gone = _unavailable(head, g, "growth benchmark", "bench/growth.py")
+    if gone is not None or g is None:
+        return gone or head
     ops = g["operations"]
     sizes = next(iter(ops.values()))["sizes"] if ops else []
     lines = [
