@@ -570,8 +570,9 @@ def test_intersection_errors() -> None:
         PARABOLA.intersect_line([0, 0, 0], [1, 0])
     with pytest.raises(TypeError):
         PARABOLA.intersect("parabola")  # type: ignore[arg-type]
-    with pytest.raises(ParameterError, match="coincide"):
-        PARABOLA.intersect(PARABOLA)
+    same = PARABOLA.intersect(PARABOLA)
+    np.testing.assert_allclose(same.overlaps, [[0.0, 1.0, 0.0, 1.0]], atol=1e-12)
+    assert len(same.u) == 0
     with pytest.raises(ParameterError):
         PARABOLA.intersect_line([0, 0], [0, 0])
 

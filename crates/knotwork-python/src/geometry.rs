@@ -4,7 +4,7 @@
 //! `#[pymethods]` block each): arrays in, arrays out, the interpreter released around the work. The
 //! Python package (`knotwork._geometry`) checks shapes and tolerances first.
 
-use knotwork::geometry::{CurveGeometry, CurveIntersection, ParamCurve};
+use knotwork::geometry::{CurveGeometry, CurveIntersection, Overlap, ParamCurve};
 use numpy::{PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -48,6 +48,16 @@ fn intersections<'py>(
     let v = hits.iter().map(|h| h.v).collect();
     let p = hits.into_iter().flat_map(|h| h.point).collect();
     Ok((array1(py, u), array1(py, v), array2(py, p, n, dim)?))
+}
+
+/// The `(k, 4)` array of shared stretches, rows `(u0, u1, v0, v1)`.
+fn stretches<'py>(py: Python<'py>, shared: Vec<Overlap>) -> PyResult<Arr2<'py>> {
+    let n = shared.len();
+    let flat = shared
+        .into_iter()
+        .flat_map(|o| [o.u.0, o.u.1, o.v.0, o.v.1])
+        .collect();
+    array2(py, flat, n, 4)
 }
 
 fn indices(py: Python<'_>, idx: Vec<usize>) -> Index1<'_> {
@@ -221,18 +231,20 @@ macro_rules! geometry_methods {
                 ))
             }
 
-            /// `(u, v, points)` of the intersections with another core curve.
+            /// `(u, v, points, overlaps)` of the intersections with another core curve:
+            /// the isolated points, and the shared stretches as rows `(u0, u1, v0, v1)`.
             #[allow(clippy::type_complexity)]
             fn intersect<'py>(
                 &self,
                 py: Python<'py>,
                 other: &Bound<'py, PyAny>,
                 tol: f64,
-            ) -> PyResult<(Arr1<'py>, Arr1<'py>, Arr2<'py>)> {
+            ) -> PyResult<(Arr1<'py>, Arr1<'py>, Arr2<'py>, Arr2<'py>)> {
                 let c = &self.inner;
-                let hits = with_curve(other, |o| py.detach(|| c.intersect(o, tol)))?
+                let (hits, shared) = with_curve(other, |o| py.detach(|| c.intersections(o, tol)))?
                     .map_err(|e| core_err(py, e))?;
-                intersections(py, hits, ParamCurve::dim(c))
+                let (u, v, p) = intersections(py, hits, ParamCurve::dim(c))?;
+                Ok((u, v, p, stretches(py, shared)?))
             }
 
             /// `(u, v, points)` of the self-intersections, `u < v` (2-D).

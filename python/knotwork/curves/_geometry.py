@@ -64,15 +64,27 @@ class Polyline(NamedTuple):
     u: Floats
 
 
+def _no_overlaps() -> Floats:
+    empty = np.empty((0, 4))
+    empty.flags.writeable = False
+    return empty
+
+
 class Intersections(NamedTuple):
-    """Intersections of two curves: ``u`` on the first, ``v`` on the second, the points.
+    """Intersections of two curves: ``u`` on the first, ``v`` on the second, the points,
+    and the stretches the curves share.
 
     For self-intersections ``u < v``. ``points`` is ``(k, dim)``, the first curve's points.
+    ``overlaps`` is ``(m, 4)``: each row ``(u0, u1, v0, v1)`` is a stretch along which
+    the curves coincide within ``tol``, from ``u0 < u1`` on the first curve, matched by
+    ``v0`` and ``v1`` on the second (``v0 > v1`` where it runs the other way); no point
+    of ``u`` lies on one. Empty for self-intersections.
     """
 
     u: Floats
     v: Floats
     points: Floats
+    overlaps: Floats = _no_overlaps()
 
 
 class LineIntersections(NamedTuple):
@@ -575,7 +587,13 @@ class GeometryMixin:
         Bezier subdivision of every pair of pieces with box culling until both parts
         are flat to ``tol``, then Newton refinement (in 2-D, near a tangency, Newton on
         the tangency system). Points where the curves come within ``tol`` are
-        intersections; a tangential touch is found once.
+        intersections; a tangential touch is found once. Where the curves share a
+        stretch (a curve and its own split halves, sub-curves, reversed, refined or
+        degree-elevated copies, collinear lines), the stretch is reported by its ends
+        in ``overlaps`` (as dhermes/bezier reports a coincident segment): two pieces
+        coincide there when each end of the stretch is an end of one piece lying on
+        the other, and the pieces agree within ``tol`` between those ends under the
+        affine map of parameters that joins them.
 
         Parameters
         ----------
@@ -586,14 +604,18 @@ class GeometryMixin:
         Returns
         -------
         Intersections
-            ``(u, v, points)`` sorted by ``u``.
+            ``(u, v, points, overlaps)``, the points sorted by ``u``, the stretches
+            ``(u0, u1, v0, v1)`` by ``u0``.
 
         Raises
         ------
         ShapeError
             If the dimensions differ.
         ParameterError
-            If the curves coincide along a stretch (infinitely many intersections).
+            If the curves stay within ``tol`` of each other along a stretch that is not
+            recognised as shared (two parametrisations of it not related by an affine
+            map, such as a line with unevenly spaced control points against an evenly
+            spaced one), or ``tol`` cannot be met (rule ``achievable``).
 
         Examples
         --------
@@ -603,12 +625,22 @@ class GeometryMixin:
         >>> hits = a.intersect(b)
         >>> hits.u.round(12).tolist(), hits.points.round(12).tolist()
         ([0.25, 0.75], [[0.5, 0.75], [1.5, 0.75]])
+
+        A curve and its left part up to ``u = 0.3`` share that stretch, which is the
+        whole of the part:
+
+        >>> left, right = a.split(0.3)
+        >>> a.intersect(left).overlaps.round(12).tolist()
+        [[0.0, 0.3, 0.0, 1.0]]
+        >>> line = Bezier([[0, 0], [2, 0]])
+        >>> line.intersect(Bezier([[3, 0], [1, 0]])).overlaps.round(12).tolist()
+        [[0.5, 1.0, 1.0, 0.5]]
         """
         core = getattr(other, "_core", None)
         if core is None:
             raise TypeError(f"other must be a knotwork curve, got {type(other).__name__}")
-        u, v, p = _core(self).intersect(core, _tol(tol))
-        return Intersections(u, v, p)
+        u, v, p, shared = _core(self).intersect(core, _tol(tol))
+        return Intersections(u, v, p, shared)
 
     def self_intersections(self, *, tol: float = 1e-10) -> Intersections:
         """The points where a 2-D curve crosses (or touches) itself, ``u < v``.

@@ -41,6 +41,7 @@
 
 use super::boxtree::BoxTree;
 use super::contact::{self, Cell, Point, Tally};
+use super::overlap::{self, Overlap};
 use super::piece::{bernstein_mul, Piece, PieceEval};
 use super::roots::{derivative, eval, sign_change_roots};
 use super::{check_dim, check_tol, dot, norm, ParamCurve};
@@ -283,16 +284,40 @@ where
     A: ParamCurve + ?Sized,
     B: ParamCurve + ?Sized,
 {
+    let (points, overlaps) = intersections(a, b, tol)?;
+    match overlaps.first() {
+        // The points alone would hide the stretch: as before, a refusal.
+        Some(o) => Err(Error::Coincide {
+            u: o.u.0,
+            v: o.v.0,
+            tol,
+        }),
+        None => Ok(points),
+    }
+}
+
+/// The intersections of two curves: the isolated points, and the stretches along
+/// which the curves coincide within `tol` (see `overlap`), each by its two ends; no
+/// point lies on a stretch.
+pub(crate) fn intersections<A, B>(
+    a: &A,
+    b: &B,
+    tol: f64,
+) -> Result<(Vec<CurveIntersection>, Vec<Overlap>)>
+where
+    A: ParamCurve + ?Sized,
+    B: ParamCurve + ?Sized,
+{
     intersect_tallied(a, b, tol, &mut Tally::default())
 }
 
-/// [`intersect`], counting the merge's tests in `tally`.
+/// [`intersections`], counting the merge's tests in `tally`.
 fn intersect_tallied<A, B>(
     a: &A,
     b: &B,
     tol: f64,
     tally: &mut Tally,
-) -> Result<Vec<CurveIntersection>>
+) -> Result<(Vec<CurveIntersection>, Vec<Overlap>)>
 where
     A: ParamCurve + ?Sized,
     B: ParamCurve + ?Sized,
@@ -318,7 +343,7 @@ where
     }
     let pa = a.pieces()?;
     let pb = b.pieces()?;
-    let search = searched(&pa, &pb, d, tol)?;
+    let (search, parts) = searched_apart(&pa, &pb, d, tol)?;
     let solver = Solver {
         a: &pa,
         b: &pb,
@@ -327,11 +352,41 @@ where
         d,
         tol,
     };
-    solver.solve(&search, None, tally)
+    let overlaps = solver.chained(parts);
+    let mut points = solver.solve(&search, None, tally)?;
+    if !overlaps.is_empty() {
+        let mut ev = solver.evaluators();
+        points.retain(|x| !solver.on_overlap(&mut ev, &overlaps, (x.u, x.v, 0.0)));
+    }
+    Ok((points, overlaps))
+}
+
+/// The subdivision search of [`searched`], except for the pairs of pieces that
+/// coincide along a stretch: those are returned as stretches instead.
+fn searched_apart(
+    pa: &[Piece],
+    pb: &[Piece],
+    d: usize,
+    tol: f64,
+) -> Result<(Search, Vec<Overlap>)> {
+    let mut search = Search::new(d, tol);
+    let mut parts = Vec::new();
+    let mut near = Near::new(pb, d);
+    for x in pa {
+        for &j in near.of(x, tol) {
+            match overlap::stretch(x, &pb[j], d, tol) {
+                Some(o) => parts.push(o),
+                None => search.push(x.clone(), pb[j].clone()),
+            }
+        }
+    }
+    search.run()?;
+    Ok((search, parts))
 }
 
 /// The subdivision search over every pair of pieces of `pa` and `pb` whose boxes come
-/// within `tol`.
+/// within `tol`, shared stretches included (the tests' view of the search).
+#[cfg(test)]
 fn searched(pa: &[Piece], pb: &[Piece], d: usize, tol: f64) -> Result<Search> {
     let mut search = Search::new(d, tol);
     let mut near = Near::new(pb, d);
@@ -829,6 +884,36 @@ impl Solver<'_> {
         let mut ev = self.evaluators();
         contact::merge(found, &region, cells.len(), tally, |k, x| {
             self.same_contact(&mut ev, k, x)
+        })
+    }
+
+    /// The stretches of the pairs of pieces joined into maximal ones.
+    fn chained(&self, parts: Vec<Overlap>) -> Vec<Overlap> {
+        let (mut ea, mut eb, _) = self.evaluators();
+        let (mut p, mut q) = (vec![0.0; self.d], vec![0.0; self.d]);
+        let widths = (self.da.1 - self.da.0, self.db.1 - self.db.0);
+        overlap::chained(parts, widths, |first, x, y| {
+            let e = if first { &mut ea } else { &mut eb };
+            e.derivs(x, 0, &mut p);
+            e.derivs(y, 0, &mut q);
+            super::dist(&p, &q) <= self.tol
+        })
+    }
+
+    /// Whether the point `x` belongs to one of the stretches: inside its parameter
+    /// box, or one contact with one of its ends (the pair of pieces beside a stretch
+    /// meets it where it ends).
+    fn on_overlap(
+        &self,
+        ev: &mut (PieceEval, PieceEval, Pair),
+        overlaps: &[Overlap],
+        x: Point,
+    ) -> bool {
+        overlaps.iter().any(|o| {
+            let (vlo, vhi) = (o.v.0.min(o.v.1), o.v.0.max(o.v.1));
+            (o.u.0 <= x.0 && x.0 <= o.u.1 && vlo <= x.1 && x.1 <= vhi)
+                || self.same_contact(ev, (o.u.0, o.v.0, 0.0), x)
+                || self.same_contact(ev, (o.u.1, o.v.1, 0.0), x)
         })
     }
 

@@ -44,6 +44,7 @@ mod flatten;
 mod frame;
 mod hull;
 mod intersect;
+mod overlap;
 mod piece;
 mod roots;
 mod solve;
@@ -59,6 +60,7 @@ pub use closest::ClosestPoint;
 pub use flatten::Polyline;
 pub use hull::convex_hull_2d;
 pub use intersect::{CurveIntersection, LineIntersection, PlaneIntersection};
+pub use overlap::Overlap;
 pub use piece::Piece;
 pub use solve::Root;
 
@@ -281,6 +283,23 @@ pub trait CurveGeometry: ParamCurve {
         Self: Sized,
     {
         intersect::intersect(self, other, tol)
+    }
+
+    /// The intersections with another curve of the same dimension: the isolated
+    /// points, and the stretches along which the curves coincide within `tol`, each
+    /// by its ends on both curves (no point lies on a stretch). [`intersect`] is the
+    /// points alone, and refuses curves that share a stretch.
+    ///
+    /// [`intersect`]: CurveGeometry::intersect
+    fn intersections<O: ParamCurve + ?Sized>(
+        &self,
+        other: &O,
+        tol: f64,
+    ) -> Result<(Vec<CurveIntersection>, Vec<Overlap>)>
+    where
+        Self: Sized,
+    {
+        intersect::intersections(self, other, tol)
     }
 
     /// The self-intersections of a 2-D curve, `u < v`.
