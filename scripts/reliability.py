@@ -23,6 +23,7 @@ import argparse
 import importlib.util
 import json
 import os
+import platform
 import subprocess
 import sys
 import time
@@ -361,13 +362,15 @@ def growth_section(g: dict[str, Any] | None) -> str:
     return head + "\n".join(lines) + "\n"
 
 
-def render(sections: list[str]) -> str:
+def render(sections: list[str], flags: str = "") -> str:
+    machine = f"{platform.machine()}, {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.1f}"
     head = (
         "# Reliability\n\n"
         "Written by `scripts/reliability.py` (run it as `bash scripts/dev.sh python "
         "scripts/reliability.py`); do not edit by hand. The bad-input counts are checked "
         "to be current by tests/test_hostile.py; the fuzz, kernel and growth numbers are "
-        f"those of the last run ({time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}).\n"
+        f"those of the last run ({time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
+        f"`{('scripts/reliability.py ' + flags).strip()}`, on {machine}).\n"
     )
     return head + "\n" + "\n".join(sections)
 
@@ -390,7 +393,8 @@ def main(argv: list[str] | None = None) -> None:
         kernels_section(kernel_report()),
         growth_section(growth(args.quick)),
     ]
-    Path(args.out).write_text(render(sections))
+    flags = " ".join(argv if argv is not None else sys.argv[1:])
+    Path(args.out).write_text(render(sections, flags))
     print(args.out)
 
 
