@@ -712,9 +712,10 @@ fn check_derivative_curve(
 proptest! {
     /// `derivatives_into` (A3.2) equals the naive sum of eq. (2.10) derivatives, every
     /// order up to `p + 1`, on and between knots (right-sided at interior knots,
-    /// left-sided at the end of the domain): one parameter at a time (A2.3, to `REL` of
-    /// the naive rounding scale) and as a large batch (possibly the power form, to `REL`
-    /// of `Curve::span_scale`).
+    /// left-sided at the end of the domain), as a large batch (possibly the power form,
+    /// to `REL` of `Curve::span_scale`); one parameter at a time gives the batch's bits
+    /// (the kernel depends on the degree and the domain only, never on the batch), and
+    /// its point is `point(u)`.
     #[test]
     fn derivatives_into_match_naive(c in curves(0..=8, false), picks in picks()) {
         let curve = c.bspline();
@@ -733,13 +734,13 @@ proptest! {
         for &u in &us[..12] {
             let mut one = vec![0.0; (order + 1) * c.dim];
             curve.derivatives_into(&[u], order, &mut one, Extrapolate::No).unwrap();
+            let r = us.iter().position(|&x| x.to_bits() == u.to_bits()).unwrap();
             for k in 0..=order {
-                let (want, scale) = c.naive(k, u);
-                let got = &one[k * c.dim..][..c.dim];
-                prop_assert!(close(got, &want, REL * scale), "D_{k}({u}) = {got:?}, naive {want:?}");
+                let alone = &one[k * c.dim..][..c.dim];
+                let batch = &out[(k * us.len() + r) * c.dim..][..c.dim];
+                prop_assert_eq!(alone, batch, "D_{}({}) alone and in the batch", k, u);
             }
-            let (_, scale) = c.naive(0, u);
-            prop_assert!(close(&one[..c.dim], &curve.point(u).unwrap(), REL * scale));
+            prop_assert_eq!(&one[..c.dim], &curve.point(u).unwrap()[..]);
         }
     }
 
