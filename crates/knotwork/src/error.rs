@@ -1216,17 +1216,13 @@ impl Error {
 }
 
 impl fmt::Display for Error {
+    // The crate's messages as a table, one line per variant where a single `write!`
+    // says it: rustfmt would wrap each long arm into a block of the same shape for
+    // every variant.
+    #[rustfmt::skip]
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::NonFinite {
-                argument,
-                index,
-                value,
-                ..
-            } => write!(
-                f,
-                "{argument} must be finite: {argument}[{index}] = {value}"
-            ),
+            Error::NonFinite { argument, index, value, .. } => write!(f, "{argument} must be finite: {argument}[{index}] = {value}"),
             Error::Unsorted {
                 argument,
                 index,
@@ -1246,13 +1242,8 @@ impl fmt::Display for Error {
                     index - 1
                 )
             }
-            Error::TooFewDistinctKnots { len: 0 } => {
-                write!(f, "knots must hold at least two distinct values, got no knots")
-            }
-            Error::TooFewDistinctKnots { len } => write!(
-                f,
-                "knots must hold at least two distinct values, got {len} knot(s) all equal"
-            ),
+            Error::TooFewDistinctKnots { len: 0 } => write!(f, "knots must hold at least two distinct values, got no knots"),
+            Error::TooFewDistinctKnots { len } => write!(f, "knots must hold at least two distinct values, got {len} knot(s) all equal"),
             Error::KnotCount {
                 n_control,
                 degree,
@@ -1277,35 +1268,10 @@ impl fmt::Display for Error {
                     None => Ok(()),
                 }
             }
-            Error::Multiplicity {
-                value,
-                index,
-                multiplicity,
-                degree,
-            } => write!(
-                f,
-                "knots may repeat at most degree + 1 = {} times: knot {value} (knots[{index}]) appears {multiplicity} times",
-                degree + 1
-            ),
-            Error::EmptyDomain {
-                start,
-                end,
-                degree,
-                n_control,
-            } => write!(
-                f,
-                "knots must give a non-empty domain [knots[{degree}], knots[{n_control}]], got [{start}, {end}]"
-            ),
-            Error::TooFewKnots { degree, len } => write!(
-                f,
-                "degree {degree} needs at least degree + 2 = {} knots, got {len}",
-                degree.saturating_add(2)
-            ),
-            Error::DegreeTooHigh { degree, n_control } => write!(
-                f,
-                "degree {degree} needs at least {} control points, got {n_control}",
-                degree.saturating_add(1)
-            ),
+            Error::Multiplicity { value, index, multiplicity, degree } => write!(f, "knots may repeat at most degree + 1 = {} times: knot {value} (knots[{index}]) appears {multiplicity} times", degree + 1),
+            Error::EmptyDomain { start, end, degree, n_control } => write!(f, "knots must give a non-empty domain [knots[{degree}], knots[{n_control}]], got [{start}, {end}]"),
+            Error::TooFewKnots { degree, len } => write!(f, "degree {degree} needs at least degree + 2 = {} knots, got {len}", degree.saturating_add(2)),
+            Error::DegreeTooHigh { degree, n_control } => write!(f, "degree {degree} needs at least {} control points, got {n_control}", degree.saturating_add(1)),
             Error::TooLarge {
                 argument,
                 value,
@@ -1322,22 +1288,10 @@ impl fmt::Display for Error {
                 }
                 write!(f, ", above the limit of {limit}")
             }
-            Error::EmptyControlPoints => {
-                write!(f, "control_points must hold at least one point, got none")
-            }
-            Error::ZeroDimension => write!(
-                f,
-                "control_points must have at least one coordinate per point, got dimension 0"
-            ),
-            Error::Ragged { argument, len, dim } => write!(
-                f,
-                "{argument} must hold whole points of dimension {dim}, got {len} values"
-            ),
-            Error::LengthMismatch {
-                argument,
-                expected,
-                got,
-            } => write!(f, "{argument} must have length {expected}, got {got}"),
+            Error::EmptyControlPoints => write!(f, "control_points must hold at least one point, got none"),
+            Error::ZeroDimension => write!(f, "control_points must have at least one coordinate per point, got dimension 0"),
+            Error::Ragged { argument, len, dim } => write!(f, "{argument} must hold whole points of dimension {dim}, got {len} values"),
+            Error::LengthMismatch { argument, expected, got } => write!(f, "{argument} must have length {expected}, got {got}"),
             Error::OutOfDomain {
                 argument,
                 u,
@@ -1354,96 +1308,16 @@ impl fmt::Display for Error {
                 }
                 Ok(())
             }
-            Error::IndexOutOfRange {
-                argument,
-                index,
-                len,
-            } => write!(
-                f,
-                "{argument} must lie in 0 .. {}, got {index}",
-                len.saturating_sub(1)
-            ),
-            Error::PointsDoNotWrap {
-                index,
-                period,
-                degree,
-                first,
-                second,
-            } => write!(
-                f,
-                "control_points of a closed curve must wrap: control point {index} must equal control point {} \
-                 (period {period} points for degree {degree}), got {first:?} and {second:?}",
-                index + period
-            ),
-            Error::KnotsDoNotWrap {
-                index,
-                period_points,
-                degree,
-                n_control,
-                period,
-                shift,
-            } => write!(
-                f,
-                "knots of a closed curve must wrap: knots[{}] - knots[{index}] must equal the period \
-                 knots[{n_control}] - knots[{degree}] = {period}, got {shift}",
-                index + period_points
-            ),
-            Error::WeightsDoNotWrap {
-                index,
-                period,
-                degree,
-                first,
-                second,
-            } => write!(
-                f,
-                "weights of a closed curve must wrap: weights[{index}] must equal weights[{}] (period \
-                 {period} points for degree {degree}), got {first} and {second}",
-                index + period
-            ),
-            Error::WeightCount { n_control, got } => write!(
-                f,
-                "weights must hold one weight per control point: n_control = {n_control}, got \
-                 {got} weights"
-            ),
-            Error::WeightNotPositive { index, value } => write!(
-                f,
-                "weights must be positive: weights[{index}] = {value} (a zero weight drops the \
-                 point, a negative one can put a pole on the curve)"
-            ),
-            Error::WeightsUnequal {
-                index,
-                value,
-                first,
-            } => write!(
-                f,
-                "weights must all be equal for the curve to be a B-spline: weights[{index}] = \
-                 {value} != weights[0] = {first}"
-            ),
-            Error::InvalidDomain { start, end } => write!(
-                f,
-                "domain must be (start, end) with finite start < end, got ({start}, {end})"
-            ),
-            Error::Dimension {
-                argument,
-                min,
-                got,
-                purpose,
-                ..
-            } => write!(
-                f,
-                "{argument} must have dimension at least {min} {purpose}, got dimension {got}"
-            ),
-            Error::TooManyInsertions {
-                u,
-                degree,
-                multiplicity,
-                times,
-            } => write!(
-                f,
-                "times must keep the multiplicity of u = {u} at most degree = {degree}: it is \
-                 {multiplicity}, so at most {} more insertion(s), got times = {times}",
-                degree.saturating_sub(*multiplicity)
-            ),
+            Error::IndexOutOfRange { argument, index, len } => write!(f, "{argument} must lie in 0 .. {}, got {index}", len.saturating_sub(1)),
+            Error::PointsDoNotWrap { index, period, degree, first, second } => write!(f, "control_points of a closed curve must wrap: control point {index} must equal control point {} (period {period} points for degree {degree}), got {first:?} and {second:?}", index + period),
+            Error::KnotsDoNotWrap { index, period_points, degree, n_control, period, shift } => write!(f, "knots of a closed curve must wrap: knots[{}] - knots[{index}] must equal the period knots[{n_control}] - knots[{degree}] = {period}, got {shift}", index + period_points),
+            Error::WeightsDoNotWrap { index, period, degree, first, second } => write!(f, "weights of a closed curve must wrap: weights[{index}] must equal weights[{}] (period {period} points for degree {degree}), got {first} and {second}", index + period),
+            Error::WeightCount { n_control, got } => write!(f, "weights must hold one weight per control point: n_control = {n_control}, got {got} weights"),
+            Error::WeightNotPositive { index, value } => write!(f, "weights must be positive: weights[{index}] = {value} (a zero weight drops the point, a negative one can put a pole on the curve)"),
+            Error::WeightsUnequal { index, value, first } => write!(f, "weights must all be equal for the curve to be a B-spline: weights[{index}] = {value} != weights[0] = {first}"),
+            Error::InvalidDomain { start, end } => write!(f, "domain must be (start, end) with finite start < end, got ({start}, {end})"),
+            Error::Dimension { argument, min, got, purpose, .. } => write!(f, "{argument} must have dimension at least {min} {purpose}, got dimension {got}"),
+            Error::TooManyInsertions { u, degree, multiplicity, times } => write!(f, "times must keep the multiplicity of u = {u} at most degree = {degree}: it is {multiplicity}, so at most {} more insertion(s), got times = {times}", degree.saturating_sub(*multiplicity)),
             Error::DegreeTooLow { argument, degree, min, purpose } => {
                 if *argument == "degree" {
                     write!(f, "degree must be at least {min} {purpose}, got {degree}")
@@ -1457,9 +1331,7 @@ impl fmt::Display for Error {
                     None => write!(f, "tol is exceeded: reducing the rational curve moves it by up to {bound:e}, tol = {tol:e}"),
                 }
             }
-            Error::Empty { argument, item, .. } => {
-                write!(f, "{argument} must hold at least one {item}, got none")
-            }
+            Error::Empty { argument, item, .. } => write!(f, "{argument} must hold at least one {item}, got none"),
             Error::Incompatible { argument, index, degree, dim, got_degree, got_dim } => {
                 match index {
                     Some(i) => write!(f, "{argument} must share degree {degree} and dimension {dim}: {argument}[{i}] has degree {got_degree} and dimension {got_dim}"),
@@ -1472,54 +1344,24 @@ impl fmt::Display for Error {
                     None => write!(f, "{argument} must start where this curve ends, within tol = {tol}: {end:?} vs {start:?} (gap {gap})"),
                 }
             }
-            Error::SeamGap { order: 0, gap, tol, .. } => write!(
-                f,
-                "curve must end where it starts to be closed, within tol = {tol}: \
-                 |C(end) - C(start)| = {gap}"
-            ),
-            Error::SeamGap { order, continuity, gap, tol } => write!(
-                f,
-                "curve's derivatives of order {order} must agree at its ends to close it with \
-                 continuity {continuity}: |C^({order})(end) - C^({order})(start)| = {gap}, \
-                 and removing the seam knot would move the curve by more than tol = {tol} \
-                 (ask for continuity {} or a larger tol)",
-                order - 1
-            ),
-            Error::ClosedUnsupported { operation } => {
-                write!(f, "curve must not be closed: {operation} of closed curves is not supported")
-            }
-            Error::NotInside { argument, value, start, end, purpose, .. } => {
-                write!(f, "{argument} must lie strictly inside the domain ({start}, {end}) {purpose}, got {value}")
-            }
-            Error::BadInterval { start, end, u0, u1 } => {
-                write!(f, "(u0, u1) must satisfy {start} <= u0 < u1 <= {end}, got ({u0}, {u1})")
-            }
-            Error::NotAKnot { u } => {
-                write!(f, "u must be a knot to be removed: {u} is not among the knots")
-            }
+            Error::SeamGap { order: 0, gap, tol, .. } => write!(f, "curve must end where it starts to be closed, within tol = {tol}: |C(end) - C(start)| = {gap}"),
+            Error::SeamGap { order, continuity, gap, tol } => write!(f, "curve's derivatives of order {order} must agree at its ends to close it with continuity {continuity}: |C^({order})(end) - C^({order})(start)| = {gap}, and removing the seam knot would move the curve by more than tol = {tol} (ask for continuity {} or a larger tol)", order - 1),
+            Error::ClosedUnsupported { operation } => write!(f, "curve must not be closed: {operation} of closed curves is not supported"),
+            Error::NotInside { argument, value, start, end, purpose, .. } => write!(f, "{argument} must lie strictly inside the domain ({start}, {end}) {purpose}, got {value}"),
+            Error::BadInterval { start, end, u0, u1 } => write!(f, "(u0, u1) must satisfy {start} <= u0 < u1 <= {end}, got ({u0}, {u1})"),
+            Error::NotAKnot { u } => write!(f, "u must be a knot to be removed: {u} is not among the knots"),
             Error::NotPositive { argument, value, zero_allowed } => {
                 let rule = if *zero_allowed { "non-negative" } else { "positive" };
                 write!(f, "{argument} must be {rule} and finite, got {argument} = {value}")
             }
-            Error::Unrepresentable { argument, what, value, .. } => {
-                write!(f, "{argument} {what}: got {value:e}, beyond the largest float64 {:e}", f64::MAX)
-            }
-            Error::BelowRounding { argument, value, floor, reason } => write!(
-                f,
-                "{argument} must be at least {floor:e} for this curve ({reason}), got {argument} = {value:e}"
-            ),
-            Error::KnotsMerge { operation, first, second, image } => write!(
-                f,
-                "curve cannot be {operation} in float64: its distinct knots {first:e} and {second:e} \
-                 both become {image:e}"
-            ),
+            Error::Unrepresentable { argument, what, value, .. } => write!(f, "{argument} {what}: got {value:e}, beyond the largest float64 {:e}", f64::MAX),
+            Error::BelowRounding { argument, value, floor, reason } => write!(f, "{argument} must be at least {floor:e} for this curve ({reason}), got {argument} = {value:e}"),
+            Error::KnotsMerge { operation, first, second, image } => write!(f, "curve cannot be {operation} in float64: its distinct knots {first:e} and {second:e} both become {image:e}"),
             Error::DimensionNot { argument, allowed, got, purpose } => {
                 let want: Vec<String> = allowed.iter().map(|d| format!("{d}-D")).collect();
                 write!(f, "{argument} must be {} {purpose}, got dimension {got}", want.join(" or "))
             }
-            Error::DimensionMismatch { argument, expected, got, purpose } => {
-                write!(f, "{argument} must have dimension {expected} {purpose}, got dimension {got}")
-            }
+            Error::DimensionMismatch { argument, expected, got, purpose } => write!(f, "{argument} must have dimension {expected} {purpose}, got dimension {got}"),
             Error::AxesDependent { x, y, rule } => {
                 match rule {
                     ConicAxes::Zero => write!(f, "(x_axis, y_axis) must be non-zero vectors, got {x:?} and {y:?}"),
@@ -1527,24 +1369,12 @@ impl fmt::Display for Error {
                     ConicAxes::NotPerpendicular(cos) => write!(f, "(x_axis, y_axis) must be perpendicular, got {x:?} and {y:?} with cos(angle) = {cos:e} (the general elliptic arc takes any two independent vectors)"),
                 }
             }
-            Error::BadSweep { start, end, sweep } => {
-                write!(f, "end must differ from start by a sweep 0 < |end - start| <= 2 pi, got start = {start}, end = {end} (sweep {sweep})")
-            }
-            Error::DerivativeOverflow { u, order, what } => {
-                write!(f, "u must be a parameter where the curve's derivatives fit in float64 to give its {what}: at u = {u:?} its derivative of order {order} overflows (beyond {:e}: knots this close together or coordinates this large)", f64::MAX)
-            }
-            Error::PoleAt { u, w } => {
-                write!(f, "u must give a positive weight w(u) to project the rational curve, got w({u}) = {w} (the extrapolated denominator reaches zero)")
-            }
-            Error::LiesAlong { what, start, end, tol } => {
-                write!(f, "curve must not lie along the {what} (infinitely many intersections): it does on [{start}, {end}] within tol = {tol}")
-            }
-            Error::Coincide { u, v, tol } => {
-                write!(f, "other must not coincide with the curve along a stretch (infinitely many intersections): the curves stay within tol = {tol} of each other near u = {u}, v = {v}")
-            }
-            Error::ZeroVector { argument, value } => {
-                write!(f, "{argument} must be a non-zero vector, got {value:?}")
-            }
+            Error::BadSweep { start, end, sweep } => write!(f, "end must differ from start by a sweep 0 < |end - start| <= 2 pi, got start = {start}, end = {end} (sweep {sweep})"),
+            Error::DerivativeOverflow { u, order, what } => write!(f, "u must be a parameter where the curve's derivatives fit in float64 to give its {what}: at u = {u:?} its derivative of order {order} overflows (beyond {:e}: knots this close together or coordinates this large)", f64::MAX),
+            Error::PoleAt { u, w } => write!(f, "u must give a positive weight w(u) to project the rational curve, got w({u}) = {w} (the extrapolated denominator reaches zero)"),
+            Error::LiesAlong { what, start, end, tol } => write!(f, "curve must not lie along the {what} (infinitely many intersections): it does on [{start}, {end}] within tol = {tol}"),
+            Error::Coincide { u, v, tol } => write!(f, "other must not coincide with the curve along a stretch (infinitely many intersections): the curves stay within tol = {tol} of each other near u = {u}, v = {v}"),
+            Error::ZeroVector { argument, value } => write!(f, "{argument} must be a non-zero vector, got {value:?}"),
             Error::Degenerate { u, size, what, curvature } => {
                 if *curvature {
                     write!(f, "u must be a point of non-zero curvature for the {what}: |C' x C''| = {size:e} at u = {u} (the curve is straight there: the {what} is undefined)")
@@ -1552,30 +1382,14 @@ impl fmt::Display for Error {
                     write!(f, "u must be a point of non-zero speed for the {what}: |C'(u)| = {size:e} at u = {u} (a cusp or a stationary point: the {what} is undefined there)")
                 }
             }
-            Error::LengthOutOfRange { index, value, total } => {
-                write!(f, "s must lie in [0, length] = [0, {total}], got s[{index}] = {value}")
-            }
-            Error::NotOneSegment { index, segments } => {
-                write!(f, "curves must each be a single rational Bezier segment: curves[{index}] has {segments} segments")
-            }
-            Error::TooSmall { argument, min, got, purpose, .. } => {
-                write!(f, "{argument} must be at least {min} {purpose}, got {got}")
-            }
-            Error::TooFew { argument, min, got, purpose, .. } => {
-                write!(f, "{argument} must number at least {min} {purpose}, got {got}")
-            }
-            Error::TooFewForDegree { degree, min, got, what, noun } => {
-                write!(f, "points are too few for {what} of degree {degree}: it needs at least {min} {noun}, got {got}")
-            }
-            Error::TooFewConditions { degree, points, derivatives } => {
-                write!(f, "points are too few for degree {degree}: it needs at least {} conditions, got {points} point(s) and {derivatives} end derivative(s)", degree + 1)
-            }
-            Error::TooManyEndDerivatives { degree, start, end } => {
-                write!(f, "end_derivatives may number at most degree - 1 = {} per end with automatic knots, got {start} at the start and {end} at the end (pass knots to prescribe up to degree)", degree.saturating_sub(1))
-            }
-            Error::OptionConflict { argument, reason, .. } => {
-                write!(f, "{argument} {reason}")
-            }
+            Error::LengthOutOfRange { index, value, total } => write!(f, "s must lie in [0, length] = [0, {total}], got s[{index}] = {value}"),
+            Error::NotOneSegment { index, segments } => write!(f, "curves must each be a single rational Bezier segment: curves[{index}] has {segments} segments"),
+            Error::TooSmall { argument, min, got, purpose, .. } => write!(f, "{argument} must be at least {min} {purpose}, got {got}"),
+            Error::TooFew { argument, min, got, purpose, .. } => write!(f, "{argument} must number at least {min} {purpose}, got {got}"),
+            Error::TooFewForDegree { degree, min, got, what, noun } => write!(f, "points are too few for {what} of degree {degree}: it needs at least {min} {noun}, got {got}"),
+            Error::TooFewConditions { degree, points, derivatives } => write!(f, "points are too few for degree {degree}: it needs at least {} conditions, got {points} point(s) and {derivatives} end derivative(s)", degree + 1),
+            Error::TooManyEndDerivatives { degree, start, end } => write!(f, "end_derivatives may number at most degree - 1 = {} per end with automatic knots, got {start} at the start and {end} at the end (pass knots to prescribe up to degree)", degree.saturating_sub(1)),
+            Error::OptionConflict { argument, reason, .. } => write!(f, "{argument} {reason}"),
             Error::EndDerivativeOrder { which, order, degree, repeated } => {
                 if *repeated {
                     write!(f, "end_derivatives at the {which} must give each order once, got order {order} twice")
@@ -1583,9 +1397,7 @@ impl fmt::Display for Error {
                     write!(f, "end_derivatives at the {which} must have orders 1 ..= degree = {degree}, got order {order}")
                 }
             }
-            Error::EndDerivativeDimension { which, order, expected, got } => {
-                write!(f, "end_derivatives at the {which} must have dimension {expected} like the points, got {got} value(s) for order {order}")
-            }
+            Error::EndDerivativeDimension { which, order, expected, got } => write!(f, "end_derivatives at the {which} must have dimension {expected} like the points, got {got} value(s) for order {order}"),
             Error::RepeatedPoint { index, previous, point, closed } => {
                 if *closed {
                     write!(f, "points of a closed curve must be given once each: points[{index}] repeats points[{previous}] = {point:?} (the curve returns to points[0] by itself; a repeat is a duplicate parameter). Drop the last point")
@@ -1593,15 +1405,9 @@ impl fmt::Display for Error {
                     write!(f, "points must not repeat consecutively: points[{index}] = points[{previous}] = {point:?} get the same parameter (duplicate parameters make the interpolation system singular). Drop the repeat or use parametrization=\"uniform\"")
                 }
             }
-            Error::NotInSupport { point, u, basis, degree, start, end } => {
-                write!(f, "knots must satisfy the Schoenberg-Whitney condition: point {point}'s parameter u = {u} must lie inside the support (knots[{basis}], knots[{}]) = ({start}, {end}) of basis function {basis}, or the interpolation system is singular", basis + degree + 1)
-            }
-            Error::EmptySupport { basis, degree, start, end, what } => {
-                write!(f, "knots must satisfy the Schoenberg-Whitney condition for these parameters: no parameter is left for basis function {basis}, whose support is (knots[{basis}], knots[{}]) = ({start}, {end}) ({what}); the system would be singular. Put fewer knots where the data are sparse, or use the default knots", basis + degree + 1)
-            }
-            Error::NotClampedForEnds { degree, n, first, at_degree, at_n, last } => {
-                write!(f, "knots must be clamped (both ends repeated degree + 1 = {} times) to fix the end points, got knots[0] = {first} and knots[{degree}] = {at_degree}, knots[{n}] = {at_n} and knots[{}] = {last}", degree + 1, n + degree)
-            }
+            Error::NotInSupport { point, u, basis, degree, start, end } => write!(f, "knots must satisfy the Schoenberg-Whitney condition: point {point}'s parameter u = {u} must lie inside the support (knots[{basis}], knots[{}]) = ({start}, {end}) of basis function {basis}, or the interpolation system is singular", basis + degree + 1),
+            Error::EmptySupport { basis, degree, start, end, what } => write!(f, "knots must satisfy the Schoenberg-Whitney condition for these parameters: no parameter is left for basis function {basis}, whose support is (knots[{basis}], knots[{}]) = ({start}, {end}) ({what}); the system would be singular. Put fewer knots where the data are sparse, or use the default knots", basis + degree + 1),
+            Error::NotClampedForEnds { degree, n, first, at_degree, at_n, last } => write!(f, "knots must be clamped (both ends repeated degree + 1 = {} times) to fix the end points, got knots[0] = {first} and knots[{degree}] = {at_degree}, knots[{n}] = {at_n} and knots[{}] = {last}", degree + 1, n + degree),
             Error::ParametersOffDomain { start, end, first, last, ends, degree, n_control } => {
                 if *ends {
                     write!(f, "parameters must start and end at the domain [{start}, {end}] to fix the end points, got [{first}, {last}]")
@@ -1609,51 +1415,19 @@ impl fmt::Display for Error {
                     write!(f, "knots must have a domain [knots[{degree}], knots[{n_control}]] = [{start}, {end}] that holds every parameter, got parameters in [{first}, {last}]")
                 }
             }
-            Error::NonFiniteAt { argument, row, col, value } => {
-                write!(f, "{argument} must be finite: {argument}[{row}][{col}] = {value}")
-            }
-            Error::AllEqual { argument, len, value } => {
-                write!(f, "{argument} must not all be equal, got all {len} = {value}")
-            }
-            Error::NegativeWeight { index, value } => {
-                write!(f, "weights must be non-negative: weights[{index}] = {value}")
-            }
-            Error::AllZeroWeights => {
-                write!(f, "weights must not all be zero")
-            }
-            Error::IllConditioned { system, condition, limit, cause } => {
-                write!(f, "points give an ill-conditioned {system} system (condition estimate {condition:.3e} > {limit:e}): {cause}; the curve would not be trustworthy")
-            }
-            Error::UnknownParametrization { got } => {
-                write!(f, "parametrization must be \"chord\", \"centripetal\", \"uniform\" or an array of parameters, got {got:?}")
-            }
-            Error::CoincidentPoints { len, point } => {
-                write!(f, "points must not all coincide: all {len} points equal {point:?}, so the polygon has length 0")
-            }
-            Error::MoreControlsThanPoints { n_control, points } => {
-                write!(f, "n_control must not exceed the number of points for a least-squares fit: n_control = {n_control} > {points} points")
-            }
-            Error::Overflow {
-                argument,
-                index,
-                value,
-            } => {
-                write!(f, "{argument} maps the control points beyond the largest float: control_points[{index}] would be {value}")
-            }
-            Error::ToleranceNotReached { tol, index, distance } => {
-                write!(f, "tol = {tol} is not reached: the closest fit leaves point {index} at distance {distance:.6e} (repeated parameters with different points cannot be interpolated)")
-            }
-            Error::Collinear { point } => write!(
-                f,
-                "p0, p1 = {point:?} and p2 must not lie on one line (no circle passes through them)"
-            ),
-            Error::InDirection { argument, direction, source } => {
-                write!(f, "{argument} (the surface's {direction} direction): {source}")
-            }
-            Error::ResidualNotReached { s, rss, knots } => write!(
-                f,
-                "s = {s:e} is not reached: with {knots} knots the residual is {rss:e} (allow more knots with max_knots, or ask for a larger s)"
-            ),
+            Error::NonFiniteAt { argument, row, col, value } => write!(f, "{argument} must be finite: {argument}[{row}][{col}] = {value}"),
+            Error::AllEqual { argument, len, value } => write!(f, "{argument} must not all be equal, got all {len} = {value}"),
+            Error::NegativeWeight { index, value } => write!(f, "weights must be non-negative: weights[{index}] = {value}"),
+            Error::AllZeroWeights => write!(f, "weights must not all be zero"),
+            Error::IllConditioned { system, condition, limit, cause } => write!(f, "points give an ill-conditioned {system} system (condition estimate {condition:.3e} > {limit:e}): {cause}; the curve would not be trustworthy"),
+            Error::UnknownParametrization { got } => write!(f, "parametrization must be \"chord\", \"centripetal\", \"uniform\" or an array of parameters, got {got:?}"),
+            Error::CoincidentPoints { len, point } => write!(f, "points must not all coincide: all {len} points equal {point:?}, so the polygon has length 0"),
+            Error::MoreControlsThanPoints { n_control, points } => write!(f, "n_control must not exceed the number of points for a least-squares fit: n_control = {n_control} > {points} points"),
+            Error::Overflow { argument, index, value } => write!(f, "{argument} maps the control points beyond the largest float: control_points[{index}] would be {value}"),
+            Error::ToleranceNotReached { tol, index, distance } => write!(f, "tol = {tol} is not reached: the closest fit leaves point {index} at distance {distance:.6e} (repeated parameters with different points cannot be interpolated)"),
+            Error::Collinear { point } => write!(f, "p0, p1 = {point:?} and p2 must not lie on one line (no circle passes through them)"),
+            Error::InDirection { argument, direction, source } => write!(f, "{argument} (the surface's {direction} direction): {source}"),
+            Error::ResidualNotReached { s, rss, knots } => write!(f, "s = {s:e} is not reached: with {knots} knots the residual is {rss:e} (allow more knots with max_knots, or ask for a larger s)"),
         }
     }
 }
