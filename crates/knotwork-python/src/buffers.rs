@@ -82,10 +82,8 @@ macro_rules! shared_methods {
                 mut out: ::numpy::PyReadwriteArray2<'_, f64>,
                 extrapolate: bool,
             ) -> ::pyo3::PyResult<()> {
-                use $crate::convert::Floats as _;
-                let us = u.floats("u")?;
                 let c = &self.inner;
-                $crate::convert::fill_into(py, &mut out, |o| {
+                $crate::convert::fill_at(py, &u, &mut out, |us, o| {
                     c.evaluate_into(us, o, extrapolate.into())
                 })
             }
@@ -124,10 +122,8 @@ macro_rules! shared_methods {
                 mut out: ::numpy::PyReadwriteArray3<'_, f64>,
                 extrapolate: bool,
             ) -> ::pyo3::PyResult<()> {
-                use $crate::convert::Floats as _;
-                let us = u.floats("u")?;
                 let c = &self.inner;
-                $crate::convert::fill_into(py, &mut out, |o| {
+                $crate::convert::fill_at(py, &u, &mut out, |us, o| {
                     c.derivatives_into(us, nu, o, extrapolate.into())
                 })
             }

@@ -164,3 +164,15 @@ pub(crate) fn fill_into<D: numpy::ndarray::Dimension>(
     let buffer = out.as_slice_mut().map_err(|_| shape_err(py, "out"))?;
     py.detach(|| fill(buffer)).map_err(|e| core_err(py, e))
 }
+
+/// [`fill_into`] for a method of the parameters `u`: runs `fill(u, out)` once `u` is
+/// read as floats.
+pub(crate) fn fill_at<D: numpy::ndarray::Dimension>(
+    py: Python<'_>,
+    u: &numpy::PyReadonlyArray1<'_, f64>,
+    out: &mut numpy::PyReadwriteArray<'_, f64, D>,
+    fill: impl FnOnce(&[f64], &mut [f64]) -> knotwork::Result<()> + Send,
+) -> PyResult<()> {
+    let us = u.floats("u")?;
+    fill_into(py, out, |o| fill(us, o))
+}

@@ -241,29 +241,8 @@ impl PyBSpline {
         wrap_bspline(py, BSpline::closed(control, dim, degree))
     }
 
-    #[getter]
-    fn knots(&self) -> PyKnotVector {
-        PyKnotVector {
-            inner: self.inner.knots().clone(),
-        }
-    }
-
-    #[getter]
-    fn periodic(&self) -> bool {
-        self.inner.is_periodic()
-    }
-
-    #[getter]
-    fn domain(&self) -> (f64, f64) {
-        self.inner.domain()
-    }
-
     fn derivative(&self, py: Python<'_>, nu: usize) -> PyResult<Self> {
         wrap_bspline(py, self.inner.derivative(nu))
-    }
-
-    fn reversed(&self, py: Python<'_>) -> PyResult<Self> {
-        wrap_bspline(py, self.inner.reversed())
     }
 
     /// `(span, u, levels)`: every level of de Boor's algorithm at `u`.

@@ -3,7 +3,7 @@
 use crate::convert::{array1, array2, computed, core_err, derivatives_shape, points, Floats};
 use crate::{wrap_bspline, PyBSpline, PyKnotVector};
 use knotwork::nurbs::{Nurbs, RationalBezier};
-use knotwork::{Breaks, Error, ErrorKind, Weights};
+use knotwork::{Error, ErrorKind, Weights};
 use numpy::{PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
@@ -14,21 +14,11 @@ pub(crate) struct PyNurbs {
 }
 
 crate::buffers::shared_methods!(PyNurbs, derivatives);
+crate::ops::shared_ops!(PyNurbs, spline);
 
 fn wrap(py: Python<'_>, r: knotwork::Result<Nurbs>) -> PyResult<PyNurbs> {
     r.map(|inner| PyNurbs { inner })
         .map_err(|e| core_err(py, e))
-}
-
-/// `(curve, removed, bound)` of a removal or reduction.
-type Removal = (PyNurbs, usize, f64);
-
-fn wrap_removal(
-    py: Python<'_>,
-    r: knotwork::Result<knotwork::nurbs::NurbsRemoval>,
-) -> PyResult<Removal> {
-    let r = r.map_err(|e| core_err(py, e))?;
-    Ok((PyNurbs { inner: r.curve }, r.removed, r.bound))
 }
 
 /// The first two coordinate axes of dimension `d`, scaled to unit length.
@@ -198,25 +188,8 @@ impl PyNurbs {
     }
 
     #[getter]
-    fn knots(&self) -> PyKnotVector {
-        PyKnotVector {
-            inner: self.inner.knots().clone(),
-        }
-    }
-
-    #[getter]
     fn weights<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         array1(py, self.inner.weights().to_vec())
-    }
-
-    #[getter]
-    fn periodic(&self) -> bool {
-        self.inner.is_periodic()
-    }
-
-    #[getter]
-    fn domain(&self) -> (f64, f64) {
-        self.inner.domain()
     }
 
     /// The homogeneous B-spline on `(w_i P_i, w_i)`.
@@ -232,27 +205,6 @@ impl PyNurbs {
 
     fn to_bspline(&self, py: Python<'_>) -> PyResult<PyBSpline> {
         wrap_bspline(py, self.inner.to_bspline())
-    }
-
-    fn insert_knot(&self, py: Python<'_>, u: f64, times: usize) -> PyResult<Self> {
-        wrap(py, self.inner.insert_knot(u, times))
-    }
-
-    fn refine(&self, py: Python<'_>, knots: PyReadonlyArray1<'_, f64>) -> PyResult<Self> {
-        let x = knots.floats("knots")?;
-        wrap(py, self.inner.refine(x))
-    }
-
-    fn remove_knot(&self, py: Python<'_>, u: f64, times: usize, tol: f64) -> PyResult<Removal> {
-        wrap_removal(py, self.inner.remove_knot(u, times, tol))
-    }
-
-    fn simplify(&self, py: Python<'_>, tol: f64) -> PyResult<Removal> {
-        wrap_removal(py, self.inner.simplify(tol))
-    }
-
-    fn reduce(&self, py: Python<'_>, tol: f64) -> PyResult<Removal> {
-        wrap_removal(py, self.inner.reduce(tol))
     }
 
     /// `[(start, end, segment)]`, each segment a NURBS curve on Bezier knots `[0, 1]`.
@@ -295,51 +247,8 @@ impl PyNurbs {
             }
             beziers.push(segments.remove(0).curve);
         }
-        let b = match &breaks {
-            Some(b) => Breaks::At(b.floats("breaks")?),
-            None => Breaks::Uniform,
-        };
+        let b = crate::ops::breaks_of(&breaks)?;
         wrap(py, Nurbs::from_beziers(&beziers, b, tol))
-    }
-
-    fn elevate(&self, py: Python<'_>, times: usize) -> PyResult<Self> {
-        wrap(py, self.inner.elevate(times))
-    }
-
-    fn clamped_form(&self, py: Python<'_>) -> PyResult<Self> {
-        wrap(py, self.inner.clamped_form())
-    }
-
-    fn split(&self, py: Python<'_>, u: f64) -> PyResult<(Self, Self)> {
-        let (a, b) = self.inner.split(u).map_err(|e| core_err(py, e))?;
-        Ok((PyNurbs { inner: a }, PyNurbs { inner: b }))
-    }
-
-    fn subcurve(&self, py: Python<'_>, u0: f64, u1: f64) -> PyResult<Self> {
-        wrap(py, self.inner.subcurve(u0, u1))
-    }
-
-    fn reversed(&self, py: Python<'_>) -> PyResult<Self> {
-        wrap(py, self.inner.reversed())
-    }
-
-    fn reparametrized(&self, py: Python<'_>, start: f64, end: f64) -> PyResult<Self> {
-        wrap(py, self.inner.reparametrized(start, end))
-    }
-
-    /// `x -> matrix x + offset` with `matrix` of shape `(out_dim, dim)`.
-    fn transformed(
-        &self,
-        py: Python<'_>,
-        matrix: PyReadonlyArray2<'_, f64>,
-        offset: PyReadonlyArray1<'_, f64>,
-    ) -> PyResult<Self> {
-        let (m, out_dim, off) = crate::convert::affine(&matrix, &offset)?;
-        wrap(py, self.inner.transformed(m, out_dim, off))
-    }
-
-    fn join(&self, py: Python<'_>, other: &PyNurbs, tol: f64) -> PyResult<Self> {
-        wrap(py, self.inner.join(&other.inner, tol))
     }
 }
 
