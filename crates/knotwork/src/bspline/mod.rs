@@ -36,6 +36,7 @@ pub(crate) use derivative::reversed_points;
 pub(crate) use edit::affine_points;
 pub(crate) use eval::for_chunks;
 pub use eval::{DeBoorNet, PARALLEL_MIN};
+pub(crate) use remove::remove_greedily;
 pub use remove::Removal;
 
 /// A B-spline curve of degree `degree` in dimension `dim`: validated knots, control

@@ -6,15 +6,17 @@ use super::BSpline;
 use crate::error::{Error, ErrorKind, Result};
 use crate::knots::KnotVector;
 
-/// The result of a knot removal: the curve and how far it may have moved.
+/// The result of a knot removal (or a degree reduction): the curve and how far it may
+/// have moved. `C` is the curve's type: a B-spline here, a NURBS curve in
+/// [`crate::nurbs::NurbsRemoval`] (whose bound is derived there).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Removal {
+pub struct Removal<C = BSpline> {
     /// The new curve.
-    pub curve: BSpline,
+    pub curve: C,
     /// How many copies were removed.
     pub removed: usize,
-    /// A bound on `max_u |C(u) - C_new(u)|`: the sum of the distances met in the removal
-    /// tests. Each removal's difference of the two curves is a B-spline whose coefficients are at
+    /// A bound on `max_u |C(u) - C_new(u)|`. For a B-spline, the sum of the distances
+    /// met in the removal tests. Each removal's difference of the two curves is a B-spline whose coefficients are at
     /// most this large, and the basis is a partition of unity, so the curves differ by
     /// at most this much (The NURBS Book, sec. 5.4).
     pub bound: f64,
@@ -224,32 +226,40 @@ impl BSpline {
 
     /// [`Self::simplify`] of a closed curve: each removal through the periodic extension.
     fn simplify_periodic(&self, tol: f64) -> Result<Removal> {
-        let mut curve = self.clone();
-        let mut removed = 0;
-        let mut bound = 0.0;
-        loop {
-            let (a, b) = curve.domain();
-            let mut progress = false;
-            for (u, _) in curve.knots.distinct() {
-                if !(a..b).contains(&u) {
-                    continue;
-                }
-                let r = curve.remove_knot(u, usize::MAX, tol - bound)?;
-                if r.removed > 0 {
-                    removed += r.removed;
-                    bound += r.bound;
-                    curve = r.curve;
-                    progress = true;
-                    break;
-                }
-            }
-            if !progress {
-                return Ok(Removal {
-                    curve,
-                    removed,
-                    bound,
-                });
+        let interior = |c: &BSpline| {
+            let (a, b) = c.domain();
+            let knots = c.knots.distinct().into_iter().map(|(u, _)| u);
+            knots.filter(|u| (a..b).contains(u)).collect()
+        };
+        remove_greedily(self.clone(), interior, |c, u, bound| {
+            c.remove_knot(u, usize::MAX, tol - bound)
+        })
+    }
+}
+/// Knot removal as the definition of `simplify` reads: again and again the first of
+/// `candidates(curve)` that `remove(curve, u, bound so far)` takes out, until none goes
+/// (`O(n)` tests per removal). The answer is the last curve, all the knots removed and
+/// the sum of the bounds. B-splines and NURBS curves share it.
+pub(crate) fn remove_greedily<C>(
+    curve: C,
+    candidates: impl Fn(&C) -> Vec<f64>,
+    mut remove: impl FnMut(&C, f64, f64) -> Result<Removal<C>>,
+) -> Result<Removal<C>> {
+    let (mut curve, mut removed, mut bound) = (curve, 0, 0.0);
+    'again: loop {
+        for u in candidates(&curve) {
+            let r = remove(&curve, u, bound)?;
+            if r.removed > 0 {
+                removed += r.removed;
+                bound += r.bound;
+                curve = r.curve;
+                continue 'again;
             }
         }
+        return Ok(Removal {
+            curve,
+            removed,
+            bound,
+        });
     }
 }

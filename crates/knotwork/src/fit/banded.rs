@@ -198,24 +198,37 @@ impl BandLu {
         i * self.w + (c + self.kl - i)
     }
 
+    /// Partial pivoting of column `j`: the row of `j ..= last` whose `|value(row)|` is
+    /// largest (the first of equals) becomes pivot row `j`; a column that is zero there
+    /// makes the matrix singular (`Err(j)`).
+    fn pivot(
+        &mut self,
+        j: usize,
+        last: usize,
+        value: impl Fn(&Self, usize) -> f64,
+    ) -> Result<usize, usize> {
+        let mut r = j;
+        let mut best = value(self, j).abs();
+        for i in j + 1..=last {
+            let v = value(self, i).abs();
+            if v > best {
+                best = v;
+                r = i;
+            }
+        }
+        self.piv[j] = r;
+        if best == 0.0 {
+            return Err(j);
+        }
+        Ok(r)
+    }
+
     fn eliminate(&mut self) -> Result<(), usize> {
         let (n, nb, kl, w) = (self.n, self.nb, self.kl, self.w);
         let nm = n - nb;
         for j in 0..nm {
             let last = (j + kl).min(n - 1);
-            let mut r = j;
-            let mut best = self.band[self.idx(j, j)].abs();
-            for i in j + 1..=last {
-                let v = self.band[self.idx(i, j)].abs();
-                if v > best {
-                    best = v;
-                    r = i;
-                }
-            }
-            self.piv[j] = r;
-            if best == 0.0 {
-                return Err(j);
-            }
+            let r = self.pivot(j, last, |m, i| m.band[m.idx(i, j)])?;
             let hi = (j + self.ku + kl).min(nm - 1);
             let len = hi - j + 1;
             if r != j {
@@ -253,19 +266,7 @@ impl BandLu {
         // The dense trailing block of the border columns.
         for j in nm..n {
             let bj = j - nm;
-            let mut r = j;
-            let mut best = self.border[j * nb + bj].abs();
-            for i in j + 1..n {
-                let v = self.border[i * nb + bj].abs();
-                if v > best {
-                    best = v;
-                    r = i;
-                }
-            }
-            self.piv[j] = r;
-            if best == 0.0 {
-                return Err(j);
-            }
+            let r = self.pivot(j, n - 1, |m, i| m.border[i * nb + bj])?;
             if r != j {
                 for b in bj..nb {
                     self.border.swap(j * nb + b, r * nb + b);

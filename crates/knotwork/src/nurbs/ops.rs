@@ -10,27 +10,20 @@
 //! invariant, sec. 4.2).
 
 use super::{homogenize, Nurbs, RationalBezier, RationalBezierSegment};
-use crate::bspline::BSpline;
+use crate::bspline::{remove_greedily, BSpline, Removal};
 use crate::error::{Error, Result};
 use crate::options::Breaks;
 use crate::validate;
 
-/// The result of a knot removal (or degree reduction) of a NURBS curve.
-#[derive(Debug, Clone, PartialEq)]
-pub struct NurbsRemoval {
-    /// The new curve.
-    pub curve: Nurbs,
-    /// How many copies of the knot were removed.
-    pub removed: usize,
-    /// A bound on `max_u |C(u) - C_new(u)|` of the Cartesian curves.
-    ///
-    /// If the homogeneous curves differ by at most `e` (the bound of
-    /// [`BSpline::remove_knot`]), then with `C = A / w`, `C' = A' / w'`:
-    /// `C - C' = ((A - A') + C' (w' - w)) / w`, and `w(u) >= w_min` (a convex combination
-    /// of the weights), `|C'(u)| <= |P'|_max` (the convex hull), so
-    /// `|C - C'| <= e (1 + |P'|_max) / w_min`.
-    pub bound: f64,
-}
+/// The result of a knot removal (or degree reduction) of a NURBS curve: the fields of
+/// [`Removal`], whose `bound` holds for the Cartesian curves.
+///
+/// If the homogeneous curves differ by at most `e` (the bound of
+/// [`BSpline::remove_knot`]), then with `C = A / w`, `C' = A' / w'`:
+/// `C - C' = ((A - A') + C' (w' - w)) / w`, and `w(u) >= w_min` (a convex combination
+/// of the weights), `|C'(u)| <= |P'|_max` (the convex hull), so
+/// `|C - C'| <= e (1 + |P'|_max) / w_min`.
+pub type NurbsRemoval = Removal<Nurbs>;
 
 impl Nurbs {
     /// The same curve with `u` inserted `times` times (A5.1 on the homogeneous points).
@@ -75,38 +68,25 @@ impl Nurbs {
     /// [`Self::simplify`] as the definition reads: after each removal, every knot is
     /// tried again from the first (`O(n)` tests per removal).
     pub(super) fn simplify_restarting(&self, tol: f64) -> Result<NurbsRemoval> {
-        let mut curve = self.clone();
-        let mut removed = 0;
-        let mut bound = 0.0;
-        loop {
-            let (a, b) = curve.domain();
-            let mut progress = false;
-            for (u, _) in curve.knots().distinct() {
-                let inside = if curve.is_periodic() {
-                    (a..b).contains(&u)
+        let interior = |c: &Nurbs| {
+            let (a, b) = c.domain();
+            let inside = |u: &f64| {
+                if c.is_periodic() {
+                    (a..b).contains(u)
                 } else {
-                    a < u && u < b
-                };
-                if !inside {
-                    continue;
+                    a < *u && *u < b
                 }
-                let r = curve.remove_knot(u, usize::MAX, (tol - bound).max(0.0))?;
-                if r.removed > 0 {
-                    removed += r.removed;
-                    bound += r.bound;
-                    curve = r.curve;
-                    progress = true;
-                    break;
-                }
-            }
-            if !progress {
-                return Ok(NurbsRemoval {
-                    curve,
-                    removed,
-                    bound,
-                });
-            }
-        }
+            };
+            c.knots()
+                .distinct()
+                .into_iter()
+                .map(|(u, _)| u)
+                .filter(inside)
+                .collect()
+        };
+        remove_greedily(self.clone(), interior, |c, u, bound| {
+            c.remove_knot(u, usize::MAX, (tol - bound).max(0.0))
+        })
     }
 
     /// The degree lowered by one where the homogeneous curve allows it within the
