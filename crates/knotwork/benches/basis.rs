@@ -8,27 +8,12 @@
 #![allow(missing_docs)]
 
 use std::hint::black_box;
-use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use knotwork::{basis, KnotVector};
+use knotwork::basis;
 
 mod common;
-use common::Lcg;
-
-/// Clamped knots for `n` basis functions of `degree`, interior spacing 0.5..1.5.
-fn knots(n: usize, degree: usize) -> KnotVector {
-    let mut rng = Lcg(7);
-    let mut t = vec![0.0; degree + 1];
-    let mut x = 0.0;
-    for _ in 0..n - degree {
-        x += 0.5 + rng.next();
-        t.push(x);
-    }
-    let last = *t.last().unwrap();
-    t.extend(std::iter::repeat_n(last, degree));
-    KnotVector::new(t).unwrap()
-}
+use common::{quick, Lcg};
 
 /// `m` sorted parameters of the domain `[a, b]`.
 fn params(a: f64, b: f64, m: usize) -> Vec<f64> {
@@ -38,17 +23,10 @@ fn params(a: f64, b: f64, m: usize) -> Vec<f64> {
     u
 }
 
-/// Quick settings: 10 samples, 0.3 s warm-up, 1 s of measurement per benchmark.
-fn quick<M: criterion::measurement::Measurement>(g: &mut criterion::BenchmarkGroup<'_, M>) {
-    g.sample_size(10)
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1));
-}
-
 fn dense(c: &mut Criterion) {
     knotwork::threads::set_num_threads(1);
     let (p, n) = (3, 20);
-    let kv = knots(n, p);
+    let kv = common::knots(n, p, &mut Lcg(7));
     let (a, b) = kv.domain(p).unwrap();
     let mut g = c.benchmark_group("basis_dense_cubic_20");
     quick(&mut g);
@@ -66,7 +44,7 @@ fn dense(c: &mut Criterion) {
 fn sparse(c: &mut Criterion) {
     knotwork::threads::set_num_threads(1);
     let (p, n) = (3, 100);
-    let kv = knots(n, p);
+    let kv = common::knots(n, p, &mut Lcg(7));
     let (a, b) = kv.domain(p).unwrap();
     let mut g = c.benchmark_group("basis_sparse_cubic_100");
     quick(&mut g);

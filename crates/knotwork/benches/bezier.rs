@@ -7,21 +7,18 @@
 #![allow(missing_docs)]
 
 use std::hint::black_box;
-use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use knotwork::{Bezier, Extrapolate};
 
 mod common;
-use common::Lcg;
+use common::{quick, Lcg};
 
 fn bezier(c: &mut Criterion) {
     knotwork::threads::set_num_threads(1);
     let mut rng = Lcg(5);
     let mut g = c.benchmark_group("bezier_2d");
-    g.sample_size(10)
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1));
+    quick(&mut g);
     for degree in [3usize, 10] {
         let control = (0..(degree + 1) * 2).map(|_| rng.next()).collect();
         let curve = Bezier::new(control, 2).unwrap();

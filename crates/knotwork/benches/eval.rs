@@ -10,29 +10,12 @@
 #![allow(missing_docs)]
 
 use std::hint::black_box;
-use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use knotwork::{BSpline, Extrapolate, KnotVector};
+use knotwork::{BSpline, Extrapolate};
 
 mod common;
-use common::Lcg;
-
-/// A clamped curve of `degree` on `n` control points in `dim` dimensions whose interior
-/// knots are spaced 0.5..1.5 apart (non-uniform, as a fitted curve's are).
-fn curve(n: usize, dim: usize, degree: usize) -> BSpline {
-    let mut rng = Lcg(7);
-    let mut knots = vec![0.0; degree + 1];
-    let mut x = 0.0;
-    for _ in 0..n - degree {
-        x += 0.5 + rng.next();
-        knots.push(x);
-    }
-    let last = *knots.last().unwrap();
-    knots.extend(std::iter::repeat_n(last, degree));
-    let control = (0..n * dim).map(|_| rng.next() * 2.0 - 1.0).collect();
-    BSpline::new(KnotVector::new(knots).unwrap(), control, dim, degree).unwrap()
-}
+use common::{curve, quick, Lcg};
 
 /// `m` parameters of `c`'s domain: sorted, and the same values in random order.
 fn params(c: &BSpline, m: usize) -> (Vec<f64>, Vec<f64>) {
@@ -42,13 +25,6 @@ fn params(c: &BSpline, m: usize) -> (Vec<f64>, Vec<f64>) {
     let mut sorted = random.clone();
     sorted.sort_by(f64::total_cmp);
     (sorted, random)
-}
-
-/// Quick settings: 10 samples, 0.3 s warm-up, 1 s of measurement per benchmark.
-fn quick<M: criterion::measurement::Measurement>(g: &mut criterion::BenchmarkGroup<'_, M>) {
-    g.sample_size(10)
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1));
 }
 
 fn eval(c: &mut Criterion) {

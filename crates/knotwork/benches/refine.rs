@@ -8,29 +8,12 @@
 #![allow(missing_docs)]
 
 use std::hint::black_box;
-use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use knotwork::{BSpline, KnotVector};
+use knotwork::BSpline;
 
 mod common;
-use common::Lcg;
-
-/// A clamped cubic on `n` 3-D control points, interior knots spaced 0.5..1.5 apart.
-fn curve(n: usize) -> BSpline {
-    let (dim, degree) = (3, 3);
-    let mut rng = Lcg(7);
-    let mut knots = vec![0.0; degree + 1];
-    let mut x = 0.0;
-    for _ in 0..n - degree {
-        x += 0.5 + rng.next();
-        knots.push(x);
-    }
-    let last = *knots.last().unwrap();
-    knots.extend(std::iter::repeat_n(last, degree));
-    let control = (0..n * dim).map(|_| rng.next() * 2.0 - 1.0).collect();
-    BSpline::new(KnotVector::new(knots).unwrap(), control, dim, degree).unwrap()
-}
+use common::{curve, quick};
 
 /// `r` new knots, sorted, spread evenly over the domain (none on an existing knot).
 fn new_knots(c: &BSpline, r: usize) -> Vec<f64> {
@@ -41,12 +24,10 @@ fn new_knots(c: &BSpline, r: usize) -> Vec<f64> {
 }
 
 fn refine(c: &mut Criterion) {
-    let cu = curve(100);
+    let cu = curve(100, 3, 3);
     let x = new_knots(&cu, 1_000);
     let mut g = c.benchmark_group("refine_cubic_3d_1000_knots");
-    g.sample_size(10)
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1));
+    quick(&mut g);
     g.throughput(Throughput::Elements(x.len() as u64));
     g.bench_function("refine (A5.4)", |b| {
         b.iter(|| cu.refine(black_box(&x)).unwrap())
