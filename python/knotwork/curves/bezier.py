@@ -12,12 +12,14 @@ from .._arrays import (
     Floats,
     as_affine,
     as_count,
+    as_float_array,
     as_points,
     as_scalar,
     renamed_keyword,
 )
 from .._evaluation import Extrapolation, resolve
-from . import fitting
+from ..errors import ShapeError
+from . import _power, fitting
 from .base import Curve
 
 if TYPE_CHECKING:
@@ -248,6 +250,30 @@ class Bezier(Curve):
 
         source = "the BPoly"
         return cls(scipy.from_bpoly(bp).bezier_points(source))
+
+    @classmethod
+    def from_power_basis(cls, c: ArrayLike) -> Bezier:
+        """The Bezier curve ``sum_j c[k - j] u^j`` on ``[0, 1]``, without scipy: ``c`` of
+        shape ``(k + 1,)`` or ``(k + 1, dim)``, the highest power first (one piece of
+        :meth:`BSpline.from_power_basis`; Farin's monomial-to-Bernstein conversion).
+
+        Examples
+        --------
+        >>> Bezier.from_power_basis([1.0, 0.0, 0.0]).control_points.tolist()  # u^2
+        [0.0, 0.0, 1.0]
+        >>> Bezier.from_power_basis([[0.0, -4.0], [2.0, 4.0], [0.0, 0.0]])(0.5).tolist()
+        [1.0, 1.0]
+        """
+        coef = as_float_array(c, "c", ShapeError)
+        if coef.ndim == 0:
+            raise ShapeError(
+                "c must have shape (k + 1,) or (k + 1, dim), got a scalar",
+                argument="c",
+                rule="shape",
+                value=(),
+            )
+        _, points, _ = _power.bernstein_pieces(coef[:, np.newaxis], [0.0, 1.0])
+        return cls(points)
 
     @classmethod
     def from_ppoly(cls, pp: Any) -> Bezier:

@@ -25,7 +25,7 @@ from .._arrays import (
 )
 from .._core import BSplineCore as _BSplineCore
 from ..knots import KnotsLike, KnotVector
-from . import fitting
+from . import _power, fitting
 from ._analysis import SplineAnalysis
 from ._toolbox import SplineToolbox
 from .bezier import Bezier
@@ -107,6 +107,31 @@ class BSpline(SplineToolbox, SplineAnalysis):
         its weights are equal, is refused (:class:`~knotwork.WeightError`)."""
         p = parts.polynomial(source)
         return cls(p.knots, p.control_points, p.degree, periodic=p.periodic)
+
+    @classmethod
+    def from_power_basis(cls, c: ArrayLike, x: ArrayLike) -> BSpline:
+        """The B-spline equal to a piecewise polynomial in the power basis, without scipy.
+
+        ``c`` has scipy's ``PPoly`` layout: ``(k + 1, m)`` or ``(k + 1, m, dim)``, the
+        highest power first, ``c[k - j, i]`` the coefficient of ``(u - x[i])^j`` on
+        ``[x[i], x[i + 1]]``; ``x`` holds the ``m + 1`` increasing breakpoints. Each
+        piece becomes its Bernstein coefficients (Farin's conversion, as scipy's
+        ``BPoly.from_power_basis``) and each breakpoint a knot of multiplicity
+        ``k + 1``, so jumps between pieces stay (:meth:`remove_knot` or :meth:`simplify`
+        removes the knots a smooth piecewise polynomial does not need). Exact up to the
+        rounding of ``h^j`` and of the conversion's sums.
+
+        Examples
+        --------
+        >>> from knotwork import BSpline
+        >>> c = BSpline.from_power_basis([[1.0, -1.0], [0.0, 1.0], [0.0, 1.0]], [0, 1, 2])
+        >>> c(0.5).item(), c(1.5).item()  # u^2 on [0, 1], 1 + (u - 1) - (u - 1)^2 after
+        (0.25, 1.25)
+        >>> c.knots.tolist()
+        [0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0]
+        """
+        knots, points, degree = _power.bernstein_pieces(c, x)
+        return cls(knots, points, degree)
 
     @classmethod
     def clamped(
