@@ -7,8 +7,10 @@ closed form (written next to it), never a value knotwork printed.
 
 from __future__ import annotations
 
+import importlib
 import importlib.metadata
 import pickle
+import pkgutil
 import sys
 
 import numpy as np
@@ -17,7 +19,27 @@ import knotwork as kw
 from knotwork.notes import symbolic
 
 
+def import_every_module() -> None:
+    """Every module of the package imports under this Python (syntax and import-time
+    code newer than the declared minimum fail here); a missing optional peer is no
+    failure (each is imported only when used, and says which extra to install)."""
+    for module in pkgutil.walk_packages(kw.__path__, "knotwork."):
+        try:
+            importlib.import_module(module.name)
+        except ModuleNotFoundError as exc:
+            if exc.name is None or exc.name.split(".")[0] == "knotwork":
+                raise
+
+
 def main() -> None:
+    import_every_module()
+    # A 3-D surface: the bilinear patch's centre is the mean of its corners.
+    patch = kw.surfaces.bilinear([0, 0, 0], [2, 0, 0], [0, 2, 0], [2, 2, 4])
+    assert patch(0.5, 0.5).tolist() == [1.0, 1.0, 1.0]
+    # to_beziers of a clamped cubic on two spans: its pieces meet at the interior knot.
+    two = kw.BSpline([0, 0, 0, 0, 1, 2, 2, 2, 2], [[0, 0], [1, 2], [2, 2], [3, 1], [4, 0]], 3)
+    pieces = two.to_beziers()
+    assert len(pieces) == 2 and pieces[0](1.0).tolist() == pieces[1](0.0).tolist()
     assert kw.__version__ == importlib.metadata.version("knotwork"), kw.__version__
     # A clamped cubic on four points is a Bezier curve: at u = 1/2 the Bernstein weights
     # are 1/8, 3/8, 3/8, 1/8, so x = (0 + 3 + 9 + 4) / 8 = 2 and y = (6 + 6) / 8 = 1.5.

@@ -80,7 +80,7 @@ class Curve(GeometryMixin, PeerMixin):
         collecting = gc.isenabled()
         gc.disable()
         try:
-            for core, row in zip(cores, rows, strict=True):
+            for core, row in zip(cores, rows):  # as many rows as cores (the core's answer)
                 curve = cls.__new__(cls)
                 curve._core = core
                 curve._scalar = scalar

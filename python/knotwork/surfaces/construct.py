@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, Union
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -38,7 +38,8 @@ __all__ = [
     "torus",
 ]
 
-Spline = BSpline | NURBS
+# typing.Union, not |: evaluated at import, and Python 3.9 has no type union operator.
+Spline = Union[BSpline, NURBS]
 
 
 def _point(value: ArrayLike, argument: str) -> Floats:
