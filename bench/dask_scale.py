@@ -57,7 +57,9 @@ def one_process(curve: kw.BSpline, size: int, chunk: int) -> tuple[float, float]
 
 def on_cluster(client: distributed.Client, curve: kw.BSpline, size: int, chunk: int):
     lo, hi = curve.domain
-    u = da.linspace(lo, hi, size, chunks=chunk)
+    # dask's linspace adds i * step to each chunk's start, which can round past hi
+    # (97.00000000000007 on [0, 97]): clip, as one process's parameters are exact there.
+    u = da.clip(da.linspace(lo, hi, size, chunks=chunk), lo, hi)
     start = time.perf_counter()
     total = float(client.compute(kwd.evaluate(curve, u).sum()).result())
     return time.perf_counter() - start, total

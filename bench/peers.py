@@ -1205,12 +1205,15 @@ def dask_rows(quick: bool) -> list[str]:
     except ImportError as exc:
         return [f"not measured: {exc}"]
     size = 10**6 if quick else 10**8
-    return dask_scale.rows(
-        size=size,
-        chunk=2 * 10**6 if not quick else 250_000,
-        fit_size=2 * 10**5 if quick else 2 * 10**6,
-        workers=2,
-    )
+    try:
+        return dask_scale.rows(
+            size=size,
+            chunk=2 * 10**6 if not quick else 250_000,
+            fit_size=2 * 10**5 if quick else 2 * 10**6,
+            workers=2,
+        )
+    except Exception as exc:  # a benchmark reports; it does not lose the other rows
+        return [f"not measured: {type(exc).__name__}: {exc}"]
 
 
 def main() -> int:
