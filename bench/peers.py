@@ -319,6 +319,9 @@ def bspline_builders(
     def knotwork_() -> Impl:
         curve = kw.BSpline(t, c, p)
         curve(u[:1], nu)  # makes the derivative curve it keeps, as scipy's set-up does
+        if m == 1:  # one parameter: the float call (its short route), as a user writes it
+            x = float(u[0])
+            return Impl(lambda: curve(x, nu), lambda r: np.reshape(r, (1, dim)), 1)
         return Impl(lambda: curve(u, nu), lambda r: r, m)
 
     b["knotwork"] = knotwork_
@@ -333,6 +336,9 @@ def bspline_builders(
 
     def scipy_() -> Impl:
         spl = scipy_interp.BSpline(t, c, p)
+        if m == 1:
+            x = float(u[0])
+            return Impl(lambda: spl(x, nu), lambda r: np.reshape(r, (1, dim)), 1)
         return Impl(lambda: spl(u, nu), lambda r: r, m)
 
     b["scipy"] = scipy_
